@@ -1,0 +1,38 @@
+# kse: statechart-based agent behaviors from liveness formulas to C++.
+cmake_minimum_required(VERSION 3.18)
+project(kse VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+
+option(KSE_WERROR "Treat warnings in first-party code as errors" OFF)
+option(KSE_BUILD_TESTS "Build the test suite" ON)
+include(KseSanitize)
+include(KseWarnings)
+
+find_package(fmt REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(runtime)
+add_subdirectory(grammar)
+add_subdirectory(src/model)
+add_subdirectory(src/parse)
+add_subdirectory(src/transform)
+add_subdirectory(src/emit)
+add_subdirectory(src/cli)
+add_subdirectory(frameworks)
+
+if(KSE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+# kse_runtime: the statechart engine generated code links. No dependency on the generator.

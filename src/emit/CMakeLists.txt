@@ -1,0 +1,5 @@
+# kse_emit: the emitter interface, the output context and every emitter (one folder each).
+add_library(kse_emit STATIC
+  output_context.cc)
+target_include_directories(kse_emit PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(kse_emit PUBLIC kse_model fmt::fmt PRIVATE $<BUILD_INTERFACE:kse_warnings>)

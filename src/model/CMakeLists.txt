@@ -1,0 +1,7 @@
+# kse_model: the types every stage shares. Depends on nothing but the standard library.
+add_library(kse_model STATIC
+  diagnostics.cc
+  source_files.cc
+  statechart.cc)
+target_include_directories(kse_model PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(kse_model PRIVATE $<BUILD_INTERFACE:kse_warnings>)

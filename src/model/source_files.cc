@@ -1,0 +1,83 @@
+// Diagnostic rendering in the `file:line:col: severity: message` form editors parse.
+#include "model/source_files.h"
+
+#include <algorithm>
+#include <string>
+
+namespace kse {
+namespace {
+
+const char* SeverityName(Severity severity) {
+  switch (severity) {
+    case Severity::kError: return "error";
+    case Severity::kWarning: return "warning";
+    case Severity::kNote: return "note";
+  }
+  return "error";
+}
+
+void RenderOne(const Diagnostic& d, const SourceFiles& sources, std::string& out) {
+  if (!d.range.file.empty()) {
+    out += d.range.file;
+    if (d.range.known()) {
+      out += ':' + std::to_string(d.range.begin.line) + ':' + std::to_string(d.range.begin.column);
+    }
+    out += ": ";
+  }
+  out += SeverityName(d.severity);
+  out += ": ";
+  out += d.message;
+  out += '\n';
+  if (!d.range.known()) return;
+  std::string line = sources.Line(d.range.file, d.range.begin.line);
+  if (line.empty()) return;
+  out += line;
+  out += '\n';
+  // The caret line keeps tabs so the caret lines up under the same column.
+  const int column = std::max(1, d.range.begin.column);
+  std::string caret;
+  for (int i = 0; i + 1 < column && i < static_cast<int>(line.size()); ++i) caret += line[i] == '\t' ? '\t' : ' ';
+  caret += '^';
+  if (d.range.end.line == d.range.begin.line && d.range.end.column > column + 1) {
+    caret.append(static_cast<size_t>(d.range.end.column - column - 1), '~');
+  }
+  out += caret;
+  out += '\n';
+}
+
+}  // namespace
+
+const std::string* SourceFiles::Find(const std::string& name) const {
+  auto it = files_.find(name);
+  return it == files_.end() ? nullptr : &it->second;
+}
+
+std::string SourceFiles::Line(const std::string& name, int line) const {
+  const std::string* text = Find(name);
+  if (text == nullptr || line < 1) return "";
+  size_t start = 0;
+  for (int i = 1; i < line; ++i) {
+    start = text->find('\n', start);
+    if (start == std::string::npos) return "";
+    ++start;
+  }
+  size_t end = text->find('\n', start);
+  std::string result = text->substr(start, end == std::string::npos ? std::string::npos : end - start);
+  if (!result.empty() && result.back() == '\r') result.pop_back();
+  return result;
+}
+
+std::string RenderDiagnostic(const Diagnostic& diagnostic, const SourceFiles& sources) {
+  std::string out;
+  RenderOne(diagnostic, sources, out);
+  for (const Diagnostic& note : diagnostic.notes) RenderOne(note, sources, out);
+  return out;
+}
+
+std::string RenderDiagnostics(const DiagnosticSink& sink, const SourceFiles& sources) {
+  std::string out;
+  for (const Diagnostic& d : sink.diagnostics()) out += RenderDiagnostic(d, sources);
+  return out;
+}
+
+}  // namespace kse

@@ -1,0 +1,67 @@
+// The parsed form of a transition expression `event[condition]/actions` (SPEC §4).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/source_location.h"
+
+namespace kse {
+
+/// A condition or value expression. Operands live in `operands` in source order.
+struct Expr {
+  enum class Kind {
+    kBool,    // text "true" / "false"
+    kInt,     // text is the literal
+    kDouble,  // text is the literal
+    kString,  // text is the unescaped value
+    kName,    // path = {"a", "b", "c"} for a.b.c
+    kUnary,   // op in {"!", "-", "+"}; operands[0]
+    kBinary,  // op in {"||","&&","|","&","==","!=","<","<=",">",">=","+","-","*","/","%"}
+    kCall,    // path names the function (TimeoutCheck included); operands are the arguments
+  };
+  Kind kind = Kind::kBool;
+  std::string text;
+  std::string op;
+  std::vector<std::string> path;
+  std::vector<Expr> operands;
+  SourceRange range;
+};
+
+/// One action after the `/`.
+struct Action {
+  enum class Kind {
+    kAssign,   // target op value, op in {"=", "+=", "-="}
+    kCall,     // call.kind == kCall
+    kTimeout,  // TimeoutAction.timer.ms
+    kRaise,    // raise event
+  };
+  Kind kind = Kind::kAssign;
+  std::string op;
+  Expr target;  // kAssign: a kName
+  Expr value;   // kAssign: the right-hand side; kCall: the call
+  std::string timer;
+  int64_t milliseconds = 0;
+  std::string event;
+  SourceRange range;
+};
+
+/// The trigger before `[`: an event name, or a message P(sender,receiver,content).
+struct EventTrigger {
+  std::string name;
+  std::vector<std::string> arguments;  // non-empty for messages
+  bool is_message = false;
+  SourceRange range;
+};
+
+/// A whole transition expression; every part optional, all empty = unguarded.
+struct TransExpr {
+  std::optional<EventTrigger> event;
+  std::optional<Expr> guard;
+  std::vector<Action> actions;
+  SourceRange range;
+};
+
+}  // namespace kse

@@ -1,0 +1,13 @@
+# Tests of the SimSpark framework: parser on recorded real messages, framing, world model, skills,
+# and whole agents against the stand-in server on 127.0.0.1.
+find_package(GTest REQUIRED)  # frameworks/ is configured before tests/ finds it
+include(GoogleTest)
+add_executable(kse_simspark_tests
+  sexp_test.cc
+  perception_test.cc
+  framing_test.cc)
+target_link_libraries(kse_simspark_tests PRIVATE kse_simspark GTest::gtest_main
+  $<BUILD_INTERFACE:kse_warnings>)
+target_compile_definitions(kse_simspark_tests PRIVATE
+  KSE_SIMSPARK_RECORDED="${CMAKE_CURRENT_SOURCE_DIR}/recorded")
+gtest_discover_tests(kse_simspark_tests TEST_PREFIX simspark. PROPERTIES TIMEOUT 60)

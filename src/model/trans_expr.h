@@ -62,6 +62,21 @@ struct TransExpr {
   std::optional<Expr> guard;
   std::vector<Action> actions;
   SourceRange range;
+
+  /// True when no part is present: the transition is unguarded.
+  bool empty() const { return !event && !guard && actions.empty(); }
 };
+
+/// Binding strength of a binary operator, C's order: 1 for `||` up to 10 for `* / %`; 0 if unknown.
+int BinaryPrecedence(const std::string& op);
+
+/// The normalised text of an expression: C spacing, only the parentheses precedence needs.
+std::string FormatExpr(const Expr& expr);
+/// The normalised text of one action (`a = b`, `TimeoutAction.t.250`, `raise E`, `f(x)`).
+std::string FormatAction(const Action& action);
+/// The normalised text of a trigger: `name` or `P(sender, receiver, content)`.
+std::string FormatTrigger(const EventTrigger& trigger);
+/// `event[guard]/a; b`, each part only when present; "" when unguarded.
+std::string FormatTransExpr(const TransExpr& expr);
 
 }  // namespace kse

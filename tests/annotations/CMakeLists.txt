@@ -1,0 +1,5 @@
+# Annotation tests: the transition-expression parser, the .kse.yaml loader, binding and the checks.
+add_executable(annotations_tests
+  trans_expr_parser_test.cc)
+target_link_libraries(annotations_tests PRIVATE kse_parse kse_model GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
+gtest_discover_tests(annotations_tests DISCOVERY_TIMEOUT 30)

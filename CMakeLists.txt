@@ -21,6 +21,14 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
+# frameworks/*/tests register tests too: enable testing before the first add_subdirectory
+# (a directory added earlier gets no CTestTestfile), and make GTest usable there.
+if(KSE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
 add_subdirectory(runtime)
 add_subdirectory(grammar)
 add_subdirectory(src/model)

@@ -1,5 +1,6 @@
 # kse_model: the types every stage shares. Depends on nothing but the standard library.
 add_library(kse_model STATIC
+  cpp_names.cc
   diagnostics.cc
   source_files.cc
   statechart.cc

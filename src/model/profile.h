@@ -2,6 +2,7 @@
 // Owned by the emitter work (issue 5); extend it there, keep field names stable.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +17,7 @@ struct ProfileInstance {
   std::string type;          // C++ type, or a profile type name
   bool by_reference = false;  // bound to a framework object instead of owned
   bool writable = false;     // may the statechart assign it?
+  std::string init;          // optional C++ initialiser of a value instance
   std::string doc;
   SourceRange origin;
 };
@@ -25,6 +27,23 @@ struct ProfileType {
   std::string name;
   std::string cpp;  // C++ spelling
   std::vector<std::pair<std::string, std::string>> members;
+  std::string doc;
+  SourceRange origin;
+};
+
+/// A named value expressions may use (an enum value, a framework constant).
+struct ProfileConstant {
+  std::string name;
+  std::string type;
+  std::string cpp;  // C++ spelling
+  SourceRange origin;
+};
+
+/// An event the framework raises, with optional payload fields (name, type).
+struct ProfileEvent {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> fields;
+  std::string doc;
   SourceRange origin;
 };
 
@@ -34,6 +53,7 @@ struct ProfileFunction {
   std::string return_type;
   std::vector<std::string> parameter_types;
   std::string cpp;  // C++ expression template, e.g. "bb.world.Idle($0)"
+  std::string doc;
   SourceRange origin;
 };
 
@@ -45,15 +65,75 @@ struct ProfileActivity {
   SourceRange origin;
 };
 
+/// A file the glue generates: a path inside the output folder and a `$placeholder$` template.
+struct ProfileGlueFile {
+  std::string path;
+  std::string text;
+  SourceRange origin;
+};
+
+/// The entry point the framework calls, generated so the user writes no glue.
+struct ProfileGlue {
+  std::string entry;  // one line for docs and `kse frameworks`
+  std::vector<ProfileGlueFile> files;
+};
+
+/// A program the generated CMake project builds beside the behavior library.
+struct ProfileHost {
+  std::string name;
+  std::vector<std::string> sources;  // relative to the framework folder
+};
+
+/// Hints for the generated CMakeLists.txt; paths are relative to the framework folder.
+struct ProfileBuild {
+  std::vector<std::string> include_dirs;
+  std::vector<std::string> sources;
+  std::vector<std::string> packages;     // find_package(NAME REQUIRED)
+  std::vector<std::string> libraries;    // linked into the behavior library
+  std::vector<std::string> definitions;  // compile definitions
+  std::optional<ProfileHost> host;
+};
+
+/// File suffixes and extra reserved words (framework globals no model name may take).
+struct ProfileNaming {
+  std::string header_suffix = ".h";
+  std::string source_suffix = ".cc";
+  std::vector<std::string> reserved;
+};
+
 struct Profile {
   std::string name;
   std::string description;
   std::string file;  // the profile.yaml it was read from
+  std::string dir;   // the framework folder (build paths are relative to it); "" when embedded
   std::vector<std::string> includes;
   std::vector<ProfileInstance> instances;
   std::vector<ProfileType> types;
+  std::vector<ProfileConstant> constants;
   std::vector<ProfileFunction> functions;
+  std::vector<ProfileEvent> events;
   std::vector<ProfileActivity> activities;
+  ProfileGlue glue;
+  ProfileBuild build;
+  ProfileNaming naming;
+  bool line_directives = false;  // options.line_directives
+
+  /// Lookups by name; nullptr when absent.
+  const ProfileInstance* FindInstance(const std::string& n) const { return FindIn(instances, n); }
+  const ProfileType* FindType(const std::string& n) const { return FindIn(types, n); }
+  const ProfileConstant* FindConstant(const std::string& n) const { return FindIn(constants, n); }
+  const ProfileFunction* FindFunction(const std::string& n) const { return FindIn(functions, n); }
+  const ProfileEvent* FindEvent(const std::string& n) const { return FindIn(events, n); }
+  const ProfileActivity* FindActivity(const std::string& n) const { return FindIn(activities, n); }
+
+ private:
+  template <typename T>
+  static const T* FindIn(const std::vector<T>& items, const std::string& n) {
+    for (const T& item : items) {
+      if (item.name == n) return &item;
+    }
+    return nullptr;
+  }
 };
 
 }  // namespace kse

@@ -1,5 +1,6 @@
 # kse_parse: readers of .live, .kse.yaml and profile.yaml. The only library that sees ANTLR or yaml-cpp.
 add_library(kse_parse STATIC
+  profile_loader.cc
   file_reader.cc
   trans_expr_parser.cc)
 target_include_directories(kse_parse PUBLIC ${PROJECT_SOURCE_DIR}/src)

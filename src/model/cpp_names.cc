@@ -1,0 +1,97 @@
+// Identifier checks shared by the profile reader, the annotations checks and the C++ namer.
+#include "model/cpp_names.h"
+
+#include <algorithm>
+#include <iterator>
+#include <cctype>
+
+namespace kse {
+namespace {
+
+// C++20 keywords and alternative tokens.
+constexpr std::string_view kKeywords[] = {
+    "alignas",   "alignof",      "and",          "and_eq",    "asm",          "auto",
+    "bitand",    "bitor",        "bool",         "break",     "case",         "catch",
+    "char",      "char16_t",     "char32_t",     "char8_t",   "class",        "co_await",
+    "co_return", "co_yield",     "compl",        "concept",   "const",        "const_cast",
+    "consteval", "constexpr",    "constinit",    "continue",  "decltype",     "default",
+    "delete",    "do",           "double",       "dynamic_cast", "else",      "enum",
+    "explicit",  "export",       "extern",       "false",     "final",        "float",
+    "for",       "friend",       "goto",         "if",        "import",       "inline",
+    "int",       "long",         "module",       "mutable",   "namespace",    "new",
+    "noexcept",  "not",          "not_eq",       "nullptr",   "operator",     "or",
+    "or_eq",     "override",     "private",      "protected", "public",       "register",
+    "reinterpret_cast", "requires", "return",    "short",     "signed",       "sizeof",
+    "static",    "static_assert", "static_cast", "struct",    "switch",       "template",
+    "this",      "thread_local", "throw",        "true",      "try",          "typedef",
+    "typeid",    "typename",     "union",        "unsigned",  "using",        "virtual",
+    "void",      "volatile",     "wchar_t",      "while",     "xor",          "xor_eq",
+    "_Pragma"};
+
+// Names generated code uses or that standard headers may define as macros.
+constexpr std::string_view kReserved[] = {
+    "EOF",    "NULL",   "assert", "bb",     "errno",  "kse",    "main",   "offsetof",
+    "setjmp", "std",    "stderr", "stdin",  "stdout", "va_arg", "va_end", "va_start",
+    "Behavior", "Blackboard", "activities", "BUFSIZ", "EXIT_FAILURE", "EXIT_SUCCESS"};
+
+}  // namespace
+
+bool IsCppIdentifierSyntax(std::string_view name) {
+  if (name.empty()) return false;
+  const auto c0 = static_cast<unsigned char>(name[0]);
+  if (!(std::isalpha(c0) || c0 == '_') || c0 >= 0x80) return false;
+  return std::all_of(name.begin(), name.end(), [](char ch) {
+    const auto c = static_cast<unsigned char>(ch);
+    return c < 0x80 && (std::isalnum(c) || c == '_');
+  });
+}
+
+bool IsCppKeyword(std::string_view name) {
+  return std::find(std::begin(kKeywords), std::end(kKeywords), name) != std::end(kKeywords);
+}
+
+bool IsReservedCppName(std::string_view name) {
+  if (name.size() >= 2 && name[0] == '_' && std::isupper(static_cast<unsigned char>(name[1]))) return true;
+  if (name.find("__") != std::string_view::npos) return true;
+  return std::find(std::begin(kReserved), std::end(kReserved), name) != std::end(kReserved);
+}
+
+std::string CppIdentifierProblem(std::string_view name) {
+  const std::string quoted = "'" + std::string(name) + "'";
+  if (!IsCppIdentifierSyntax(name)) return quoted + " is not a C++ identifier (letters, digits and '_', not starting with a digit)";
+  if (IsCppKeyword(name)) return quoted + " is a C++ keyword";
+  if (IsReservedCppName(name)) return quoted + " is a reserved name in generated C++";
+  return "";
+}
+
+int EditDistance(std::string_view a, std::string_view b) {
+  std::vector<int> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    int diagonal = row[0];
+    row[0] = static_cast<int>(i);
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const int above = row[j];
+      const int cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + cost});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string ClosestName(std::string_view word, const std::vector<std::string>& candidates) {
+  const int limit = std::max(1, static_cast<int>(word.size()) / 3);
+  std::string best;
+  int best_distance = limit + 1;
+  for (const std::string& c : candidates) {
+    const int d = EditDistance(word, c);
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+}  // namespace kse

@@ -1,5 +1,7 @@
 # kse_emit: the emitter interface, the output context and every emitter (one folder each).
 add_library(kse_emit STATIC
+  namer.cc
+  printer.cc
   output_context.cc)
 target_include_directories(kse_emit PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(kse_emit PUBLIC kse_model fmt::fmt PRIVATE $<BUILD_INTERFACE:kse_warnings>)

@@ -1,0 +1,66 @@
+# Tests of the Wumpus World framework: the rules, world files, options, the recorded transcripts
+# of the original simulator (byte for byte), the glibc seed worlds, and the hunter's knowledge.
+set(recorded ${CMAKE_CURRENT_SOURCE_DIR}/recorded)
+set(plans ${CMAKE_CURRENT_SOURCE_DIR}/plans)
+set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+file(MAKE_DIRECTORY ${scratch})
+
+# wumpsim on each recorded transcript: "name|arguments" (arguments joined by |).
+set(transcripts
+  "sample-win|-world|testworld.txt"
+  "sample-pit|-world|testworld.txt"
+  "sample-climb|-world|testworld.txt"
+  "tries-2|-world|testworld.txt|-tries|2"
+  "trials-2-tries-3|-world|testworld.txt|-trials|2|-tries|3"
+  "sample-shoot-bump|-world|testworld.txt"
+  "float32-average|-world|testworld.txt|-trials|13"
+  "huh-then-climb|-world|testworld.txt"
+  "seed-1-climb|-seed|1")
+foreach(entry ${transcripts})
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(REMOVE_AT parts 0)
+  string(REPLACE ";" "|" args "${parts}")
+  add_test(NAME wumpus.transcript.${name}
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:wumpsim> "-DARGS=${args}"
+      -DWORKDIR=${recorded} -DINPUT=${plans}/${name}.keys -DEXPECTED=${recorded}/${name}.txt
+      -DACTUAL=${scratch}/${name}.out -P ${CMAKE_CURRENT_SOURCE_DIR}/run_transcript.cmake)
+endforeach()
+
+# The 1000-move limit: 1000 x TURNLEFT; the recorded README gives the transcript's sha256.
+add_test(NAME wumpus.transcript.move-limit-1000-turnlefts
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:wumpsim> "-DARGS=-world|testworld.txt"
+    -DWORKDIR=${recorded} -DREPEAT_KEY=l -DREPEAT_COUNT=1000
+    -DEXPECTED_SHA256=2f439c8cc36a8eedb7dd9ac8a04f45ad245e789d7dbd09b660c28c8227ad2dbb
+    -DACTUAL=${scratch}/move-limit.out -P ${CMAKE_CURRENT_SOURCE_DIR}/run_transcript.cmake)
+
+# Every recorded error path (unknown option, world-file errors, zero trials).
+add_test(NAME wumpus.recorded_errors_match
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:wumpsim> -DERRORS=${recorded}/errors.txt
+    -DWORKDIR=${scratch}/errors -P ${CMAKE_CURRENT_SOURCE_DIR}/run_errors.cmake)
+
+# Where the original crashes (atoi(NULL)) wumpsim prints a message and exits 1.
+foreach(option size trials tries seed world)
+  add_test(NAME wumpus.missing_value_of_${option}_is_an_error
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:wumpsim> -DARGS=-${option}
+      -DWORKDIR=${recorded} -DINPUT=${plans}/sample-climb.keys
+      -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/expected/missing-value-${option}.txt -DEXPECTED_EXIT=1
+      -DACTUAL=${scratch}/missing-${option}.out -P ${CMAKE_CURRENT_SOURCE_DIR}/run_transcript.cmake)
+endforeach()
+
+# End of input ends the run cleanly (the original loops forever).
+add_test(NAME wumpus.keyboard_end_of_input_ends_the_run
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:wumpsim> "-DARGS=-world|testworld.txt|-tries|3"
+    -DWORKDIR=${recorded} -DINPUT=${plans}/end-of-input.keys
+    -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/expected/end-of-input.txt
+    -DACTUAL=${scratch}/end-of-input.out -P ${CMAKE_CURRENT_SOURCE_DIR}/run_transcript.cmake)
+
+add_executable(wumpus_tests
+  world_rules_test.cc
+  world_file_test.cc
+  simulator_test.cc
+  seed_worlds_test.cc)
+target_link_libraries(wumpus_tests PRIVATE wumpus_world GTest::gtest_main
+  $<BUILD_INTERFACE:kse_warnings>)
+target_compile_definitions(wumpus_tests PRIVATE WUMPUS_RECORDED="${recorded}")
+gtest_discover_tests(wumpus_tests TEST_PREFIX wumpus. PROPERTIES TIMEOUT 60)

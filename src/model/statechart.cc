@@ -30,10 +30,10 @@ StateId Statechart::FindByPath(const std::string& path) const {
   return kNoState;
 }
 
-StateId Statechart::AddState(StateKind kind, std::string name, std::string label, StateId parent,
+StateId Statechart::AddState(StateKind kind, std::string state_name, std::string label, StateId parent,
                              SourceRange origin) {
   const StateId id = static_cast<StateId>(states.size());
-  states.push_back(State{kind, std::move(name), std::move(label), parent, {}, std::move(origin)});
+  states.push_back(State{kind, std::move(state_name), std::move(label), parent, {}, std::move(origin)});
   if (parent != kNoState) state(parent).children.push_back(id);
   return id;
 }

@@ -4,6 +4,7 @@ add_library(kse_model STATIC
   diagnostics.cc
   source_files.cc
   statechart.cc
+  suggest.cc
   trans_expr.cc)
 target_include_directories(kse_model PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(kse_model PRIVATE $<BUILD_INTERFACE:kse_warnings>)

@@ -50,6 +50,7 @@ struct ActivityBinding {
   std::string state;     // basic state name (activity name)
   Kind kind = Kind::kSkeleton;
   std::string target;    // profile activity name, or the user function/file it calls
+  std::string header;    // kUser: the header declaring `target` ("" = none)
   SourceRange origin;
 };
 

@@ -1,0 +1,34 @@
+// Edit-distance suggestions and quoted lists for diagnostics.
+#include "model/suggest.h"
+
+#include "model/cpp_names.h"
+
+#include <algorithm>
+#include <cstddef>
+
+namespace kse {
+
+std::string DidYouMean(std::string_view word, const std::vector<std::string>& candidates) {
+  const int limit = std::max(1, static_cast<int>(word.size()) / 3);
+  const std::string* best = nullptr;
+  int best_distance = limit + 1;
+  for (const std::string& candidate : candidates) {
+    const int d = EditDistance(word, candidate);
+    if (d < best_distance && candidate != word) {
+      best = &candidate;
+      best_distance = d;
+    }
+  }
+  return best == nullptr ? "" : "; did you mean '" + *best + "'?";
+}
+
+std::string QuotedList(const std::vector<std::string>& items) {
+  std::string out;
+  for (size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) out += i + 1 == items.size() ? " and " : ", ";
+    out += "'" + items[i] + "'";
+  }
+  return out;
+}
+
+}  // namespace kse

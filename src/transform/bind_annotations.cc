@@ -1,0 +1,235 @@
+// BindAnnotations: resolves `.kse.yaml` transition keys and activity names against the statechart.
+#include "transform/bind_annotations.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+
+#include "model/suggest.h"
+
+namespace kse {
+namespace {
+
+std::vector<std::string> SplitPath(const std::string& path) {
+  std::vector<std::string> parts;
+  size_t start = 0;
+  while (true) {
+    const size_t slash = path.find('/', start);
+    parts.push_back(path.substr(start, slash == std::string::npos ? std::string::npos : slash - start));
+    if (slash == std::string::npos) return parts;
+    start = slash + 1;
+  }
+}
+
+std::string LastComponent(const std::string& ref) {
+  const size_t slash = ref.rfind('/');
+  return slash == std::string::npos ? ref : ref.substr(slash + 1);
+}
+
+std::string Suffix(const std::vector<std::string>& parts, size_t n) {
+  std::string out;
+  for (size_t i = parts.size() - n; i < parts.size(); ++i) out += (out.empty() ? "" : "/") + parts[i];
+  return out;
+}
+
+/// State paths computed once, and transitions indexed by their target's name, so that matching a
+/// key looks only at the transitions whose target could match.
+class KeyIndex {
+ public:
+  explicit KeyIndex(const Statechart& chart) : chart_(chart) {
+    paths_.reserve(chart.states.size());
+    for (size_t s = 0; s < chart.states.size(); ++s) paths_.push_back(chart.Path(static_cast<StateId>(s)));
+    for (size_t i = 0; i < chart.transitions.size(); ++i) {
+      const Transition& t = chart.transitions[i];
+      by_target_name_[chart.state(t.target).name].push_back(i);
+      pair_counts_[{t.source, t.target}]++;
+    }
+  }
+
+  std::vector<size_t> Match(const std::string& source_ref, const std::string& target_ref, int index) const {
+    std::vector<size_t> found;
+    auto it = by_target_name_.find(LastComponent(target_ref));
+    if (it == by_target_name_.end()) return found;
+    for (size_t i : it->second) {
+      const Transition& t = chart_.transitions[i];
+      if (!PathMatches(path(t.source), source_ref) || !PathMatches(path(t.target), target_ref)) continue;
+      if (index > 0 && t.index != index - 1) continue;
+      found.push_back(i);
+    }
+    return found;
+  }
+
+  int PairCount(size_t i) const {
+    const Transition& t = chart_.transitions[i];
+    return pair_counts_.at({t.source, t.target});
+  }
+
+  bool AnyState(const std::string& ref) const {
+    return std::any_of(paths_.begin(), paths_.end(), [&](const std::string& p) { return PathMatches(p, ref); });
+  }
+
+  const std::string& path(StateId s) const { return paths_[static_cast<size_t>(s)]; }
+
+  std::string Key(size_t i) const {
+    const Transition& t = chart_.transitions[i];
+    const std::vector<std::string> source = SplitPath(path(t.source));
+    const std::vector<std::string> target = SplitPath(path(t.target));
+    const int index = PairCount(i) > 1 ? t.index + 1 : 0;
+    const std::string tail = index > 0 ? " #" + std::to_string(index) : "";
+    for (size_t k = 1; k <= std::max(source.size(), target.size()); ++k) {
+      const std::string s = Suffix(source, std::min(k, source.size()));
+      for (size_t j = 1; j <= std::min(k, target.size()); ++j) {
+        const std::string g = Suffix(target, j);
+        if (Match(s, g, index).size() == 1) return s + " -> " + g + tail;
+      }
+    }
+    return path(t.source) + " -> " + path(t.target) + tail;
+  }
+
+ private:
+  const Statechart& chart_;
+  std::vector<std::string> paths_;
+  std::map<std::string, std::vector<size_t>> by_target_name_;
+  std::map<std::pair<StateId, StateId>, int> pair_counts_;
+};
+
+class Binder {
+ public:
+  Binder(const Statechart& chart, const Annotations& annotations, DiagnosticSink& sink)
+      : index_(chart), annotations_(annotations), sink_(sink), out_(chart) {}
+
+  Statechart Run() {
+    out_.annotations_file = annotations_.file;
+    out_.framework = annotations_.framework;
+    out_.variables = annotations_.variables;
+    out_.events = annotations_.events;
+    for (const TransitionAnnotation& a : annotations_.transitions) Bind(a);
+    Activities();
+    return std::move(out_);
+  }
+
+ private:
+  void Bind(const TransitionAnnotation& a) {
+    std::vector<size_t> found = index_.Match(a.source_ref, a.target_ref, a.index);
+    if (found.empty()) {
+      Unmatched(a);
+      return;
+    }
+    const Transition& first = out_.transitions[found[0]];
+    const bool one_pair = std::all_of(found.begin(), found.end(), [&](size_t i) {
+      return out_.transitions[i].source == first.source && out_.transitions[i].target == first.target;
+    });
+    if (found.size() > 1 && one_pair) {
+      sink_.Error(a.key_range, "transition key '" + a.key + "' matches " + std::to_string(found.size()) +
+                                   " transitions between the same states; add '#1' to '#" +
+                                   std::to_string(found.size()) + "' as `kse scaffold` prints");
+      return;
+    }
+    if (found.size() > 1) {
+      std::vector<std::string> keys;
+      for (size_t i : found) keys.push_back(index_.Key(i));
+      sink_.Error(a.key_range, "ambiguous transition key '" + a.key + "': it matches " + QuotedList(keys));
+      return;
+    }
+    const size_t i = found[0];
+    auto [it, inserted] = bound_.emplace(i, a.key_range.begin.line);
+    if (!inserted) {
+      sink_.Error(a.key_range, "transition '" + index_.Key(i) + "' is already annotated on line " +
+                                   std::to_string(it->second));
+      return;
+    }
+    Transition& t = out_.transitions[i];
+    t.expr_origin = a.text_range;
+    if (a.expr && !a.expr->empty()) {
+      t.expr = a.expr;
+      t.expr_text = FormatTransExpr(*a.expr);
+    }
+  }
+
+  void Unmatched(const TransitionAnnotation& a) {
+    for (const std::string* ref : {&a.source_ref, &a.target_ref}) {
+      if (!index_.AnyState(*ref)) {
+        sink_.Error(a.key_range, "unknown state '" + *ref + "' in transition key '" + a.key + "'" +
+                                     DidYouMean(LastComponent(*ref), StateNames()));
+        return;
+      }
+    }
+    if (a.index > 0 && !index_.Match(a.source_ref, a.target_ref, 0).empty()) {
+      sink_.Error(a.key_range, "transition key '" + a.key + "': no transition #" + std::to_string(a.index) +
+                                   " joins these states");
+      return;
+    }
+    std::vector<std::string> keys;
+    for (size_t i = 0; i < out_.transitions.size() && keys.size() < 5; ++i) {
+      if (PathMatches(index_.path(out_.transitions[i].source), a.source_ref)) keys.push_back(index_.Key(i));
+    }
+    sink_.Warning(a.key_range, "annotation key '" + a.key + "' matches no transition (stale)" +
+                                   (keys.empty() ? "" : "; transitions from '" + a.source_ref + "': " + QuotedList(keys)));
+  }
+
+  std::vector<std::string> StateNames() const {
+    std::vector<std::string> names;
+    for (const State& s : out_.states) names.push_back(s.name);
+    return names;
+  }
+
+  void Activities() {
+    std::vector<std::string> activities;
+    for (const State& s : out_.states) {
+      if (s.kind != StateKind::kBasic) continue;
+      const std::string name = ActivityName(s);
+      if (std::find(activities.begin(), activities.end(), name) == activities.end()) activities.push_back(name);
+    }
+    for (const ActivityBinding& b : annotations_.activities) {
+      if (std::find(activities.begin(), activities.end(), b.state) == activities.end()) {
+        sink_.Error(b.origin, "activity '" + b.state + "' is not a basic state of the model" +
+                                  DidYouMean(b.state, activities));
+        continue;
+      }
+      out_.activities.push_back(b);
+    }
+  }
+
+  KeyIndex index_;
+  const Annotations& annotations_;
+  DiagnosticSink& sink_;
+  Statechart out_;
+  std::map<size_t, int> bound_;  // transition -> line of its key
+};
+
+}  // namespace
+
+bool PathMatches(const std::string& path, const std::string& ref) {
+  if (path == ref) return true;
+  return path.size() > ref.size() && path.compare(path.size() - ref.size(), ref.size(), ref) == 0 &&
+         path[path.size() - ref.size() - 1] == '/';
+}
+
+std::vector<size_t> MatchTransitionKey(const Statechart& chart, const std::string& source_ref,
+                                       const std::string& target_ref, int index) {
+  return KeyIndex(chart).Match(source_ref, target_ref, index);
+}
+
+int PairCount(const Statechart& chart, size_t i) { return KeyIndex(chart).PairCount(i); }
+
+std::vector<std::string> TransitionKeys(const Statechart& chart) {
+  const KeyIndex index(chart);
+  std::vector<std::string> keys;
+  for (size_t i = 0; i < chart.transitions.size(); ++i) keys.push_back(index.Key(i));
+  return keys;
+}
+
+std::string ActivityName(const State& state) {
+  const size_t hash = state.name.find('#');
+  return hash == std::string::npos ? state.name : state.name.substr(0, hash);
+}
+
+std::optional<Statechart> BindAnnotations(const Statechart& chart, const Annotations& annotations,
+                                          DiagnosticSink& sink) {
+  if (chart.states.empty()) return std::nullopt;
+  return Binder(chart, annotations, sink).Run();
+}
+
+}  // namespace kse

@@ -1,0 +1,42 @@
+// The bind-annotations pass: `.kse.yaml` keys -> the statechart's transitions and activities.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/annotations.h"
+#include "model/diagnostics.h"
+#include "model/statechart.h"
+
+namespace kse {
+
+/// A copy of `chart` carrying the annotations: each transition key resolved (full state paths or
+/// any unique suffix of them, `#N` telling apart transitions of one pair) and its expression stored
+/// in expr/expr_text/expr_origin; variables, events, activity bindings and the framework copied.
+/// Ambiguous keys, unknown states, keys bound twice and activities naming no basic state are
+/// errors; a key whose states exist but that matches no transition is a warning (stale).
+/// Returns nullopt only if `chart` is empty.
+std::optional<Statechart> BindAnnotations(const Statechart& chart, const Annotations& annotations,
+                                          DiagnosticSink& sink);
+
+/// True when the state path `path` is `ref` or ends with "/" + `ref`.
+bool PathMatches(const std::string& path, const std::string& ref);
+
+/// The transitions (indexes into chart.transitions, in model order) that a key may mean.
+/// `index` is the key's `#N` (0 = none): it keeps only the N-th transition of its pair.
+std::vector<size_t> MatchTransitionKey(const Statechart& chart, const std::string& source_ref,
+                                       const std::string& target_ref, int index);
+
+/// How many transitions join the same (source, target) pair as transition `i`.
+int PairCount(const Statechart& chart, size_t i);
+
+/// For every transition in model order, the shortest key naming it alone: `choice -> turnLeft`,
+/// `Move/choice -> turnLeft`, with ` #N` (N = 1-based rank in its pair) when several transitions
+/// join the same pair.
+std::vector<std::string> TransitionKeys(const Statechart& chart);
+
+/// The activity a basic state runs: its name without a `#N` repeat suffix (`a#2` -> `a`).
+std::string ActivityName(const State& state);
+
+}  // namespace kse

@@ -2,6 +2,9 @@
 add_library(kse_emit STATIC
   namer.cc
   printer.cc
-  output_context.cc)
+  output_context.cc
+  emitter_registry.cc
+  dot/dot_emitter.cc
+  json/json_emitter.cc)
 target_include_directories(kse_emit PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(kse_emit PUBLIC kse_model fmt::fmt PRIVATE $<BUILD_INTERFACE:kse_warnings>)

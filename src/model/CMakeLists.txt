@@ -2,8 +2,11 @@
 add_library(kse_model STATIC
   cpp_names.cc
   diagnostics.cc
+  liveness_ast.cc
   source_files.cc
   statechart.cc
+  statechart_printer.cc
+  statechart_verifier.cc
   suggest.cc
   trans_expr.cc)
 target_include_directories(kse_model PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -2,6 +2,9 @@
 add_library(kse_parse STATIC
   profile_loader.cc
   file_reader.cc
+  liveness_checks.cc
+  liveness_parser.cc
+  utf8.cc
   trans_expr_parser.cc
   annotations_loader.cc)
 target_include_directories(kse_parse PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -1,5 +1,6 @@
 # kse_transform: model-to-model passes (Gaia templates, annotation binding, checks).
 add_library(kse_transform STATIC
+  gaia_pass.cc
   bind_annotations.cc
   pass_registry.cc)
 target_include_directories(kse_transform PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -1,0 +1,25 @@
+// The kse subcommands: each file adds its options to a CLI11 subcommand and returns what runs it.
+#pragma once
+
+#include <functional>
+
+namespace CLI {
+class App;
+}
+
+namespace kse {
+
+/// Runs a parsed subcommand; returns the exit status (0 ok, 1 model errors, 2 usage).
+using CommandRunner = std::function<int()>;
+
+/// One row of main.cc's command table.
+struct CommandSpec {
+  const char* name;
+  const char* summary;
+  CommandRunner (*setup)(CLI::App& command);  // adds options to `command`, returns its runner
+};
+
+CommandRunner SetupCheckCommand(CLI::App& command);  // check_command.cc
+CommandRunner SetupGraphCommand(CLI::App& command);  // graph_command.cc
+
+}  // namespace kse

@@ -1,0 +1,109 @@
+// RunPipeline: the shared front half of every command.
+#include "cli/pipeline.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "model/statechart_verifier.h"
+#include "parse/file_reader.h"
+#include "parse/liveness_parser.h"
+#include "transform/gaia_pass.h"
+
+namespace kse {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string Join(const std::string& folder, const std::string& file) {
+  if (folder.empty() || folder == ".") return file;
+  return folder + "/" + file;
+}
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+std::optional<ModelFiles> ResolveModel(const std::string& model, DiagnosticSink& sink) {
+  const SourceRange where{model, {}, {}};
+  std::error_code ec;
+  const fs::file_status status = fs::status(model, ec);
+  ModelFiles files;
+  if (fs::is_directory(status)) {
+    std::string folder = model;
+    while (folder.size() > 1 && folder.back() == '/') folder.pop_back();
+    std::vector<std::string> lives;
+    for (fs::directory_iterator it(model, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string file = it->path().filename().string();
+      if (EndsWith(file, ".live") && file.size() > 5 && it->is_regular_file(ec)) lives.push_back(file);
+    }
+    std::sort(lives.begin(), lives.end());
+    if (lives.empty()) {
+      sink.Error(where, "expected a .live file in folder '" + folder + "', found none");
+      return std::nullopt;
+    }
+    if (lives.size() > 1) {
+      std::string list;
+      for (const std::string& l : lives) list += (list.empty() ? "" : ", ") + l;
+      sink.Error(where, "expected one .live file in folder '" + folder + "', found " +
+                            std::to_string(lives.size()) + " (" + list + "); name the one to use");
+      return std::nullopt;
+    }
+    files.folder = folder;
+    files.live_path = Join(folder, lives[0]);
+  } else if (fs::is_regular_file(status)) {
+    if (!EndsWith(model, ".live")) {
+      sink.Error(where, "expected a .live file or a folder holding one, found '" + model + "'");
+      return std::nullopt;
+    }
+    files.live_path = model;
+    const std::string parent = fs::path(model).parent_path().string();
+    files.folder = parent;
+  } else {
+    sink.Error(where, "no such file or folder '" + model + "'");
+    return std::nullopt;
+  }
+  const std::string file = fs::path(files.live_path).filename().string();
+  files.name = file.substr(0, file.size() - 5);
+  files.live_display = files.live_path;
+  files.annotations_path = Join(files.folder, files.name + ".kse.yaml");
+  files.annotations_display = files.annotations_path;
+  return files;
+}
+
+PipelineResult RunPipeline(const std::string& model, SourceFiles& sources, DiagnosticSink& sink) {
+  PipelineResult result;
+  result.files = ResolveModel(model, sink);
+  if (!result.files) return result;
+  const ModelFiles& files = *result.files;
+  std::optional<std::string> text = ReadTextFile(files.live_path, files.live_display, sink);
+  if (!text) return result;
+  sources.Add(files.live_display, *text);
+  const int errors_before = sink.error_count();
+  result.ast = ParseLiveness(*text, files.live_display, sink);
+  if (sink.error_count() > errors_before) return result;
+  result.chart = RunGaiaPass(result.ast, sink);
+  if (!result.chart) return result;
+  VerifyStatechart(*result.chart, sink);
+  return result;
+}
+
+std::string DiagnosticSummary(const DiagnosticSink& sink) {
+  const int errors = sink.error_count();
+  const int warnings = sink.warning_count();
+  return std::to_string(errors) + (errors == 1 ? " error, " : " errors, ") + std::to_string(warnings) +
+         (warnings == 1 ? " warning" : " warnings");
+}
+
+void PrintDiagnostics(const DiagnosticSink& sink, const SourceFiles& sources, bool summary) {
+  std::string text = RenderDiagnostics(sink, sources);
+  if (summary) text += DiagnosticSummary(sink) + "\n";
+  std::fwrite(text.data(), 1, text.size(), stderr);
+}
+
+}  // namespace kse

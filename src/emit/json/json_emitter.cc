@@ -1,0 +1,65 @@
+// JsonEmitter: hand-written, one state or transition per line so diffs stay readable.
+#include "emit/json/json_emitter.h"
+
+#include <cstdio>
+#include <string>
+
+namespace kse {
+namespace {
+
+std::string Quote(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buffer[8];
+          std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(c));
+          out += buffer;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+class JsonEmitter : public Emitter {
+ public:
+  bool Generate(const Statechart& chart, const Profile&, OutputContext& out, DiagnosticSink&) const override {
+    std::vector<std::string> paths;
+    paths.reserve(chart.states.size());
+    for (size_t i = 0; i < chart.states.size(); ++i) paths.push_back(chart.Path(static_cast<StateId>(i)));
+    std::string text = "{\n  \"name\": " + Quote(chart.name) + ",\n  \"states\": [";
+    for (size_t i = 0; i < chart.states.size(); ++i) {
+      const State& s = chart.states[i];
+      text += i == 0 ? "\n" : ",\n";
+      text += "    {\"path\": " + Quote(paths[i]) + ", \"name\": " + Quote(s.name) + ", \"label\": " + Quote(s.label) +
+              ", \"kind\": " + Quote(StateKindName(s.kind)) +
+              ", \"parent\": " + (s.parent == kNoState ? "null" : Quote(paths[static_cast<size_t>(s.parent)])) + "}";
+    }
+    text += chart.states.empty() ? "],\n" : "\n  ],\n";
+    text += "  \"transitions\": [";
+    for (size_t i = 0; i < chart.transitions.size(); ++i) {
+      const Transition& t = chart.transitions[i];
+      text += i == 0 ? "\n" : ",\n";
+      text += "    {\"source\": " + Quote(paths[static_cast<size_t>(t.source)]) +
+              ", \"target\": " + Quote(paths[static_cast<size_t>(t.target)]) +
+              ", \"source_label\": " + Quote(chart.state(t.source).label) +
+              ", \"target_label\": " + Quote(chart.state(t.target).label) + "}";
+    }
+    text += chart.transitions.empty() ? "]\n}\n" : "\n  ]\n}\n";
+    return out.Write(chart.name + ".json", std::move(text));
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Emitter> NewJsonEmitter() { return std::make_unique<JsonEmitter>(); }
+
+}  // namespace kse

@@ -1,0 +1,26 @@
+// The SimSpark agent program: one behavior (from MakeAgentBehavior) per process.
+#include <iostream>
+
+#include "simspark/agent.h"
+
+int main(int argc, char** argv) {
+  kse::simspark::AgentOptions options;
+  bool help = false;
+  std::string error;
+  if (!kse::simspark::ParseAgentOptions(argc, argv, &options, &help, &error)) {
+    std::cerr << argv[0] << ": " << error << "\n" << kse::simspark::AgentUsage(argv[0]);
+    return 2;
+  }
+  if (help) {
+    std::cout << kse::simspark::AgentUsage(argv[0]);
+    return 0;
+  }
+  auto behavior = kse::simspark::MakeAgentBehavior();
+  kse::simspark::AgentStats stats;
+  int rc = kse::simspark::RunAgent(options, *behavior, &stats);
+  std::cout << "cycles " << stats.cycles << " first_ball_seen " << stats.first_ball_seen_cycle
+            << " reached_ball " << stats.reached_ball_cycle << " falls " << stats.falls
+            << " pose " << stats.last_pose.x << "," << stats.last_pose.y << ","
+            << stats.last_pose.heading << " end: " << stats.end_reason << "\n";
+  return rc;
+}

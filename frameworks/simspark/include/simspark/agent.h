@@ -1,0 +1,73 @@
+// The agent host: connects, does the scene/init handshake, and steps one behavior per cycle.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "simspark/blackboard_types.h"
+#include "simspark/perception.h"
+#include "simspark/world_model.h"
+
+namespace kse::simspark {
+
+struct AgentOptions {
+  std::string host = "127.0.0.1";
+  int port = 3100;
+  std::string team = "KSE";
+  int unum = 0;  // 0: the server picks one
+  bool beam = false;
+  double beam_x = 0, beam_y = 0, beam_deg = 0;
+  std::string scene = "rsg/agent/nao/nao.rsg";
+  long max_cycles = 0;  // 0: until the server closes the connection
+  int receive_timeout_ms = 10000;  // no message for this long ends the run
+  bool verbose = false;
+};
+
+/// Parses --host --port --team --unum --beam x,y,deg --cycles N --scene S --verbose.
+/// Returns false with a message (and usage) in `error`; `help` is set for --help.
+bool ParseAgentOptions(int argc, const char* const* argv, AgentOptions* options, bool* help,
+                       std::string* error);
+std::string AgentUsage(const std::string& program);
+
+/// What a behavior sees and writes each cycle.
+struct AgentContext {
+  const Perception& percept;
+  const WorldModel& world;
+  MotionRequest& motion;  // the output; it persists between cycles
+  long cycle;
+};
+
+/// One behavior per process. A generated behavior plugs in through the profile's glue.
+class AgentBehavior {
+ public:
+  virtual ~AgentBehavior() = default;
+  virtual void Start(AgentContext& /*context*/) {}
+  virtual void Step(AgentContext& context) = 0;
+  virtual void Stop() {}
+};
+
+/// Defined by the glue of a generated behavior (or by a hand-written one) for the host program.
+std::unique_ptr<AgentBehavior> MakeAgentBehavior();
+
+/// Figures of one run, for tests and for the real-server report.
+struct AgentStats {
+  long cycles = 0;
+  long first_ball_seen_cycle = -1;
+  long reached_ball_cycle = -1;   // first cycle with the ball within 0.3 m
+  int falls = 0;
+  int parse_errors = 0;
+  bool handshake_done = false;
+  bool server_closed = false;     // the run ended because the server closed the connection
+  std::string end_reason;
+  SelfPose last_pose;
+  BallPercept last_ball;
+  GameInfo last_game;
+};
+
+/// Runs until the server closes, max_cycles, a timeout, or *stop becomes true.
+/// Returns 0 on a clean end, 1 on a connection or protocol error.
+int RunAgent(const AgentOptions& options, AgentBehavior& behavior, AgentStats* stats,
+             const std::atomic<bool>* stop = nullptr);
+
+}  // namespace kse::simspark

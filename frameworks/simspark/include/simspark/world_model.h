@@ -1,0 +1,63 @@
+// The world model: self-localisation from seen landmarks, the ball, the game state and posture.
+#pragma once
+
+#include "simspark/blackboard_types.h"
+#include "simspark/perception.h"
+
+namespace kse::simspark {
+
+/// Field geometry (rcssserver3d 0.7.x defaults: 30 m x 20 m, goals 2.1 m wide, posts 0.8 m).
+struct FieldGeometry {
+  double length = 30, width = 20, goal_width = 2.1, goal_height = 0.8;
+  double camera_height = 0.55;  // the Nao's camera above the ground while standing
+  /// Sign of hj2 that tilts the head down. Assumed as on the real Nao (positive: down); not yet
+  /// checked against rcssserver3d.
+  static constexpr double kHeadDown = 1.0;
+  /// The absolute position (left team's frame) of a landmark; z is its height.
+  Vec3 LandmarkPosition(int landmark) const;
+};
+
+class WorldModel {
+ public:
+  explicit WorldModel(FieldGeometry field = FieldGeometry()) : field_(field) {}
+
+  /// Folds one message in. State the server sends only once (unum, side) is kept.
+  void Update(const Perception& p);
+
+  double now() const { return now_; }
+  int cycles() const { return cycles_; }
+  const GameInfo& game() const { return game_; }
+  const BallPercept& ball() const { return ball_; }
+  const SelfPose& self() const { return self_; }
+  const InertialSensor& posture() const { return posture_; }
+  PlayMode play_mode() const { return play_mode_; }
+  Side side() const { return side_; }
+  const FieldGeometry& field() const { return field_; }
+  /// Joint angles of the last message, degrees.
+  const std::array<double, kJointCount>& joints() const { return joints_; }
+
+  /// Estimates pose from the landmarks of one See (exposed for tests). False with < 2 landmarks.
+  bool Localize(const VisionPercept& v, double head_yaw_deg, SelfPose* pose) const;
+
+ private:
+  void UpdateGame(const GameStatePercept& gs);
+  void UpdatePosture(const Perception& p);
+  void UpdateBall(const Perception& p);
+  double Ground(const Polar& pol, double object_height, double head_pitch_deg) const;
+
+  FieldGeometry field_;
+  double now_ = 0;
+  int cycles_ = 0;
+  PlayMode play_mode_ = PlayMode::kUnknown;
+  Side side_ = Side::kUnknown;
+  double ball_seen_at_ = -1;
+  GameInfo game_;
+  BallPercept ball_;
+  SelfPose self_;
+  double self_fixed_at_ = -1;
+  InertialSensor posture_;
+  bool posture_primed_ = false;
+  std::array<double, kJointCount> joints_{};
+};
+
+}  // namespace kse::simspark

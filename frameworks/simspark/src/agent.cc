@@ -1,0 +1,226 @@
+// The agent host: handshake, then per cycle parse, update the world model, step, send with (syn).
+#include "simspark/agent.h"
+
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+#include "simspark/connection.h"
+#include "simspark/motion.h"
+
+namespace kse::simspark {
+namespace {
+
+bool ParseLong(const std::string& text, long* out) {
+  char* end = nullptr;
+  errno = 0;
+  long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno != 0) return false;
+  *out = v;
+  return true;
+}
+
+bool ParseBeam(const std::string& text, AgentOptions* o) {
+  double v[3];
+  std::stringstream in(text);
+  std::string part;
+  int n = 0;
+  while (std::getline(in, part, ',')) {
+    if (n == 3) return false;
+    char* end = nullptr;
+    v[n] = std::strtod(part.c_str(), &end);
+    if (part.empty() || *end != '\0') return false;
+    ++n;
+  }
+  if (n != 3) return false;
+  o->beam = true;
+  o->beam_x = v[0];
+  o->beam_y = v[1];
+  o->beam_deg = v[2];
+  return true;
+}
+
+bool ValidTeamName(const std::string& team) {
+  if (team.empty() || team.size() > 16) return false;
+  for (char c : team) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string AgentUsage(const std::string& program) {
+  return "usage: " + program +
+         " [--host H] [--port P] [--team NAME] [--unum N] [--beam x,y,deg] [--cycles N]"
+         " [--scene RSG] [--verbose]\n";
+}
+
+bool ParseAgentOptions(int argc, const char* const* argv, AgentOptions* o, bool* help,
+                       std::string* error) {
+  *help = false;
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      *help = true;
+      return true;
+    }
+    if (arg == "--verbose") {
+      o->verbose = true;
+      continue;
+    }
+    if (i + 1 >= argc) {
+      *error = "missing value for " + arg;
+      return false;
+    }
+    std::string value = argv[++i];
+    long n = 0;
+    if (arg == "--host") {
+      o->host = value;
+    } else if (arg == "--port") {
+      if (!ParseLong(value, &n) || n < 1 || n > 65535) {
+        *error = "bad --port '" + value + "': expected 1..65535";
+        return false;
+      }
+      o->port = static_cast<int>(n);
+    } else if (arg == "--team") {
+      if (!ValidTeamName(value)) {
+        *error = "bad --team '" + value + "': expected 1-16 letters, digits, '_' or '-'";
+        return false;
+      }
+      o->team = value;
+    } else if (arg == "--unum") {
+      if (!ParseLong(value, &n) || n < 0 || n > 11) {
+        *error = "bad --unum '" + value + "': expected 0..11";
+        return false;
+      }
+      o->unum = static_cast<int>(n);
+    } else if (arg == "--beam") {
+      if (!ParseBeam(value, o)) {
+        *error = "bad --beam '" + value + "': expected x,y,deg";
+        return false;
+      }
+    } else if (arg == "--cycles") {
+      if (!ParseLong(value, &n) || n < 0) {
+        *error = "bad --cycles '" + value + "': expected a count";
+        return false;
+      }
+      o->max_cycles = n;
+    } else if (arg == "--scene") {
+      o->scene = value;
+    } else {
+      *error = "unknown option '" + arg + "'";
+      return false;
+    }
+  }
+  return true;
+}
+
+int RunAgent(const AgentOptions& options, AgentBehavior& behavior, AgentStats* stats,
+             const std::atomic<bool>* stop) {
+  AgentStats local;
+  AgentStats& s = stats != nullptr ? *stats : local;
+  auto log = [&](const std::string& line) {
+    if (options.verbose) std::cerr << "agent " << options.unum << ": " << line << "\n";
+  };
+  Connection connection;
+  std::string error;
+  if (!connection.Connect(options.host, options.port, &error)) {
+    s.end_reason = error;
+    std::cerr << "agent: " << error << "\n";
+    return 1;
+  }
+  if (connection.Send("(scene " + options.scene + ")") != Connection::Result::kOk) {
+    s.end_reason = "cannot send scene";
+    return 1;
+  }
+  PerceptionParser parser;
+  Perception percept;
+  WorldModel world;
+  MotionEngine engine;
+  MotionRequest motion = MotionRequest::Stand();
+  AgentContext context{percept, world, motion, 0};
+  std::string message, commands;
+  bool init_sent = false, started = false, beam_sent = false, was_fallen = false;
+  int exit_code = 0;
+  for (;;) {
+    if (stop != nullptr && stop->load()) {
+      s.end_reason = "stopped";
+      break;
+    }
+    if (options.max_cycles > 0 && s.cycles >= options.max_cycles) {
+      s.end_reason = "cycle limit";
+      break;
+    }
+    auto r = connection.Receive(&message, options.receive_timeout_ms);
+    if (r == Connection::Result::kClosed) {
+      s.server_closed = true;
+      s.end_reason = "server closed the connection";
+      break;
+    }
+    if (r != Connection::Result::kOk) {
+      s.end_reason = r == Connection::Result::kTimeout ? "no message from the server"
+                                                       : "receive failed: " + connection.error();
+      exit_code = 1;
+      break;
+    }
+    if (!parser.Parse(message, &percept, &error)) {
+      ++s.parse_errors;
+      log("cannot parse a message: " + error);
+      // Still answer, so a sync-mode server does not wait for us forever.
+      connection.Send("(syn)");
+      continue;
+    }
+    world.Update(percept);
+    commands.clear();
+    if (!init_sent) {
+      // The first perception arrives right after (scene); init goes out in reply to it.
+      commands = "(init (unum " + std::to_string(options.unum) + ")(teamname " + options.team + "))";
+      init_sent = true;
+    } else {
+      if (world.game().unum != 0) s.handshake_done = true;
+      if (!started && s.handshake_done) {
+        behavior.Start(context);
+        started = true;
+      }
+      if (started) {
+        if (options.beam && !beam_sent && world.game().beforeKickOff) {
+          char buffer[96];
+          std::snprintf(buffer, sizeof buffer, "(beam %.2f %.2f %.1f)", options.beam_x,
+                        options.beam_y, options.beam_deg);
+          commands += buffer;
+          beam_sent = true;
+        }
+        context.cycle = s.cycles;
+        behavior.Step(context);
+        engine.Step(motion, world, &commands);
+      }
+    }
+    commands += "(syn)";
+    if (connection.Send(commands) != Connection::Result::kOk) {
+      s.server_closed = true;
+      s.end_reason = "server closed the connection";
+      break;
+    }
+    ++s.cycles;
+    const BallPercept& ball = world.ball();
+    if (ball.everSeen && s.first_ball_seen_cycle < 0) s.first_ball_seen_cycle = s.cycles;
+    if (ball.ballFound && ball.distance < 0.3 && s.reached_ball_cycle < 0) {
+      s.reached_ball_cycle = s.cycles;
+    }
+    bool fallen = world.posture().fallen;
+    if (fallen && !was_fallen) ++s.falls;
+    was_fallen = fallen;
+  }
+  if (started) behavior.Stop();
+  s.last_pose = world.self();
+  s.last_ball = world.ball();
+  s.last_game = world.game();
+  log("ended after " + std::to_string(s.cycles) + " cycles: " + s.end_reason);
+  return exit_code;
+}
+
+}  // namespace kse::simspark

@@ -1,0 +1,85 @@
+// The stand-in server program, for manual runs and script tests (kse_simspark_standin).
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "standin/standin_server.h"
+
+namespace {
+
+const char kUsage[] =
+    "usage: kse_simspark_standin [--port P] [--trainer-port P] [--cycles N] [--kickoff-after N]\n"
+    "                            [--half-time S] [--wall-timeout S] [--port-file FILE]\n"
+    "  ports default to 0 (ephemeral); --port-file receives \"AGENT_PORT TRAINER_PORT\"\n";
+
+bool Number(const char* text, double* out) {
+  char* end = nullptr;
+  *out = std::strtod(text, &end);
+  return *text != '\0' && *end == '\0';
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  kse::simspark::StandinConfig config;
+  std::string port_file;
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg == "--help") {
+      std::cout << kUsage;
+      return 0;
+    }
+    double v = 0;
+    if (i + 1 >= argc) {
+      std::cerr << "kse_simspark_standin: missing value for " << arg << "\n" << kUsage;
+      return 2;
+    }
+    const char* value = argv[++i];
+    if (arg == "--port-file") {
+      port_file = value;
+      continue;
+    }
+    if (!Number(value, &v)) {
+      std::cerr << "kse_simspark_standin: bad value '" << value << "' for " << arg << "\n";
+      return 2;
+    }
+    if (arg == "--port") {
+      config.agent_port = static_cast<int>(v);
+    } else if (arg == "--trainer-port") {
+      config.trainer_port = static_cast<int>(v);
+    } else if (arg == "--cycles") {
+      config.max_cycles = static_cast<long>(v);
+    } else if (arg == "--kickoff-after") {
+      config.kickoff_after = static_cast<long>(v);
+    } else if (arg == "--half-time") {
+      config.half_time = v;
+    } else if (arg == "--wall-timeout") {
+      config.wall_timeout_s = v;
+    } else {
+      std::cerr << "kse_simspark_standin: unknown option '" << arg << "'\n" << kUsage;
+      return 2;
+    }
+  }
+  kse::simspark::StandinServer server(config);
+  std::string error;
+  if (!server.Listen(&error)) {
+    std::cerr << "kse_simspark_standin: " << error << "\n";
+    return 1;
+  }
+  if (!port_file.empty()) {
+    std::ofstream(port_file + ".tmp") << server.agent_port() << " " << server.trainer_port() << "\n";
+    std::rename((port_file + ".tmp").c_str(), port_file.c_str());
+  }
+  std::cerr << "kse_simspark_standin: agents on 127.0.0.1:" << server.agent_port()
+            << ", trainer on " << server.trainer_port() << "\n";
+  std::string reason = server.Run();
+  std::cout << "stopped after " << server.cycle() << " cycles (" << reason << "), play mode "
+            << kse::simspark::PlayModeName(server.play_mode()) << ", ball " << server.ball_x()
+            << "," << server.ball_y() << "\n";
+  for (const auto& a : server.agents()) {
+    std::cout << "agent " << a.team << " " << a.unum << " at " << a.x << "," << a.y << ","
+              << a.heading_deg << (a.fallen ? " fallen" : "") << "\n";
+  }
+  return 0;
+}

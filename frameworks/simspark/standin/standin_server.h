@@ -1,0 +1,76 @@
+// A stand-in for rcssserver3d for tests: its protocol (framing, handshake, perception grammar and
+// order, See every 3rd cycle, play modes, sync, beam, trainer commands) over planar kinematics.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "simspark/perception.h"
+
+namespace kse::simspark {
+
+struct StandinConfig {
+  int agent_port = 0;          // 0: an ephemeral port on 127.0.0.1
+  int trainer_port = 0;        // 0: ephemeral; -1: no trainer port
+  bool sync = true;            // wait for every agent's (syn) before each cycle
+  long max_cycles = 6000;      // stop (and close every connection) after this many cycles
+  double wall_timeout_s = 60;  // stop after this much real time whatever happens
+  long kickoff_after = -1;     // (kickOff Left) by itself this many cycles after the first init
+  double kickoff_timeout = 15; // game seconds of KickOff_* before the referee drops the ball
+  double half_time = 300;      // game seconds until GameOver
+  bool stop_when_empty = true; // stop once every agent that came has left
+  double start_now = 300.0;    // the server clock at start (the real one starts at a few hundred)
+  struct KnockDown {
+    int unum;
+    long at_cycle;
+    bool on_front;
+  };
+  std::vector<KnockDown> knock_downs;  // test hook: throw a robot to the ground
+};
+
+/// What a test can read about an agent after (or during) a run.
+struct StandinAgentState {
+  std::string team;
+  int unum = 0;
+  Side side = Side::kUnknown;
+  double x = 0, y = 0, heading_deg = 0;
+  bool fallen = false;
+  int get_ups = 0;
+  long perceptor_cycles = 0;
+  std::vector<std::string> said;
+};
+
+class StandinServer {
+ public:
+  explicit StandinServer(StandinConfig config);
+  ~StandinServer();
+  StandinServer(const StandinServer&) = delete;
+  StandinServer& operator=(const StandinServer&) = delete;
+
+  /// Binds the ports on 127.0.0.1. Then agent_port()/trainer_port() tell which.
+  bool Listen(std::string* error);
+  int agent_port() const;
+  int trainer_port() const;
+
+  /// Serves until a stop condition; returns why it stopped.
+  std::string Run();
+  /// Makes Run() return soon; safe from another thread.
+  void RequestStop() { stop_.store(true); }
+
+  // Read these after Run() returned.
+  long cycle() const;
+  PlayMode play_mode() const;
+  double ball_x() const;
+  double ball_y() const;
+  bool ball_touched() const;
+  std::vector<StandinAgentState> agents() const;  // every agent that ever initialised
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::atomic<bool> stop_{false};
+};
+
+}  // namespace kse::simspark

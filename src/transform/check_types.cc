@@ -1,0 +1,316 @@
+// CheckTypes: a small type checker over bool, int, double, string and the profile's types.
+#include "transform/check_types.h"
+
+#include <algorithm>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "model/suggest.h"
+
+namespace kse {
+namespace {
+
+const char kUnknown[] = "";  // a type already reported as wrong: no further errors about it
+
+bool IsNumeric(const std::string& t) { return t == "int" || t == "double"; }
+bool IsBuiltin(const std::string& t) { return t == "bool" || IsNumeric(t) || t == "string"; }
+
+std::string JoinPath(const std::vector<std::string>& path) {
+  std::string out;
+  for (const std::string& p : path) out += (out.empty() ? "" : ".") + p;
+  return out;
+}
+
+/// A value a name resolves to: its type and whether actions may assign it.
+struct Value {
+  std::string type = kUnknown;
+  bool writable = false;
+  bool framework = false;  // comes from the profile
+};
+
+class TypeChecker {
+ public:
+  TypeChecker(const Statechart& chart, const Profile* profile, DiagnosticSink& sink)
+      : chart_(chart), profile_(profile), sink_(sink) {
+    for (const Transition& t : chart.transitions) {
+      if (!t.expr) continue;
+      for (const Action& a : t.expr->actions) {
+        if (a.kind == Action::Kind::kTimeout) armed_.insert(a.timer);
+      }
+    }
+    for (const EventDecl& e : chart.events) events_.push_back(e.name);
+  }
+
+  void Run() {
+    for (const Variable& v : chart_.variables) CheckTypeName(v.type, "variable '" + v.name + "'", v.origin);
+    for (const EventDecl& e : chart_.events) {
+      for (const auto& field : e.fields) {
+        CheckTypeName(field.second, "field '" + field.first + "' of event '" + e.name + "'", e.origin);
+      }
+    }
+    if (profile_ != nullptr) CheckActivities();
+    for (const Transition& t : chart_.transitions) {
+      if (t.expr) Check(*t.expr);
+    }
+  }
+
+ private:
+  void CheckTypeName(const std::string& type, const std::string& what, const SourceRange& where) {
+    if (IsBuiltin(type) || FindType(type) != nullptr) return;
+    std::vector<std::string> names = {"bool", "int", "double", "string"};
+    if (profile_ != nullptr) {
+      for (const ProfileType& p : profile_->types) names.push_back(p.name);
+    }
+    sink_.Error(where, "unknown type '" + type + "' of " + what + DidYouMean(type, names) +
+                           " (expected bool, int, double, string" +
+                           (profile_ != nullptr ? " or a type of profile '" + profile_->name + "'" : "") + ")");
+  }
+
+  void CheckActivities() {
+    std::vector<std::string> names;
+    for (const ProfileActivity& a : profile_->activities) names.push_back(a.name);
+    for (const ActivityBinding& b : chart_.activities) {
+      if (b.kind != ActivityBinding::Kind::kProfile) continue;
+      if (std::find(names.begin(), names.end(), b.target) == names.end()) {
+        sink_.Error(b.origin, "activity '" + b.state + "' is bound to '" + b.target + "', which profile '" +
+                                  profile_->name + "' does not provide" + DidYouMean(b.target, names));
+      }
+    }
+  }
+
+  void Check(const TransExpr& e) {
+    if (e.event && std::find(events_.begin(), events_.end(), e.event->name) == events_.end()) {
+      sink_.Error(e.event->range, "unknown event '" + e.event->name + "'" + DidYouMean(e.event->name, events_) +
+                                      " (declare it under 'events')");
+    }
+    if (e.guard) {
+      const std::string type = TypeOf(*e.guard);
+      if (type != kUnknown && type != "bool") sink_.Error(e.guard->range, "condition must be bool, found " + type);
+    }
+    for (const Action& a : e.actions) CheckAction(a);
+  }
+
+  void CheckAction(const Action& a) {
+    switch (a.kind) {
+      case Action::Kind::kAssign: {
+        const Value target = Resolve(a.target);
+        const std::string value = TypeOf(a.value);
+        if (target.type == kUnknown) return;
+        if (!target.writable) {
+          sink_.Error(a.target.range, "cannot assign to read-only framework value '" + JoinPath(a.target.path) + "'");
+          return;
+        }
+        if (value == kUnknown) return;
+        if (a.op != "=" && (!IsNumeric(target.type) || !IsNumeric(value))) {
+          sink_.Error(a.range, "'" + a.op + "' needs numbers, found " + target.type + " and " + value);
+        } else if (!Assignable(target.type, value)) {
+          sink_.Error(a.range, "type mismatch: cannot assign " + value + " to '" + JoinPath(a.target.path) +
+                                   "' of type " + target.type);
+        }
+        return;
+      }
+      case Action::Kind::kCall: CallType(a.value, true); return;
+      case Action::Kind::kTimeout: return;
+      case Action::Kind::kRaise:
+        if (std::find(events_.begin(), events_.end(), a.event) == events_.end()) {
+          sink_.Error(a.range, "unknown event '" + a.event + "'" + DidYouMean(a.event, events_) +
+                                   " (declare it under 'events')");
+        }
+        return;
+    }
+  }
+
+  static bool Assignable(const std::string& target, const std::string& value) {
+    return target == value || (target == "double" && value == "int");
+  }
+
+  std::string TypeOf(const Expr& e) {
+    switch (e.kind) {
+      case Expr::Kind::kBool: return "bool";
+      case Expr::Kind::kInt: return "int";
+      case Expr::Kind::kDouble: return "double";
+      case Expr::Kind::kString: return "string";
+      case Expr::Kind::kName: return Resolve(e).type;
+      case Expr::Kind::kCall: return CallType(e, false);
+      case Expr::Kind::kUnary: return UnaryType(e);
+      case Expr::Kind::kBinary: return BinaryType(e);
+    }
+    return kUnknown;
+  }
+
+  std::string UnaryType(const Expr& e) {
+    const std::string t = TypeOf(e.operands[0]);
+    if (t == kUnknown) return kUnknown;
+    if (e.op == "!" && t != "bool") {
+      sink_.Error(e.operands[0].range, "operand of '!' must be bool, found " + t);
+      return kUnknown;
+    }
+    if (e.op != "!" && !IsNumeric(t)) {
+      sink_.Error(e.operands[0].range, "operand of unary '" + e.op + "' must be a number, found " + t);
+      return kUnknown;
+    }
+    return t;
+  }
+
+  std::string BinaryType(const Expr& e) {
+    const std::string l = TypeOf(e.operands[0]);
+    const std::string r = TypeOf(e.operands[1]);
+    if (l == kUnknown || r == kUnknown) return kUnknown;
+    const std::string& op = e.op;
+    if (op == "&&" || op == "||") {
+      for (size_t i = 0; i < 2; ++i) {
+        const std::string& t = i == 0 ? l : r;
+        if (t != "bool") {
+          sink_.Error(e.operands[i].range, "operand of '" + op + "' must be bool, found " + t);
+          return kUnknown;
+        }
+      }
+      return "bool";
+    }
+    if (op == "&" || op == "|") {
+      if (l == r && (l == "bool" || l == "int")) return l;
+      return Mismatch(e, "operands of '" + op + "' must be both bool or both int, found " + l + " and " + r);
+    }
+    if (op == "==" || op == "!=") {
+      if (l == r || (IsNumeric(l) && IsNumeric(r))) return "bool";
+      return Mismatch(e, "type mismatch: " + l + " " + op + " " + r);
+    }
+    if (op == "<" || op == "<=" || op == ">" || op == ">=") {
+      if ((IsNumeric(l) && IsNumeric(r)) || (l == "string" && r == "string")) return "bool";
+      return Mismatch(e, "type mismatch: " + l + " " + op + " " + r);
+    }
+    if (op == "%") {
+      if (l == "int" && r == "int") return "int";
+      return Mismatch(e, "operands of '%' must be int, found " + l + " and " + r);
+    }
+    if (IsNumeric(l) && IsNumeric(r)) return l == "int" && r == "int" ? "int" : "double";
+    return Mismatch(e, "operands of '" + op + "' must be numbers, found " + l + " and " + r);
+  }
+
+  std::string Mismatch(const Expr& e, const std::string& message) {
+    sink_.Error(e.range, message);
+    return kUnknown;
+  }
+
+  const ProfileType* FindType(const std::string& name) const {
+    if (profile_ == nullptr) return nullptr;
+    for (const ProfileType& t : profile_->types) {
+      if (t.name == name) return &t;
+    }
+    return nullptr;
+  }
+
+  Value Resolve(const Expr& e) {
+    Value v;
+    const std::string& head = e.path[0];
+    bool found = false;
+    for (const Variable& var : chart_.variables) {
+      if (var.name == head) {
+        v = Value{var.type, true, false};
+        found = true;
+      }
+    }
+    if (!found && profile_ != nullptr) {
+      for (const ProfileInstance& inst : profile_->instances) {
+        if (inst.name == head) {
+          v = Value{inst.type, inst.writable, true};
+          found = true;
+        }
+      }
+    }
+    if (!found) {
+      std::vector<std::string> names;
+      for (const Variable& var : chart_.variables) names.push_back(var.name);
+      if (profile_ != nullptr) {
+        for (const ProfileInstance& inst : profile_->instances) names.push_back(inst.name);
+      }
+      sink_.Error(e.range, "unknown variable '" + head + "'" + DidYouMean(head, names));
+      return Value{};
+    }
+    for (size_t i = 1; i < e.path.size(); ++i) {
+      const ProfileType* type = FindType(v.type);
+      const std::string owner = JoinPath(std::vector<std::string>(e.path.begin(), e.path.begin() + static_cast<long>(i)));
+      if (type == nullptr) {
+        sink_.Error(e.range, "'" + owner + "' has type " + v.type + ", which has no member '" + e.path[i] + "'");
+        return Value{};
+      }
+      auto member = std::find_if(type->members.begin(), type->members.end(),
+                                 [&](const auto& m) { return m.first == e.path[i]; });
+      if (member == type->members.end()) {
+        std::vector<std::string> names;
+        for (const auto& m : type->members) names.push_back(m.first);
+        sink_.Error(e.range, "type '" + v.type + "' has no member '" + e.path[i] + "'" + DidYouMean(e.path[i], names));
+        return Value{};
+      }
+      v.type = member->second;
+    }
+    return v;
+  }
+
+  std::string CallType(const Expr& e, bool as_action) {
+    const std::string name = JoinPath(e.path);
+    if (name == "TimeoutCheck") return TimeoutCheckType(e);
+    const ProfileFunction* f = nullptr;
+    std::vector<std::string> names = {"TimeoutCheck"};
+    if (profile_ != nullptr) {
+      for (const ProfileFunction& candidate : profile_->functions) {
+        names.push_back(candidate.name);
+        if (candidate.name == name) f = &candidate;
+      }
+    }
+    if (f == nullptr) {
+      sink_.Error(e.range, "unknown function '" + name + "'" + DidYouMean(name, names) +
+                               (profile_ == nullptr ? " (without a framework profile only TimeoutCheck exists)" : ""));
+      for (const Expr& arg : e.operands) TypeOf(arg);
+      return kUnknown;
+    }
+    if (e.operands.size() != f->parameter_types.size()) {
+      sink_.Error(e.range, "'" + name + "' takes " + std::to_string(f->parameter_types.size()) + " argument" +
+                               (f->parameter_types.size() == 1 ? "" : "s") + ", found " +
+                               std::to_string(e.operands.size()));
+      return kUnknown;
+    }
+    for (size_t i = 0; i < e.operands.size(); ++i) {
+      const std::string t = TypeOf(e.operands[i]);
+      if (t != kUnknown && !Assignable(f->parameter_types[i], t)) {
+        sink_.Error(e.operands[i].range, "argument " + std::to_string(i + 1) + " of '" + name + "' must be " +
+                                             f->parameter_types[i] + ", found " + t);
+      }
+    }
+    const std::string result = f->return_type.empty() ? "void" : f->return_type;
+    if (result == "void" && !as_action) {
+      sink_.Error(e.range, "'" + name + "' returns nothing and cannot be used in a condition");
+      return kUnknown;
+    }
+    return result;
+  }
+
+  std::string TimeoutCheckType(const Expr& e) {
+    if (e.operands.size() != 1 || e.operands[0].kind != Expr::Kind::kName || e.operands[0].path.size() != 1) {
+      sink_.Error(e.range, "TimeoutCheck takes one timer name, as in TimeoutCheck(behavior)");
+      return kUnknown;
+    }
+    const std::string& timer = e.operands[0].path[0];
+    if (armed_.count(timer) == 0) {
+      sink_.Error(e.operands[0].range, "timer '" + timer + "' is checked but never armed" +
+                                           DidYouMean(timer, std::vector<std::string>(armed_.begin(), armed_.end())) +
+                                           " (no action TimeoutAction." + timer + ".MS)");
+    }
+    return "bool";
+  }
+
+  const Statechart& chart_;
+  const Profile* profile_;
+  DiagnosticSink& sink_;
+  std::set<std::string> armed_;
+  std::vector<std::string> events_;
+};
+
+}  // namespace
+
+void CheckTypes(const Statechart& chart, const Profile* profile, DiagnosticSink& sink) {
+  TypeChecker(chart, profile, sink).Run();
+}
+
+}  // namespace kse

@@ -1,0 +1,220 @@
+// hunter_knowledge_test.cc: the hunter's inference, planning and play over 1000 random worlds.
+#include "hunter_knowledge.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <vector>
+
+#include "WumpusWorld.h"
+
+namespace {
+
+using hunter::HunterKnowledge;
+
+Percept Sense(bool stench, bool breeze, bool glitter = false, bool bump = false,
+              bool scream = false) {
+  return Percept(stench, breeze, glitter, bump, scream);
+}
+
+TEST(HunterKnowledge, QuietStartMakesBothNeighboursSafe) {
+  HunterKnowledge k(4);
+  k.Update(Sense(false, false));
+  EXPECT_TRUE(k.Safe(Location(2, 1)));
+  EXPECT_TRUE(k.Safe(Location(1, 2)));
+  EXPECT_FALSE(k.Safe(Location(2, 2))) << "nothing is known about a diagonal square";
+  EXPECT_TRUE(k.SafeUnvisitedReachable());
+  EXPECT_EQ(k.Decide(), GOFORWARD);
+}
+
+TEST(HunterKnowledge, BreezeAtHomeLeavesNothingSafeSoItClimbs) {
+  HunterKnowledge k(4);
+  k.Update(Sense(false, true));
+  EXPECT_FALSE(k.PitFree(Location(2, 1)));
+  EXPECT_FALSE(k.SafeUnvisitedReachable());
+  EXPECT_FALSE(k.ShotWorthIt()) << "the arrow cannot clear a pit";
+  EXPECT_EQ(k.Decide(), CLIMB);
+}
+
+TEST(HunterKnowledge, StenchAtHomeIsWorthAShotAndAMissLocatesTheWumpus) {
+  HunterKnowledge k(4);
+  k.Update(Sense(true, false));
+  EXPECT_FALSE(k.WumpusLocated());
+  EXPECT_TRUE(k.PitFree(Location(2, 1)));
+  EXPECT_FALSE(k.Safe(Location(2, 1)));
+  EXPECT_TRUE(k.ShotWorthIt());
+  EXPECT_EQ(k.Decide(), SHOOT);  // already facing a candidate
+  k.Update(Sense(true, false));  // no scream
+  EXPECT_FALSE(k.HasArrow());
+  EXPECT_TRUE(k.WumpusLocated());
+  EXPECT_EQ(k.WumpusLocation(), Location(1, 2));
+  EXPECT_TRUE(k.Safe(Location(2, 1)));
+  EXPECT_FALSE(k.Safe(Location(1, 2)));
+}
+
+TEST(HunterKnowledge, ScreamMakesTheWumpusSquaresSafe) {
+  HunterKnowledge k(4);
+  k.Update(Sense(true, false));
+  ASSERT_EQ(k.Decide(), SHOOT);
+  k.Update(Sense(true, false, false, false, true));
+  EXPECT_TRUE(k.WumpusDead());
+  EXPECT_TRUE(k.Safe(Location(2, 1)));
+  EXPECT_TRUE(k.Safe(Location(1, 2)));
+  EXPECT_FALSE(k.ShotWorthIt());
+}
+
+TEST(HunterKnowledge, TwoStenchesLocateTheWumpusWithoutShooting) {
+  HunterKnowledge k(4);
+  k.Update(Sense(false, false));        // (1,1)
+  ASSERT_EQ(k.Decide(), GOFORWARD);
+  k.Update(Sense(true, false));         // (2,1) stinks: wumpus at (3,1) or (2,2)
+  EXPECT_FALSE(k.WumpusLocated());
+  // (1,1) has no stench, so (1,2) is wumpus-free; walk there via (1,1).
+  EXPECT_TRUE(k.Safe(Location(1, 2)));
+  EXPECT_TRUE(k.WumpusFree(Location(1, 2)));
+  EXPECT_FALSE(k.WumpusFree(Location(2, 2)));
+  EXPECT_FALSE(k.WumpusFree(Location(3, 1)));
+}
+
+TEST(HunterKnowledge, WumpusLocatedByStenchPattern) {
+  HunterKnowledge k(4);
+  k.Update(Sense(false, false));  // (1,1)
+  k.Do(TURNLEFT);
+  k.Update(Sense(false, false));
+  k.Do(GOFORWARD);
+  k.Update(Sense(true, false));  // (1,2) stinks: (1,3) or (2,2)
+  k.Do(TURNRIGHT);
+  k.Update(Sense(true, false));
+  k.Do(TURNRIGHT);
+  k.Update(Sense(true, false));
+  k.Do(GOFORWARD);               // back at (1,1)
+  k.Update(Sense(false, false));
+  k.Do(TURNLEFT);
+  k.Update(Sense(false, false));
+  k.Do(GOFORWARD);               // (2,1) quiet: not (2,2)
+  k.Update(Sense(false, false));
+  EXPECT_EQ(k.Here(), Location(2, 1));
+  EXPECT_TRUE(k.WumpusLocated());
+  EXPECT_EQ(k.WumpusLocation(), Location(1, 3));
+  EXPECT_TRUE(k.Safe(Location(2, 2)));
+}
+
+TEST(HunterKnowledge, BumpTeachesTheWorldSize) {
+  HunterKnowledge k;  // size unknown
+  EXPECT_EQ(k.WorldSize(), 0);
+  k.Update(Sense(false, false));
+  for (int i = 0; i < 2; ++i) {
+    k.Do(GOFORWARD);
+    k.Update(Sense(false, false));
+  }
+  EXPECT_EQ(k.Here(), Location(3, 1));
+  EXPECT_TRUE(k.Safe(Location(4, 1))) << "may exist, and nothing there can kill";
+  k.Do(GOFORWARD);
+  k.Update(Sense(false, false, false, true));
+  EXPECT_EQ(k.Here(), Location(3, 1));
+  EXPECT_EQ(k.WorldSize(), 3);
+  EXPECT_FALSE(k.Safe(Location(4, 1)));
+}
+
+TEST(HunterKnowledge, GrabsOnGlitterThenGoesHomeAndClimbs) {
+  HunterKnowledge k(4);
+  k.Update(Sense(false, false));
+  ASSERT_EQ(k.Decide(), GOFORWARD);
+  k.Update(Sense(false, false, true));  // gold at (2,1)
+  EXPECT_TRUE(k.GlitterHere());
+  EXPECT_EQ(k.Decide(), GRAB);
+  k.Update(Sense(false, false));
+  EXPECT_TRUE(k.HasGold());
+  EXPECT_EQ(k.Decide(), TURNLEFT);  // turning back home: two turns, then forward
+  k.Update(Sense(false, false));
+  EXPECT_EQ(k.Decide(), TURNLEFT);
+  k.Update(Sense(false, false));
+  EXPECT_EQ(k.Decide(), GOFORWARD);
+  k.Update(Sense(false, false));
+  EXPECT_TRUE(k.AtHome());
+  EXPECT_EQ(k.Decide(), CLIMB);
+}
+
+TEST(HunterKnowledge, MapSurvivesANewTryButTheArrowAndGoldReset) {
+  HunterKnowledge k(4);
+  k.Update(Sense(true, false));
+  ASSERT_EQ(k.Decide(), SHOOT);
+  k.Update(Sense(true, false));  // miss: wumpus at (1,2)
+  k.StartTry();
+  k.Update(Sense(true, false));
+  EXPECT_TRUE(k.HasArrow());
+  EXPECT_TRUE(k.WumpusLocated());
+  EXPECT_EQ(k.WumpusLocation(), Location(1, 2));
+  EXPECT_TRUE(k.Safe(Location(2, 1)));
+}
+
+struct Tally {
+  int games = 0;
+  long long total = 0;
+  int wins = 0;
+  int deaths = 0;
+  int unsafe_steps = 0;
+};
+
+// Plays `trials` random worlds from `seed` as `wumpsim -trials N -seed S` draws them, checking
+// before every GOFORWARD that the hunter knew the square ahead was safe (or a wall).
+Tally PlayRandomWorlds(unsigned seed, int trials, int size_hint) {
+  Tally tally;
+  std::srand(seed);
+  for (int trial = 0; trial < trials; ++trial) {
+    WumpusWorld world(4);
+    HunterKnowledge k(size_hint);
+    world.Initialize();
+    k.StartTry();
+    for (int moves = 0; !world.GameOver() && moves < 1000; ++moves) {
+      k.Update(world.GetPercept());
+      const Action action = k.Decide();
+      if (action == GOFORWARD) {
+        const WorldState& s = world.State();
+        Location ahead = s.agentLocation;
+        if (s.agentOrientation == RIGHT) ++ahead.X;
+        if (s.agentOrientation == UP) ++ahead.Y;
+        if (s.agentOrientation == LEFT) --ahead.X;
+        if (s.agentOrientation == DOWN) --ahead.Y;
+        const bool inside = ahead.X >= 1 && ahead.Y >= 1 && ahead.X <= 4 && ahead.Y <= 4;
+        if (inside && !k.Safe(ahead)) ++tally.unsafe_steps;
+      }
+      world.ExecuteAction(action);
+    }
+    const int score = world.GetScore();
+    ++tally.games;
+    tally.total += score;
+    if (!world.State().agentAlive) ++tally.deaths;
+    if (world.State().agentHasGold && !world.State().agentInCave) ++tally.wins;
+  }
+  return tally;
+}
+
+// The floor is set from the measurement (318.6 on seed 1, the worlds of
+// `wumpsim -trials 1000 -seed 1`), a little below it so that only a real regression fails.
+constexpr double kSafeAverageFloor = 310;
+
+TEST(HunterPlay, ThousandSeed1WorldsNoDeathNoUnprovenStepAverageAboveFloor) {
+  const Tally tally = PlayRandomWorlds(1, 1000, 0);
+  const double average = static_cast<double>(tally.total) / tally.games;
+  std::cout << "hunter (safe only, size learned from bumps): 1000 worlds, seed 1: average "
+            << average << ", wins " << tally.wins << " (" << tally.wins / 10.0 << " %), deaths "
+            << tally.deaths << "\n";
+  EXPECT_EQ(tally.deaths, 0);
+  EXPECT_EQ(tally.unsafe_steps, 0);
+  EXPECT_GE(average, kSafeAverageFloor);
+}
+
+TEST(HunterPlay, KnowingTheSizeChangesLittle) {
+  const Tally learned = PlayRandomWorlds(1, 1000, 0);
+  const Tally told = PlayRandomWorlds(1, 1000, 4);
+  std::cout << "hunter (safe only, size told): 1000 worlds, seed 1: average "
+            << static_cast<double>(told.total) / told.games << ", wins " << told.wins
+            << ", deaths " << told.deaths << "\n";
+  EXPECT_EQ(told.deaths, 0);
+  EXPECT_EQ(told.wins, learned.wins) << "the size only saves bumps, it never proves a square";
+  EXPECT_GE(told.total, learned.total);
+}
+
+}  // namespace

@@ -1,0 +1,145 @@
+// hunter_knowledge.h: what the hunter knows about its cave, and the moves it plans from that.
+//
+// The hunter's user activity code: a map of visited and provably safe squares built from the
+// percepts, the wumpus's possible squares, safe paths (BFS over square and heading), and the
+// decisions a statechart's guards and activities need. It assumes nothing the simulator does not
+// tell an agent: the world is square, its size is learned from bumps unless given.
+//
+// Use, once per Process(): Update(percept) first, then one command (each returns the action to
+// do and remembers it, so that the next Update knows what happened).
+#ifndef HUNTER_KNOWLEDGE_H
+#define HUNTER_KNOWLEDGE_H
+
+#include <vector>
+
+#include "Action.h"
+#include "Location.h"
+#include "Orientation.h"
+#include "Percept.h"
+
+namespace hunter {
+
+class HunterKnowledge {
+ public:
+  /// `world_size` 0: unknown, learned from bumps; otherwise the side of the square world.
+  explicit HunterKnowledge(int world_size = 0);
+
+  // --- Lifecycle -------------------------------------------------------------------------
+  /// A new try in the same world (Agent::Initialize): back at (1,1) facing RIGHT with the
+  /// arrow and no gold, the wumpus alive again; what was learned about the cave is kept.
+  void StartTry();
+  /// Takes in the percept that followed the last command (call first in every Process()).
+  void Update(const Percept& percept);
+
+  // --- Queries for guards ----------------------------------------------------------------
+  bool GlitterHere() const { return glitter_here_; }
+  bool HasGold() const { return has_gold_; }
+  bool HasArrow() const { return has_arrow_; }
+  bool AtHome() const { return here_ == Location(1, 1); }
+  /// The wumpus is dead (heard its scream in this try).
+  bool WumpusDead() const { return wumpus_dead_; }
+  /// Exactly one square can hold the wumpus.
+  bool WumpusLocated() const;
+  /// That square, or (0,0) when not located.
+  Location WumpusLocation() const;
+  /// Some provably safe square not yet visited can be reached over safe squares.
+  bool SafeUnvisitedReachable() const;
+  /// The arrow is left, the wumpus may be alive, and some shot from a reachable safe square
+  /// would turn a pit-free square that only the wumpus makes unsafe into a safe one.
+  bool ShotWorthIt() const;
+
+  Location Here() const { return here_; }
+  Orientation Facing() const { return facing_; }
+  /// 0 while unknown.
+  int WorldSize() const { return size_; }
+  bool Visited(const Location& square) const;
+  bool PitFree(const Location& square) const;
+  bool WumpusFree(const Location& square) const;
+  /// Pit-free and (wumpus dead or wumpus-free): entering it cannot kill.
+  bool Safe(const Location& square) const;
+  /// The chance that entering `square` kills, from the percepts so far: pits independently with
+  /// probability 0.2 given every breeze seen, the wumpus uniformly over its possible squares.
+  double DeathRisk(const Location& square) const;
+
+  /// Lets Decide() step onto an unproven square when nothing safe is left and the risk of the
+  /// least risky one is at most `limit` (0, the default: never).
+  void SetRiskLimit(double limit) { risk_limit_ = limit; }
+  /// The least risky unvisited square next to a reachable safe square, or (0,0) if none.
+  Location LeastRiskySquare() const;
+
+  // --- Commands for activities (each returns the action to do and records it) ------------
+  Action Grab() { return Do(GRAB); }
+  Action Climb() { return Do(CLIMB); }
+  /// The next step to the nearest safe unvisited square (CLIMB at home if there is none).
+  Action NextExploreMove();
+  /// The next step home over safe squares; CLIMB once there.
+  Action NextMoveHome();
+  /// The next step of the cheapest worthwhile shot: walk, turn, then SHOOT.
+  Action NextShootMove();
+  /// The next step towards `target` over safe squares (CLIMB at home if it cannot be reached).
+  Action NextMoveTowards(const Location& target);
+  /// The next step onto LeastRiskySquare(): over safe squares to it, then into it.
+  Action NextRiskyMove();
+  /// The whole policy: grab on glitter, home with the gold, explore safe squares, shoot when
+  /// that opens the way, take a risk within the risk limit, otherwise go home and climb.
+  Action Decide();
+  /// Records an action chosen elsewhere.
+  Action Do(Action action);
+
+ private:
+  struct Cell {
+    bool visited = false;
+    bool breeze = false;
+    bool stench = false;
+    bool wumpus_free_seen = false;  // visited while the wumpus was alive: it is not here
+  };
+  struct Shot {
+    Location from;
+    Orientation facing;
+    bool scream;
+  };
+  struct Plan {
+    bool found = false;
+    Action first = CLIMB;
+    int cost = 0;
+  };
+
+  int Extent() const;  // largest coordinate that may exist
+  bool MayExist(const Location& square) const;
+  const Cell& At(const Location& square) const;
+  Cell& At(const Location& square);
+  void Grow(int coordinate);
+  void Recompute();
+  bool OnRay(const Shot& shot, const Location& square) const;
+  bool Blocked(const Location& square) const;  // pit-free, unvisited, only the wumpus in doubt
+  // Cheapest action sequence from (here, facing) to a state accepted by `goal`.
+  template <typename Goal>
+  Plan PlanTo(const Goal& goal) const;
+  bool ShotUnlocks(const Location& from, Orientation facing) const;
+
+  double risk_limit_ = 0;
+  int size_;           // 0: unknown
+  int known_extent_;   // the largest coordinate visited: squares up to it exist
+  int cap_;            // side of the cell grid
+  std::vector<Cell> cells_;
+  std::vector<Shot> shots_;
+  // Derived by Recompute() from the facts above.
+  std::vector<char> pit_free_;
+  std::vector<char> wumpus_candidate_;
+  bool wumpus_open_ = true;  // candidates may lie beyond what we can enumerate
+  int candidate_count_ = 0;
+  Location candidate_;
+
+  Location here_;
+  Orientation facing_ = RIGHT;
+  bool has_arrow_ = true;
+  bool has_gold_ = false;
+  bool wumpus_dead_ = false;
+  bool glitter_here_ = false;
+  bool pending_ = false;
+  Action last_ = CLIMB;
+};
+
+}  // namespace hunter
+
+#endif  // HUNTER_KNOWLEDGE_H

@@ -412,9 +412,10 @@ Location HunterKnowledge::LeastRiskySquare() const {
   return best;
 }
 
-Action HunterKnowledge::NextRiskyMove() {
-  const Location target = LeastRiskySquare();
-  if (target == Location(0, 0)) return NextMoveHome();
+Action HunterKnowledge::NextRiskyMove() { return NextStepOnto(LeastRiskySquare()); }
+
+Action HunterKnowledge::NextStepOnto(const Location& target) {
+  if (!MayExist(target) || At(target).visited) return NextMoveHome();
   const Plan plan = PlanTo([&target](const Location& q, Orientation o) {
     return Step(q, o) == target;
   });

@@ -80,6 +80,8 @@ class HunterKnowledge {
   Action NextMoveTowards(const Location& target);
   /// The next step onto LeastRiskySquare(): over safe squares to it, then into it.
   Action NextRiskyMove();
+  /// The next step onto `target`: over safe squares to a neighbour of it, then into it.
+  Action NextStepOnto(const Location& target);
   /// The whole policy: grab on glitter, home with the gold, explore safe squares, shoot when
   /// that opens the way, take a risk within the risk limit, otherwise go home and climb.
   Action Decide();

@@ -149,6 +149,31 @@ TEST(HunterKnowledge, MapSurvivesANewTryButTheArrowAndGoldReset) {
   EXPECT_TRUE(k.Safe(Location(2, 1)));
 }
 
+TEST(HunterKnowledge, DeathRiskIsThePosteriorOfPitAndWumpus) {
+  HunterKnowledge breeze(4);
+  breeze.Update(Sense(false, true));
+  // P(pit at (2,1) | a pit at (2,1) or (1,2)) = 0.2 / (1 - 0.8 * 0.8).
+  EXPECT_NEAR(breeze.DeathRisk(Location(2, 1)), 0.2 / 0.36, 1e-9);
+  HunterKnowledge stench(4);
+  stench.Update(Sense(true, false));
+  EXPECT_NEAR(stench.DeathRisk(Location(1, 2)), 0.5, 1e-9);
+  HunterKnowledge both(4);
+  both.Update(Sense(true, true));
+  EXPECT_NEAR(both.DeathRisk(Location(2, 1)), 1 - (1 - 0.2 / 0.36) * 0.5, 1e-9);
+  EXPECT_EQ(both.DeathRisk(Location(1, 1)), 0);
+}
+
+TEST(HunterKnowledge, RiskLimitLetsItStepOntoTheLeastRiskySquare) {
+  HunterKnowledge k(4);
+  k.Update(Sense(false, true));
+  EXPECT_EQ(k.LeastRiskySquare(), Location(2, 1)) << "equal risk, already facing it";
+  EXPECT_EQ(k.Decide(), CLIMB) << "no risk by default";
+  HunterKnowledge bold(4);
+  bold.SetRiskLimit(0.6);
+  bold.Update(Sense(false, true));
+  EXPECT_EQ(bold.Decide(), GOFORWARD);
+}
+
 struct Tally {
   int games = 0;
   long long total = 0;

@@ -2,6 +2,8 @@
 add_library(kse_transform STATIC
   gaia_pass.cc
   bind_annotations.cc
+  check_behavior.cc
+  check_types.cc
   check_types.cc
   pass_registry.cc)
 target_include_directories(kse_transform PUBLIC ${PROJECT_SOURCE_DIR}/src)

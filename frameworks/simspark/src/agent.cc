@@ -200,12 +200,12 @@ int RunAgent(const AgentOptions& options, AgentBehavior& behavior, AgentStats* s
       }
     }
     commands += "(syn)";
+    ++s.cycles;
     if (connection.Send(commands) != Connection::Result::kOk) {
       s.server_closed = true;
       s.end_reason = "server closed the connection";
       break;
     }
-    ++s.cycles;
     const BallPercept& ball = world.ball();
     if (ball.everSeen && s.first_ball_seen_cycle < 0) s.first_ball_seen_cycle = s.cycles;
     if (ball.ballFound && ball.distance < 0.3 && s.reached_ball_cycle < 0) {

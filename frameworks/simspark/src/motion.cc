@@ -232,10 +232,16 @@ void MotionEngine::Step(const MotionRequest& request, const WorldModel& world,
   odo_x_ += std::cos(odo_theta_ * kDeg) * step_speed;
   odo_y_ += std::sin(odo_theta_ * kDeg) * step_speed;
 
+  // WalkTo follows the target in field coordinates while the robot can localise, else by dead
+  // reckoning from what the gait was told.
+  const SelfPose& self = world.self();
+  bool localised = self.valid && self.age < 1.0;
   if (fresh && request.motion == MotionRequest::kWalkTo) {
-    double c = std::cos(odo_theta_ * kDeg), s = std::sin(odo_theta_ * kDeg);
-    target_x_ = odo_x_ + c * request.targetX - s * request.targetY;
-    target_y_ = odo_y_ + s * request.targetX + c * request.targetY;
+    target_in_field_ = localised;
+    double x0 = localised ? self.x : odo_x_, y0 = localised ? self.y : odo_y_;
+    double th = (localised ? self.heading : odo_theta_) * kDeg;
+    target_x_ = x0 + std::cos(th) * request.targetX - std::sin(th) * request.targetY;
+    target_y_ = y0 + std::sin(th) * request.targetX + std::cos(th) * request.targetY;
     target_reached_ = false;
   }
 
@@ -265,8 +271,11 @@ void MotionEngine::Step(const MotionRequest& request, const WorldModel& world,
         turn = request.turn > 0 ? 1 : request.turn < 0 ? -1 : 0;
         break;
       case MotionRequest::kWalkTo: {
-        double c = std::cos(odo_theta_ * kDeg), s = std::sin(odo_theta_ * kDeg);
-        double dx = target_x_ - odo_x_, dy = target_y_ - odo_y_;
+        bool field = target_in_field_ && self.valid;
+        double th = (field ? self.heading : odo_theta_) * kDeg;
+        double dx = target_x_ - (field ? self.x : odo_x_);
+        double dy = target_y_ - (field ? self.y : odo_y_);
+        double c = std::cos(th), s = std::sin(th);
         WalkTowards(c * dx + s * dy, -s * dx + c * dy, 0.15, &forward, &turn);
         break;
       }

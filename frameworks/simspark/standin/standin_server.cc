@@ -130,6 +130,7 @@ struct StandinServer::Impl {
   std::vector<Said> says;
   FieldGeometry field;
   SexpDocument doc;
+  std::atomic<int>* initialised_count = nullptr;
 
   explicit Impl(StandinConfig c) : config(std::move(c)) {}
 
@@ -238,6 +239,7 @@ struct StandinServer::Impl {
     a.y = mirror * (9.1 - 1.5 * (unum - 1));
     a.theta = a.side == Side::kLeft ? 0 : 180;
     if (first_init_cycle < 0) first_init_cycle = cycle;
+    if (initialised_count != nullptr) ++*initialised_count;
   }
 
   void Apply(Agent& a) {
@@ -596,6 +598,7 @@ struct StandinServer::Impl {
 
 StandinServer::StandinServer(StandinConfig config) : impl_(std::make_unique<Impl>(std::move(config))) {
   impl_->now = impl_->config.start_now;
+  impl_->initialised_count = &initialised_;
 }
 
 StandinServer::~StandinServer() = default;
@@ -688,6 +691,11 @@ std::string StandinServer::Run() {
   }
   s.agents.clear();  // closes every connection: the agents see the server go away
   s.trainers.clear();
+  ::close(s.agent_listener);  // later connection attempts are refused, not left hanging
+  s.agent_listener = -1;
+  if (s.trainer_listener >= 0) ::close(s.trainer_listener);
+  s.trainer_listener = -1;
+  stopped_.store(true);
   return reason;
 }
 

@@ -58,6 +58,10 @@ class StandinServer {
   std::string Run();
   /// Makes Run() return soon; safe from another thread.
   void RequestStop() { stop_.store(true); }
+  /// How many agents have sent init so far; safe from another thread.
+  int initialised_agents() const { return initialised_.load(); }
+  /// Whether Run() has finished; safe from another thread.
+  bool stopped() const { return stopped_.load(); }
 
   // Read these after Run() returned.
   long cycle() const;
@@ -71,6 +75,8 @@ class StandinServer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::atomic<bool> stop_{false};
+  std::atomic<bool> stopped_{false};
+  std::atomic<int> initialised_{0};
 };
 
 }  // namespace kse::simspark

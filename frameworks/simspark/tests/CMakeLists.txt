@@ -5,8 +5,12 @@ include(GoogleTest)
 add_executable(kse_simspark_tests
   sexp_test.cc
   perception_test.cc
-  framing_test.cc)
-target_link_libraries(kse_simspark_tests PRIVATE kse_simspark GTest::gtest_main
+  framing_test.cc
+  world_model_test.cc
+  motion_test.cc
+  standin_test.cc
+  agent_test.cc)
+target_link_libraries(kse_simspark_tests PRIVATE kse_simspark_standin_lib GTest::gtest_main
   $<BUILD_INTERFACE:kse_warnings>)
 target_compile_definitions(kse_simspark_tests PRIVATE
   KSE_SIMSPARK_RECORDED="${CMAKE_CURRENT_SOURCE_DIR}/recorded")

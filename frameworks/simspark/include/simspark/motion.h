@@ -123,6 +123,7 @@ class MotionEngine {
   // Dead reckoning for WalkTo: odometry pose and the target in its frame.
   double odo_x_ = 0, odo_y_ = 0, odo_theta_ = 0;
   double target_x_ = 0, target_y_ = 0;
+  bool target_in_field_ = false;
 };
 
 /// Appends "(he1 v)(he2 v)..." for the speeds (rad/s).

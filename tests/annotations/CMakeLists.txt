@@ -3,6 +3,7 @@ add_executable(annotations_tests
   annotations_loader_test.cc
   bind_annotations_test.cc
   check_behavior_test.cc
+  check_structure_test.cc
   check_types_test.cc
   trans_expr_parser_test.cc)
 target_link_libraries(annotations_tests PRIVATE kse_parse kse_transform kse_model GTest::gtest_main

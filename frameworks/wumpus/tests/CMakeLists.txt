@@ -92,3 +92,10 @@ add_test(NAME wumpus.hunter_1000_seed1_worlds_no_death_average_above_floor
     "-DARGS=-trials|1000|-seed|1|-quiet"
     -DWORKDIR=${recorded} -DMIN_AVERAGE=310 -DMAX_DEATHS=0
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_scores.cmake)
+
+# The framework used from a copied location by a separate project (as a generated one will be).
+add_test(NAME wumpus.framework_builds_standalone_from_a_copy
+  COMMAND ${CMAKE_COMMAND} -DFRAMEWORK=${CMAKE_CURRENT_SOURCE_DIR}/.. -DWORK=${scratch}/standalone
+    "-DGENERATOR=${CMAKE_GENERATOR}" -DRECORDED=${recorded} -DPLAN=${plans}/sample-win.keys
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/standalone_build.cmake)
+set_tests_properties(wumpus.framework_builds_standalone_from_a_copy PROPERTIES TIMEOUT 300)

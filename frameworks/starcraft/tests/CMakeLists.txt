@@ -29,3 +29,8 @@ add_test(NAME starcraft_runner_rejects_unknown_option COMMAND bwapi_standin_run 
 set_tests_properties(starcraft_runner_rejects_unknown_option PROPERTIES WILL_FAIL TRUE)
 add_test(NAME starcraft_runner_reports_missing_module COMMAND bwapi_standin_run --module /nonexistent/libbot.so)
 set_tests_properties(starcraft_runner_reports_missing_module PROPERTIES WILL_FAIL TRUE)
+
+add_executable(starcraft_profile_test profile_test.cc)
+target_compile_definitions(starcraft_profile_test PRIVATE KSE_STARCRAFT_DIR="${PROJECT_SOURCE_DIR}/frameworks/starcraft")
+target_link_libraries(starcraft_profile_test PRIVATE kse_parse GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
+gtest_discover_tests(starcraft_profile_test)

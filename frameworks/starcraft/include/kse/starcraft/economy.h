@@ -115,5 +115,79 @@ inline bool BuildSupply() {
   return builder->build(provider, where);
 }
 
+/// True when a completed depot of ours is free and a worker is affordable within the supply we have.
+inline bool CanTrainWorker() {
+  if (Self() == nullptr) return false;
+  const BWAPI::UnitType worker = Self()->getRace().getWorker();
+  for (BWAPI::Unit u : Self()->getUnits()) {
+    if (u->getType().isResourceDepot() && u->isCompleted() && !u->isTraining() && u->canTrain(worker)) return true;
+  }
+  return false;
+}
+
+/// Orders a worker to build a refinery on the geyser closest to our start; true if one was ordered.
+inline bool BuildRefinery() {
+  if (Self() == nullptr) return false;
+  const BWAPI::UnitType refinery = Self()->getRace().getRefinery();
+  if (Self()->minerals() < refinery.mineralPrice()) return false;
+  const BWAPI::TilePosition where = BWAPI::Broodwar->getBuildLocation(refinery, Self()->getStartLocation());
+  if (!where.isValid()) return false;
+  for (BWAPI::Unit u : Self()->getUnits()) {
+    if (IsOurCompletedWorker(u) && u->isGatheringMinerals() && !u->isCarryingMinerals()) return u->build(refinery, where);
+  }
+  return false;
+}
+
+/// Moves mineral workers to our completed refineries until each has `per_refinery`; returns how many moved.
+inline int SendWorkersToGas(int per_refinery = 3) {
+  int moved = 0;
+  if (Self() == nullptr) return 0;
+  for (BWAPI::Unit r : Self()->getUnits()) {
+    if (!r->getType().isRefinery() || !r->isCompleted()) continue;
+    int on_gas = 0;
+    for (BWAPI::Unit u : Self()->getUnits()) {
+      if (IsOurCompletedWorker(u) && u->isGatheringGas()) ++on_gas;
+    }
+    for (BWAPI::Unit u : Self()->getUnits()) {
+      if (on_gas >= per_refinery) break;
+      if (!IsOurCompletedWorker(u) || !u->isGatheringMinerals() || u->isCarryingMinerals()) continue;
+      if (u->gather(r)) {
+        ++on_gas;
+        ++moved;
+      }
+    }
+  }
+  return moved;
+}
+
+/// A snapshot of the economy, taken by the glue before every step (the blackboard's `game`).
+struct GameState {
+  int frame = 0;
+  int minerals = 0;
+  int gas = 0;
+  int supplyUsed = 0;  // as the game shows it
+  int supplyTotal = 0;
+  int supplyLeft = 0;
+  int workers = 0;
+  int idleWorkers = 0;
+  int workersInTraining = 0;
+  int pendingSupply = 0;
+
+  static GameState Read() {
+    GameState s;
+    s.frame = FrameCount();
+    s.minerals = Minerals();
+    s.gas = Gas();
+    s.supplyUsed = SupplyUsed();
+    s.supplyTotal = SupplyTotal();
+    s.supplyLeft = SupplyLeft();
+    s.workers = WorkerCount();
+    s.idleWorkers = IdleWorkers();
+    s.workersInTraining = WorkersInTraining();
+    s.pendingSupply = PendingSupply();
+    return s;
+  }
+};
+
 }  // namespace starcraft
 }  // namespace kse

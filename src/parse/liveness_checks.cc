@@ -81,7 +81,11 @@ void CheckLiveness(const LivenessAst& ast, DiagnosticSink& sink) {
     }
   }
 
-  // Reachability from the root (the first formula).
+  // Reachability from the root (the first formula). A formula with an error may hide references,
+  // so "unused" is only said about files where every formula parsed.
+  for (const Formula& f : ast.formulas) {
+    if (!f.has_rhs) return;
+  }
   std::vector<bool> used(ast.formulas.size(), false);
   std::vector<int> work{0};
   used[0] = true;

@@ -4,6 +4,7 @@
 #include <antlr4-runtime.h>
 
 #include <algorithm>
+#include <cctype>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -102,12 +103,10 @@ class ParserErrors : public antlr4::DefaultErrorStrategy {
 
  protected:
   void reportNoViableAlternative(antlr4::Parser* parser, const antlr4::NoViableAltException& e) override {
-    Record(e.getOffendingToken(), "expected " + ExpectedText(parser->getExpectedTokens(), parser->getVocabulary()) +
-                                      ", found " + FoundText(e.getOffendingToken()));
+    Record(parser, e.getOffendingToken(), parser->getExpectedTokens());
   }
   void reportInputMismatch(antlr4::Parser* parser, const antlr4::InputMismatchException& e) override {
-    Record(e.getOffendingToken(), "expected " + ExpectedText(e.getExpectedTokens(), parser->getVocabulary()) +
-                                      ", found " + FoundText(e.getOffendingToken()));
+    Record(parser, e.getOffendingToken(), e.getExpectedTokens());
   }
   void reportFailedPredicate(antlr4::Parser*, const antlr4::FailedPredicateException& e) override {
     Record(e.getOffendingToken(), "unexpected " + FoundText(e.getOffendingToken()));
@@ -115,19 +114,29 @@ class ParserErrors : public antlr4::DefaultErrorStrategy {
   void reportUnwantedToken(antlr4::Parser* parser) override {
     if (inErrorRecoveryMode(parser)) return;
     beginErrorCondition(parser);
-    antlr4::Token* t = parser->getCurrentToken();
-    Record(t, "expected " + ExpectedText(getExpectedTokens(parser), parser->getVocabulary()) + ", found " +
-                  FoundText(t));
+    Record(parser, parser->getCurrentToken(), getExpectedTokens(parser));
   }
   void reportMissingToken(antlr4::Parser* parser) override {
     if (inErrorRecoveryMode(parser)) return;
     beginErrorCondition(parser);
-    antlr4::Token* t = parser->getCurrentToken();
-    Record(t, "expected " + ExpectedText(getExpectedTokens(parser), parser->getVocabulary()) + ", found " +
-                  FoundText(t));
+    Record(parser, parser->getCurrentToken(), getExpectedTokens(parser));
   }
 
  private:
+  /// "expected X, found Y", with the two places where ANTLR's expected set misleads made plain.
+  void Record(antlr4::Parser* parser, antlr4::Token* token, const antlr4::misc::IntervalSet& expected) {
+    std::string what = ExpectedText(expected, parser->getVocabulary());
+    if (token != nullptr && token->getTokenIndex() == 0) {
+      what = "a formula 'name = expression'";
+    } else if (token != nullptr && token->getTokenIndex() > 0 &&
+               parser->getTokenStream()->get(token->getTokenIndex() - 1)->getText() == "=") {
+      what = "a term";  // `expression?` makes ANTLR expect only the end after '='
+    } else if (what == "end of line" && token != nullptr && token->getTokenIndex() > 0) {
+      what = "an operator or end of line";  // after a complete term
+    }
+    Record(token, "expected " + what + ", found " + FoundText(token));
+  }
+
   void Record(antlr4::Token* token, std::string message) {
     SourceRange range = line_.Range(line_.byte_of_code_point.size() - 1, line_.byte_of_code_point.size() - 1);
     if (token != nullptr && token->getType() != antlr4::Token::EOF) {
@@ -381,11 +390,30 @@ bool CheckBrackets(const LineText& line, size_t length, DiagnosticSink& sink) {
   return true;
 }
 
+/// A line that failed still defines its name when it starts `name =`: the root stays the root and
+/// a later definition of the same name is still a duplicate.
+void KeepBrokenFormula(const LineText& line, LivenessAst& ast) {
+  const std::string& s = line.text;
+  size_t i = s.find_first_not_of(" \t");
+  if (i == std::string::npos || !(std::isalpha(static_cast<unsigned char>(s[i])) || s[i] == '_')) return;
+  const size_t begin = i;
+  while (i < s.size() && (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '_')) ++i;
+  const size_t end = i;
+  while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+  if (i >= s.size() || s[i] != '=') return;
+  Formula f;
+  f.name = s.substr(begin, end - begin);
+  f.name_range = line.ByteRange(static_cast<int>(begin), static_cast<int>(end));
+  f.range = line.ByteRange(static_cast<int>(begin), static_cast<int>(s.size()));
+  ast.formulas.push_back(std::move(f));
+}
+
 void ParseLine(LineText& line, LivenessAst& ast, DiagnosticSink& sink) {
   const int bad = FirstInvalidUtf8Byte(line.text);
   if (bad >= 0) {
     sink.Error(line.ByteRange(bad, bad + 1),
-               "invalid UTF-8 byte " + DescribeCharacter(line.text.substr(static_cast<size_t>(bad), 1)));
+               "invalid UTF-8: " + DescribeCharacter(line.text.substr(static_cast<size_t>(bad), 1)));
+    KeepBrokenFormula(line, ast);
     return;
   }
   const size_t hash = line.text.find('#');
@@ -395,7 +423,7 @@ void ParseLine(LineText& line, LivenessAst& ast, DiagnosticSink& sink) {
   }
   if (line.text.find_first_not_of(" \t", 0) >= code_length) return;  // blank or comment-only
   line.byte_of_code_point = CodePointOffsets(line.text);
-  if (!CheckBrackets(line, code_length, sink)) return;
+  if (!CheckBrackets(line, code_length, sink)) return KeepBrokenFormula(line, ast);
 
   std::optional<LineError> error;
   antlr4::ANTLRInputStream input(line.text);
@@ -410,7 +438,7 @@ void ParseLine(LineText& line, LivenessAst& ast, DiagnosticSink& sink) {
   LivenessParser::LineContext* tree = parser.line();
   if (error) {
     sink.Error(error->range, error->message);
-    return;
+    return KeepBrokenFormula(line, ast);
   }
   LivenessParser::FormulaContext* f = tree->formula();
   if (f == nullptr) return;
@@ -435,6 +463,7 @@ void ParseLine(LineText& line, LivenessAst& ast, DiagnosticSink& sink) {
 LivenessAst ParseLiveness(const std::string& text, const std::string& file, DiagnosticSink& sink) {
   LivenessAst ast;
   ast.file = file;
+  const int errors_before = sink.error_count();
   size_t start = 0;
   int number = 0;
   while (start < text.size()) {
@@ -448,7 +477,8 @@ LivenessAst ParseLiveness(const std::string& text, const std::string& file, Diag
     ParseLine(line, ast, sink);
     start = end + 1;
   }
-  CheckLiveness(ast, sink);
+  // A file whose every line failed has nothing more to check ("no formula" would only repeat it).
+  if (!ast.formulas.empty() || sink.error_count() == errors_before) CheckLiveness(ast, sink);
   return ast;
 }
 

@@ -179,8 +179,15 @@ class GaiaBuilder {
       return parent;
     }
     // A name taken among the siblings gets "#2", "#3", ...; '#' never occurs in formula text.
-    int& uses = name_uses_[{parent, base}];
-    std::string name = ++uses == 1 ? base : base + "#" + std::to_string(uses);
+    // Pseudo-states (one of each kind per parent) always keep their role name, so an activity
+    // called `start`, `end` or `choice` is the one that moves aside: `end#2`.
+    std::string name = base;
+    const bool pseudo = kind == StateKind::kStart || kind == StateKind::kEnd || kind == StateKind::kCondition;
+    if (!pseudo) {
+      int& uses = name_uses_[{parent, base}];
+      if (uses == 0 && (base == "start" || base == "end" || base == "choice")) uses = 1;
+      if (++uses > 1) name = base + "#" + std::to_string(uses);
+    }
     const State& p = chart_.state(parent);
     std::string label = p.label + "." + std::to_string(p.children.size() + 1);
     depth_.push_back(depth);

@@ -24,7 +24,9 @@ inline constexpr int kMaxStates = 200000;
 ///   - an anonymous composite: its normalised text (`(Play|NoPlay)+`, `[StandUp]`, `a||b`);
 ///   - pseudo-states by role: `start`, `end`, `choice` (a CONDITION);
 ///   - the OR regions of an AND: `region1`, `region2`, ...;
-///   - a name already taken among the siblings gets `#2`, `#3`, ... in creation order (`a`, `a#2`).
+///   - a name already taken among the siblings gets `#2`, `#3`, ... in creation order (`a`, `a#2`);
+///     an activity named `start`, `end` or `choice` always gets a suffix (`end#2`): the pseudo-state
+///     keeps the plain role name.
 std::optional<Statechart> RunGaiaPass(const LivenessAst& ast, DiagnosticSink& sink);
 
 }  // namespace kse

@@ -15,3 +15,11 @@ target_link_libraries(kse_simspark_tests PRIVATE kse_simspark_standin_lib GTest:
 target_compile_definitions(kse_simspark_tests PRIVATE
   KSE_SIMSPARK_RECORDED="${CMAKE_CURRENT_SOURCE_DIR}/recorded")
 gtest_discover_tests(kse_simspark_tests TEST_PREFIX simspark. PROPERTIES TIMEOUT 60)
+
+# The two programs as a user runs them: separate processes, the agent's command-line options.
+add_test(NAME simspark.AgentProgramReachesTheBallAgainstTheStandinProgram
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/agent_vs_standin.sh
+    $<TARGET_FILE:kse_simspark_standin> $<TARGET_FILE:kse_simspark_agent>
+    --team KSE --unum 1 --beam -4,2,-90)
+set_tests_properties(simspark.AgentProgramReachesTheBallAgainstTheStandinProgram
+  PROPERTIES TIMEOUT 60)

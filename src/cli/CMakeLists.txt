@@ -1,6 +1,9 @@
 # The `kse` command: CLI11 subcommands from one table, wiring parse -> transform -> emit.
 add_library(kse_cli STATIC
   pipeline.cc
+  annotation_stage.cc
+  scaffold.cc
+  scaffold_command.cc
   check_command.cc
   graph_command.cc)
 target_include_directories(kse_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)

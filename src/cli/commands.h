@@ -21,5 +21,6 @@ struct CommandSpec {
 
 CommandRunner SetupCheckCommand(CLI::App& command);  // check_command.cc
 CommandRunner SetupGraphCommand(CLI::App& command);  // graph_command.cc
+CommandRunner SetupScaffoldCommand(CLI::App& command);  // scaffold_command.cc
 
 }  // namespace kse

@@ -15,6 +15,7 @@ namespace {
 const kse::CommandSpec kCommands[] = {
     {"check", "check models: liveness formulas, statechart structure; exit 1 on errors", kse::SetupCheckCommand},
     {"graph", "draw a model's statechart on stdout (DOT or JSON)", kse::SetupGraphCommand},
+    {"scaffold", "print a .kse.yaml skeleton of a model, or complete one (--update)", kse::SetupScaffoldCommand},
 };
 
 }  // namespace

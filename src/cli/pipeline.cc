@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "cli/annotation_stage.h"
 #include "model/statechart_verifier.h"
 #include "parse/file_reader.h"
 #include "parse/liveness_parser.h"
@@ -90,6 +91,7 @@ PipelineResult RunPipeline(const std::string& model, SourceFiles& sources, Diagn
   result.chart = RunGaiaPass(result.ast, sink);
   if (!result.chart) return result;
   VerifyStatechart(*result.chart, sink);
+  result.chart = RunAnnotationStage(files, *result.chart, nullptr, sources, sink);
   return result;
 }
 

@@ -164,6 +164,7 @@ class Loader {
   }
 
   void Framework(const Entry& e) {
+    if (e.second.IsNull()) return;
     std::optional<std::string> name = Scalar(e.second, "'framework'");
     if (!name) return;
     if (!IsIdentifier(*name)) {

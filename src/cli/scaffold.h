@@ -1,0 +1,29 @@
+// `kse scaffold`: the .kse.yaml skeleton of a model, and text-level updates of an existing file.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "model/annotations.h"
+#include "model/statechart.h"
+
+namespace kse {
+
+/// A complete NAME.kse.yaml skeleton: every transition key in model order with an empty
+/// expression and its original label pair as a comment, the basic activities, empty variables.
+std::string ScaffoldText(const Statechart& chart, const std::string& live_file_name);
+
+/// What an update adds: the entry lines for the transitions and activities `annotations` lacks.
+struct ScaffoldUpdate {
+  std::string text;                  // the updated file
+  int added_transitions = 0;
+  int added_activities = 0;
+  std::string error;                 // non-empty: the file cannot be updated (and text is unchanged)
+};
+
+/// Inserts the missing entries into `text` (whose parse is `annotations`): at the end of the
+/// existing `transitions:` / `activities:` sections, or as new sections at the end of the file.
+/// Never removes, reorders or rewrites a line the user wrote.
+ScaffoldUpdate UpdateScaffold(const Statechart& chart, const Annotations& annotations, const std::string& text);
+
+}  // namespace kse

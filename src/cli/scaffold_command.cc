@@ -1,0 +1,165 @@
+// `kse scaffold MODEL` prints a .kse.yaml skeleton; `kse scaffold --update FILE|MODEL` completes one.
+#include <CLI/CLI.hpp>
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "cli/annotation_stage.h"
+#include "cli/commands.h"
+#include "cli/pipeline.h"
+#include "cli/scaffold.h"
+#include "transform/bind_annotations.h"
+
+namespace kse {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+/// Writes `text` to `path` through a temporary file in the same folder and a rename, keeping the
+/// old file's permissions: a crash leaves either the old or the new file, never half of one.
+bool WriteAtomically(const std::string& path, const std::string& text, std::string& error) {
+  const fs::path target(path);
+  const std::string dir = target.has_parent_path() ? target.parent_path().string() : ".";
+  std::string temp = dir + "/." + target.filename().string() + ".XXXXXX";
+  std::vector<char> name(temp.begin(), temp.end());
+  name.push_back('\0');
+  const int fd = mkstemp(name.data());
+  if (fd < 0) {
+    error = std::string("cannot create a temporary file: ") + std::strerror(errno);
+    return false;
+  }
+  temp = name.data();
+  size_t written = 0;
+  while (written < text.size()) {
+    const ssize_t n = write(fd, text.data() + written, text.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      error = std::string("cannot write: ") + std::strerror(errno);
+      close(fd);
+      unlink(temp.c_str());
+      return false;
+    }
+    written += static_cast<size_t>(n);
+  }
+  if (fsync(fd) != 0 || close(fd) != 0) {
+    error = std::string("cannot write: ") + std::strerror(errno);
+    unlink(temp.c_str());
+    return false;
+  }
+  std::error_code ec;
+  const fs::file_status old = fs::status(target, ec);
+  fs::permissions(temp, ec ? fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read
+                           : old.permissions(),
+                  ec);
+  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    error = std::string("cannot replace the file: ") + std::strerror(errno);
+    unlink(temp.c_str());
+    return false;
+  }
+  return true;
+}
+
+int Update(const std::string& argument, const PipelineResult& result, SourceFiles& sources, DiagnosticSink& sink) {
+  const ModelFiles& files = *result.files;
+  const std::string path = EndsWith(argument, ".kse.yaml") ? argument : files.annotations_path;
+  std::string text;
+  DiagnosticSink load_sink;
+  std::optional<Annotations> annotations = ReadAnnotations(path, path, sources, load_sink, &text);
+  std::error_code ec;
+  if (!annotations && !fs::exists(path, ec)) {
+    std::string error;
+    if (!WriteAtomically(path, ScaffoldText(*result.chart, fs::path(files.live_path).filename().string()), error)) {
+      sink.Error(SourceRange{path, {}, {}}, error);
+      return 1;
+    }
+    std::cerr << "kse scaffold: wrote " << path << "\n";
+    return 0;
+  }
+  if (!annotations) {
+    for (const Diagnostic& d : load_sink.diagnostics()) sink.Report(d);
+    return 1;
+  }
+  // Stale and ambiguous keys are reported, never removed.
+  DiagnosticSink bind_sink;
+  BindAnnotations(*result.chart, *annotations, bind_sink);
+  for (const Diagnostic& d : bind_sink.diagnostics()) {
+    if (d.message.find("matches no transition") != std::string::npos ||
+        d.message.find("ambiguous") != std::string::npos || d.message.find("unknown state") != std::string::npos) {
+      sink.Report(d);
+    }
+  }
+  const ScaffoldUpdate update = UpdateScaffold(*result.chart, *annotations, text);
+  if (!update.error.empty()) {
+    sink.Error(SourceRange{path, {}, {}}, update.error);
+    return 1;
+  }
+  if (update.text != text) {
+    std::string error;
+    if (!WriteAtomically(path, update.text, error)) {
+      sink.Error(SourceRange{path, {}, {}}, error);
+      return 1;
+    }
+  }
+  std::cerr << "kse scaffold: added " << update.added_transitions << " transition"
+            << (update.added_transitions == 1 ? "" : "s") << " and " << update.added_activities << " activit"
+            << (update.added_activities == 1 ? "y" : "ies") << " to " << path << "\n";
+  return 0;
+}
+
+}  // namespace
+
+CommandRunner SetupScaffoldCommand(CLI::App& command) {
+  struct Options {
+    std::string model;
+    bool update = false;
+  };
+  auto options = std::make_shared<Options>();
+  command.add_option("MODEL", options->model,
+                     "a .live file or a folder holding one; with --update also the NAME.kse.yaml to complete")
+      ->required();
+  command.add_flag("--update", options->update,
+                   "add the missing transitions and activities to the model's .kse.yaml (created if missing), "
+                   "keeping everything already written; report stale keys");
+  return [options]() {
+    std::string model = options->model;
+    if (EndsWith(model, ".kse.yaml")) model = model.substr(0, model.size() - 9) + ".live";
+    DiagnosticSink sink;
+    SourceFiles sources;
+    PipelineResult result = RunPipeline(model, sources, sink);
+    // Only the formulas matter here: diagnostics about the annotations are the user's work in progress.
+    DiagnosticSink model_sink;
+    for (const Diagnostic& d : sink.diagnostics()) {
+      if (result.files && d.range.file == result.files->annotations_display) continue;
+      if (d.severity == Severity::kError) model_sink.Report(d);
+    }
+    if (model_sink.has_errors() || !result.chart) {
+      PrintDiagnostics(model_sink, sources, true);
+      return 1;
+    }
+    if (!options->update) {
+      const std::string text = ScaffoldText(*result.chart, fs::path(result.files->live_path).filename().string());
+      std::fwrite(text.data(), 1, text.size(), stdout);
+      return 0;
+    }
+    DiagnosticSink update_sink;
+    const int status = Update(options->model, result, sources, update_sink);
+    if (!update_sink.diagnostics().empty()) PrintDiagnostics(update_sink, sources, false);
+    return status;
+  };
+}
+
+}  // namespace kse

@@ -13,6 +13,9 @@ struct PassInfo {
 /// The passes in pipeline order.
 inline constexpr PassInfo kPasses[] = {
     {"gaia", "expand liveness formulas into a statechart with the Gaia operator templates"},
+    {"bind-annotations", "bind NAME.kse.yaml to the statechart: transition expressions, variables, events, activities"},
+    {"check-types", "type every transition expression against the model variables and the framework profile"},
+    {"check-behavior", "warn about stalling choices, dead branches, spinning loops, false guards, unreachable states"},
 };
 
 }  // namespace kse

@@ -10,8 +10,10 @@ namespace {
 
 const char kUsage[] =
     "usage: kse_simspark_standin [--port P] [--trainer-port P] [--cycles N] [--kickoff-after N]\n"
-    "                            [--half-time S] [--wall-timeout S] [--port-file FILE]\n"
-    "  ports default to 0 (ephemeral); --port-file receives \"AGENT_PORT TRAINER_PORT\"\n";
+    "                            [--half-time S] [--cycle-ms MS] [--wall-timeout S]\n"
+    "                            [--port-file FILE]\n"
+    "  ports default to 0 (ephemeral); --port-file receives \"AGENT_PORT TRAINER_PORT\";\n"
+    "  --cycle-ms 20 paces like the real server in real-time mode (default 0: free-running)\n";
 
 bool Number(const char* text, double* out) {
   char* end = nullptr;
@@ -54,6 +56,8 @@ int main(int argc, char** argv) {
       config.kickoff_after = static_cast<long>(v);
     } else if (arg == "--half-time") {
       config.half_time = v;
+    } else if (arg == "--cycle-ms") {
+      config.cycle_ms = v;
     } else if (arg == "--wall-timeout") {
       config.wall_timeout_s = v;
     } else {

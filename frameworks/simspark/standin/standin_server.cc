@@ -655,7 +655,8 @@ std::string StandinServer::Run() {
     if (s.trainer_listener >= 0) fds.push_back(pollfd{s.trainer_listener, POLLIN, 0});
     for (const Agent& a : s.agents) fds.push_back(pollfd{a.connection.fd(), POLLIN, 0});
     for (const Connection& t : s.trainers) fds.push_back(pollfd{t.fd(), POLLIN, 0});
-    ::poll(fds.data(), fds.size(), s.ReadyToStep() ? 0 : 5);
+    bool paced = elapsed * 1000 >= static_cast<double>(s.cycle) * s.config.cycle_ms;
+    ::poll(fds.data(), fds.size(), s.ReadyToStep() && paced ? 0 : 2);
     int fd;
     while ((fd = Impl::Accept(s.agent_listener)) >= 0) {
       s.agents.emplace_back();
@@ -681,7 +682,7 @@ std::string StandinServer::Run() {
       reason = "every agent left";
       break;
     }
-    if (s.ReadyToStep()) {
+    if (paced && s.ReadyToStep()) {
       s.Step();
       if (s.cycle >= s.config.max_cycles) reason = "cycle limit";
     }

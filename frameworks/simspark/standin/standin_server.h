@@ -17,6 +17,7 @@ struct StandinConfig {
   bool sync = true;            // wait for every agent's (syn) before each cycle
   long max_cycles = 6000;      // stop (and close every connection) after this many cycles
   double wall_timeout_s = 60;  // stop after this much real time whatever happens
+  double cycle_ms = 0;         // least real time per cycle (20: real time; 0: free-running)
   long kickoff_after = -1;     // (kickOff Left) by itself this many cycles after the first init
   double kickoff_timeout = 15; // game seconds of KickOff_* before the referee drops the ball
   double half_time = 300;      // game seconds until GameOver

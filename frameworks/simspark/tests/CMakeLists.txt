@@ -23,3 +23,10 @@ add_test(NAME simspark.AgentProgramReachesTheBallAgainstTheStandinProgram
     --team KSE --unum 1 --beam -4,2,-90)
 set_tests_properties(simspark.AgentProgramReachesTheBallAgainstTheStandinProgram
   PROPERTIES TIMEOUT 60)
+
+# tools/team.sh starts three agents together and they all end cleanly when the server stops.
+add_test(NAME simspark.TeamLauncherRunsThreeAgentsAgainstTheStandinProgram
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/team_vs_standin.sh
+    $<TARGET_FILE:kse_simspark_standin> $<TARGET_FILE:kse_simspark_agent>)
+set_tests_properties(simspark.TeamLauncherRunsThreeAgentsAgainstTheStandinProgram
+  PROPERTIES TIMEOUT 60)

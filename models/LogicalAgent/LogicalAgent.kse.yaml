@@ -1,0 +1,56 @@
+# Annotations of the model 'LogicalAgent' (LogicalAgent.live): the thesis's soccer agent.
+# Expressions are event[condition]/action; action (docs/annotations.md); empty = unguarded.
+framework: console
+
+# The thesis variables (SPEC §5). myInertialSens (a framework class) comes with the SimSpark
+# profile; until then `fallen` stands for what the agent reads from it.
+variables:
+  ballFound: {type: bool, init: false, doc: "the ball is in sight"}
+  horizontalAngle: {type: double, init: 0, doc: "bearing of the ball in radians, 0 = straight ahead"}
+  fallen: {type: bool, init: false, doc: "the inertial sensor says the robot lies on the ground"}
+  playing: {type: bool, init: false, doc: "the game state is 'playing'"}
+  gameOver: {type: bool, init: false, doc: "the game has ended"}
+
+events:
+
+transitions:
+  "start -> Init": ""
+  "Init -> (Play|NoPlay)+": ""
+  "(Play|NoPlay)+ -> end": ""
+  "(Play|NoPlay)/start -> choice": ""
+  "choice -> Play": "[playing]"
+  "choice -> NoPlay": ""
+  "NoPlay -> end": ""
+  "Play -> end": ""
+  "start -> [StandUp]": ""
+  "[StandUp] -> (PlayBall|ScanBall)": ""
+  "(PlayBall|ScanBall) -> end": ""
+  "[StandUp]/start -> choice": ""
+  # Stand up only when fallen; otherwise skip the option.
+  "choice -> StandUp": "[fallen]"
+  "choice -> end": ""
+  "StandUp -> end": "/fallen = false"
+  "(PlayBall|ScanBall)/start -> choice": ""
+  "choice -> PlayBall": "[ballFound]"
+  "choice -> ScanBall": ""
+  "ScanBall -> end": ""
+  "PlayBall -> end": ""
+  "PlayBall/start -> choice": ""
+  # The thesis's condition, widened to both sides: walk when the ball is ahead, else turn to it.
+  "choice -> Turn": ""
+  "choice -> Walk": "[(ballFound==true)&&(horizontalAngle<0.1)&&(horizontalAngle>-0.1)]"
+  "Walk -> end": ""
+  "Turn -> end": ""
+  "start -> (Play|NoPlay)": ""
+  "(Play|NoPlay) -> (Play|NoPlay)": "[!gameOver]"
+  "(Play|NoPlay) -> end": ""
+
+# Basic activities: empty = a user skeleton, a profile activity name, or
+# `{call: "ns::Function", header: "file.h"}`.
+activities:
+  Init:
+  NoPlay:
+  StandUp:
+  ScanBall:
+  Turn:
+  Walk:

@@ -29,6 +29,21 @@ std::string Quote(const std::string& s) {
   return out + "\"";
 }
 
+/// The annotation of a transition, normalised: `"event"`, `"guard"` (null when absent), `"actions"`.
+std::string Expression(const Transition& t) {
+  std::string event = "null";
+  std::string guard = "null";
+  std::string actions = "[";
+  if (t.expr) {
+    if (t.expr->event) event = Quote(FormatTrigger(*t.expr->event));
+    if (t.expr->guard) guard = Quote(FormatExpr(*t.expr->guard));
+    for (size_t i = 0; i < t.expr->actions.size(); ++i) {
+      actions += (i == 0 ? "" : ", ") + Quote(FormatAction(t.expr->actions[i]));
+    }
+  }
+  return ", \"event\": " + event + ", \"guard\": " + guard + ", \"actions\": " + actions + "]";
+}
+
 class JsonEmitter : public Emitter {
  public:
   bool Generate(const Statechart& chart, const Profile&, OutputContext& out, DiagnosticSink&) const override {
@@ -51,9 +66,17 @@ class JsonEmitter : public Emitter {
       text += "    {\"source\": " + Quote(paths[static_cast<size_t>(t.source)]) +
               ", \"target\": " + Quote(paths[static_cast<size_t>(t.target)]) +
               ", \"source_label\": " + Quote(chart.state(t.source).label) +
-              ", \"target_label\": " + Quote(chart.state(t.target).label) + "}";
+              ", \"target_label\": " + Quote(chart.state(t.target).label) + Expression(t) + "}";
     }
-    text += chart.transitions.empty() ? "]\n}\n" : "\n  ]\n}\n";
+    text += chart.transitions.empty() ? "],\n" : "\n  ],\n";
+    text += "  \"variables\": [";
+    for (size_t i = 0; i < chart.variables.size(); ++i) {
+      const Variable& v = chart.variables[i];
+      text += i == 0 ? "\n" : ",\n";
+      text += "    {\"name\": " + Quote(v.name) + ", \"type\": " + Quote(v.type) +
+              ", \"init\": " + (v.init ? Quote(*v.init) : "null") + ", \"doc\": " + Quote(v.doc) + "}";
+    }
+    text += chart.variables.empty() ? "]\n}\n" : "\n  ]\n}\n";
     return out.Write(chart.name + ".json", std::move(text));
   }
 };

@@ -1,11 +1,37 @@
 # Runtime engine tests: one file per rule group of docs/semantics.md, over hand-written tables.
 # Every test is named runtime.<Group>.<Rule> and labelled `runtime`: ctest -L runtime (or -R '^runtime\.').
+# The threaded runner under TSan: tools/run-tests builds this target with -DKSE_SANITIZE=thread.
 add_executable(kse_runtime_tests
   test_chart.cc
   thesis_charts.cc
-  completion_test.cc)
+  allocations_test.cc
+  and_states_test.cc
+  chart_validation_test.cc
+  choice_test.cc
+  completion_test.cc
+  entry_exit_order_test.cc
+  events_and_messages_test.cc
+  livelock_test.cc
+  multiple_instances_test.cc
+  observer_test.cc
+  priority_test.cc
+  sizeof_test.cc
+  thesis_models_test.cc
+  threaded_runner_test.cc
+  timers_test.cc)
 target_link_libraries(kse_runtime_tests PRIVATE kse::runtime GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
 gtest_discover_tests(kse_runtime_tests TEST_PREFIX "runtime." PROPERTIES LABELS runtime DISCOVERY_TIMEOUT 30)
 
 add_test(NAME runtime.example.wumpie COMMAND kse_runtime_example_wumpie)
 set_tests_properties(runtime.example.wumpie PROPERTIES LABELS runtime)
+
+# Compile-fail tests: each file must compile as is and must fail with -DKSE_COMPILE_FAIL, so a
+# failure for an unrelated reason (a typo, a missing header) shows up in the control test.
+foreach(name guard_cannot_raise guard_of_other_blackboard machine_not_copyable)
+  set(_src ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/${name}.cc)
+  set(_cmd ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/runtime/include ${_src})
+  add_test(NAME runtime.compile_fail.${name}.control COMMAND ${_cmd})
+  add_test(NAME runtime.compile_fail.${name} COMMAND ${_cmd} -DKSE_COMPILE_FAIL)
+  set_tests_properties(runtime.compile_fail.${name}.control PROPERTIES LABELS runtime)
+  set_tests_properties(runtime.compile_fail.${name} PROPERTIES LABELS runtime WILL_FAIL TRUE)
+endforeach()

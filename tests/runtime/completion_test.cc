@@ -105,9 +105,9 @@ TEST(Completion, NestedRegionsEachRunOneActivityPerStep) {
   m.Start();
   m.Step();
   // init (root region), percept (Play's region) and forward (Move's region) in the first step; the
-  // loop's next iteration waits at Play/start, because Play's region already ran percept.
+  // + loop's next iteration waits: (Play|NoPlay) was already entered in this step.
   EXPECT_EQ(Order(bb), "1 2 10");
-  EXPECT_EQ(Config(m, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/"), "Play/start");
+  EXPECT_EQ(Config(m, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/"), "end");
   m.Step();
   EXPECT_EQ(Order(bb), "1 2 10 2 10");
   (void)w;

@@ -19,7 +19,8 @@ class MessageHub;
 /// Construction-time settings of a machine.
 struct Options {
   int queue_capacity = 16;  // events the queue holds (external Post + internal Raise)
-  int max_microsteps = 0;   // transitions one step may fire; 0 = 16 + 4 * transition_count
+  int max_microsteps = 0;   // transitions one step may fire; 0 = 16 + state_count + transition_count
+                            // (a safety net: the deferral rule already caps a step at state_count)
 };
 
 enum class StepStatus : std::uint8_t {

@@ -12,8 +12,10 @@
 //      a region fires at most one (compound) transition per pass. Candidates of one state are
 //      tried guarded first, then unguarded, each in model order; a CONDITION target fires only
 //      with an enabled branch (guarded branches in order, an unguarded one as the else).
-//      A transition that would enter a basic state in a region that already ran an activity in
-//      this step is deferred: its region waits for the next step.
+//      A transition is deferred (its region waits for the next step) when it would enter a basic
+//      state in a region that already ran an activity in this step, or enter a state that was
+//      already entered in this step. So every loop advances at most one iteration per step, and a
+//      step fires at most one transition per state of the chart.
 //   3. the event is spent after the pass in which it fired something; an event whose transition
 //      was deferred goes back to the head of the queue; any other unused event is discarded.
 // No heap allocation happens in Start(), Step() or Stop(): all storage is sized at construction.
@@ -64,6 +66,7 @@ class Machine final : public Engine {
   bool PassRegion(StateId region);
   Try TryOutgoing(StateId state, Phase phase, int depth);
   Try TryOne(TransitionId id, int depth);
+  bool EntersStateTwice() const;
   bool Completed(StateId state) const;
   void FireChain();
   void EnterState(StateId state);
@@ -79,7 +82,10 @@ class Machine final : public Engine {
   int CollectActiveLeaves(StateId* out, int capacity) const override;
   int CollectFrom(StateId state, StateId* out, int n, int capacity) const;
   int StateCount() const override { return chart_->state_count; }
-  void ClearActivityMarks() override { std::fill(ran_activity_.begin(), ran_activity_.end(), 0u); }
+  void ClearActivityMarks() override {
+    std::fill(ran_activity_.begin(), ran_activity_.end(), 0u);
+    std::fill(entered_.begin(), entered_.end(), 0u);
+  }
 
   const Chart<Bb>* chart_;
   Bb* bb_;
@@ -92,6 +98,7 @@ class Machine final : public Engine {
   std::vector<StateId> active_child_;             // per OR state: its active child or kNoState
   std::vector<std::uint8_t> active_;              // per state: 1 while active
   std::vector<std::uint32_t> ran_activity_;       // per OR state: stamp of the step that ran an activity in it
+  std::vector<std::uint32_t> entered_;            // per state: stamp of the step that last entered it
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -103,7 +110,8 @@ Machine<Bb>::Machine(const Chart<Bb>& chart, Bb& blackboard, Clock& clock, const
              options),
       chart_(&chart),
       bb_(&blackboard),
-      max_microsteps_(options.max_microsteps > 0 ? options.max_microsteps : 16 + 4 * chart.transition_count) {
+      max_microsteps_(options.max_microsteps > 0 ? options.max_microsteps
+                                                    : 16 + chart.state_count + chart.transition_count) {
   if (!valid_) return;
   valid_ = Validate();
   if (!valid_) return;
@@ -111,6 +119,7 @@ Machine<Bb>::Machine(const Chart<Bb>& chart, Bb& blackboard, Clock& clock, const
   active_child_.assign(n, kNoState);
   active_.assign(n, 0);
   ran_activity_.assign(n, 0u);
+  entered_.assign(n, 0u);
 }
 
 template <class Bb>
@@ -317,7 +326,20 @@ typename Machine<Bb>::Try Machine<Bb>::TryOne(TransitionId id, int depth) {
   }
   chain_len_ = depth + 1;
   if (target.kind == Kind::kBasic && ran_activity_[Index(target.parent)] == stamp_) return Try::kDeferred;
-  return Try::kFire;
+  return EntersStateTwice() ? Try::kDeferred : Try::kFire;
+}
+
+template <class Bb>
+bool Machine<Bb>::EntersStateTwice() const {
+  for (int k = 0; k < chain_len_; ++k) {
+    const Transition<Bb>& t = T(chain_[Index(static_cast<StateId>(k))]);
+    const StateId lca = Lca(t.source, t.target);
+    const StateId first = S(t.target).kind == Kind::kCondition ? S(t.target).parent : t.target;
+    for (StateId x = first; x != lca; x = S(x).parent) {
+      if (entered_[Index(x)] == stamp_) return true;
+    }
+  }
+  return false;
 }
 
 template <class Bb>
@@ -399,6 +421,7 @@ template <class Bb>
 void Machine<Bb>::EnterState(StateId state) {
   const State<Bb>& s = S(state);
   active_[Index(state)] = 1;
+  entered_[Index(state)] = stamp_;
   if (s.parent != kNoState && S(s.parent).kind == Kind::kOr) active_child_[Index(s.parent)] = state;
   if (observer_ != nullptr) observer_->OnEntered(*this, state);
   if (s.kind == Kind::kBasic) {
@@ -486,7 +509,7 @@ int Machine<Bb>::CollectFrom(StateId state, StateId* out, int n, int capacity) c
 template <class Bb>
 std::size_t Machine<Bb>::HeapBytes() const {
   return ServiceHeapBytes() + active_child_.capacity() * sizeof(StateId) + active_.capacity() +
-         ran_activity_.capacity() * sizeof(std::uint32_t);
+         (ran_activity_.capacity() + entered_.capacity()) * sizeof(std::uint32_t);
 }
 
 }  // namespace kse::rt

@@ -4,7 +4,6 @@
 add_executable(kse_runtime_tests
   test_chart.cc
   thesis_charts.cc
-  allocations_test.cc
   and_states_test.cc
   chart_validation_test.cc
   choice_test.cc
@@ -21,6 +20,11 @@ add_executable(kse_runtime_tests
   timers_test.cc)
 target_link_libraries(kse_runtime_tests PRIVATE kse::runtime GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
 gtest_discover_tests(kse_runtime_tests TEST_PREFIX "runtime." PROPERTIES LABELS runtime DISCOVERY_TIMEOUT 30)
+
+# The allocation test replaces the global operator new: it gets a binary of its own.
+add_executable(kse_runtime_alloc_tests test_chart.cc thesis_charts.cc allocations_test.cc)
+target_link_libraries(kse_runtime_alloc_tests PRIVATE kse::runtime GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
+gtest_discover_tests(kse_runtime_alloc_tests TEST_PREFIX "runtime." PROPERTIES LABELS runtime DISCOVERY_TIMEOUT 30)
 
 add_test(NAME runtime.example.wumpie COMMAND kse_runtime_example_wumpie)
 set_tests_properties(runtime.example.wumpie PROPERTIES LABELS runtime)

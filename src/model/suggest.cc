@@ -9,7 +9,9 @@
 namespace kse {
 
 std::string DidYouMean(std::string_view word, const std::vector<std::string>& candidates) {
-  const int limit = std::max(1, static_cast<int>(word.size()) / 3);
+  // One edit for short words, where two would suggest anything; a third of the word otherwise.
+  const int length = static_cast<int>(word.size());
+  const int limit = length <= 3 ? 1 : std::max(2, length / 3);
   const std::string* best = nullptr;
   int best_distance = limit + 1;
   for (const std::string& candidate : candidates) {

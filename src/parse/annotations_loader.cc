@@ -73,7 +73,7 @@ class Loader {
     try {
       root = YAML::Load(text_);
     } catch (const YAML::ParserException& e) {
-      sink_.Error(At(e.mark), "invalid YAML: " + e.msg);
+      sink_.Error(At(e.mark), "invalid YAML: " + e.msg + BracketHint(e.mark));
       return std::nullopt;
     }
     if (root.IsNull()) return out_;
@@ -97,6 +97,17 @@ class Loader {
     if (mark.line < 0) return SourceRange{file_, {}, {}};
     return SourceRange{file_, {mark.line + 1, mark.column + 1}, {mark.line + 1, mark.column + 1 + length}};
   }
+  /// Unquoted `key: [cond]/action` is the usual cause of a YAML error in this file: say so.
+  std::string BracketHint(const YAML::Mark& mark) const {
+    size_t start = static_cast<size_t>(std::max(0, mark.pos));
+    start = std::min(start, text_.size());
+    start = text_.rfind('\n', start == 0 ? 0 : start - 1);
+    start = start == std::string::npos ? 0 : start + 1;
+    const std::string line = text_.substr(start, text_.find('\n', start) - start);
+    if (line.find(": [") == std::string::npos) return "";
+    return "; quote transition expressions: YAML reads an unquoted '[' as the start of a list";
+  }
+
   SourceRange KeyRange(const YAML::Node& key) const {
     return At(key.Mark(), static_cast<int>(key.IsScalar() ? key.Scalar().size() : 1));
   }

@@ -50,9 +50,17 @@ class TypeChecker {
       }
     }
     if (profile_ != nullptr) CheckActivities();
+    // In the order the expressions appear in the annotations file, so diagnostics read top down.
+    std::vector<const Transition*> annotated;
     for (const Transition& t : chart_.transitions) {
-      if (t.expr) Check(*t.expr);
+      if (t.expr) annotated.push_back(&t);
     }
+    std::stable_sort(annotated.begin(), annotated.end(), [](const Transition* a, const Transition* b) {
+      const SourceLocation& x = a->expr_origin.begin;
+      const SourceLocation& y = b->expr_origin.begin;
+      return x.line != y.line ? x.line < y.line : x.column < y.column;
+    });
+    for (const Transition* t : annotated) Check(*t->expr);
   }
 
  private:

@@ -1,0 +1,6 @@
+# model: wumpie
+variables:
+  glitter: bool
+transitions:
+  "choice -> grab": "[Ready() && glitter]"
+  "choice -> climb": "/world.Climb(1)"

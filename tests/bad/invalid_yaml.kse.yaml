@@ -1,0 +1,5 @@
+# model: wumpie
+variables:
+  gold: {type: bool
+transitions:
+  "choice -> grab": "[gold]"

@@ -1,0 +1,6 @@
+# model: wumpie
+framwork: console
+variables:
+  gold: {type: bool, iinit: false}
+transitons:
+  "choice -> grab": "[gold]"

@@ -1,0 +1,5 @@
+# model: wumpie
+variables:
+  glitter: bool
+transitions:
+  choice -> grab: [glitter]/gold = true

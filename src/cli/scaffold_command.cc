@@ -18,6 +18,7 @@
 #include "cli/commands.h"
 #include "cli/pipeline.h"
 #include "cli/scaffold.h"
+#include "parse/annotations_loader.h"
 #include "transform/bind_annotations.h"
 
 namespace kse {
@@ -73,7 +74,9 @@ bool WriteAtomically(const std::string& path, const std::string& text, std::stri
   return true;
 }
 
-int Update(const std::string& argument, const PipelineResult& result, SourceFiles& sources, DiagnosticSink& sink) {
+/// Completes (or creates) the annotations file; `summary` receives the line printed last.
+int Update(const std::string& argument, const PipelineResult& result, SourceFiles& sources, DiagnosticSink& sink,
+           std::string& summary) {
   const ModelFiles& files = *result.files;
   const std::string path = EndsWith(argument, ".kse.yaml") ? argument : files.annotations_path;
   std::string text;
@@ -86,7 +89,7 @@ int Update(const std::string& argument, const PipelineResult& result, SourceFile
       sink.Error(SourceRange{path, {}, {}}, error);
       return 1;
     }
-    std::cerr << "kse scaffold: wrote " << path << "\n";
+    summary = "kse scaffold: wrote " + path + "\n";
     return 0;
   }
   if (!annotations) {
@@ -94,12 +97,13 @@ int Update(const std::string& argument, const PipelineResult& result, SourceFile
     return 1;
   }
   // Stale and ambiguous keys are reported, never removed.
-  DiagnosticSink bind_sink;
-  BindAnnotations(*result.chart, *annotations, bind_sink);
-  for (const Diagnostic& d : bind_sink.diagnostics()) {
-    if (d.message.find("matches no transition") != std::string::npos ||
-        d.message.find("ambiguous") != std::string::npos || d.message.find("unknown state") != std::string::npos) {
-      sink.Report(d);
+  for (const TransitionAnnotation& a : annotations->transitions) {
+    const size_t found = MatchTransitionKey(*result.chart, a.source_ref, a.target_ref, a.index).size();
+    if (found == 0) {
+      sink.Warning(a.key_range, "stale key '" + a.key + "' matches no transition; kept (delete it when it is no longer needed)");
+    } else if (found > 1) {
+      sink.Warning(a.key_range, "key '" + a.key + "' matches " + std::to_string(found) +
+                                    " transitions; kept (`kse check` lists them)");
     }
   }
   const ScaffoldUpdate update = UpdateScaffold(*result.chart, *annotations, text);
@@ -114,9 +118,9 @@ int Update(const std::string& argument, const PipelineResult& result, SourceFile
       return 1;
     }
   }
-  std::cerr << "kse scaffold: added " << update.added_transitions << " transition"
-            << (update.added_transitions == 1 ? "" : "s") << " and " << update.added_activities << " activit"
-            << (update.added_activities == 1 ? "y" : "ies") << " to " << path << "\n";
+  summary = "kse scaffold: added " + std::to_string(update.added_transitions) + " transition" +
+            (update.added_transitions == 1 ? "" : "s") + " and " + std::to_string(update.added_activities) +
+            " activit" + (update.added_activities == 1 ? "y" : "ies") + " to " + path + "\n";
   return 0;
 }
 
@@ -156,8 +160,10 @@ CommandRunner SetupScaffoldCommand(CLI::App& command) {
       return 0;
     }
     DiagnosticSink update_sink;
-    const int status = Update(options->model, result, sources, update_sink);
+    std::string summary;
+    const int status = Update(options->model, result, sources, update_sink, summary);
     if (!update_sink.diagnostics().empty()) PrintDiagnostics(update_sink, sources, false);
+    std::cerr << summary;
     return status;
   };
 }

@@ -1,0 +1,31 @@
+# Runs one kse command line and checks its exit status and its whole output (stdout then stderr).
+#   cmake -DKSE=... -DWORK_DIR=dir -DARGS="a^b" -DSTATUS=0 [-DEXPECT=text | -DEXPECT_FILE=path]
+#         [-DWORK=dir -DCOPY="f1^f2"] [-DCOMPARE=produced -DCOMPARE_WITH=expected] -P cli_test.cmake
+# Lists are `^`-separated: a `;` does not survive add_test.
+string(REPLACE "^" ";" ARGS "${ARGS}")
+string(REPLACE "^" ";" COPY "${COPY}")
+if(WORK)
+  file(REMOVE_RECURSE ${WORK})
+  file(MAKE_DIRECTORY ${WORK})
+  foreach(f ${COPY})
+    file(COPY ${f} DESTINATION ${WORK})
+  endforeach()
+endif()
+execute_process(COMMAND ${KSE} ${ARGS} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err
+                WORKING_DIRECTORY ${WORK_DIR})
+if(NOT status STREQUAL STATUS)
+  message(FATAL_ERROR "kse ${ARGS}: exit status ${status}, expected ${STATUS}\n${out}${err}")
+endif()
+if(EXPECT_FILE)
+  file(READ ${EXPECT_FILE} EXPECT)
+endif()
+if(DEFINED EXPECT AND NOT "${out}${err}" STREQUAL "${EXPECT}")
+  message(FATAL_ERROR "kse ${ARGS}: output differs\n--- expected\n${EXPECT}--- actual\n${out}${err}")
+endif()
+if(COMPARE)
+  file(READ ${COMPARE} produced)
+  file(READ ${COMPARE_WITH} wanted)
+  if(NOT produced STREQUAL wanted)
+    message(FATAL_ERROR "${COMPARE} differs from ${COMPARE_WITH}\n--- expected\n${wanted}--- actual\n${produced}")
+  endif()
+endif()

@@ -184,11 +184,11 @@ struct Tally {
 
 // Plays `trials` random worlds from `seed` as `wumpsim -trials N -seed S` draws them, checking
 // before every GOFORWARD that the hunter knew the square ahead was safe (or a wall).
-Tally PlayRandomWorlds(unsigned seed, int trials, int size_hint) {
+Tally PlayRandomWorlds(unsigned seed, int trials, int size_hint, int size = 4) {
   Tally tally;
   std::srand(seed);
   for (int trial = 0; trial < trials; ++trial) {
-    WumpusWorld world(4);
+    WumpusWorld world(size);
     HunterKnowledge k(size_hint);
     world.Initialize();
     k.StartTry();
@@ -202,7 +202,7 @@ Tally PlayRandomWorlds(unsigned seed, int trials, int size_hint) {
         if (s.agentOrientation == UP) ++ahead.Y;
         if (s.agentOrientation == LEFT) --ahead.X;
         if (s.agentOrientation == DOWN) --ahead.Y;
-        const bool inside = ahead.X >= 1 && ahead.Y >= 1 && ahead.X <= 4 && ahead.Y <= 4;
+        const bool inside = ahead.X >= 1 && ahead.Y >= 1 && ahead.X <= size && ahead.Y <= size;
         if (inside && !k.Safe(ahead)) ++tally.unsafe_steps;
       }
       world.ExecuteAction(action);
@@ -240,6 +240,15 @@ TEST(HunterPlay, KnowingTheSizeChangesLittle) {
   EXPECT_EQ(told.deaths, 0);
   EXPECT_EQ(told.wins, learned.wins) << "the size only saves bumps, it never proves a square";
   EXPECT_GE(told.total, learned.total);
+}
+
+TEST(HunterPlay, NeverStepsOnAnUnprovenSquareInOtherWorldSizes) {
+  for (int size : {2, 3, 5, 8}) {
+    const Tally tally = PlayRandomWorlds(7, 200, 0, size);
+    EXPECT_EQ(tally.deaths, 0) << "size " << size;
+    EXPECT_EQ(tally.unsafe_steps, 0) << "size " << size;
+    EXPECT_GT(tally.wins, 0) << "size " << size;
+  }
 }
 
 }  // namespace

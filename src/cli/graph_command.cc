@@ -32,8 +32,11 @@ CommandRunner SetupGraphCommand(CLI::App& command) {
     DiagnosticSink sink;
     SourceFiles sources;
     PipelineResult result = RunPipeline(options->model, sources, sink);
-    if (!sink.diagnostics().empty()) PrintDiagnostics(sink, sources, true);
-    if (sink.has_errors() || !result.chart) return 1;
+    // Warnings are `kse check`'s business; graph speaks only when it cannot draw.
+    if (sink.has_errors() || !result.chart) {
+      PrintDiagnostics(sink, sources, true);
+      return 1;
+    }
     OutputContext out;
     const EmitterInfo* emitter = FindEmitter(options->format);
     if (!emitter->factory()->Generate(*result.chart, Profile{}, out, sink)) {

@@ -26,7 +26,8 @@ std::string Id(StateId id) { return "s" + std::to_string(id); }
 class DotEmitter : public Emitter {
  public:
   bool Generate(const Statechart& chart, const Profile&, OutputContext& out, DiagnosticSink&) const override {
-    std::string text = "digraph " + Quote(chart.name) + " {\n  compound=true;\n  node [fontname=\"Helvetica\"];\n" +
+    std::string text = "digraph " + Quote(chart.name) + " {\n  compound=true;\n  graph [fontname=\"Helvetica\"];\n" +
+                       "  node [fontname=\"Helvetica\"];\n" +
                        "  edge [fontname=\"Helvetica\"];\n";
     if (!chart.states.empty()) EmitState(chart, 0, 1, text);
     for (const Transition& t : chart.transitions) {

@@ -1,0 +1,11 @@
+# End-to-end tests of the kse binary: exit statuses, exact diagnostics, graph goldens.
+add_executable(kse_cli_tests cli_test.cc)
+target_link_libraries(kse_cli_tests PRIVATE kse_test_casefile GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
+add_dependencies(kse_cli_tests kse)
+target_compile_definitions(kse_cli_tests PRIVATE
+  KSE_BINARY="$<TARGET_FILE:kse>"
+  KSE_VERSION="${PROJECT_VERSION}"
+  KSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  KSE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  KSE_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(kse_cli_tests)

@@ -82,6 +82,7 @@ void HunterKnowledge::Update(const Percept& percept) {
   cell.stench = percept.Stench;
   if (!wumpus_dead_) cell.wumpus_free_seen = true;  // alive here, so no live wumpus here
   glitter_here_ = percept.Glitter;
+  if (percept.Glitter) gold_ = here_;  // it is back there in every later try
   Recompute();
 }
 
@@ -198,8 +199,10 @@ bool HunterKnowledge::Safe(const Location& square) const {
   return PitFree(square) && (wumpus_dead_ || WumpusFree(square));
 }
 
+// A square visited in an earlier try counts too: the wumpus lives again in every try, so the
+// square where it died is closed again until it is shot again.
 bool HunterKnowledge::Blocked(const Location& square) const {
-  return MayExist(square) && !At(square).visited && PitFree(square) && !WumpusFree(square);
+  return MayExist(square) && PitFree(square) && !WumpusFree(square);
 }
 
 bool HunterKnowledge::ShotUnlocks(const Location& from, Orientation facing) const {
@@ -426,6 +429,11 @@ Action HunterKnowledge::NextStepOnto(const Location& target) {
 Action HunterKnowledge::Decide() {
   if (glitter_here_ && !has_gold_) return Grab();
   if (has_gold_) return NextMoveHome();
+  if (GoldLocated()) {  // seen in an earlier try
+    const Plan plan = PlanTo([this](const Location& q, Orientation) { return q == gold_; });
+    if (plan.found) return Do(plan.first);
+    if (ShotWorthIt()) return NextShootMove();
+  }
   if (SafeUnvisitedReachable()) return NextExploreMove();
   if (ShotWorthIt()) return NextShootMove();
   if (risk_limit_ > 0) {

@@ -42,6 +42,10 @@ class HunterKnowledge {
   bool WumpusLocated() const;
   /// That square, or (0,0) when not located.
   Location WumpusLocation() const;
+  /// The gold's square is known (glitter seen there, in this or an earlier try).
+  bool GoldLocated() const { return gold_ != Location(0, 0); }
+  /// That square, or (0,0).
+  Location GoldLocation() const { return gold_; }
   /// Some provably safe square not yet visited can be reached over safe squares.
   bool SafeUnvisitedReachable() const;
   /// The arrow is left, the wumpus may be alive, and some shot from a reachable safe square
@@ -82,7 +86,8 @@ class HunterKnowledge {
   Action NextRiskyMove();
   /// The next step onto `target`: over safe squares to a neighbour of it, then into it.
   Action NextStepOnto(const Location& target);
-  /// The whole policy: grab on glitter, home with the gold, explore safe squares, shoot when
+  /// The whole policy: grab on glitter, home with the gold, to the gold if its square is known
+  /// from an earlier try, explore safe squares, shoot when
   /// that opens the way, take a risk within the risk limit, otherwise go home and climb.
   Action Decide();
   /// Records an action chosen elsewhere.
@@ -132,6 +137,7 @@ class HunterKnowledge {
   int candidate_count_ = 0;
   Location candidate_;
 
+  Location gold_{0, 0};
   Location here_;
   Orientation facing_ = RIGHT;
   bool has_arrow_ = true;

@@ -174,6 +174,25 @@ TEST(HunterKnowledge, RiskLimitLetsItStepOntoTheLeastRiskySquare) {
   EXPECT_EQ(bold.Decide(), GOFORWARD);
 }
 
+TEST(HunterKnowledge, GoldSeenInOneTryIsFetchedDirectlyInTheNext) {
+  HunterKnowledge k(4);
+  k.Update(Sense(false, false));
+  k.Do(GOFORWARD);
+  k.Update(Sense(false, false));  // (2,1)
+  k.Do(TURNLEFT);
+  k.Update(Sense(false, false));
+  k.Do(GOFORWARD);
+  k.Update(Sense(false, false, true));  // gold at (2,2)
+  ASSERT_TRUE(k.GoldLocated());
+  k.StartTry();
+  k.Update(Sense(false, false));
+  EXPECT_EQ(k.GoldLocation(), Location(2, 2));
+  EXPECT_FALSE(k.HasGold());
+  EXPECT_EQ(k.Decide(), GOFORWARD);  // (1,2) is unvisited too, but the gold comes first
+  k.Update(Sense(false, false));
+  EXPECT_EQ(k.Decide(), TURNLEFT);
+}
+
 struct Tally {
   int games = 0;
   long long total = 0;
@@ -240,6 +259,29 @@ TEST(HunterPlay, KnowingTheSizeChangesLittle) {
   EXPECT_EQ(told.deaths, 0);
   EXPECT_EQ(told.wins, learned.wins) << "the size only saves bumps, it never proves a square";
   EXPECT_GE(told.total, learned.total);
+}
+
+TEST(HunterPlay, LaterTriesInTheSameWorldScoreAtLeastAsWell) {
+  std::srand(5);
+  long long first = 0;
+  long long later = 0;
+  int deaths = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    WumpusWorld world(4);
+    HunterKnowledge k;
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      world.Initialize();
+      k.StartTry();
+      for (int moves = 0; !world.GameOver() && moves < 1000; ++moves) {
+        k.Update(world.GetPercept());
+        world.ExecuteAction(k.Decide());
+      }
+      (attempt == 0 ? first : later) += world.GetScore();
+      if (!world.State().agentAlive) ++deaths;
+    }
+  }
+  EXPECT_EQ(deaths, 0);
+  EXPECT_GE(later / 2, first) << "the map, the gold's square and the wumpus's are kept";
 }
 
 TEST(HunterPlay, NeverStepsOnAnUnprovenSquareInOtherWorldSizes) {

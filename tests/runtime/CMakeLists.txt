@@ -29,6 +29,13 @@ gtest_discover_tests(kse_runtime_alloc_tests TEST_PREFIX "runtime." PROPERTIES L
 add_test(NAME runtime.example.wumpie COMMAND kse_runtime_example_wumpie)
 set_tests_properties(runtime.example.wumpie PROPERTIES LABELS runtime)
 
+# Every rule of docs/semantics.md names tests, and those tests exist.
+add_test(NAME runtime.semantics_doc_names_existing_tests
+  COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/semantics.md
+          "-DBINARIES=$<TARGET_FILE:kse_runtime_tests>;$<TARGET_FILE:kse_runtime_alloc_tests>"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_semantics_doc.cmake)
+set_tests_properties(runtime.semantics_doc_names_existing_tests PROPERTIES LABELS runtime)
+
 # Compile-fail tests: each file must compile as is and must fail with -DKSE_COMPILE_FAIL, so a
 # failure for an unrelated reason (a typo, a missing header) shows up in the control test.
 foreach(name guard_cannot_raise guard_of_other_blackboard machine_not_copyable)

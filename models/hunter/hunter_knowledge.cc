@@ -199,16 +199,19 @@ bool HunterKnowledge::Safe(const Location& square) const {
   return PitFree(square) && (wumpus_dead_ || WumpusFree(square));
 }
 
-// A square visited in an earlier try counts too: the wumpus lives again in every try, so the
-// square where it died is closed again until it is shot again.
-bool HunterKnowledge::Blocked(const Location& square) const {
-  return MayExist(square) && PitFree(square) && !WumpusFree(square);
+// With `visited_too`, a square visited in an earlier try counts as well: the wumpus lives again
+// in every try, so the square where it died is closed until it is shot again (worth it on the
+// way to a gold seen before).
+bool HunterKnowledge::Blocked(const Location& square, bool visited_too) const {
+  return MayExist(square) && (visited_too || !At(square).visited) && PitFree(square) &&
+         !WumpusFree(square);
 }
 
-bool HunterKnowledge::ShotUnlocks(const Location& from, Orientation facing) const {
+bool HunterKnowledge::ShotUnlocks(const Location& from, Orientation facing,
+                                  bool visited_too) const {
   if (!has_arrow_ || wumpus_dead_) return false;
   for (Location q = Step(from, facing); MayExist(q); q = Step(q, facing)) {
-    if (Blocked(q)) return true;
+    if (Blocked(q, visited_too)) return true;
   }
   return false;
 }
@@ -258,9 +261,13 @@ bool HunterKnowledge::SafeUnvisitedReachable() const {
   return PlanTo([this](const Location& q, Orientation) { return !At(q).visited; }).found;
 }
 
-bool HunterKnowledge::ShotWorthIt() const {
+bool HunterKnowledge::ShotWorthIt() const { return ShotOpens(false); }
+
+bool HunterKnowledge::ShotOpens(bool visited_too) const {
   if (!has_arrow_ || wumpus_dead_) return false;
-  return PlanTo([this](const Location& q, Orientation o) { return ShotUnlocks(q, o); }).found;
+  return PlanTo([this, visited_too](const Location& q, Orientation o) {
+           return ShotUnlocks(q, o, visited_too);
+         }).found;
 }
 
 Action HunterKnowledge::NextExploreMove() {
@@ -279,7 +286,9 @@ Action HunterKnowledge::NextMoveHome() {
 // Among the shots that open something, the one that opens the most squares on average: a
 // kill (chance: candidates on the ray / all candidates) opens every blocked square, a miss
 // only the blocked squares on the ray. Ties go to the cheaper walk.
-Action HunterKnowledge::NextShootMove() {
+Action HunterKnowledge::NextShootMove() { return ShootMove(false); }
+
+Action HunterKnowledge::ShootMove(bool visited_too) {
   if (!has_arrow_ || wumpus_dead_ || wumpus_open_ || candidate_count_ == 0) {
     return NextMoveHome();
   }
@@ -287,7 +296,7 @@ Action HunterKnowledge::NextShootMove() {
   const int extent = Extent();
   for (int y = 1; y <= extent; ++y) {
     for (int x = 1; x <= extent; ++x) {
-      if (Blocked(Location(x, y))) ++blocked_total;
+      if (Blocked(Location(x, y), visited_too)) ++blocked_total;
     }
   }
   double best_value = 0;
@@ -297,12 +306,12 @@ Action HunterKnowledge::NextShootMove() {
       for (int o = 0; o < 4; ++o) {
         const Location from(x, y);
         const Orientation facing = static_cast<Orientation>(o);
-        if (!Safe(from) || !ShotUnlocks(from, facing)) continue;
+        if (!Safe(from) || !ShotUnlocks(from, facing, visited_too)) continue;
         int on_ray = 0;
         int blocked_on_ray = 0;
         for (Location q = Step(from, facing); MayExist(q); q = Step(q, facing)) {
           if (!WumpusFree(q)) ++on_ray;
-          if (Blocked(q)) ++blocked_on_ray;
+          if (Blocked(q, visited_too)) ++blocked_on_ray;
         }
         const double kill = static_cast<double>(on_ray) / candidate_count_;
         const double value = kill * blocked_total + (1 - kill) * blocked_on_ray;
@@ -432,7 +441,7 @@ Action HunterKnowledge::Decide() {
   if (GoldLocated()) {  // seen in an earlier try
     const Plan plan = PlanTo([this](const Location& q, Orientation) { return q == gold_; });
     if (plan.found) return Do(plan.first);
-    if (ShotWorthIt()) return NextShootMove();
+    if (ShotOpens(true)) return ShootMove(true);
   }
   if (SafeUnvisitedReachable()) return NextExploreMove();
   if (ShotWorthIt()) return NextShootMove();

@@ -118,11 +118,14 @@ class HunterKnowledge {
   void Grow(int coordinate);
   void Recompute();
   bool OnRay(const Shot& shot, const Location& square) const;
-  bool Blocked(const Location& square) const;  // pit-free, unvisited, only the wumpus in doubt
+  // Pit-free, unvisited (unless `visited_too`), and only the wumpus in doubt.
+  bool Blocked(const Location& square, bool visited_too) const;
   // Cheapest action sequence from (here, facing) to a state accepted by `goal`.
   template <typename Goal>
   Plan PlanTo(const Goal& goal) const;
-  bool ShotUnlocks(const Location& from, Orientation facing) const;
+  bool ShotUnlocks(const Location& from, Orientation facing, bool visited_too) const;
+  bool ShotOpens(bool visited_too) const;
+  Action ShootMove(bool visited_too);
 
   double risk_limit_ = 0;
   int size_;           // 0: unknown

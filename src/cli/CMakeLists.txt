@@ -6,6 +6,7 @@ add_library(kse_cli STATIC
   scaffold_command.cc
   check_command.cc
   graph_command.cc)
+target_compile_definitions(kse_cli PRIVATE KSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(kse_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(kse_cli PUBLIC kse_parse kse_transform kse_emit CLI11::CLI11 fmt::fmt PRIVATE $<BUILD_INTERFACE:kse_warnings>)
 

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "cli/pipeline.h"
 #include "model/annotations.h"
@@ -13,14 +15,24 @@
 namespace kse {
 
 /// Reads `files.annotations_path` when it exists (a missing file means no annotations), adds its
-/// text to `sources`, binds it to `chart` and runs the checks; `profile` may be null. Returns the
-/// bound chart (`chart` itself, unbound, when the file is not valid YAML).
-Statechart RunAnnotationStage(const ModelFiles& files, const Statechart& chart, const Profile* profile,
+/// text to `sources`, binds it to `chart` and runs the checks. Expressions are typed against the
+/// framework profile named by `framework` (when non-empty) or else by the file's `framework:`
+/// (no profile when neither names one). Returns the bound chart (`chart` itself, unbound, when the
+/// file is not valid YAML).
+Statechart RunAnnotationStage(const ModelFiles& files, const Statechart& chart, const std::string& framework,
                               SourceFiles& sources, DiagnosticSink& sink);
 
 /// Reads and loads the annotations file only (for `kse scaffold --update`); nullopt when it is
 /// missing (no diagnostic) or not valid YAML (reported).
 std::optional<Annotations> ReadAnnotations(const std::string& path, const std::string& display, SourceFiles& sources,
                                            DiagnosticSink& sink, std::string* text = nullptr);
+
+/// Where `kse check` looks for frameworks/NAME/profile.yaml: the installed share/kse/frameworks
+/// beside the kse executable, then the frameworks/ folder of the source tree kse was built from.
+std::vector<std::string> CheckProfileDirs();
+
+/// Reads the profile of framework `name` (reporting at `where` when there is none).
+std::optional<Profile> LoadFrameworkProfile(const std::string& name, const SourceRange& where, SourceFiles& sources,
+                                            DiagnosticSink& sink);
 
 }  // namespace kse

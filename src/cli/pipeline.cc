@@ -77,7 +77,8 @@ std::optional<ModelFiles> ResolveModel(const std::string& model, DiagnosticSink&
   return files;
 }
 
-PipelineResult RunPipeline(const std::string& model, SourceFiles& sources, DiagnosticSink& sink) {
+PipelineResult RunPipeline(const std::string& model, SourceFiles& sources, DiagnosticSink& sink,
+                           const std::string& framework) {
   PipelineResult result;
   result.files = ResolveModel(model, sink);
   if (!result.files) return result;
@@ -91,7 +92,7 @@ PipelineResult RunPipeline(const std::string& model, SourceFiles& sources, Diagn
   result.chart = RunGaiaPass(result.ast, sink);
   if (!result.chart) return result;
   VerifyStatechart(*result.chart, sink);
-  result.chart = RunAnnotationStage(files, *result.chart, nullptr, sources, sink);
+  result.chart = RunAnnotationStage(files, *result.chart, framework, sources, sink);
   return result;
 }
 

@@ -47,7 +47,9 @@ struct PipelineResult {
 
 /// Reads MODEL into `sources`, parses it, and runs the passes (Gaia, then the verifier). The Gaia
 /// pass only runs when parsing reported no error.
-PipelineResult RunPipeline(const std::string& model, SourceFiles& sources, DiagnosticSink& sink);
+/// Expressions are typed against the profile `framework` names, else the one `framework:` names.
+PipelineResult RunPipeline(const std::string& model, SourceFiles& sources, DiagnosticSink& sink,
+                           const std::string& framework = "");
 
 /// "1 error, 2 warnings".
 std::string DiagnosticSummary(const DiagnosticSink& sink);

@@ -26,7 +26,6 @@ std::string JoinPath(const std::vector<std::string>& path) {
 struct Value {
   std::string type = kUnknown;
   bool writable = false;
-  bool framework = false;  // comes from the profile
 };
 
 class TypeChecker {
@@ -40,6 +39,9 @@ class TypeChecker {
       }
     }
     for (const EventDecl& e : chart.events) events_.push_back(e.name);
+    if (profile != nullptr) {
+      for (const ProfileEvent& e : profile->events) events_.push_back(e.name);
+    }
   }
 
   void Run() {
@@ -215,16 +217,22 @@ class TypeChecker {
     bool found = false;
     for (const Variable& var : chart_.variables) {
       if (var.name == head) {
-        v = Value{var.type, true, false};
+        v = Value{var.type, true};
         found = true;
       }
     }
     if (!found && profile_ != nullptr) {
       for (const ProfileInstance& inst : profile_->instances) {
         if (inst.name == head) {
-          v = Value{inst.type, inst.writable, true};
+          v = Value{inst.type, inst.writable};
           found = true;
         }
+      }
+    }
+    if (!found && profile_ != nullptr) {
+      if (const ProfileConstant* c = profile_->FindConstant(head)) {
+        v = Value{c->type, false};
+        found = true;
       }
     }
     if (!found) {
@@ -232,6 +240,7 @@ class TypeChecker {
       for (const Variable& var : chart_.variables) names.push_back(var.name);
       if (profile_ != nullptr) {
         for (const ProfileInstance& inst : profile_->instances) names.push_back(inst.name);
+        for (const ProfileConstant& c : profile_->constants) names.push_back(c.name);
       }
       sink_.Error(e.range, "unknown variable '" + head + "'" + DidYouMean(head, names));
       return Value{};

@@ -52,7 +52,7 @@ std::string CheckOutput(const std::string& name) {
   std::optional<Statechart> chart = RunGaiaPass(ParseLiveness(live, files.live_display, sink), sink);
   EXPECT_FALSE(sink.has_errors()) << "the bundled model " << model << " must be valid";
   if (!chart) return "";
-  RunAnnotationStage(files, *chart, nullptr, sources, sink);
+  RunAnnotationStage(files, *chart, "", sources, sink);
   return RenderDiagnostics(sink, sources) + DiagnosticSummary(sink) + "\n";
 }
 

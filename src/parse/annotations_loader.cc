@@ -229,15 +229,15 @@ class Loader {
     if (init && !init.IsNull()) {
       std::optional<std::string> value = Scalar(init, "'init'");
       if (!value) return;
-      v.init = Init(v, *value, At(init.Mark(), static_cast<int>(value->size())), init.Tag() == "!");
+      v.init = Init(v, *value, At(init.Mark(), static_cast<int>(value->size())));
       if (!v.init) return;
     }
     out_.variables.push_back(std::move(v));
   }
 
-  /// The C++ literal for an initial value, or nullopt after an error.
-  std::optional<std::string> Init(const kse::Variable& v, const std::string& value, const SourceRange& where,
-                                  bool quoted) {
+  /// The C++ literal for an initial value, or nullopt after an error. Quoted numbers (`"0"`) are
+  /// accepted: YAML users often quote every scalar.
+  std::optional<std::string> Init(const kse::Variable& v, const std::string& value, const SourceRange& where) {
     const std::string bad = "initial value '" + value + "' of " + v.type + " variable '" + v.name + "'";
     if (v.type == "bool") {
       if (value == "true" || value == "false") return value;
@@ -246,7 +246,7 @@ class Loader {
       char* end = nullptr;
       errno = 0;
       const long long n = std::strtoll(value.c_str(), &end, 10);
-      if (value.empty() || *end != '\0' || quoted) {
+      if (value.empty() || *end != '\0') {
         sink_.Error(where, bad + " is not an integer");
       } else if (errno == ERANGE || n < -2147483648LL || n > 2147483647LL) {
         sink_.Error(where, bad + " is out of range");
@@ -257,7 +257,7 @@ class Loader {
       char* end = nullptr;
       errno = 0;
       const double d = std::strtod(value.c_str(), &end);
-      if (value.empty() || *end != '\0' || quoted || value.find_first_of("xXnN") != std::string::npos) {
+      if (value.empty() || *end != '\0' || value.find_first_of("xXnN") != std::string::npos) {
         sink_.Error(where, bad + " is not a number");
       } else if (errno == ERANGE || !std::isfinite(d)) {
         sink_.Error(where, bad + " is out of range");

@@ -143,7 +143,7 @@ TEST(AnnotationsLoader, InitialValuesAreCheckedAgainstTheType) {
       "  c: {type: int, init: 99999999999}\n"
       "  d: {type: double, init: nan}\n"
       "  e: {type: Percept, init: x}\n"
-      "  f: {type: double, init: -0.25}\n"
+      "  f: {type: double, init: \"-0.25\"}\n"
       "  g: {init: 1}\n");
   EXPECT_EQ(l.diagnostics,
             "m.kse.yaml:2:25: error: initial value 'yes' of bool variable 'a' must be true or false\n"

@@ -15,6 +15,7 @@ add_executable(kse_runtime_tests
   observer_test.cc
   priority_test.cc
   sizeof_test.cc
+  test_hook_test.cc
   thesis_models_test.cc
   threaded_runner_test.cc
   timers_test.cc)

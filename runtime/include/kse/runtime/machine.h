@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <initializer_list>
 #include <vector>
 
 #include "kse/runtime/chart.h"
@@ -47,6 +48,12 @@ class Machine final : public Engine {
     return t >= 0 && t < chart_->transition_count ? chart_->transitions[t].origin : "?";
   }
   std::size_t HeapBytes() const override;
+
+  /// Test hook: makes `leaves` and their ancestors the active configuration of a running machine,
+  /// without running activities or notifying the observer; an OR without a listed descendant rests
+  /// at its START, as does every unlisted AND region. Then Post() an event and Step() once. False
+  /// (and the machine stopped) if two leaves are siblings in one OR or a leaf is out of range.
+  bool SetConfigurationForTest(std::initializer_list<StateId> leaves);
 
   Bb& blackboard() { return *bb_; }
   const Bb& blackboard() const { return *bb_; }
@@ -79,6 +86,7 @@ class Machine final : public Engine {
   void ExitState(StateId state);
   void ExitChildrenReverse(StateId first);
   StateId Lca(StateId a, StateId b) const;
+  void CompleteSilently(StateId state);
   int CollectActiveLeaves(StateId* out, int capacity) const override;
   int CollectFrom(StateId state, StateId* out, int n, int capacity) const;
   int StateCount() const override { return chart_->state_count; }
@@ -485,6 +493,56 @@ void Machine<Bb>::ExitChildrenReverse(StateId first) {
   if (first == kNoState) return;
   ExitChildrenReverse(S(first).next_sibling);
   if (active_[Index(first)] != 0) ExitState(first);
+}
+
+template <class Bb>
+bool Machine<Bb>::SetConfigurationForTest(std::initializer_list<StateId> leaves) {
+  if (!valid_ || in_step_) return false;
+  std::fill(active_.begin(), active_.end(), std::uint8_t{0});
+  std::fill(active_child_.begin(), active_child_.end(), kNoState);
+  running_ = false;
+  finished_ = false;
+  for (const StateId leaf : leaves) {
+    if (!InRange(leaf)) return false;
+    for (StateId x = leaf; x != kNoState; x = S(x).parent) {
+      active_[Index(x)] = 1;
+      const StateId p = S(x).parent;
+      if (p == kNoState || S(p).kind != Kind::kOr) continue;
+      StateId& child = active_child_[Index(p)];
+      if (child != kNoState && child != x) {
+        std::fill(active_.begin(), active_.end(), std::uint8_t{0});
+        std::fill(active_child_.begin(), active_child_.end(), kNoState);
+        return false;
+      }
+      child = x;
+    }
+  }
+  active_[0] = 1;
+  CompleteSilently(0);
+  const StateId top = active_child_[0];
+  finished_ = top != kNoState && S(top).kind == Kind::kEnd;
+  running_ = !finished_;
+  return true;
+}
+
+template <class Bb>
+void Machine<Bb>::CompleteSilently(StateId state) {
+  const State<Bb>& s = S(state);
+  if (s.kind == Kind::kOr) {
+    StateId c = active_child_[Index(state)];
+    if (c == kNoState) {
+      for (c = s.first_child; S(c).kind != Kind::kStart; c = S(c).next_sibling) {
+      }
+      active_child_[Index(state)] = c;
+      active_[Index(c)] = 1;
+    }
+    CompleteSilently(c);
+  } else if (s.kind == Kind::kAnd) {
+    for (StateId r = s.first_child; r != kNoState; r = S(r).next_sibling) {
+      active_[Index(r)] = 1;
+      CompleteSilently(r);
+    }
+  }
 }
 
 template <class Bb>

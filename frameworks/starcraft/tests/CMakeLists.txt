@@ -17,14 +17,20 @@ add_executable(starcraft_macro_host bot_modules.cc)
 target_compile_definitions(starcraft_macro_host PRIVATE KSE_REFERENCE_BOT=MacroBot)
 target_link_libraries(starcraft_macro_host PRIVATE kse_bwapi_host_main kse_starcraft_economy $<BUILD_INTERFACE:kse_warnings>)
 
+# The outcome limits every bot is held to (bots_test.cc has the same numbers; see the README).
+set(KSE_STARCRAFT_OUTCOME_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/check_outcome.cmake)
 add_test(NAME starcraft_runner_loads_thesis_module_and_workers_mine
-  COMMAND bwapi_standin_run --module $<TARGET_FILE:starcraft_thesis_bot> --frames 2400 --interval 480)
-set_tests_properties(starcraft_runner_loads_thesis_module_and_workers_mine PROPERTIES
-  PASS_REGULAR_EXPRESSION "end: frame 2400, [1-9][0-9][0-9]+ minerals gathered, 4 workers \\(0 idle\\)")
-add_test(NAME starcraft_host_with_linked_macro_bot_grows_to_forty_workers
-  COMMAND starcraft_macro_host --frames 14400 --interval 2400)
-set_tests_properties(starcraft_host_with_linked_macro_bot_grows_to_forty_workers PROPERTIES
-  PASS_REGULAR_EXPRESSION "end: frame 14400, [0-9]+ minerals gathered, (4[0-9]|[5-9][0-9]) workers \\(0 idle\\)")
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bwapi_standin_run>
+    "-DARGS=--module|$<TARGET_FILE:starcraft_thesis_bot>|--frames|2400|--quiet"
+    -DMIN_WORKERS=4 -DMAX_IDLE=24 -DMIN_GATHERED=600 -P ${KSE_STARCRAFT_OUTCOME_CHECK})
+add_test(NAME starcraft_host_with_linked_macro_bot_reaches_forty_workers
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:starcraft_macro_host> "-DARGS=--frames|14400|--quiet"
+    -DMIN_WORKERS=40 -DMAX_IDLE=24 -DMAX_BLOCK=240 -P ${KSE_STARCRAFT_OUTCOME_CHECK})
+add_test(NAME starcraft_outcome_check_fails_a_bot_below_the_limits
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bwapi_standin_run>
+    "-DARGS=--module|$<TARGET_FILE:starcraft_thesis_bot>|--frames|2400|--quiet"
+    -DMIN_WORKERS=40 -P ${KSE_STARCRAFT_OUTCOME_CHECK})
+set_tests_properties(starcraft_outcome_check_fails_a_bot_below_the_limits PROPERTIES WILL_FAIL TRUE)
 add_test(NAME starcraft_runner_rejects_unknown_option COMMAND bwapi_standin_run --bogus)
 set_tests_properties(starcraft_runner_rejects_unknown_option PROPERTIES WILL_FAIL TRUE)
 add_test(NAME starcraft_runner_reports_missing_module COMMAND bwapi_standin_run --module /nonexistent/libbot.so)

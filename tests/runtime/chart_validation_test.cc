@@ -35,6 +35,8 @@ std::vector<ErrorId> Construct(const Chart<TB>& chart, bool* valid = nullptr) {
   if (!m.IsValid()) {
     EXPECT_EQ(m.Step().status, StepStatus::kNotRunning);
     EXPECT_TRUE(m.ActiveConfiguration().empty());
+    EXPECT_FALSE(m.IsActive(0));
+    EXPECT_FALSE(m.SetConfigurationForTest({0}));
   }
   return log.ids;
 }

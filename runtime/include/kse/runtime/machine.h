@@ -42,7 +42,7 @@ class Machine final : public Engine {
   void Start() override;
   void Stop() override;
   StepResult Step() override;
-  bool IsActive(StateId state) const override { return InRange(state) && active_[Index(state)] != 0; }
+  bool IsActive(StateId state) const override { return valid_ && InRange(state) && active_[Index(state)] != 0; }
   const char* StatePath(StateId state) const override { return InRange(state) ? S(state).path : "?"; }
   const char* TransitionOrigin(TransitionId t) const override {
     return t >= 0 && t < chart_->transition_count ? chart_->transitions[t].origin : "?";

@@ -45,12 +45,5 @@ transitions:
   "(Play|NoPlay) -> (Play|NoPlay)": "[!gameOver]"
   "(Play|NoPlay) -> end": ""
 
-# Basic activities: empty = a user skeleton, a profile activity name, or
-# `{call: "ns::Function", header: "file.h"}`.
-activities:
-  Init:
-  NoPlay:
-  StandUp:
-  ScanBall:
-  Turn:
-  Walk:
+# Basic activities are not bound here, so each framework decides: the simspark profile provides
+# Init, NoPlay, StandUp, ScanBall, Turn and Walk as skills; console gets user skeletons.

@@ -287,7 +287,7 @@ void MotionEngine::Step(const MotionRequest& request, const WorldModel& world,
         }
         break;
       case MotionRequest::kTurnToBall:
-        if (ball.ballFound && std::fabs(Wrap180(ball.horizontalAngle)) > 10) {
+        if (ball.ballFound && std::fabs(Wrap180(ball.horizontalAngle)) > 4) {
           turn = ball.horizontalAngle > 0 ? 1 : -1;
         } else if (!ball.ballFound) {
           turn = 1;

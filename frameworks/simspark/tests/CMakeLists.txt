@@ -30,3 +30,12 @@ add_test(NAME simspark.TeamLauncherRunsThreeAgentsAgainstTheStandinProgram
     $<TARGET_FILE:kse_simspark_standin> $<TARGET_FILE:kse_simspark_agent>)
 set_tests_properties(simspark.TeamLauncherRunsThreeAgentsAgainstTheStandinProgram
   PROPERTIES TIMEOUT 60)
+
+# The generated LogicalAgent (models/LogicalAgent with the simspark profile), built by CMake from
+# `kse build`'s output, plays against the stand-in program.
+add_test(NAME simspark.GeneratedLogicalAgentBuildsAndReachesTheBallAgainstTheStandin
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/logical_agent_build.sh
+    $<TARGET_FILE:kse> $<TARGET_FILE:kse_simspark_standin> ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/logical_agent "${KSE_SANITIZE}")
+set_tests_properties(simspark.GeneratedLogicalAgentBuildsAndReachesTheBallAgainstTheStandin
+  PROPERTIES TIMEOUT 300)

@@ -46,6 +46,8 @@ std::optional<Profile> LoadFrameworkProfile(const std::string& name, const Sourc
                                             DiagnosticSink& sink) {
   const ProfileSearchPath path{CheckProfileDirs()};
   const std::string file = FindProfileFile(name, path);
+  // The console profile is compiled into `kse build` and declares no names: type without it.
+  if (file.empty() && name == "console") return Profile{};
   if (file.empty()) {
     std::vector<std::string> known;
     for (const auto& [framework, profile_file] : ListProfileFiles(path)) known.push_back(framework);

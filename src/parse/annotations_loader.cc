@@ -104,7 +104,7 @@ class Loader {
     start = text_.rfind('\n', start == 0 ? 0 : start - 1);
     start = start == std::string::npos ? 0 : start + 1;
     const std::string line = text_.substr(start, text_.find('\n', start) - start);
-    if (line.find(": [") == std::string::npos) return "";
+    if (line.find(": [") == std::string::npos || line.find("->") == std::string::npos) return "";
     return "; quote transition expressions: YAML reads an unquoted '[' as the start of a list";
   }
 

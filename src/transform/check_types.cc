@@ -45,7 +45,14 @@ class TypeChecker {
   }
 
   void Run() {
-    for (const Variable& v : chart_.variables) CheckTypeName(v.type, "variable '" + v.name + "'", v.origin);
+    for (const Variable& v : chart_.variables) {
+      CheckTypeName(v.type, "variable '" + v.name + "'", v.origin);
+      // The blackboard holds both: one name cannot be a model variable and a framework value.
+      if (profile_ != nullptr && (profile_->FindInstance(v.name) != nullptr || profile_->FindConstant(v.name) != nullptr)) {
+        sink_.Error(v.origin, "variable '" + v.name + "' has the name of a value of profile '" + profile_->name +
+                                  "'; rename it or use the profile's");
+      }
+    }
     for (const EventDecl& e : chart_.events) {
       for (const auto& field : e.fields) {
         CheckTypeName(field.second, "field '" + field.first + "' of event '" + e.name + "'", e.origin);

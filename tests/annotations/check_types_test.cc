@@ -161,6 +161,29 @@ TEST(CheckTypes, VariableTypesMustExist) {
             "string or a type of profile 'wumpus')\n");
 }
 
+TEST(CheckTypes, VariableMustNotShadowAProfileValue) {
+  Statechart chart = BuildChart(Chart(""));
+  chart.variables = {Var("percept", "bool"), Var("mine", "bool")};
+  const Profile p = WumpusLike();
+  DiagnosticSink sink;
+  CheckTypes(chart, &p, sink);
+  EXPECT_EQ(RenderDiagnostics(sink, SourceFiles()),
+            "error: variable 'percept' has the name of a value of profile 'wumpus'; rename it or use the profile's\n");
+}
+
+TEST(CheckTypes, ProfileConstantsAndEventsAreKnown) {
+  Profile p = WumpusLike();
+  ProfileConstant grab;
+  grab.name = "GRAB";
+  grab.type = "int";
+  p.constants.push_back(grab);
+  ProfileEvent frame;
+  frame.name = "frame";
+  p.events.push_back(frame);
+  EXPECT_EQ(Check(Chart("frame[action != GRAB]/action = GRAB"), &p), "");
+  EXPECT_EQ(Check(Chart("/GRAB = 1"), &p), "m.kse.yaml:6:2: error: cannot assign to read-only framework value 'GRAB'\n");
+}
+
 TEST(CheckTypes, ProfileActivityBindingsMustExist) {
   Statechart chart = BuildChart(Chart(""));
   chart.activities.push_back(ActivityBinding{"a", ActivityBinding::Kind::kProfile, "Grb", "", {}});

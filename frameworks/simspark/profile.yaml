@@ -58,6 +58,16 @@ types:
       heading: double
       age: double
     doc: own position (metres, own goal at negative x) and heading (degrees) from the seen landmarks
+  TeamState:
+    cpp: kse::simspark::TeamState
+    members:
+      lastMessage: string
+      lastDirection: double
+      timeSinceHeard: double
+      timeSinceMateClaimed: double
+      mateClaimed: bool
+      heardCount: int
+    doc: what the team mates said lately; "mine" claims the ball for two seconds
   MotionRequest:
     cpp: kse::simspark::MotionRequest
     members:
@@ -81,6 +91,9 @@ instances:
   selfPose:
     type: SelfPose
     doc: own position on the field, written by the glue before every step
+  teamState:
+    type: TeamState
+    doc: the team mates' messages, written by the glue before every step
   theMotionRequest:
     type: MotionRequest
     access: write
@@ -91,6 +104,10 @@ functions:
     params: [string]
     cpp: "bb.theMotionRequest.say = $0"
     doc: "say a message to the other players (at most 20 printable characters, no spaces or parentheses)"
+
+events:
+  mine: {doc: "a team mate said \"mine\": it goes for the ball (posted for every team mate message, by its text)"}
+  help: {doc: "a team mate said \"help\""}
 
 activities:
   # Skills by what they do.
@@ -118,6 +135,15 @@ activities:
   GetUp:
     cpp: "bb.theMotionRequest = kse::simspark::MotionRequest::GetUp();"
     doc: get up from the front or the back, whichever the posture says
+  ClaimBall:
+    cpp: "bb.theMotionRequest = kse::simspark::MotionRequest::WalkToBall().Saying(\"mine\", 1.0);"
+    doc: walk to the ball, telling the team "mine" every second
+  SupportBall:
+    cpp: "bb.theMotionRequest = kse::simspark::MotionRequest::SupportBall(2.0);"
+    doc: keep 2 m behind the ball, on the own goal's side, facing it
+  GuardGoal:
+    cpp: "bb.theMotionRequest = kse::simspark::MotionRequest::GuardGoal();"
+    doc: stand 1 m before the own goal, between its centre and the ball
   # The thesis's LogicalAgent states, bound by name.
   Init:
     cpp: "bb.theMotionRequest = kse::simspark::MotionRequest::Stand();"
@@ -190,6 +216,11 @@ glue:
         }
         void Step(kse::simspark::AgentContext& context) override {
           Sense(context);
+          // Team mates' messages become events of the same name (the model ignores unknown ones).
+          if (context.world.team().heardCount != heard_) {
+            heard_ = context.world.team().heardCount;
+            behavior_.PostEvent(context.world.team().lastMessage);
+          }
           behavior_.Step();
           context.motion = behavior_.blackboard().theMotionRequest;
         }
@@ -203,6 +234,7 @@ glue:
           bb.gameState = context.world.game();
           bb.theInertialSensor = context.world.posture();
           bb.selfPose = context.world.self();
+          bb.teamState = context.world.team();
           Feed_ballFound(bb, bb.theBallPercept.ballFound, 0);
           // The thesis measured the bearing in radians (`horizontalAngle<0.1`).
           Feed_horizontalAngle(bb, bb.theBallPercept.horizontalAngle * 3.14159265358979323846 / 180.0, 0);
@@ -214,6 +246,7 @@ glue:
 
         ServerClock clock_;
         $behavior$ behavior_;
+        int heard_ = 0;
       };
 
       }  // namespace

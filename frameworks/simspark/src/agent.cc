@@ -140,6 +140,7 @@ int RunAgent(const AgentOptions& options, AgentBehavior& behavior, AgentStats* s
   PerceptionParser parser;
   Perception percept;
   WorldModel world;
+  world.set_team_name(options.team);
   MotionEngine engine;
   MotionRequest motion = MotionRequest::Stand();
   AgentContext context{percept, world, motion, 0};

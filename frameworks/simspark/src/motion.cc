@@ -296,6 +296,39 @@ void MotionEngine::Step(const MotionRequest& request, const WorldModel& world,
       case MotionRequest::kSearchBall:
         turn = ball.ballFound ? 0 : 1;
         break;
+      case MotionRequest::kWalkToField:
+      case MotionRequest::kSupportBall:
+      case MotionRequest::kGuardGoal: {
+        double tx = request.targetX, ty = request.targetY;
+        if (request.motion != MotionRequest::kWalkToField) {
+          if (!ball.ballFound || !ball.selfLocalized) {
+            turn = ball.ballFound ? 0 : 1;  // look for the ball first
+            break;
+          }
+          double goal_x = -world.field().length / 2;
+          if (request.motion == MotionRequest::kSupportBall) {
+            // On the line from the ball to the own goal's centre, `forward` metres from the ball.
+            double dx = goal_x - ball.fieldX, dy = -ball.fieldY, d = std::hypot(dx, dy);
+            double behind = std::max(0.5, request.forward);
+            tx = d > behind ? ball.fieldX + dx / d * behind : goal_x + 0.5;
+            ty = d > behind ? ball.fieldY + dy / d * behind : 0;
+          } else {
+            tx = goal_x + 1.0;
+            ty = Clamp(ball.fieldY * 0.3, -world.field().goal_width / 2, world.field().goal_width / 2);
+          }
+        }
+        if (!self.valid) {
+          turn = 1;
+          break;
+        }
+        double th = self.heading * kDeg, dx = tx - self.x, dy = ty - self.y;
+        double c = std::cos(th), s = std::sin(th);
+        WalkTowards(c * dx + s * dy, -s * dx + c * dy, 0.3, &forward, &turn);
+        if (target_reached_ && ball.ballFound && std::fabs(ball.horizontalAngle) > 20) {
+          turn = ball.horizontalAngle > 0 ? 1 : -1;  // there: face the ball
+        }
+        break;
+      }
       default:
         break;
     }
@@ -308,8 +341,10 @@ void MotionEngine::Step(const MotionRequest& request, const WorldModel& world,
   bool near = ball.ballFound && ball.distance < 1.2 && activity_ != Activity::kGetUp;
   target[static_cast<std::size_t>(J(Joint::kHeadPitch))] = near ? FieldGeometry::kHeadDown * 35 : 0;
   AppendJointCommands(controller_.Speeds(current, target, dt), commands);
-  if (!request.say.empty() && fresh) {
+  bool repeat = request.sayPeriod > 0 && world.now() - said_at_ >= request.sayPeriod;
+  if (!request.say.empty() && (fresh || repeat)) {
     commands->append("(say ").append(request.say).append(")");
+    said_at_ = world.now();
   }
 }
 

@@ -168,6 +168,20 @@ void WorldModel::UpdateBall(const Perception& p) {
   }
 }
 
+void WorldModel::UpdateTeam(const Perception& p) {
+  for (const HearPercept& h : p.hear) {
+    if (h.self || (!h.team.empty() && !team_name_.empty() && h.team != team_name_)) continue;
+    team_.lastMessage = h.message;
+    team_.lastDirection = h.direction;
+    ++team_.heardCount;
+    heard_at_ = now_;
+    if (h.message == "mine") claimed_at_ = now_;
+  }
+  if (heard_at_ >= 0) team_.timeSinceHeard = now_ - heard_at_;
+  if (claimed_at_ >= 0) team_.timeSinceMateClaimed = now_ - claimed_at_;
+  team_.mateClaimed = claimed_at_ >= 0 && team_.timeSinceMateClaimed <= 2.0;
+}
+
 void WorldModel::Update(const Perception& p) {
   ++cycles_;
   if (p.has_time) now_ = p.now;
@@ -179,6 +193,7 @@ void WorldModel::Update(const Perception& p) {
   }
   UpdatePosture(p);
   UpdateBall(p);
+  UpdateTeam(p);
 }
 
 }  // namespace kse::simspark

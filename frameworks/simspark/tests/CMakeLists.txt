@@ -31,11 +31,11 @@ add_test(NAME simspark.TeamLauncherRunsThreeAgentsAgainstTheStandinProgram
 set_tests_properties(simspark.TeamLauncherRunsThreeAgentsAgainstTheStandinProgram
   PROPERTIES TIMEOUT 60)
 
-# The generated LogicalAgent (models/LogicalAgent with the simspark profile), built by CMake from
-# `kse build`'s output, plays against the stand-in program.
-add_test(NAME simspark.GeneratedLogicalAgentBuildsAndReachesTheBallAgainstTheStandin
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/logical_agent_build.sh
+# The generated behaviors (models/LogicalAgent, player_1, player_2 with the simspark profile), built
+# by CMake from `kse build`'s output, play against the stand-in program: alone, and as a team.
+add_test(NAME simspark.GeneratedAgentsBuildAndPlayAloneAndAsATeamAgainstTheStandin
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generated_agents.sh
     $<TARGET_FILE:kse> $<TARGET_FILE:kse_simspark_standin> ${PROJECT_SOURCE_DIR}
-    ${CMAKE_CURRENT_BINARY_DIR}/logical_agent "${KSE_SANITIZE}")
-set_tests_properties(simspark.GeneratedLogicalAgentBuildsAndReachesTheBallAgainstTheStandin
-  PROPERTIES TIMEOUT 300)
+    ${CMAKE_CURRENT_BINARY_DIR}/generated_agents "${KSE_SANITIZE}")
+set_tests_properties(simspark.GeneratedAgentsBuildAndPlayAloneAndAsATeamAgainstTheStandin
+  PROPERTIES TIMEOUT 400)

@@ -49,6 +49,16 @@ struct SelfPose {
   double age = 1e9;     // seconds since the last fix from landmarks
 };
 
+/// teamState: what the team mates said lately (through say/hear).
+struct TeamState {
+  std::string lastMessage;        // the last text heard from a team mate
+  double lastDirection = 0;       // degrees, where it came from
+  double timeSinceHeard = 1e9;    // seconds since any team mate spoke
+  double timeSinceMateClaimed = 1e9;  // seconds since a team mate said "mine"
+  bool mateClaimed = false;       // a team mate said "mine" within the last two seconds
+  int heardCount = 0;             // messages heard from team mates so far
+};
+
 /// theMotionRequest: the output. The motion engine executes the last request every cycle.
 struct MotionRequest {
   enum Motion : int {
@@ -59,6 +69,9 @@ struct MotionRequest {
     kWalkToBall,  // follows the ball percept every cycle
     kTurnToBall,  // turns in place until the ball is ahead
     kSearchBall,  // turns in place (left) until the ball is seen
+    kWalkToField, // walks to (targetX, targetY) on the field (needs selfPose)
+    kSupportBall, // keeps `forward` metres behind the ball, on the own goal's side
+    kGuardGoal,   // stands before the own goal, between its centre and the ball
     kGetUp,       // from the front or the back, whichever the posture says
     kBeam,        // place the robot (only before kick-off)
   };
@@ -66,7 +79,8 @@ struct MotionRequest {
   double forward = 0, turn = 0;
   double targetX = 0, targetY = 0;
   double beamX = 0, beamY = 0, beamDeg = 0;
-  std::string say;  // sent once through the say effector when not empty
+  std::string say;  // sent through the say effector when the request is made (when not empty)
+  double sayPeriod = 0;  // > 0: said again every sayPeriod seconds while the request stands
   int serial = 0;   // bumped by the helpers below, so a repeated request restarts WalkTo
 
   static MotionRequest Stand() { return Make(kStand); }
@@ -90,6 +104,25 @@ struct MotionRequest {
   static MotionRequest WalkToBall() { return Make(kWalkToBall); }
   static MotionRequest TurnToBall() { return Make(kTurnToBall); }
   static MotionRequest SearchBall() { return Make(kSearchBall); }
+  static MotionRequest WalkToField(double x, double y) {
+    MotionRequest r = Make(kWalkToField);
+    r.targetX = x;
+    r.targetY = y;
+    return r;
+  }
+  static MotionRequest SupportBall(double behind) {
+    MotionRequest r = Make(kSupportBall);
+    r.forward = behind;
+    return r;
+  }
+  static MotionRequest GuardGoal() { return Make(kGuardGoal); }
+  /// This request, announcing `text` to the team every `period` seconds.
+  MotionRequest Saying(const std::string& text, double period) const {
+    MotionRequest r = *this;
+    r.say = text;
+    r.sayPeriod = period;
+    return r;
+  }
   static MotionRequest GetUp() { return Make(kGetUp); }
   static MotionRequest Beam(double x, double y, double deg) {
     MotionRequest r = Make(kBeam);

@@ -124,6 +124,7 @@ class MotionEngine {
   double odo_x_ = 0, odo_y_ = 0, odo_theta_ = 0;
   double target_x_ = 0, target_y_ = 0;
   bool target_in_field_ = false;
+  double said_at_ = -1e9;
 };
 
 /// Appends "(he1 v)(he2 v)..." for the speeds (rad/s).

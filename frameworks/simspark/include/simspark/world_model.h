@@ -1,6 +1,9 @@
 // The world model: self-localisation from seen landmarks, the ball, the game state and posture.
 #pragma once
 
+#include <string>
+#include <utility>
+
 #include "simspark/blackboard_types.h"
 #include "simspark/perception.h"
 
@@ -30,6 +33,9 @@ class WorldModel {
   const BallPercept& ball() const { return ball_; }
   const SelfPose& self() const { return self_; }
   const InertialSensor& posture() const { return posture_; }
+  const TeamState& team() const { return team_; }
+  /// Our team's name, to tell team mates' messages from the opponents'.
+  void set_team_name(std::string name) { team_name_ = std::move(name); }
   PlayMode play_mode() const { return play_mode_; }
   Side side() const { return side_; }
   const FieldGeometry& field() const { return field_; }
@@ -43,6 +49,7 @@ class WorldModel {
   void UpdateGame(const GameStatePercept& gs);
   void UpdatePosture(const Perception& p);
   void UpdateBall(const Perception& p);
+  void UpdateTeam(const Perception& p);
   double Ground(const Polar& pol, double object_height, double head_pitch_deg) const;
 
   FieldGeometry field_;
@@ -56,6 +63,9 @@ class WorldModel {
   SelfPose self_;
   double self_fixed_at_ = -1;
   InertialSensor posture_;
+  TeamState team_;
+  std::string team_name_;
+  double heard_at_ = -1, claimed_at_ = -1;
   bool posture_primed_ = false;
   std::array<double, kJointCount> joints_{};
 };

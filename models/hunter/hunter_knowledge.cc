@@ -435,6 +435,17 @@ Action HunterKnowledge::NextStepOnto(const Location& target) {
   return Do(plan.cost == 0 ? GOFORWARD : plan.first);
 }
 
+bool HunterKnowledge::GoldWithinReach() const {
+  if (!GoldLocated() || has_gold_) return false;
+  return PlanTo([this](const Location& q, Orientation) { return q == gold_; }).found || ShotOpens(true);
+}
+
+Action HunterKnowledge::NextGoldMove() {
+  const Plan plan = PlanTo([this](const Location& q, Orientation) { return q == gold_; });
+  if (plan.found) return Do(plan.first);
+  return ShootMove(true);
+}
+
 Action HunterKnowledge::Decide() {
   if (glitter_here_ && !has_gold_) return Grab();
   if (has_gold_) return NextMoveHome();

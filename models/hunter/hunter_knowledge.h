@@ -51,6 +51,9 @@ class HunterKnowledge {
   /// The arrow is left, the wumpus may be alive, and some shot from a reachable safe square
   /// would turn a pit-free square that only the wumpus makes unsafe into a safe one.
   bool ShotWorthIt() const;
+  /// The gold's square is known from an earlier try, the hunter does not hold it, and it can be
+  /// reached over safe squares or a shot would open the way (NextGoldMove() then has a move).
+  bool GoldWithinReach() const;
 
   Location Here() const { return here_; }
   Orientation Facing() const { return facing_; }
@@ -82,6 +85,8 @@ class HunterKnowledge {
   Action NextShootMove();
   /// The next step towards `target` over safe squares (CLIMB at home if it cannot be reached).
   Action NextMoveTowards(const Location& target);
+  /// The next step to the known gold over safe squares, or of the shot that opens the way.
+  Action NextGoldMove();
   /// The next step onto LeastRiskySquare(): over safe squares to it, then into it.
   Action NextRiskyMove();
   /// The next step onto `target`: over safe squares to a neighbour of it, then into it.

@@ -301,8 +301,8 @@ void MotionEngine::Step(const MotionRequest& request, const WorldModel& world,
       case MotionRequest::kGuardGoal: {
         double tx = request.targetX, ty = request.targetY;
         if (request.motion != MotionRequest::kWalkToField) {
-          if (!ball.ballFound || !ball.selfLocalized) {
-            turn = ball.ballFound ? 0 : 1;  // look for the ball first
+          if (!ball.everSeen || !self.valid) {
+            turn = 1;  // look for the ball (and landmarks) first; then use its last position
             break;
           }
           double goal_x = -world.field().length / 2;

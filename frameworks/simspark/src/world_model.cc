@@ -138,6 +138,7 @@ void WorldModel::UpdatePosture(const Perception& p) {
 void WorldModel::UpdateBall(const Perception& p) {
   const VisionPercept& v = p.vision;
   double head_yaw = p.joint_deg[static_cast<int>(Joint::kHeadYaw)];
+  bool seen = false;
   if (v.present) {
     SelfPose pose;
     if (Localize(v, head_yaw, &pose)) {
@@ -149,23 +150,30 @@ void WorldModel::UpdateBall(const Perception& p) {
       double a = v.ball.azimuth + head_yaw;
       ball_.relX = r * std::cos(a * kDeg);
       ball_.relY = r * std::sin(a * kDeg);
-      ball_.distance = r;
-      ball_.horizontalAngle = Wrap180(a);
       ball_.everSeen = true;
       ball_seen_at_ = now_;
+      seen = true;
     }
   }
   if (self_fixed_at_ >= 0) self_.age = now_ - self_fixed_at_;
   ball_.selfLocalized = self_.valid && self_.age < 5.0;
-  if (ball_.everSeen) {
-    ball_.timeSinceSeen = now_ - ball_seen_at_;
-    ball_.ballFound = ball_.timeSinceSeen <= kBallLostAfter;
-    if (self_.valid) {
-      double c = std::cos(self_.heading * kDeg), s = std::sin(self_.heading * kDeg);
-      ball_.fieldX = self_.x + c * ball_.relX - s * ball_.relY;
-      ball_.fieldY = self_.y + s * ball_.relX + c * ball_.relY;
-    }
+  if (!ball_.everSeen) return;
+  double c = std::cos(self_.heading * kDeg), s = std::sin(self_.heading * kDeg);
+  if (seen && self_.valid) {
+    // The ball's field position is fixed at the sighting ...
+    ball_.fieldX = self_.x + c * ball_.relX - s * ball_.relY;
+    ball_.fieldY = self_.y + s * ball_.relX + c * ball_.relY;
+    ball_field_known_ = true;
+  } else if (!seen && ball_field_known_ && self_.valid) {
+    // ... and between sightings the relative position follows the robot's own motion.
+    double dx = ball_.fieldX - self_.x, dy = ball_.fieldY - self_.y;
+    ball_.relX = c * dx + s * dy;
+    ball_.relY = -s * dx + c * dy;
   }
+  ball_.distance = std::hypot(ball_.relX, ball_.relY);
+  ball_.horizontalAngle = Wrap180(std::atan2(ball_.relY, ball_.relX) / kDeg);
+  ball_.timeSinceSeen = now_ - ball_seen_at_;
+  ball_.ballFound = ball_.timeSinceSeen <= kBallLostAfter;
 }
 
 void WorldModel::UpdateTeam(const Perception& p) {

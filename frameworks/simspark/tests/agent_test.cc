@@ -204,6 +204,24 @@ TEST(Agent, BallChaserFindsTurnsToAndReachesTheBall) {
   EXPECT_EQ(chaser.state(), BallChaser::State::kPossess);
 }
 
+TEST(Agent, SupportKeepsTwoMetresBehindTheBallAndGuardStaysBeforeTheGoal) {
+  MotionRequest support = MotionRequest::SupportBall(2.0).Saying("sup", 1.0);
+  MotionRequest guard = MotionRequest::GuardGoal();
+  Scripted supporter([&](AgentContext& c) { c.motion = support; });
+  Scripted goalie([&](AgentContext& c) { c.motion = guard; });
+  Match m = Play(Game(2500), {Beamed(-6, 3, 0, 1), Beamed(-9, -3, 0, 2)}, {&supporter, &goalie});
+  ASSERT_EQ(m.agents.size(), 2u);
+  // Supporter: on the ball-to-own-goal line, 2 m from the ball at the origin.
+  EXPECT_NEAR(m.agents[0].x, -2.0, 0.45);
+  EXPECT_NEAR(m.agents[0].y, 0.0, 0.45);
+  // Guard: 1 m before the own goal's centre.
+  EXPECT_NEAR(m.agents[1].x, -14.0, 0.5);
+  EXPECT_NEAR(m.agents[1].y, 0.0, 0.6);
+  // The supporter repeated its message about once a second (50 s of play would be 50).
+  EXPECT_GE(m.agents[0].said.size(), 40u);
+  EXPECT_LE(m.agents[0].said.size(), 52u);
+}
+
 TEST(Agent, BallChaserPausesWhenTheGameIsOver) {
   StandinConfig config = Game(400);
   config.half_time = 2;  // game over 2 s after kick-off

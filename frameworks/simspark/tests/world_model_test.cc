@@ -126,3 +126,32 @@ TEST(WorldModel, NeedsTwoLandmarksToLocalise) {
 
 }  // namespace
 }  // namespace kse::simspark
+
+namespace kse::simspark {
+namespace {
+
+TEST(WorldModel, TeamMatesClaimTheBallBySayingMine) {
+  WorldModel world;
+  world.set_team_name("KSE");
+  PerceptionParser parser;
+  Perception p;
+  std::string error;
+  auto feed = [&](const std::string& message) {
+    ASSERT_TRUE(parser.Parse(message, &p, &error)) << error;
+    world.Update(p);
+  };
+  feed("(time (now 10.00))(hear KSE 0.00 self mine)(hear Other 0.00 12.5 mine)");
+  EXPECT_FALSE(world.team().mateClaimed);  // our own message and the opponents' do not count
+  EXPECT_EQ(world.team().heardCount, 0);
+  feed("(time (now 10.02))(hear KSE 0.00 -30.00 mine)");
+  EXPECT_TRUE(world.team().mateClaimed);
+  EXPECT_EQ(world.team().lastMessage, "mine");
+  EXPECT_DOUBLE_EQ(world.team().lastDirection, -30.0);
+  EXPECT_EQ(world.team().heardCount, 1);
+  feed("(time (now 12.50))");
+  EXPECT_FALSE(world.team().mateClaimed);  // a claim holds for two seconds
+  EXPECT_NEAR(world.team().timeSinceMateClaimed, 2.48, 1e-9);
+}
+
+}  // namespace
+}  // namespace kse::simspark

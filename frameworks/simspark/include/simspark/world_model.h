@@ -58,6 +58,7 @@ class WorldModel {
   PlayMode play_mode_ = PlayMode::kUnknown;
   Side side_ = Side::kUnknown;
   double ball_seen_at_ = -1;
+  bool ball_field_known_ = false;
   GameInfo game_;
   BallPercept ball_;
   SelfPose self_;

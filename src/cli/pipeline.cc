@@ -51,8 +51,8 @@ std::optional<ModelFiles> ResolveModel(const std::string& model, DiagnosticSink&
     if (lives.size() > 1) {
       std::string list;
       for (const std::string& l : lives) list += (list.empty() ? "" : ", ") + l;
-      sink.Error(where, "expected one .live file in folder '" + folder + "', found " +
-                            std::to_string(lives.size()) + " (" + list + "); name the one to use");
+      sink.Error(where, "expected one .live file in folder '" + folder + "', found " + std::to_string(lives.size()) +
+                            " (" + list + "); name the one to use");
       return std::nullopt;
     }
     files.folder = folder;

@@ -27,11 +27,11 @@ namespace kse {
 
 /// Where one model's files are.
 struct ModelFiles {
-  std::string name;                 // the `.live` file's stem: "wumpie"
-  std::string folder;               // folder holding the `.live`, as given ("" = current folder)
-  std::string live_path;            // path to open
-  std::string live_display;         // how diagnostics name it (equal to live_path: as given)
-  std::string annotations_path;     // NAME.kse.yaml beside the `.live`; may not exist
+  std::string name;              // the `.live` file's stem: "wumpie"
+  std::string folder;            // folder holding the `.live`, as given ("" = current folder)
+  std::string live_path;         // path to open
+  std::string live_display;      // how diagnostics name it (equal to live_path: as given)
+  std::string annotations_path;  // NAME.kse.yaml beside the `.live`; may not exist
   std::string annotations_display;
 };
 

@@ -23,9 +23,9 @@ struct LiveExpr {
     kParallelCopies,  // `|t~|n`: operands[0] = the forever term `t~`, copies = n
   };
   Kind kind = Kind::kName;
-  std::string name;      // kName only
-  int copies = 0;        // kParallelCopies only
-  bool omega = false;    // kForever written as `ω`
+  std::string name;    // kName only
+  int copies = 0;      // kParallelCopies only
+  bool omega = false;  // kForever written as `ω`
   std::vector<LiveExpr> operands;
   SourceRange range;
 };
@@ -34,8 +34,8 @@ struct LiveExpr {
 struct Formula {
   std::string name;
   SourceRange name_range;
-  SourceRange range;         // the whole formula
-  bool has_rhs = false;      // false when the rhs was empty or had an error (rhs may then be partial)
+  SourceRange range;     // the whole formula
+  bool has_rhs = false;  // false when the rhs was empty or had an error (rhs may then be partial)
   LiveExpr rhs;
 };
 

@@ -25,9 +25,7 @@ class Verifier {
  private:
   bool Valid(StateId id) const { return id >= 0 && static_cast<size_t>(id) < chart_.states.size(); }
 
-  std::string Describe(StateId id) const {
-    return "'" + chart_.Path(id) + "' (" + chart_.state(id).label + ")";
-  }
+  std::string Describe(StateId id) const { return "'" + chart_.Path(id) + "' (" + chart_.state(id).label + ")"; }
 
   void Error(StateId id, const std::string& message) {
     ++errors_;
@@ -52,8 +50,8 @@ class Verifier {
       }
       for (StateId c : s.children) {
         if (!Valid(c) || chart_.state(c).parent != static_cast<StateId>(i)) {
-          Error(static_cast<StateId>(i), "state '" + s.name + "' lists child " + std::to_string(c) +
-                                            " whose parent is not this state");
+          Error(static_cast<StateId>(i),
+                "state '" + s.name + "' lists child " + std::to_string(c) + " whose parent is not this state");
         } else {
           ++seen[static_cast<size_t>(c)];
         }
@@ -62,7 +60,7 @@ class Verifier {
     for (size_t i = 1; i < chart_.states.size(); ++i) {
       if (chart_.states[i].parent != kNoState && seen[i] != 1) {
         Error(static_cast<StateId>(i), "state '" + chart_.states[i].name + "' appears " + std::to_string(seen[i]) +
-                                          " times in its parent's children, expected once");
+                                           " times in its parent's children, expected once");
       }
     }
     // A cycle in parent links would make paths loop forever.
@@ -91,7 +89,8 @@ class Verifier {
         if (starts != 1) {
           Error(id, "OR-state " + Describe(id) + " must have exactly one START, found " + std::to_string(starts));
         }
-        if (ends > 1) Error(id, "OR-state " + Describe(id) + " has " + std::to_string(ends) + " ENDs, at most one allowed");
+        if (ends > 1)
+          Error(id, "OR-state " + Describe(id) + " has " + std::to_string(ends) + " ENDs, at most one allowed");
         break;
       case StateKind::kAnd:
         if (s.children.empty()) Error(id, "AND-state " + Describe(id) + " has no regions");

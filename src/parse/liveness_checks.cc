@@ -37,8 +37,8 @@ void CheckLiveness(const LivenessAst& ast, DiagnosticSink& sink) {
     auto [it, inserted] = index.emplace(f.name, static_cast<int>(i));
     if (!inserted) {
       Diagnostic d{Severity::kError, f.name_range, "formula '" + f.name + "' is defined twice", {}};
-      d.notes.push_back(Diagnostic{Severity::kNote, ast.formulas[static_cast<size_t>(it->second)].name_range,
-                                   "first defined here", {}});
+      d.notes.push_back(Diagnostic{
+          Severity::kNote, ast.formulas[static_cast<size_t>(it->second)].name_range, "first defined here", {}});
       sink.Report(std::move(d));
     }
   }
@@ -72,8 +72,8 @@ void CheckLiveness(const LivenessAst& ast, DiagnosticSink& sink) {
           if (in_cycle) chain += ast.formulas[static_cast<size_t>(frame.first)].name + " -> ";
         }
         chain += ast.formulas[static_cast<size_t>(r.formula)].name;
-        sink.Error(r.range, "formula '" + ast.formulas[static_cast<size_t>(r.formula)].name +
-                                "' is recursive: " + chain);
+        sink.Error(r.range,
+                   "formula '" + ast.formulas[static_cast<size_t>(r.formula)].name + "' is recursive: " + chain);
       } else if (color[static_cast<size_t>(r.formula)] == kWhite) {
         color[static_cast<size_t>(r.formula)] = kGray;
         stack.emplace_back(r.formula, 0);
@@ -102,8 +102,8 @@ void CheckLiveness(const LivenessAst& ast, DiagnosticSink& sink) {
   for (size_t i = 0; i < ast.formulas.size(); ++i) {
     const Formula& f = ast.formulas[i];
     if (used[i] || index.at(f.name) != static_cast<int>(i)) continue;
-    sink.Warning(f.name_range, "formula '" + f.name + "' is not used by the root formula '" +
-                                   ast.formulas[0].name + "'");
+    sink.Warning(f.name_range,
+                 "formula '" + f.name + "' is not used by the root formula '" + ast.formulas[0].name + "'");
   }
 }
 

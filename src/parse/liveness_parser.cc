@@ -60,8 +60,7 @@ std::string ExpectedText(const antlr4::misc::IntervalSet& set, const antlr4::dfa
   std::vector<size_t> types;
   for (ssize_t t : set.toList()) types.push_back(static_cast<size_t>(t));
   auto has = [&](const std::string& literal) {
-    return std::any_of(types.begin(), types.end(),
-                       [&](size_t t) { return vocabulary.getLiteralName(t) == literal; });
+    return std::any_of(types.begin(), types.end(), [&](size_t t) { return vocabulary.getLiteralName(t) == literal; });
   };
   std::vector<std::string> phrases;
   const bool term = std::find(types.begin(), types.end(), LivenessParser::NAME) != types.end() && has("'('");
@@ -157,8 +156,8 @@ class LexerErrors : public antlr4::BaseErrorListener {
                    std::exception_ptr) override {
     const SourceLocation at = line_.At(position);
     const SourceLocation end = line_.At(position + 1);
-    const std::string ch = line_.text.substr(static_cast<size_t>(at.column - 1),
-                                             static_cast<size_t>(end.column - at.column));
+    const std::string ch =
+        line_.text.substr(static_cast<size_t>(at.column - 1), static_cast<size_t>(end.column - at.column));
     Keep(slot_, LineError{SourceRange{line_.file, at, end}, "unexpected character " + DescribeCharacter(ch)});
   }
 
@@ -186,7 +185,7 @@ class Transformer {
         break;
       }
     }
-    out.kind = first_op == "." ? LiveExpr::Kind::kSequence
+    out.kind = first_op == "."   ? LiveExpr::Kind::kSequence
                : first_op == "|" ? LiveExpr::Kind::kChoice
                                  : LiveExpr::Kind::kParallel;
     out.range = Range(ctx);
@@ -211,7 +210,7 @@ class Transformer {
       LiveExpr inner = std::move(out);
       out = LiveExpr{};
       const std::string text = suffix->getText();
-      out.kind = text == "*" ? LiveExpr::Kind::kZeroOrMore
+      out.kind = text == "*"   ? LiveExpr::Kind::kZeroOrMore
                  : text == "+" ? LiveExpr::Kind::kOneOrMore
                                : LiveExpr::Kind::kForever;
       out.omega = text != "~" && out.kind == LiveExpr::Kind::kForever;
@@ -257,16 +256,15 @@ class Transformer {
     const std::string digits = copies->NUMBER()->getText();
     const SourceRange number_range = Range(copies->NUMBER()->getSymbol());
     if (digits.size() > 6 || std::stoi(digits) > kMaxParallelCopies || std::stoi(digits) < 1) {
-      sink_.Error(number_range, "expected between 1 and " + std::to_string(kMaxParallelCopies) +
-                                    " parallel copies, found " + digits);
+      sink_.Error(number_range,
+                  "expected between 1 and " + std::to_string(kMaxParallelCopies) + " parallel copies, found " + digits);
       return false;
     }
     out.copies = std::stoi(digits);
     return true;
   }
 
-  void ReportMixed(LivenessParser::ExpressionContext* ctx, const std::string& first,
-                   LivenessParser::OpContext* other) {
+  void ReportMixed(LivenessParser::ExpressionContext* ctx, const std::string& first, LivenessParser::OpContext* other) {
     const auto terms = ctx->term();
     const auto ops = ctx->op();
     std::vector<std::string> texts;
@@ -347,15 +345,14 @@ bool CheckBrackets(const LineText& line, size_t length, DiagnosticSink& sink) {
       // Bars of `|x~|n` still open inside this bracket are left for the parser to report.
       while (!stack.empty() && stack.back().c == '|') stack.pop_back();
       if (stack.empty()) {
-        sink.Error(line.ByteRange(col, col + 1),
-                   std::string("unbalanced '") + c + "': no '" + want + "' is open here");
+        sink.Error(line.ByteRange(col, col + 1), std::string("unbalanced '") + c + "': no '" + want + "' is open here");
         return false;
       }
       if (stack.back().c != want) {
         const char close = stack.back().c == '(' ? ')' : ']';
-        sink.Error(line.ByteRange(col, col + 1),
-                   std::string("expected '") + close + "' to close the '" + stack.back().c + "' at column " +
-                       std::to_string(stack.back().column + 1) + ", found '" + c + "'");
+        sink.Error(line.ByteRange(col, col + 1), std::string("expected '") + close + "' to close the '" +
+                                                     stack.back().c + "' at column " +
+                                                     std::to_string(stack.back().column + 1) + ", found '" + c + "'");
         return false;
       }
       stack.pop_back();

@@ -13,7 +13,8 @@ using Kind = LiveExpr::Kind;
 
 class GaiaBuilder {
  public:
-  GaiaBuilder(const LivenessAst& ast, DiagnosticSink& sink) : ast_(ast), sink_(sink) {
+  GaiaBuilder(const LivenessAst& ast, DiagnosticSink& sink, const GaiaLimits& limits)
+      : ast_(ast), sink_(sink), limits_(limits) {
     for (const Formula& f : ast.formulas) formulas_.emplace(f.name, &f);  // first definition wins
   }
 
@@ -169,11 +170,11 @@ class GaiaBuilder {
   StateId Add(StateId parent, StateKind kind, const std::string& base, const SourceRange& origin) {
     if (failed_) return parent;
     const int depth = depth_[static_cast<size_t>(parent)] + 1;
-    if (depth > kMaxStateDepth || static_cast<int>(chart_.states.size()) >= kMaxStates) {
-      sink_.Error(origin, depth > kMaxStateDepth
-                              ? "statechart nests deeper than " + std::to_string(kMaxStateDepth) +
+    if (depth > limits_.max_depth || static_cast<int>(chart_.states.size()) >= limits_.max_states) {
+      sink_.Error(origin, depth > limits_.max_depth
+                              ? "statechart nests deeper than " + std::to_string(limits_.max_depth) +
                                     " levels here (capabilities expand inside each other)"
-                              : "statechart grows beyond " + std::to_string(kMaxStates) +
+                              : "statechart grows beyond " + std::to_string(limits_.max_states) +
                                     " states here (a capability expands once per use)");
       failed_ = true;
       return parent;
@@ -206,6 +207,7 @@ class GaiaBuilder {
 
   const LivenessAst& ast_;
   DiagnosticSink& sink_;
+  const GaiaLimits limits_;
   std::map<std::string, const Formula*> formulas_;
   Statechart chart_;
   std::vector<int> depth_;  // per state
@@ -216,8 +218,8 @@ class GaiaBuilder {
 
 }  // namespace
 
-std::optional<Statechart> RunGaiaPass(const LivenessAst& ast, DiagnosticSink& sink) {
-  return GaiaBuilder(ast, sink).Run();
+std::optional<Statechart> RunGaiaPass(const LivenessAst& ast, DiagnosticSink& sink, const GaiaLimits& limits) {
+  return GaiaBuilder(ast, sink, limits).Run();
 }
 
 }  // namespace kse

@@ -14,6 +14,12 @@ inline constexpr int kMaxStateDepth = 256;
 /// Most states the pass builds (a capability expands once per use, so size can grow quickly).
 inline constexpr int kMaxStates = 200000;
 
+/// Bounds of one run (tests lower them to stay fast).
+struct GaiaLimits {
+  int max_depth = kMaxStateDepth;
+  int max_states = kMaxStates;
+};
+
 /// Expands `ast` (which must have no errors) into a statechart, exactly as the original KSE did:
 /// labels `0`, `0.1`, ..., template children and transitions in the original order, unary operators
 /// applied in place when they are a whole right-hand side or a group's whole content. Pure: no state
@@ -27,6 +33,6 @@ inline constexpr int kMaxStates = 200000;
 ///   - a name already taken among the siblings gets `#2`, `#3`, ... in creation order (`a`, `a#2`);
 ///     an activity named `start`, `end` or `choice` always gets a suffix (`end#2`): the pseudo-state
 ///     keeps the plain role name.
-std::optional<Statechart> RunGaiaPass(const LivenessAst& ast, DiagnosticSink& sink);
+std::optional<Statechart> RunGaiaPass(const LivenessAst& ast, DiagnosticSink& sink, const GaiaLimits& limits = {});
 
 }  // namespace kse

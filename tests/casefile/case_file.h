@@ -16,9 +16,9 @@
 namespace kse::testing {
 
 struct Case {
-  std::string file;      // path of the case file
-  int index = 0;         // 0-based position in the file
-  std::string name;      // from `# name:`, else "case<index>"
+  std::string file;  // path of the case file
+  int index = 0;     // 0-based position in the file
+  std::string name;  // from `# name:`, else "case<index>"
   std::string input;
   std::string expected;
 };

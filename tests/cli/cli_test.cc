@@ -39,8 +39,8 @@ class KseCli : public ::testing::Test {
     const fs::path where = cwd.empty() ? dir_ : fs::path(cwd);
     const std::string out = (dir_ / "stdout.txt").string();
     const std::string err = (dir_ / "stderr.txt").string();
-    const std::string command = "cd '" + where.string() + "' && '" + KSE_BINARY + "' " + args + " >'" + out +
-                                "' 2>'" + err + "'";
+    const std::string command =
+        "cd '" + where.string() + "' && '" + KSE_BINARY + "' " + args + " >'" + out + "' 2>'" + err + "'";
     const int raw = std::system(command.c_str());
     Result r;
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -192,8 +192,9 @@ TEST_F(KseCli, GraphOfABrokenModelPrintsDiagnosticsAndNoGraph) {
   const Result r = Kse("graph --format json b.live");
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.out, "");
-  EXPECT_EQ(r.err, "b.live:1:5: error: expected ')' to close this '(', found end of line\nb = (x\n    ^\n"
-                   "1 error, 0 warnings\n");
+  EXPECT_EQ(r.err,
+            "b.live:1:5: error: expected ')' to close this '(', found end of line\nb = (x\n    ^\n"
+            "1 error, 0 warnings\n");
 }
 
 }  // namespace

@@ -15,7 +15,8 @@ namespace kse {
 namespace {
 
 /// Liveness text -> dump of the statechart (when it could be built), then every diagnostic.
-std::string BuildAndDump(const std::string& text, const std::string& file, std::optional<Statechart>* chart_out = nullptr) {
+std::string BuildAndDump(const std::string& text, const std::string& file,
+                         std::optional<Statechart>* chart_out = nullptr) {
   DiagnosticSink sink;
   const LivenessAst ast = ParseLiveness(text, file, sink);
   std::string out;
@@ -54,8 +55,8 @@ TEST_P(ModelGolden, LabelTreeMatchesGolden) {
   const std::string live = std::string(KSE_SOURCE_DIR) + "/models/" + model + "/" + model + ".live";
   const std::string text = testing::ReadFile(live);
   ASSERT_FALSE(text.empty()) << live;
-  const std::string diff =
-      testing::CheckGoldenFile(std::string(KSE_TEST_DIR) + "/models/" + model + ".golden", BuildAndDump(text, model + ".live"));
+  const std::string diff = testing::CheckGoldenFile(std::string(KSE_TEST_DIR) + "/models/" + model + ".golden",
+                                                    BuildAndDump(text, model + ".live"));
   EXPECT_EQ(diff, "") << model << ":\n" << diff;
 }
 
@@ -103,9 +104,12 @@ TEST(GaiaLimits, ExponentialCapabilityUseStopsWithAnError) {
   DiagnosticSink sink;
   const LivenessAst ast = ParseLiveness(text, "big.live", sink);
   ASSERT_FALSE(sink.has_errors());
-  EXPECT_FALSE(RunGaiaPass(ast, sink).has_value());
+  GaiaLimits limits;
+  limits.max_states = 5000;  // the default (200 000) works the same, only slower
+  EXPECT_FALSE(RunGaiaPass(ast, sink, limits).has_value());
   ASSERT_EQ(sink.error_count(), 1);
-  EXPECT_NE(sink.diagnostics()[0].message.find("statechart grows beyond"), std::string::npos);
+  EXPECT_EQ(sink.diagnostics()[0].message,
+            "statechart grows beyond 5000 states here (a capability expands once per use)");
 }
 
 TEST(GaiaLimits, LongCapabilityChainStopsWithAnError) {

@@ -103,7 +103,8 @@ TEST(StatechartVerifier, TransitionAcrossParentsIsAWarning) {
   DiagnosticSink sink;
   EXPECT_TRUE(VerifyStatechart(c, sink));
   ASSERT_EQ(sink.warning_count(), 1);
-  EXPECT_EQ(sink.diagnostics()[0].message, "transition 'r/a/b' (0.2.2) -> 'r/end' (0.3) joins states of different parents");
+  EXPECT_EQ(sink.diagnostics()[0].message,
+            "transition 'r/a/b' (0.2.2) -> 'r/end' (0.3) joins states of different parents");
 }
 
 }  // namespace

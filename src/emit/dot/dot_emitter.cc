@@ -27,14 +27,14 @@ class DotEmitter : public Emitter {
  public:
   bool Generate(const Statechart& chart, const Profile&, OutputContext& out, DiagnosticSink&) const override {
     std::string text = "digraph " + Quote(chart.name) + " {\n  compound=true;\n  graph [fontname=\"Helvetica\"];\n" +
-                       "  node [fontname=\"Helvetica\"];\n" +
-                       "  edge [fontname=\"Helvetica\"];\n";
+                       "  node [fontname=\"Helvetica\"];\n  edge [fontname=\"Helvetica\"];\n";
     if (!chart.states.empty()) EmitState(chart, 0, 1, text);
     for (const Transition& t : chart.transitions) {
       text += "  " + Id(t.source) + " -> " + Id(t.target);
       std::string attributes;
       const bool self = t.source == t.target;
-      if (IsComposite(chart.state(t.source)) && !self) attributes += "ltail=\"cluster_" + std::to_string(t.source) + "\"";
+      if (IsComposite(chart.state(t.source)) && !self)
+        attributes += "ltail=\"cluster_" + std::to_string(t.source) + "\"";
       if (IsComposite(chart.state(t.target)) && !self) {
         if (!attributes.empty()) attributes += ", ";
         attributes += "lhead=\"cluster_" + std::to_string(t.target) + "\"";
@@ -59,7 +59,8 @@ class DotEmitter : public Emitter {
       text += indent + "subgraph \"cluster_" + std::to_string(id) + "\" {\n";
       text += indent + "  label=" + Quote(s.name) + "; " + tooltip + ";";
       text += s.kind == StateKind::kAnd ? " style=\"rounded,bold\";\n" : " style=rounded;\n";
-      if (s.parent != kNoState && chart.state(s.parent).kind == StateKind::kAnd) text += indent + "  style=\"dashed\";\n";
+      if (s.parent != kNoState && chart.state(s.parent).kind == StateKind::kAnd)
+        text += indent + "  style=\"dashed\";\n";
       text += indent + "  " + Id(id) + " [shape=point, style=invis];\n";
       for (StateId c : s.children) EmitState(chart, c, depth + 1, text);
       text += indent + "}\n";

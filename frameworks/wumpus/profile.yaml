@@ -1,11 +1,11 @@
-# The Wumpus World profile (DRAFT, written against docs/profiles.md v1 by the framework's author;
-# the emitter's owner should check the glue): the percept as a read-only blackboard instance, the
+# The Wumpus World profile (docs/profiles.md): the percept as a read-only blackboard instance, the
 # action as the written output, the six actions as base activities, and glue that generates the
 # simulator's `Agent` class, so the generated Agent.h/Agent.cc also drop into the original
-# Wumpus World Simulator's source tree in place of its keyboard agent.
+# Wumpus World Simulator's source tree in place of its keyboard agent. Used by
+# `kse build --framework wumpus models/hunter` (tests/e2e_wumpus, tools/run-main-job).
 name: wumpus
 description: Larry Holder's Wumpus World Simulator (v3.2 compatible); the behavior is the Agent
-includes: ["Action.h", "Percept.h"]
+includes: ["Action.h", "Orientation.h", "Percept.h"]
 instances:
   percept:
     type: Percept

@@ -1,0 +1,43 @@
+# End to end on the Wumpus World: each behavior goes through `kse build --framework wumpus` and the
+# generated CMake project (one configure and build each, a fixture), then its wumpsim plays.
+set(e2e_src ${CMAKE_CURRENT_SOURCE_DIR})
+set(e2e_out ${CMAKE_CURRENT_BINARY_DIR})
+set(sample_dir ${PROJECT_SOURCE_DIR}/frameworks/wumpus/tests/recorded)  # testworld.txt: SPEC §8's sample
+
+# The generated code and the user activities are built as the rest of kse: with its sanitizers
+# (kse::runtime brings the link flags) and with warnings as errors under KSE_WERROR.
+set(e2e_flags "-Wall -Wextra")
+if(KSE_WERROR)
+  string(APPEND e2e_flags " -Werror")
+endif()
+if(KSE_SANITIZE)
+  string(APPEND e2e_flags " -fsanitize=${KSE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all")
+endif()
+
+foreach(model hunter wumpie)
+  add_test(NAME e2e_wumpus.${model}_builds_through_kse_build_and_generated_cmake
+    COMMAND ${CMAKE_COMMAND} -DKSE=$<TARGET_FILE:kse> -DMODEL=${PROJECT_SOURCE_DIR}/models/${model}
+      -DOUT=${e2e_out}/${model}_wumpus -DKSE_DIR=${PROJECT_BINARY_DIR} "-DGENERATOR=${CMAKE_GENERATOR}"
+      -DCXX=${CMAKE_CXX_COMPILER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE} "-DCXX_FLAGS=${e2e_flags}"
+      -P ${e2e_src}/build_behavior.cmake)
+  set_tests_properties(e2e_wumpus.${model}_builds_through_kse_build_and_generated_cmake PROPERTIES
+    FIXTURES_SETUP e2e_wumpus_${model} TIMEOUT 600 LABELS e2e)
+endforeach()
+
+add_test(NAME e2e_wumpus.wumpie_completes_the_sample_world
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=${e2e_out}/wumpie_wumpus/build/wumpsim "-DARGS=-world|testworld.txt"
+    -DWORKDIR=${sample_dir} -P ${e2e_src}/play.cmake)
+set_tests_properties(e2e_wumpus.wumpie_completes_the_sample_world PROPERTIES
+  FIXTURES_REQUIRED e2e_wumpus_wumpie TIMEOUT 120 LABELS e2e)
+
+# The sample world's gold is reachable over provably safe squares: the hunter must win it.
+add_test(NAME e2e_wumpus.hunter_wins_the_sample_world
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=${e2e_out}/hunter_wumpus/build/wumpsim "-DARGS=-world|testworld.txt"
+    -DWORKDIR=${sample_dir} -DMIN_WINS=1 -DMAX_DEATHS=0 -P ${e2e_src}/play.cmake)
+# Measured 318.379 (332 wins, 0 deaths) on the glibc -seed 1 worlds, the same as Decide() alone.
+add_test(NAME e2e_wumpus.hunter_1000_seed1_worlds_average_above_floor_without_death
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=${e2e_out}/hunter_wumpus/build/wumpsim "-DARGS=-trials|1000|-seed|1"
+    -DWORKDIR=${e2e_out} -DMIN_AVERAGE=318 -DMIN_WINS=330 -DMAX_DEATHS=0 -P ${e2e_src}/play.cmake)
+set_tests_properties(e2e_wumpus.hunter_wins_the_sample_world
+  e2e_wumpus.hunter_1000_seed1_worlds_average_above_floor_without_death PROPERTIES
+  FIXTURES_REQUIRED e2e_wumpus_hunter TIMEOUT 120 LABELS e2e)

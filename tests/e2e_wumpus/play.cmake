@@ -1,0 +1,30 @@
+# play.cmake: runs a generated wumpsim with -quiet and checks that it completes, its final average,
+# wins and deaths (a try scoring -1001 or less died: an agent never makes 1000 moves; a win is > 0).
+#   -DPROGRAM=wumpsim -DARGS="-world|testworld.txt" -DWORKDIR=dir
+#   [-DMIN_AVERAGE=N] [-DMIN_WINS=N] [-DMAX_DEATHS=N]
+string(REPLACE "|" ";" args "${ARGS}")
+execute_process(COMMAND "${PROGRAM}" ${args} -quiet WORKING_DIRECTORY "${WORKDIR}"
+  OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc TIMEOUT 120)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "wumpsim exited with ${rc}:\n${out}${err}")
+endif()
+if(NOT out MATCHES "All trials completed: Average score for all trials = ([-0-9.e+]+)\n")
+  message(FATAL_ERROR "wumpsim did not complete (no final average):\n${out}${err}")
+endif()
+set(average ${CMAKE_MATCH_1})
+string(REGEX MATCHALL "Try [0-9]+ complete: Score = -1[0-9][0-9][0-9]\n" deaths "${out}")
+string(REGEX MATCHALL "Try [0-9]+ complete: Score = [1-9][0-9]*\n" wins "${out}")
+string(REGEX MATCHALL "Try [0-9]+ complete" tries "${out}")
+list(LENGTH deaths death_count)
+list(LENGTH wins win_count)
+list(LENGTH tries try_count)
+message(STATUS "${try_count} tries: average ${average}, ${win_count} wins, ${death_count} deaths")
+if(DEFINED MIN_AVERAGE AND average LESS MIN_AVERAGE)
+  message(FATAL_ERROR "average ${average} is below the floor ${MIN_AVERAGE}")
+endif()
+if(DEFINED MIN_WINS AND win_count LESS MIN_WINS)
+  message(FATAL_ERROR "${win_count} wins, expected at least ${MIN_WINS}")
+endif()
+if(DEFINED MAX_DEATHS AND death_count GREATER MAX_DEATHS)
+  message(FATAL_ERROR "${death_count} deaths, expected at most ${MAX_DEATHS}")
+endif()

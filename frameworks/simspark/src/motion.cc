@@ -91,7 +91,9 @@ JointPose WalkGenerator::Step(double dt, double forward, double turn) {
 
   JointPose pose = StandPose();
   double stride = params_.stride_deg * forward_;
-  double sway = params_.sway_deg * lift_ * -std::cos(phase_);
+  // A positive hip roll on both legs (axis: the torso's forward y) moves the torso to the right,
+  // over the right foot, which is what the left leg's swing (cos > 0) needs.
+  double sway = params_.sway_deg * lift_ * std::cos(phase_);
   for (BodySide side : {BodySide::kLeft, BodySide::kRight}) {
     bool left = side == BodySide::kLeft;
     double phi = left ? phase_ : phase_ + kPi;

@@ -13,9 +13,9 @@ namespace kse::simspark {
 struct FieldGeometry {
   double length = 30, width = 20, goal_width = 2.1, goal_height = 0.8;
   double camera_height = 0.55;  // the Nao's camera above the ground while standing
-  /// Sign of hj2 that tilts the head down. Assumed as on the real Nao (positive: down); not yet
-  /// checked against rcssserver3d.
-  static constexpr double kHeadDown = 1.0;
+  /// Sign of hj2 that tilts the head down: the Nao model's head pitch axis is the torso's +x
+  /// (x right, y forward, z up), so a positive angle turns the camera up.
+  static constexpr double kHeadDown = -1.0;
   /// The absolute position (left team's frame) of a landmark; z is its height.
   Vec3 LandmarkPosition(int landmark) const;
 };

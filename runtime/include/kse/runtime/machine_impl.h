@@ -1,0 +1,472 @@
+// The template definitions of Machine<Bb>: checking the tables, the step, entry and exit.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <initializer_list>
+#include <vector>
+
+#include "kse/runtime/machine.h"
+
+namespace kse::rt {
+
+template <class Bb>
+Machine<Bb>::Machine(const Chart<Bb>& chart, Bb& blackboard, Clock& clock, const Options& options)
+    : Engine(chart.name, chart.event_names, chart.event_count, chart.timer_names, chart.timer_count, clock,
+             options),
+      chart_(&chart),
+      bb_(&blackboard),
+      max_microsteps_(options.max_microsteps > 0 ? options.max_microsteps
+                                                    : 16 + chart.state_count + chart.transition_count) {
+  if (!valid_) return;
+  valid_ = Validate();
+  if (!valid_) return;
+  const std::size_t n = Index(static_cast<StateId>(chart.state_count));
+  active_child_.assign(n, kNoState);
+  active_.assign(n, 0);
+  ran_activity_.assign(n, 0u);
+  entered_.assign(n, 0u);
+}
+
+template <class Bb>
+bool Machine<Bb>::Fail(ErrorId id, const char* format, int a, int b) {
+  char what[160];
+  std::snprintf(what, sizeof what, format, a, b);
+  Report(id, what);
+  return false;
+}
+
+template <class Bb>
+bool Machine<Bb>::Validate() {
+  const Chart<Bb>& c = *chart_;
+  if (c.state_count < 1 || c.state_count > 32767 || c.states == nullptr)
+    return Fail(ErrorId::kChartInvalid, "state_count %d: need 1..32767 states", c.state_count);
+  if (c.transition_count < 0 || c.transition_count > 32767 || (c.transition_count > 0 && c.transitions == nullptr))
+    return Fail(ErrorId::kChartInvalid, "transition_count %d: need 0..32767 transitions", c.transition_count);
+  if (c.states[0].parent != kNoState || c.states[0].kind != Kind::kOr)
+    return Fail(ErrorId::kChartInvalid, "state %d: the root must be an OR state without a parent", 0);
+  for (int i = 1; i < c.state_count; ++i) {
+    const StateId p = c.states[i].parent;
+    if (p < 0 || p >= c.state_count || p == i)
+      return Fail(ErrorId::kChartInvalid, "state %d: parent %d out of range", i, p);
+  }
+  std::vector<int> chained(Index(static_cast<StateId>(c.state_count)), 0);
+  int covered = 0;
+  for (int i = 0; i < c.state_count; ++i) {
+    const State<Bb>& s = c.states[i];
+    if (s.path == nullptr) return Fail(ErrorId::kChartInvalid, "state %d: path is null", i);
+    int depth = 0;
+    for (StateId p = s.parent; p != kNoState; p = c.states[p].parent) {
+      if (++depth >= kMaxDepth) return Fail(ErrorId::kChartTooDeep, "state %d: nested deeper than %d", i, kMaxDepth);
+    }
+    int starts = 0, ends = 0, children = 0;
+    for (StateId ch = s.first_child; ch != kNoState; ch = c.states[ch].next_sibling) {
+      if (ch < 0 || ch >= c.state_count || c.states[ch].parent != i || ++chained[Index(ch)] > 1)
+        return Fail(ErrorId::kChartInvalid, "state %d: child chain reaches %d, not a child of it", i, ch);
+      ++children;
+      const Kind k = c.states[ch].kind;
+      starts += k == Kind::kStart;
+      ends += k == Kind::kEnd;
+      if (s.kind == Kind::kAnd && k != Kind::kOr)
+        return Fail(ErrorId::kChartInvalid, "state %d: AND child %d is not an OR state", i, ch);
+    }
+    if (s.kind == Kind::kOr && (starts != 1 || ends > 1))
+      return Fail(ErrorId::kChartInvalid, "state %d: an OR needs one START and at most one END (has %d START)", i,
+                  starts);
+    if (s.kind == Kind::kAnd && children == 0)
+      return Fail(ErrorId::kChartInvalid, "state %d: an AND needs at least one region", i);
+    if (s.kind != Kind::kOr && s.kind != Kind::kAnd && children != 0)
+      return Fail(ErrorId::kChartInvalid, "state %d: only OR and AND states have children", i);
+    if (s.activity != nullptr && s.kind != Kind::kBasic)
+      return Fail(ErrorId::kChartInvalid, "state %d: only basic states have an activity", i);
+    if (s.transition_count < 0 || (s.transition_count > 0 && (s.first_transition < 0 ||
+                                                             s.first_transition + s.transition_count > c.transition_count)))
+      return Fail(ErrorId::kChartInvalid, "state %d: transition rows out of range (first %d)", i, s.first_transition);
+    for (int t = 0; t < s.transition_count; ++t) {
+      if (c.transitions[s.first_transition + t].source != i)
+        return Fail(ErrorId::kChartInvalid, "transition %d: listed under state %d, which is not its source",
+                    s.first_transition + t, i);
+    }
+    covered += s.transition_count;
+  }
+  for (int i = 1; i < c.state_count; ++i) {
+    if (chained[Index(static_cast<StateId>(i))] != 1)
+      return Fail(ErrorId::kChartInvalid, "state %d: missing from its parent %d's child chain", i, c.states[i].parent);
+  }
+  if (covered != c.transition_count)
+    return Fail(ErrorId::kChartInvalid, "%d transition rows are not listed under their source state",
+                c.transition_count - covered);
+  for (int i = 0; i < c.transition_count; ++i) {
+    const Transition<Bb>& t = c.transitions[i];
+    if (t.source <= 0 || t.source >= c.state_count || t.target <= 0 || t.target >= c.state_count)
+      return Fail(ErrorId::kChartInvalid, "transition %d: source or target out of range, or the root", i);
+    if (c.states[t.target].kind == Kind::kStart) return Fail(ErrorId::kChartInvalid, "transition %d: targets a START", i);
+    if (c.states[t.source].kind == Kind::kEnd) return Fail(ErrorId::kChartInvalid, "transition %d: leaves an END", i);
+    if (t.event != kNoEvent && (t.event < 0 || t.event >= c.event_count))
+      return Fail(ErrorId::kChartInvalid, "transition %d: event id %d out of range", i, t.event);
+  }
+  return true;
+}
+
+template <class Bb>
+void Machine<Bb>::Start() {
+  if (in_step_) return Report(ErrorId::kReentrantStep, "Start() called from a guard, action or activity");
+  if (!valid_ || running_) return;
+  if (active_[0] != 0) ExitState(0);  // a finished run still shows root/END
+  ResetTimers();
+  finished_ = false;
+  running_ = true;
+  SampleClock();
+  EnterDefault(0);
+}
+
+template <class Bb>
+void Machine<Bb>::Stop() {
+  if (in_step_) return Report(ErrorId::kReentrantStep, "Stop() called from a guard, action or activity");
+  if (!valid_) return;
+  if (active_[0] != 0) ExitState(0);
+  running_ = false;
+  finished_ = false;
+  ResetServices();
+}
+
+template <class Bb>
+StepResult Machine<Bb>::Step() {
+  StepResult result;
+  if (in_step_) {
+    Report(ErrorId::kReentrantStep, "Step() called from a guard, action or activity");
+    result.status = StepStatus::kError;
+    return result;
+  }
+  if (!running_) {
+    result.status = finished_ ? StepStatus::kFinished : StepStatus::kNotRunning;
+    return result;
+  }
+  in_step_ = true;
+  BeginStep();
+  fired_ = 0;
+  livelock_ = false;
+  for (;;) {
+    event_fired_in_pass_ = false;
+    const bool progressed = PassRegion(0);
+    if (event_fired_in_pass_) event_state_ = EventState::kSpent;
+    if (livelock_ || !progressed || !running_) break;
+  }
+  EndStep();
+  in_step_ = false;
+  result.fired = fired_;
+  if (livelock_) {
+    result.status = StepStatus::kError;
+  } else if (finished_) {
+    result.status = StepStatus::kFinished;
+  } else {
+    result.status = fired_ > 0 ? StepStatus::kProgressed : StepStatus::kIdle;
+  }
+  return result;
+}
+
+template <class Bb>
+bool Machine<Bb>::PassRegion(StateId region) {
+  const StateId c = active_child_[Index(region)];
+  if (c == kNoState) return false;
+  if (EventAvailable()) {
+    const Try t = TryOutgoing(c, Phase::kEvent, 0);
+    if (t == Try::kFire) {
+      event_fired_in_pass_ = true;
+      FireChain();
+      return true;
+    }
+    if (t == Try::kDeferred) {
+      if (event_state_ == EventState::kCurrent) event_state_ = EventState::kDeferred;
+      return false;
+    }
+  }
+  const State<Bb>& cs = S(c);
+  if (cs.kind == Kind::kOr) {
+    if (PassRegion(c)) return true;
+  } else if (cs.kind == Kind::kAnd) {
+    bool any = false;
+    for (StateId r = cs.first_child; r != kNoState; r = S(r).next_sibling) {
+      if (PassRegion(r)) any = true;
+      if (livelock_ || active_[Index(c)] == 0) return true;
+    }
+    if (any) return true;
+  }
+  if (Completed(c) && TryOutgoing(c, Phase::kEventless, 0) == Try::kFire) {
+    FireChain();
+    return true;
+  }
+  return false;
+}
+
+template <class Bb>
+typename Machine<Bb>::Try Machine<Bb>::TryOutgoing(StateId state, Phase phase, int depth) {
+  const State<Bb>& s = S(state);
+  for (int guarded_round = 0; guarded_round < 2; ++guarded_round) {
+    const bool want_guard = guarded_round == 0;
+    for (int i = 0; i < s.transition_count; ++i) {
+      const TransitionId id = static_cast<TransitionId>(s.first_transition + i);
+      const Transition<Bb>& t = T(id);
+      if ((t.guard != nullptr) != want_guard) continue;
+      if (t.event == kNoEvent) {
+        if (phase == Phase::kEvent) continue;
+      } else if (phase == Phase::kEventless || !EventAvailable() || t.event != current_.id) {
+        continue;
+      }
+      const Try r = TryOne(id, depth);
+      if (r != Try::kNo) return r;
+    }
+  }
+  return Try::kNo;
+}
+
+template <class Bb>
+typename Machine<Bb>::Try Machine<Bb>::TryOne(TransitionId id, int depth) {
+  const Transition<Bb>& t = T(id);
+  if (t.guard != nullptr && !t.guard(*bb_, *this)) return Try::kNo;
+  chain_[Index(static_cast<StateId>(depth))] = id;
+  const State<Bb>& target = S(t.target);
+  if (target.kind == Kind::kCondition) {
+    if (depth + 1 >= kMaxDepth) return Try::kNo;  // a chain of conditions longer than any template makes
+    return TryOutgoing(t.target, Phase::kBranch, depth + 1);
+  }
+  chain_len_ = depth + 1;
+  if (target.kind == Kind::kBasic && ran_activity_[Index(target.parent)] == stamp_) return Try::kDeferred;
+  return EntersStateTwice() ? Try::kDeferred : Try::kFire;
+}
+
+template <class Bb>
+bool Machine<Bb>::EntersStateTwice() const {
+  for (int k = 0; k < chain_len_; ++k) {
+    const Transition<Bb>& t = T(chain_[Index(static_cast<StateId>(k))]);
+    const StateId lca = Lca(t.source, t.target);
+    const StateId first = S(t.target).kind == Kind::kCondition ? S(t.target).parent : t.target;
+    for (StateId x = first; x != lca; x = S(x).parent) {
+      if (entered_[Index(x)] == stamp_) return true;
+    }
+  }
+  return false;
+}
+
+template <class Bb>
+bool Machine<Bb>::Completed(StateId state) const {
+  const State<Bb>& s = S(state);
+  switch (s.kind) {
+    case Kind::kBasic:
+    case Kind::kStart:
+      return true;
+    case Kind::kOr: {
+      const StateId c = active_child_[Index(state)];
+      return c != kNoState && S(c).kind == Kind::kEnd;
+    }
+    case Kind::kAnd:
+      for (StateId r = s.first_child; r != kNoState; r = S(r).next_sibling) {
+        if (!Completed(r)) return false;
+      }
+      return true;
+    case Kind::kEnd:
+    case Kind::kCondition:
+      break;
+  }
+  return false;
+}
+
+template <class Bb>
+void Machine<Bb>::FireChain() {
+  if (fired_ >= max_microsteps_) {
+    livelock_ = true;
+    char what[160];
+    std::snprintf(what, sizeof what, "more than %d transitions in one step (last tried: %s)", max_microsteps_,
+                  T(chain_[0]).origin != nullptr ? T(chain_[0]).origin : "?");
+    Report(ErrorId::kLivelock, what);
+    return;
+  }
+  ++fired_;
+  const std::array<TransitionId, kMaxDepth> chain = chain_;
+  const int len = chain_len_;
+  for (int k = 0; k < len; ++k) {
+    const TransitionId id = chain[Index(static_cast<StateId>(k))];
+    const Transition<Bb>& t = T(id);
+    if (observer_ != nullptr) observer_->OnTransition(*this, id);
+    const StateId lca = Lca(t.source, t.target);
+    StateId top = t.source;
+    while (S(top).parent != lca) top = S(top).parent;
+    if (active_[Index(top)] != 0) ExitState(top);
+    if (t.action != nullptr) t.action(*bb_, *this);
+    const bool to_condition = S(t.target).kind == Kind::kCondition;
+    std::array<StateId, kMaxDepth> path;
+    int n = 0;
+    for (StateId x = to_condition ? S(t.target).parent : t.target; x != lca; x = S(x).parent) {
+      path[Index(static_cast<StateId>(n++))] = x;
+    }
+    if (n > 0) EnterPath(path.data(), n - 1, !to_condition);
+    if (!running_) return;  // the root reached its END
+  }
+}
+
+template <class Bb>
+StateId Machine<Bb>::Lca(StateId a, StateId b) const {
+  std::array<StateId, kMaxDepth> up;
+  int n = 0;
+  for (StateId x = S(a).parent; x != kNoState; x = S(x).parent) up[Index(static_cast<StateId>(n++))] = x;
+  StateId lca = 0;
+  for (StateId y = S(b).parent; y != kNoState && lca == 0; y = S(y).parent) {
+    for (int i = 0; i < n; ++i) {
+      if (up[Index(static_cast<StateId>(i))] == y) {
+        lca = y;
+        break;
+      }
+    }
+  }
+  // A transition between regions of an AND leaves and re-enters the whole AND.
+  while (S(lca).kind == Kind::kAnd) lca = S(lca).parent;
+  return lca;
+}
+
+template <class Bb>
+void Machine<Bb>::EnterState(StateId state) {
+  const State<Bb>& s = S(state);
+  active_[Index(state)] = 1;
+  entered_[Index(state)] = stamp_;
+  if (s.parent != kNoState && S(s.parent).kind == Kind::kOr) active_child_[Index(s.parent)] = state;
+  if (observer_ != nullptr) observer_->OnEntered(*this, state);
+  if (s.kind == Kind::kBasic) {
+    ran_activity_[Index(s.parent)] = stamp_;
+    if (s.activity != nullptr) s.activity(*bb_, *this);
+  } else if (s.kind == Kind::kEnd && s.parent == 0) {
+    finished_ = true;
+    running_ = false;
+  }
+}
+
+template <class Bb>
+void Machine<Bb>::EnterInside(StateId state) {
+  const State<Bb>& s = S(state);
+  if (s.kind == Kind::kOr) {
+    for (StateId c = s.first_child; c != kNoState; c = S(c).next_sibling) {
+      if (S(c).kind == Kind::kStart) return EnterDefault(c);
+    }
+  } else if (s.kind == Kind::kAnd) {
+    for (StateId r = s.first_child; r != kNoState; r = S(r).next_sibling) EnterDefault(r);
+  }
+}
+
+template <class Bb>
+void Machine<Bb>::EnterPath(const StateId* path, int j, bool default_at_end) {
+  const StateId x = path[j];
+  if (active_[Index(x)] == 0) EnterState(x);
+  if (j == 0) {
+    if (default_at_end) EnterInside(x);
+    return;
+  }
+  if (S(x).kind == Kind::kAnd) {
+    for (StateId r = S(x).first_child; r != kNoState; r = S(r).next_sibling) {
+      if (r == path[j - 1]) {
+        EnterPath(path, j - 1, default_at_end);
+      } else if (active_[Index(r)] == 0) {
+        EnterDefault(r);
+      }
+    }
+  } else {
+    EnterPath(path, j - 1, default_at_end);
+  }
+}
+
+template <class Bb>
+void Machine<Bb>::ExitState(StateId state) {
+  const State<Bb>& s = S(state);
+  if (s.kind == Kind::kOr) {
+    const StateId c = active_child_[Index(state)];
+    if (c != kNoState) ExitState(c);
+  } else if (s.kind == Kind::kAnd) {
+    ExitChildrenReverse(s.first_child);
+  }
+  active_[Index(state)] = 0;
+  if (s.parent != kNoState && S(s.parent).kind == Kind::kOr) active_child_[Index(s.parent)] = kNoState;
+  if (observer_ != nullptr) observer_->OnExited(*this, state);
+}
+
+template <class Bb>
+void Machine<Bb>::ExitChildrenReverse(StateId first) {
+  if (first == kNoState) return;
+  ExitChildrenReverse(S(first).next_sibling);
+  if (active_[Index(first)] != 0) ExitState(first);
+}
+
+template <class Bb>
+bool Machine<Bb>::SetConfigurationForTest(std::initializer_list<StateId> leaves) {
+  if (!valid_ || in_step_) return false;
+  std::fill(active_.begin(), active_.end(), std::uint8_t{0});
+  std::fill(active_child_.begin(), active_child_.end(), kNoState);
+  running_ = false;
+  finished_ = false;
+  for (const StateId leaf : leaves) {
+    if (!InRange(leaf)) return false;
+    for (StateId x = leaf; x != kNoState; x = S(x).parent) {
+      active_[Index(x)] = 1;
+      const StateId p = S(x).parent;
+      if (p == kNoState || S(p).kind != Kind::kOr) continue;
+      StateId& child = active_child_[Index(p)];
+      if (child != kNoState && child != x) {
+        std::fill(active_.begin(), active_.end(), std::uint8_t{0});
+        std::fill(active_child_.begin(), active_child_.end(), kNoState);
+        return false;
+      }
+      child = x;
+    }
+  }
+  active_[0] = 1;
+  CompleteSilently(0);
+  const StateId top = active_child_[0];
+  finished_ = top != kNoState && S(top).kind == Kind::kEnd;
+  running_ = !finished_;
+  return true;
+}
+
+template <class Bb>
+void Machine<Bb>::CompleteSilently(StateId state) {
+  const State<Bb>& s = S(state);
+  if (s.kind == Kind::kOr) {
+    StateId c = active_child_[Index(state)];
+    if (c == kNoState) {
+      for (c = s.first_child; S(c).kind != Kind::kStart; c = S(c).next_sibling) {
+      }
+      active_child_[Index(state)] = c;
+      active_[Index(c)] = 1;
+    }
+    CompleteSilently(c);
+  } else if (s.kind == Kind::kAnd) {
+    for (StateId r = s.first_child; r != kNoState; r = S(r).next_sibling) {
+      active_[Index(r)] = 1;
+      CompleteSilently(r);
+    }
+  }
+}
+
+template <class Bb>
+int Machine<Bb>::CollectActiveLeaves(StateId* out, int capacity) const {
+  if (!valid_ || active_[0] == 0) return 0;
+  return CollectFrom(0, out, 0, capacity);
+}
+
+template <class Bb>
+int Machine<Bb>::CollectFrom(StateId state, StateId* out, int n, int capacity) const {
+  bool has_active_child = false;
+  for (StateId c = S(state).first_child; c != kNoState; c = S(c).next_sibling) {
+    if (active_[Index(c)] != 0) {
+      has_active_child = true;
+      n = CollectFrom(c, out, n, capacity);
+    }
+  }
+  if (!has_active_child && n < capacity) out[n++] = state;
+  return n;
+}
+
+template <class Bb>
+std::size_t Machine<Bb>::HeapBytes() const {
+  return ServiceHeapBytes() + active_child_.capacity() * sizeof(StateId) + active_.capacity() +
+         (ran_activity_.capacity() + entered_.capacity()) * sizeof(std::uint32_t);
+}
+
+}  // namespace kse::rt

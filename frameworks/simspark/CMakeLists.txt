@@ -18,6 +18,10 @@ target_link_libraries(kse_simspark PRIVATE $<BUILD_INTERFACE:kse_warnings>)
 add_executable(kse_simspark_agent host/agent_main.cc host/ball_chaser_main.cc)
 target_link_libraries(kse_simspark_agent PRIVATE kse_simspark $<BUILD_INTERFACE:kse_warnings>)
 
+# Sends trainer commands (e.g. `(kickOff Left)`) to a server's monitor port.
+add_executable(kse_simspark_trainer host/trainer_main.cc)
+target_link_libraries(kse_simspark_trainer PRIVATE kse_simspark $<BUILD_INTERFACE:kse_warnings>)
+
 # The stand-in server for tests.
 add_library(kse_simspark_standin_lib STATIC standin/standin_server.cc)
 target_include_directories(kse_simspark_standin_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

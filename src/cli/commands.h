@@ -22,5 +22,7 @@ struct CommandSpec {
 CommandRunner SetupCheckCommand(CLI::App& command);  // check_command.cc
 CommandRunner SetupGraphCommand(CLI::App& command);  // graph_command.cc
 CommandRunner SetupScaffoldCommand(CLI::App& command);  // scaffold_command.cc
+CommandRunner SetupBuildCommand(CLI::App& command);       // build_command.cc
+CommandRunner SetupFrameworksCommand(CLI::App& command);  // frameworks_command.cc
 
 }  // namespace kse

@@ -16,6 +16,8 @@ const kse::CommandSpec kCommands[] = {
     {"check", "check models: liveness formulas, statechart structure; exit 1 on errors", kse::SetupCheckCommand},
     {"graph", "draw a model's statechart on stdout (DOT or JSON)", kse::SetupGraphCommand},
     {"scaffold", "print a .kse.yaml skeleton of a model, or complete one (--update)", kse::SetupScaffoldCommand},
+    {"build", "generate C++ for a framework into an output folder with its CMakeLists.txt", kse::SetupBuildCommand},
+    {"frameworks", "list the framework profiles kse can find", kse::SetupFrameworksCommand},
 };
 
 }  // namespace

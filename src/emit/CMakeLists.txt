@@ -1,5 +1,9 @@
 # kse_emit: the emitter interface, the output context and every emitter (one folder each).
 add_library(kse_emit STATIC
+  cpp/cpp_emitter.cc
+  cpp/cpp_files.cc
+  cpp/cpp_plan.cc
+  cpp/cpp_project.cc
   namer.cc
   printer.cc
   output_context.cc

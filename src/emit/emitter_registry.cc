@@ -1,6 +1,7 @@
 // The emitter table: add an emitter with one line here.
 #include "emit/emitter_registry.h"
 
+#include "emit/cpp/cpp_emitter.h"
 #include "emit/dot/dot_emitter.h"
 #include "emit/json/json_emitter.h"
 
@@ -10,6 +11,7 @@ const std::vector<EmitterInfo>& Emitters() {
   static const std::vector<EmitterInfo> kEmitters = {
       {"dot", "Graphviz DOT: composites as nested clusters, pseudo-states in their usual shapes", true, NewDotEmitter},
       {"json", "the stable JSON model of docs/model-json.md", true, NewJsonEmitter},
+      {"cpp", "C++ for the kse runtime and a framework profile (kse build)", false, NewCppEmitter},
   };
   return kEmitters;
 }

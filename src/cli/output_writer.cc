@@ -1,0 +1,157 @@
+// WriteOutputFolder: temporary folder, keep what is not ours, swap by rename; undo on failure.
+#include "cli/output_writer.h"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <system_error>
+#include <utility>
+
+namespace kse {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char kManifest[] = ".kse-manifest";
+
+bool WriteFile(const fs::path& path, const std::string& text, std::string* error) {
+  std::error_code ec;
+  fs::create_directories(path.parent_path(), ec);
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  f.write(text.data(), static_cast<std::streamsize>(text.size()));
+  f.close();
+  if (!f) {
+    *error = "cannot write '" + path.string() + "'";
+    return false;
+  }
+  return true;
+}
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+/// Moves the entries of `from` that kse does not own into `to` (same relative paths), recursing
+/// only into folders that hold generated paths. Records each move for undo.
+bool KeepForeignEntries(const fs::path& from, const fs::path& to, const std::string& prefix,
+                        const std::set<std::string>& ours, std::vector<std::pair<fs::path, fs::path>>& moves,
+                        std::string* error) {
+  std::error_code ec;
+  for (fs::directory_iterator it(from, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const std::string rel = prefix + name;
+    if (ours.count(rel) != 0) continue;  // a generated file: replaced (or dropped when stale)
+    bool holds_ours = false;
+    for (const std::string& o : ours) holds_ours |= o.compare(0, rel.size() + 1, rel + "/") == 0;
+    const fs::path target = to / name;
+    std::error_code ec2;
+    const bool real_dir = it->is_directory(ec2) && !it->is_symlink(ec2);
+    if (real_dir && (holds_ours || fs::is_directory(fs::symlink_status(target, ec2)))) {
+      fs::create_directories(target, ec2);
+      if (!KeepForeignEntries(it->path(), target, rel + "/", ours, moves, error)) return false;
+      continue;
+    }
+    if (fs::exists(fs::symlink_status(target, ec2))) continue;  // newly generated wins over a stray copy
+    fs::rename(it->path(), target, ec2);
+    if (ec2) {
+      *error = "cannot keep '" + it->path().string() + "': " + ec2.message();
+      return false;
+    }
+    moves.emplace_back(it->path(), target);
+  }
+  if (ec) {
+    *error = "cannot read '" + from.string() + "': " + ec.message();
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool WriteOutputFolder(const OutputContext& out, const std::string& dir, const std::map<std::string, std::string>& extra,
+                       WriteReport* report, std::string* error) {
+  std::error_code ec;
+  const fs::path target = fs::path(dir).lexically_normal();
+  fs::path parent = target.parent_path();
+  if (parent.empty()) parent = ".";
+  if (fs::exists(fs::symlink_status(target, ec)) && (fs::is_symlink(target, ec) || !fs::is_directory(target, ec))) {
+    *error = "'" + dir + "' exists and is not a folder";
+    return false;
+  }
+  fs::create_directories(parent, ec);
+  const fs::path tmp = parent / (target.filename().string() + ".kse-tmp");
+  const fs::path old = parent / (target.filename().string() + ".kse-old");
+  fs::remove_all(tmp, ec);
+  fs::remove_all(old, ec);
+  if (!fs::create_directory(tmp, ec)) {
+    *error = "cannot create '" + tmp.string() + "'";
+    return false;
+  }
+  auto fail = [&](std::vector<std::pair<fs::path, fs::path>>* moves) {
+    std::error_code e;
+    if (moves != nullptr) {
+      for (auto it = moves->rbegin(); it != moves->rend(); ++it) fs::rename(it->second, it->first, e);
+    }
+    fs::remove_all(tmp, e);
+    return false;
+  };
+
+  const bool existed = fs::is_directory(target, ec);
+  std::set<std::string> ours;  // generated paths, old and new: everything else in `dir` is kept
+  if (existed) {
+    std::istringstream manifest(ReadFile(target / kManifest));
+    for (std::string line; std::getline(manifest, line);) {
+      if (OutputContext::IsSafeRelativePath(line)) ours.insert(line);
+    }
+  }
+  std::string manifest_text;
+  std::map<std::string, std::string> all(out.files().begin(), out.files().end());
+  for (const auto& [path, text] : extra) all[path] = text;
+  for (const auto& [path, text] : all) {
+    if (!OutputContext::IsSafeRelativePath(path)) {
+      *error = "refusing to write '" + path + "' outside the output folder";
+      return fail(nullptr);
+    }
+    if (out.IsUserOwned(path)) {
+      const fs::path existing = target / path;
+      if (existed && fs::is_regular_file(fs::symlink_status(existing, ec))) {
+        if (ReadFile(existing).find(kSkeletonMarker) != std::string::npos) report->skeletons.push_back(path);
+        continue;  // the user's: kept by KeepForeignEntries
+      }
+      report->created_user_files.push_back(path);
+      if (text.find(kSkeletonMarker) != std::string::npos) report->skeletons.push_back(path);
+    } else {
+      ours.insert(path);
+      manifest_text += path + "\n";
+      ++report->written;
+    }
+    if (!WriteFile(tmp / path, text, error)) return fail(nullptr);
+  }
+  ours.insert(kManifest);
+  if (!WriteFile(tmp / kManifest, manifest_text, error)) return fail(nullptr);
+
+  std::vector<std::pair<fs::path, fs::path>> moves;
+  if (existed && !KeepForeignEntries(target, tmp, "", ours, moves, error)) return fail(&moves);
+  if (existed) {
+    fs::rename(target, old, ec);
+    if (ec) {
+      *error = "cannot replace '" + dir + "': " + ec.message();
+      return fail(&moves);
+    }
+  }
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    std::error_code e;
+    if (existed) fs::rename(old, target, e);
+    *error = "cannot replace '" + dir + "': " + ec.message();
+    return fail(&moves);
+  }
+  fs::remove_all(old, ec);
+  return true;
+}
+
+}  // namespace kse

@@ -1,0 +1,71 @@
+// Internal to the C++ emitter: what it derives from a chart and a profile before printing.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "emit/namer.h"
+#include "model/diagnostics.h"
+#include "model/profile.h"
+#include "model/statechart.h"
+
+namespace kse::cpp {
+
+/// How one activity (a unique basic-state name) is implemented.
+struct ActivityPlan {
+  enum class Kind { kProfile, kUser, kSkeleton };
+  std::string name;  // the basic state's name: a validated identifier
+  Kind kind = Kind::kSkeleton;
+  const ProfileActivity* profile = nullptr;  // kProfile
+  std::string call;                          // kUser: qualified function name
+  std::string header;                        // kUser: header declaring it ("" = kse declares it)
+};
+
+/// One generated guard or action function.
+struct FunctionPlan {
+  std::string name;  // Guard_0_1_to_0_2, Action_0_1_to_0_2
+  std::string body;  // C++ statements (guard: a `return` statement)
+  bool uses_bb = false;
+  bool uses_k = false;
+};
+
+/// Everything the printers need, in model order.
+struct Plan {
+  std::string model;      // namespace and file prefix
+  std::string live_file;  // model-root relative file names for comments
+  std::string annotations_file;
+  std::vector<std::string> events;  // event table: model events, then profile events, then undeclared triggers
+  std::vector<std::string> timers;  // in order of first use
+  std::vector<ActivityPlan> activities;
+  std::map<std::string, size_t> activity_index;  // basic-state name -> activities[i]
+  std::vector<int> transition_order;             // transition indices grouped by source, model order inside
+  std::vector<FunctionPlan> guards;              // per transition (empty name = unguarded)
+  std::vector<FunctionPlan> actions;             // per transition (empty name = no action)
+  std::vector<int> transition_event;             // per transition: event index or -1
+  std::vector<std::string> transition_source;    // per transition: "wumpie.kse.yaml:14" or "wumpie.live:3"
+  std::vector<int> transition_line;              // per transition: the line for #line, 0 = none
+  std::string behavior_header, behavior_source, activities_header;
+};
+
+/// Builds the plan; reports names that cannot be C++ and unresolvable expressions. False on error.
+bool BuildPlan(const Statechart& chart, const Profile& profile, const Namer& namer, Plan& plan,
+               DiagnosticSink& sink);
+
+/// The C++ type of a model or profile type name: bool, int, double, std::string, or the profile's spelling.
+std::string CppType(const Profile& profile, const std::string& type);
+
+/// The activity a basic state runs: its name without a `#N` repeat suffix (`a#2` -> `a`).
+std::string ActivityOf(const State& state);
+
+/// The file name part of a diagnostic file name: "models/wumpie/wumpie.live" -> "wumpie.live".
+std::string BaseName(const std::string& file);
+
+/// The printers (cpp_files.cc, cpp_project.cc); each returns the file's text.
+std::string PrintBehaviorHeader(const Statechart& chart, const Profile& profile, const Plan& plan);
+std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile, const Plan& plan);
+std::string PrintActivitiesHeader(const Profile& profile, const Plan& plan);
+std::string PrintSkeleton(const Plan& plan, const ActivityPlan& activity);
+std::string PrintCMakeLists(const Profile& profile, const Plan& plan, const std::vector<std::string>& sources);
+
+}  // namespace kse::cpp

@@ -35,6 +35,33 @@ TEST(EventsAndMessages, OneEventPerStep) {
   EXPECT_EQ(bb.runs[1], 3);
 }
 
+TEST(EventsAndMessages, QueueIsFifoAcrossWrapAround) {
+  ChartBuilder b("m");
+  TB bb;
+  ManualClock clock;
+  Recorder rec;
+  Options options;
+  options.queue_capacity = 2;
+  Machine<TB> m(Loop(b), bb, clock, options);
+  m.Start();
+  m.Step();
+  m.SetObserver(&rec);
+  std::vector<std::string> want;
+  for (int i = 0; i < 7; ++i) {
+    const EventId first = static_cast<EventId>(i % 2), second = static_cast<EventId>(1 - i % 2);
+    ASSERT_TRUE(m.Post(first));
+    ASSERT_TRUE(m.Post(second));
+    for (EventId e : {first, second}) want.push_back(std::string("event ") + (e == 0 ? "e consumed" : "f discarded"));
+    m.Step();
+    m.Step();
+  }
+  std::vector<std::string> events;
+  for (const std::string& line : rec.lines) {
+    if (line.rfind("event ", 0) == 0) events.push_back(line);
+  }
+  EXPECT_EQ(events, want);
+}
+
 TEST(EventsAndMessages, UnusedEventIsDiscarded) {
   ChartBuilder b("m");
   TB bb;

@@ -41,3 +41,15 @@ add_test(NAME e2e_wumpus.hunter_1000_seed1_worlds_average_above_floor_without_de
 set_tests_properties(e2e_wumpus.hunter_wins_the_sample_world
   e2e_wumpus.hunter_1000_seed1_worlds_average_above_floor_without_death PROPERTIES
   FIXTURES_REQUIRED e2e_wumpus_hunter TIMEOUT 120 LABELS e2e)
+
+# The statechart takes exactly the decisions of HunterKnowledge::Decide() (wumpsim_hunter, built by
+# frameworks/wumpus/tests): the same text, boards and moves included, over 300 worlds of 3 tries
+# (the gold's square and the shots are remembered across tries: fetchGold is exercised).
+if(TARGET wumpsim_hunter)
+  add_test(NAME e2e_wumpus.hunter_statechart_plays_the_games_of_decide_over_300_worlds_3_tries
+    COMMAND ${CMAKE_COMMAND} -DEXPECTED=$<TARGET_FILE:wumpsim_hunter>
+      -DACTUAL=${e2e_out}/hunter_wumpus/build/wumpsim "-DARGS=-trials|300|-seed|5|-tries|3"
+      -P ${e2e_src}/same_games.cmake)
+  set_tests_properties(e2e_wumpus.hunter_statechart_plays_the_games_of_decide_over_300_worlds_3_tries
+    PROPERTIES FIXTURES_REQUIRED e2e_wumpus_hunter TIMEOUT 120 LABELS e2e)
+endif()

@@ -23,6 +23,41 @@ void CollectReferences(const LiveExpr& e, const std::map<std::string, int>& inde
   for (const LiveExpr& operand : e.operands) CollectReferences(operand, index, out);
 }
 
+/// Names used as basic activities (not formulas), in source order.
+void CollectBasics(const LiveExpr& e, const std::map<std::string, int>& index, std::vector<const LiveExpr*>& out) {
+  if (e.kind == LiveExpr::Kind::kName) {
+    if (!e.name.empty() && index.count(e.name) == 0) out.push_back(&e);
+    return;
+  }
+  for (const LiveExpr& operand : e.operands) CollectBasics(operand, index, out);
+}
+
+char Lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
+
+/// Equal but for letter case, or (for names of 4+ characters) one edit or one swap apart: a likely
+/// misspelling of a formula name, which silently turns a capability into a basic activity.
+bool LooksLike(const std::string& a, const std::string& b) {
+  if (a.size() == b.size()) {
+    size_t diffs = 0;
+    size_t first = 0;
+    bool case_only = true;
+    for (size_t i = 0; i < a.size(); ++i) {
+      if (Lower(a[i]) != Lower(b[i])) case_only = false;
+      if (a[i] != b[i] && diffs++ == 0) first = i;
+    }
+    if (case_only) return true;
+    if (a.size() < 4) return false;
+    if (diffs == 1) return true;
+    return diffs == 2 && first + 1 < a.size() && a[first] == b[first + 1] && a[first + 1] == b[first];
+  }
+  const std::string& shorter = a.size() < b.size() ? a : b;
+  const std::string& longer = a.size() < b.size() ? b : a;
+  if (longer.size() != shorter.size() + 1 || shorter.size() < 4) return false;
+  size_t i = 0;
+  while (i < shorter.size() && shorter[i] == longer[i]) ++i;
+  return shorter.compare(i, std::string::npos, longer, i + 1, std::string::npos) == 0;
+}
+
 }  // namespace
 
 void CheckLiveness(const LivenessAst& ast, DiagnosticSink& sink) {
@@ -99,11 +134,24 @@ void CheckLiveness(const LivenessAst& ast, DiagnosticSink& sink) {
       }
     }
   }
+  std::vector<const LiveExpr*> basics;
+  for (size_t i = 0; i < ast.formulas.size(); ++i) {
+    if (used[i]) CollectBasics(ast.formulas[i].rhs, index, basics);
+  }
   for (size_t i = 0; i < ast.formulas.size(); ++i) {
     const Formula& f = ast.formulas[i];
     if (used[i] || index.at(f.name) != static_cast<int>(i)) continue;
-    sink.Warning(f.name_range,
-                 "formula '" + f.name + "' is not used by the root formula '" + ast.formulas[0].name + "'");
+    Diagnostic d{Severity::kWarning,
+                 f.name_range,
+                 "formula '" + f.name + "' is not used by the root formula '" + ast.formulas[0].name + "'",
+                 {}};
+    for (const LiveExpr* b : basics) {
+      if (!LooksLike(b->name, f.name)) continue;
+      d.notes.push_back(Diagnostic{
+          Severity::kNote, b->range, "'" + b->name + "' is a basic activity here; did you mean '" + f.name + "'?", {}});
+      break;
+    }
+    sink.Report(std::move(d));
   }
 }
 

@@ -106,6 +106,15 @@ TEST_F(KseCli, CheckReportsEveryErrorWithLineAndColumnAndExitsOne) {
             "3 errors, 0 warnings\n");
 }
 
+TEST_F(KseCli, CheckDumpPrintsTheCanonicalTextDump) {
+  Write("d/d.live", "d = a.b\n");
+  const Result r = Kse("check --dump d");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.out,
+            "chart d\n0 or d\n  0.1 start start\n  0.2 basic a\n  0.3 basic b\n  0.4 end end\ntransitions\n"
+            "  0.1 -> 0.2  start -> a\n  0.2 -> 0.3  a -> b\n  0.3 -> 0.4  b -> end\n");
+}
+
 TEST_F(KseCli, WarningsAloneExitZeroAndWerrorMakesThemErrors) {
   Write("m/m.live", "m = a.b\nunused = c\n");
   const Result plain = Kse("check m/m.live");

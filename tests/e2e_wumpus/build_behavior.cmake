@@ -1,4 +1,4 @@
-# build_behavior.cmake: `kse build --framework wumpus MODEL -o OUT`, then configures and builds the
+# build_behavior.cmake: `kse build --werror --framework wumpus MODEL -o OUT`, then configures and builds the
 # generated CMake project as a user would (cmake -S OUT -B OUT/build && cmake --build OUT/build).
 #   -DKSE=kse -DMODEL=models/hunter -DOUT=dir -DKSE_DIR=kse build tree -DGENERATOR=Ninja
 #   -DCXX=c++ -DBUILD_TYPE=RelWithDebInfo -DCXX_FLAGS="..." (sanitizers, warnings)
@@ -9,7 +9,7 @@ function(run what)
   endif()
 endfunction()
 
-run("kse build" "${KSE}" build --framework wumpus "${MODEL}" -o "${OUT}")
+run("kse build" "${KSE}" build --werror --framework wumpus "${MODEL}" -o "${OUT}")
 run("configuring the generated project" "${CMAKE_COMMAND}" -S "${OUT}" -B "${OUT}/build" -G "${GENERATOR}"
   "-Dkse_DIR=${KSE_DIR}" "-DCMAKE_CXX_COMPILER=${CXX}" "-DCMAKE_BUILD_TYPE=${BUILD_TYPE}"
   "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}")

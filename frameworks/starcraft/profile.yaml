@@ -48,7 +48,7 @@ instances:
     doc: onEnd's isWinner, set before gameEnded is posted
 
 functions:
-  frame:
+  frameCount:
     returns: int
     cpp: "kse::starcraft::FrameCount()"
     doc: the current game frame
@@ -94,6 +94,7 @@ functions:
     doc: a depot is free and a worker is affordable within our supply
 
 events:
+  frame: {doc: "posted at onFrame before the step when no other event waits: a tick per game frame"}
   unitCreated: {doc: "one of our units was created (training or construction started)"}
   unitCompleted: {doc: "one of our units was completed"}
   workerCompleted: {doc: "one of our workers was completed (also posts unitCompleted)"}
@@ -144,6 +145,7 @@ glue:
 
       #include <cstdint>
       #include <string>
+      #include <vector>
 
       #include "$behavior_header$"
 
@@ -183,11 +185,13 @@ glue:
 
        private:
         void Sense();
-        void Post(const char* event, BWAPI::Unit unit);
+        /// Queues the event if the model's transitions use it and the queue has room.
+        void Post(const char* event, BWAPI::Unit unit = nullptr);
         bool Ours(BWAPI::Unit unit) const;
 
         FrameClock clock_;
         $behavior$ behavior_;
+        std::vector<bool> listens_;  // by event id: does any transition wait for it?
       };
 
       }  // namespace $namespace$
@@ -205,14 +209,23 @@ glue:
       namespace $namespace$ {
 
       namespace {
+      constexpr int kQueueCapacity = 64;  // a frame can bring many unit events
+
       kse::rt::Options BotOptions() {
         kse::rt::Options o;
-        o.queue_capacity = 64;  // a frame can bring many unit events
+        o.queue_capacity = kQueueCapacity;
         return o;
       }
       }  // namespace
 
-      BotModule::BotModule() : behavior_(&clock_, BotOptions()) {}
+      BotModule::BotModule() : behavior_(&clock_, BotOptions()) {
+        const auto& chart = behavior_.machine().chart();
+        listens_.assign(static_cast<std::size_t>(chart.event_count), false);
+        for (int i = 0; i < chart.transition_count; ++i) {
+          const kse::rt::EventId e = chart.transitions[i].event;
+          if (e >= 0 && e < chart.event_count) listens_[static_cast<std::size_t>(e)] = true;
+        }
+      }
 
       bool BotModule::Ours(BWAPI::Unit unit) const {
         return unit != nullptr && BWAPI::Broodwar->self() != nullptr && unit->getPlayer() == BWAPI::Broodwar->self();
@@ -225,8 +238,11 @@ glue:
       }
 
       void BotModule::Post(const char* event, BWAPI::Unit unit) {
-        behavior_.blackboard().lastUnit = unit;
-        behavior_.PostEvent(event);  // false when the model does not use the event: nothing to do
+        const kse::rt::EventId id = behavior_.machine().FindEvent(event);
+        if (id < 0 || !listens_[static_cast<std::size_t>(id)]) return;  // the model does not use it
+        if (behavior_.machine().QueuedEvents() >= kQueueCapacity) return;
+        if (unit != nullptr) behavior_.blackboard().lastUnit = unit;
+        behavior_.machine().Post(id);
       }
 
       void BotModule::onStart() {
@@ -236,7 +252,7 @@ glue:
 
       void BotModule::onEnd(bool isWinner) {
         behavior_.blackboard().won = isWinner;
-        behavior_.PostEvent("gameEnded");
+        Post("gameEnded");
         Sense();
         behavior_.Step();
         behavior_.Stop();
@@ -244,23 +260,24 @@ glue:
 
       void BotModule::onFrame() {
         if (BWAPI::Broodwar->isReplay() || BWAPI::Broodwar->self() == nullptr) return;
+        if (behavior_.machine().QueuedEvents() == 0) Post("frame");
         Sense();
         behavior_.Step();
       }
 
       void BotModule::onSendText(std::string text) {
         behavior_.blackboard().lastText = text;
-        behavior_.PostEvent("textSent");
+        Post("textSent");
       }
 
       void BotModule::onReceiveText(BWAPI::Player, std::string text) {
         behavior_.blackboard().lastText = text;
-        behavior_.PostEvent("textReceived");
+        Post("textReceived");
       }
 
-      void BotModule::onPlayerLeft(BWAPI::Player) { behavior_.PostEvent("playerLeft"); }
-      void BotModule::onNukeDetect(BWAPI::Position) { behavior_.PostEvent("nukeDetected"); }
-      void BotModule::onSaveGame(std::string) { behavior_.PostEvent("gameSaved"); }
+      void BotModule::onPlayerLeft(BWAPI::Player) { Post("playerLeft"); }
+      void BotModule::onNukeDetect(BWAPI::Position) { Post("nukeDetected"); }
+      void BotModule::onSaveGame(std::string) { Post("gameSaved"); }
 
       void BotModule::onUnitDiscover(BWAPI::Unit unit) {
         if (!Ours(unit)) Post("unitDiscovered", unit);

@@ -40,3 +40,16 @@ add_executable(starcraft_profile_test profile_test.cc)
 target_compile_definitions(starcraft_profile_test PRIVATE KSE_STARCRAFT_DIR="${PROJECT_SOURCE_DIR}/frameworks/starcraft")
 target_link_libraries(starcraft_profile_test PRIVATE kse_parse GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
 gtest_discover_tests(starcraft_profile_test)
+
+# The generated bots (kse build --framework starcraft) built by CMake and held to the same limits,
+# both as the generated project's host and as a module loaded through newAIModule/gameInit.
+add_test(NAME starcraft_generated_starcraft_bot_keeps_workers_mining
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generated_bot_build.sh $<TARGET_FILE:kse> $<TARGET_FILE:bwapi_standin_run>
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated_starcraft_bot starcraft_bot 2400
+    "-DMIN_WORKERS=4 -DMAX_IDLE=24 -DMIN_GATHERED=600" "${KSE_SANITIZE}")
+add_test(NAME starcraft_generated_macro_bot_reaches_forty_workers_without_supply_blocks
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generated_bot_build.sh $<TARGET_FILE:kse> $<TARGET_FILE:bwapi_standin_run>
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated_macro_bot macro_bot 14400
+    "-DMIN_WORKERS=40 -DMAX_IDLE=24 -DMAX_BLOCK=240" "${KSE_SANITIZE}")
+set_tests_properties(starcraft_generated_starcraft_bot_keeps_workers_mining
+  starcraft_generated_macro_bot_reaches_forty_workers_without_supply_blocks PROPERTIES TIMEOUT 300)

@@ -10,7 +10,7 @@ namespace hunter::play {
 namespace {
 
 // Where each blackboard's knowledge lives. WORKAROUND until a model variable may have a user C++
-// type with its header (/work/notes/requests.md): then it becomes the blackboard variable
+// type with its header (requested of the emitter; see README.md): then it becomes the blackboard variable
 // `knowledge: {type: hunter::HunterKnowledge, header: hunter_knowledge.h}` and this table goes.
 // Keyed by the blackboard's address: a blackboard whose `knows` is still false is a new one (a new
 // trial, a new world), so whatever an earlier, destroyed blackboard left at that address is replaced.

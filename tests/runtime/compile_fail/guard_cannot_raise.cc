@@ -1,5 +1,5 @@
 // Compile-fail: a guard gets a const Engine, so it cannot raise events or arm timers.
-#include "kse/runtime/runtime.h"
+#include "kse/runtime/engine.h"
 
 struct Bb {};
 

@@ -1,5 +1,5 @@
 // Compile-fail: a table row only takes guards over its own blackboard type.
-#include "kse/runtime/runtime.h"
+#include "kse/runtime/engine.h"
 
 struct Mine {};
 struct Other {};

@@ -1,5 +1,5 @@
 // Compile-fail: a machine owns its configuration, timers and queue; it cannot be copied.
-#include "kse/runtime/runtime.h"
+#include "kse/runtime/machine.h"
 
 struct Bb {};
 

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "simspark/angles.h"
+
 namespace kse::simspark {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
 constexpr double kDefaultDt = 0.02;
 
 int J(Joint j) { return static_cast<int>(j); }
@@ -18,14 +18,6 @@ double& At(JointPose* pose, Joint j) { return (*pose)[static_cast<std::size_t>(J
 double Approach(double value, double target, double step) {
   if (value < target) return std::min(target, value + step);
   return std::max(target, value - step);
-}
-
-double Clamp(double v, double lo, double hi) { return std::max(lo, std::min(hi, v)); }
-
-double Wrap180(double deg) {
-  deg = std::fmod(deg + 180.0, 360.0);
-  if (deg < 0) deg += 360.0;
-  return deg - 180.0;
 }
 
 }  // namespace

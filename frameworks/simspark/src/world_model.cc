@@ -3,21 +3,15 @@
 
 #include <cmath>
 
+#include "simspark/angles.h"
+
 namespace kse::simspark {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
 constexpr double kBallRadius = 0.042;
 constexpr double kBallLostAfter = 1.0;  // seconds without seeing it before ballFound drops
 constexpr double kPostureFilter = 0.25; // weight of the newest accelerometer sample
 constexpr double kG = 9.81;
-
-double Wrap180(double deg) {
-  deg = std::fmod(deg + 180.0, 360.0);
-  if (deg < 0) deg += 360.0;
-  return deg - 180.0;
-}
 
 }  // namespace
 

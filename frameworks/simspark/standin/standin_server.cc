@@ -17,6 +17,7 @@
 #include <cstring>
 #include <list>
 
+#include "simspark/angles.h"
 #include "simspark/connection.h"
 #include "simspark/sexp.h"
 #include "simspark/world_model.h"
@@ -24,8 +25,6 @@
 namespace kse::simspark {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
 constexpr double kDt = 0.02;
 constexpr double kLegLength = 0.2;      // hip to ankle, metres: stride = leg length x hip angle
 constexpr double kYawAxisFactor = 0.7;  // the hip yaw-pitch joint is tilted 45 degrees
@@ -50,12 +49,6 @@ Limits JointLimits(int j) {
     case Joint::kLLeg6: case Joint::kRLeg6: return {-45, 45};
     default: return {-120, 120};
   }
-}
-
-double Wrap180(double deg) {
-  deg = std::fmod(deg + 180.0, 360.0);
-  if (deg < 0) deg += 360.0;
-  return deg - 180.0;
 }
 
 int EffectorJoint(std::string_view name) {

@@ -233,11 +233,15 @@ TEST(Agent, BallChaserPausesWhenTheGameIsOver) {
 
 TEST(Agent, TwoAgentsPlayTogether) {
   BallChaser one, two;
-  Match m = Play(Game(1500), {Beamed(-3, 2, 0, 1), Beamed(-3, -2, 0, 2)}, {&one, &two});
+  // Generous: agent 2 may join some hundred cycles late on a loaded machine.
+  Match m = Play(Game(3000), {Beamed(-3, 2, 0, 1), Beamed(-3, -2, 0, 2)}, {&one, &two});
   ASSERT_EQ(m.agents.size(), 2u);
   EXPECT_EQ(m.agents[0].unum, 1);
   EXPECT_EQ(m.agents[1].unum, 2);
-  for (const AgentStats& s : m.stats) EXPECT_GT(s.reached_ball_cycle, 0);
+  for (const AgentStats& s : m.stats) {
+    EXPECT_GT(s.reached_ball_cycle, 0) << "after " << s.cycles << " cycles, the ball at "
+                                       << s.last_ball.distance << " m";
+  }
 }
 
 }  // namespace

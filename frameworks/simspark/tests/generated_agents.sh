@@ -31,7 +31,9 @@ if [[ -n $sanitize ]]; then
 fi
 generator=()
 command -v ninja > /dev/null && generator=(-G Ninja)
-cmake -S "$work" -B "$work/build" "${generator[@]}" "${flags[@]}" > "$work/configure.log"
+# One translation unit per target: the framework sources are compiled three times otherwise.
+cmake -S "$work" -B "$work/build" "${generator[@]}" -DCMAKE_UNITY_BUILD=ON "${flags[@]}" \
+  > "$work/configure.log"
 cmake --build "$work/build" -j 2 > "$work/build.log" || { cat "$work/build.log"; exit 1; }
 agent() { echo "$work/build/$1/simspark_agent"; }
 

@@ -69,7 +69,6 @@ TEST(BotsTest, NullBotFailsTheIdleCheck) {
 TEST(BotsTest, MacroBotReachesItsWorkersWithoutLongSupplyBlocks) {
   MacroBot bot(kMacroWorkers);
   const Outcome o = Play(bot, kMacroFrames);
-  for (const std::string& line : o.table) RecordProperty("t" + std::to_string(&line - o.table.data()), line);
   EXPECT_GE(o.end.workers, kMacroWorkers);
   EXPECT_GT(o.worker_frame, 0);
   EXPECT_LE(o.longest_supply_block, kMaxSupplyBlock);

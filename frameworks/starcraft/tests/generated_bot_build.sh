@@ -21,7 +21,7 @@ mkdir -p "$work"
 
 flags=()
 if [[ -n $sanitize ]]; then
-  flags+=("-DCMAKE_CXX_FLAGS=-fsanitize=$sanitize -fno-omit-frame-pointer"
+  flags+=("-DCMAKE_CXX_FLAGS=-fsanitize=$sanitize -fno-omit-frame-pointer -fno-sanitize-recover=all"
           "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=$sanitize" "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=$sanitize"
           "-DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=$sanitize")
 fi

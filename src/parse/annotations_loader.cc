@@ -439,7 +439,9 @@ bool SplitTransitionKey(const std::string& key, std::string& source, std::string
   source = Trim(key.substr(0, arrow));
   std::string rest = Trim(key.substr(arrow + 2));
   index = 0;
-  const size_t hash = rest.rfind('#');
+  // ` #N` needs the blank: a repeated state's own name is `a#2`.
+  const size_t blank = rest.find_last_of(" \t");
+  const size_t hash = blank == std::string::npos || rest.compare(blank + 1, 1, "#") != 0 ? std::string::npos : blank + 1;
   if (hash != std::string::npos) {
     const std::string digits = Trim(rest.substr(hash + 1));
     if (digits.empty() || digits.size() > 6 || digits.find_first_not_of("0123456789") != std::string::npos) return false;

@@ -197,6 +197,12 @@ TEST(AnnotationsLoader, SplitTransitionKey) {
   EXPECT_EQ(s, "(Play|NoPlay)+/choice");
   EXPECT_EQ(t, "Play");
   EXPECT_EQ(i, 3);
+  ASSERT_TRUE(SplitTransitionKey("x -> a#2", s, t, i));  // a repeated state's name, not an index
+  EXPECT_EQ(t, "a#2");
+  EXPECT_EQ(i, 0);
+  ASSERT_TRUE(SplitTransitionKey("x -> a#2 #3", s, t, i));
+  EXPECT_EQ(t, "a#2");
+  EXPECT_EQ(i, 3);
   EXPECT_FALSE(SplitTransitionKey("a -> ", s, t, i));
   EXPECT_FALSE(SplitTransitionKey("a -> b -> c", s, t, i));
 }

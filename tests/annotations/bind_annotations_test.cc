@@ -192,6 +192,17 @@ TEST(TransitionKeys, ShortestUniqueKeysInModelOrder) {
   }
 }
 
+TEST(TransitionKeys, RepeatedStateNamesAreNotIndexes) {
+  const Statechart chart = BuildChart("or m\n  start start\n  basic a\n  basic a#2\n  end end\n--\n"
+                                      "start -> a\na -> a#2\na#2 -> end\n");
+  EXPECT_EQ(TransitionKeys(chart), (std::vector<std::string>{"start -> a", "a -> a#2", "a#2 -> end"}));
+  DiagnosticSink sink;
+  std::optional<Annotations> a = LoadAnnotations("transitions:\n  'a -> a#2': '[x]'\n", "m.kse.yaml", sink);
+  std::optional<Statechart> bound = BindAnnotations(chart, *a, sink);
+  EXPECT_EQ(RenderDiagnostics(sink, SourceFiles()), "");
+  EXPECT_EQ(bound->transitions[1].expr_text, "[x]");
+}
+
 TEST(PathMatches, WholeComponentsOnly) {
   EXPECT_TRUE(PathMatches("a/b/choice", "choice"));
   EXPECT_TRUE(PathMatches("a/b/choice", "b/choice"));

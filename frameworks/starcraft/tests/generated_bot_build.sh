@@ -17,7 +17,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 framework_dir=$source_dir/frameworks/starcraft
 rm -rf "$work"
 mkdir -p "$work"
-"$kse" build --framework starcraft -o "$work/out" "$source_dir/models/$model" > "$work/kse.log"
+"$kse" build --werror --framework starcraft -o "$work/out" "$source_dir/models/$model" > "$work/kse.log"
 
 flags=()
 if [[ -n $sanitize ]]; then

@@ -2,3 +2,36 @@
 add_executable(emit_unit_test printer_test.cc namer_test.cc cpp_emitter_test.cc)
 target_link_libraries(emit_unit_test PRIVATE kse_emit kse_model GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
 gtest_discover_tests(emit_unit_test)
+
+# Goldens (tests/golden/<framework>/<model>/, KSE_UPDATE_GOLDENS=1 rewrites), determinism, output writer.
+add_executable(emit_golden_test golden_test.cc output_writer_test.cc)
+target_link_libraries(emit_golden_test PRIVATE kse_cli GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
+target_compile_definitions(emit_golden_test PRIVATE KSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   KSE_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
+gtest_discover_tests(emit_golden_test)
+
+# Compile-and-run: kse build -> the generated CMake project (-Wall -Wextra -Werror; clang syntax check)
+# -> the console host on a scenario, compared with the expected trace. Kept few: each builds a project.
+find_program(KSE_CLANGXX clang++)
+foreach(model wumpie behavior)
+  add_test(NAME CppBuild.${model}_RunsItsScenarioOnTheConsoleHost
+    COMMAND ${CMAKE_COMMAND}
+      -DKSE=$<TARGET_FILE:kse> -DMODEL=${PROJECT_SOURCE_DIR}/models/${model} -DFRAMEWORK=console
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run/${model}
+      -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/scenarios/${model}.scenario
+      -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/scenarios/${model}.expected
+      -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER} -DCLANGXX=${KSE_CLANGXX}
+      -DRUNTIME_INCLUDE=${PROJECT_SOURCE_DIR}/runtime/include
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_generated.cmake)
+  set_tests_properties(CppBuild.${model}_RunsItsScenarioOnTheConsoleHost PROPERTIES TIMEOUT 300)
+endforeach()
+
+# The consumer project: cmake --install into a prefix in the build tree, then find_package(kse) and
+# kse_add_behavior() in a project of its own, which must regenerate when the model changes.
+add_test(NAME CppBuild.ConsumerProjectBuildsAgainstTheInstalledPackage
+  COMMAND ${CMAKE_COMMAND}
+    -DKSE_BUILD_DIR=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer
+    -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DMODEL=${PROJECT_SOURCE_DIR}/models/wumpie
+    -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
+set_tests_properties(CppBuild.ConsumerProjectBuildsAgainstTheInstalledPackage PROPERTIES TIMEOUT 300)

@@ -1,0 +1,12 @@
+// Activity `NoPLay` of Goalie: this file is yours. `kse build` created it once and never overwrites it.
+#include "Goalie_activities.h"
+
+namespace Goalie::activities {
+
+// Runs once each time a `NoPLay` state is entered; read and write the blackboard `bb`.
+void NoPLay(Blackboard& bb) {
+  // kse: skeleton (delete this line once the activity does something)
+  static_cast<void>(bb);
+}
+
+}  // namespace Goalie::activities

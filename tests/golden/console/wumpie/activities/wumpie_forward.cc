@@ -1,0 +1,12 @@
+// Activity `forward` of wumpie: this file is yours. `kse build` created it once and never overwrites it.
+#include "wumpie_activities.h"
+
+namespace wumpie::activities {
+
+// Runs once each time a `forward` state is entered; read and write the blackboard `bb`.
+void forward(Blackboard& bb) {
+  // kse: skeleton (delete this line once the activity does something)
+  static_cast<void>(bb);
+}
+
+}  // namespace wumpie::activities

@@ -45,3 +45,9 @@ if(KSE_BUILD_TESTS)
   include(GoogleTest)
   add_subdirectory(tests)
 endif()
+
+# Benchmarks (bench/, Google Benchmark): not in the default build or test run; `bench/run` uses it.
+option(KSE_BUILD_BENCH "Build the benchmarks in bench/" OFF)
+if(KSE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -189,6 +189,14 @@ TEST_F(KseCli, GraphDotOfWumpieMatchesGoldenAndIsTheDefault) {
   EXPECT_EQ(Kse("graph --format dot models/wumpie", KSE_SOURCE_DIR).out, r.out);
 }
 
+TEST_F(KseCli, GraphDotDrawsAndStatesAsClustersWithDashedRegions) {
+  Write("p/p.live", "p = a.(b||c).|d~|2\n");
+  const Result r = Kse("graph --format dot p");
+  EXPECT_EQ(r.status, 0) << r.err;
+  const std::string diff = kse::testing::CheckGoldenFile(KSE_TEST_DIR "/parallel.dot", r.out);
+  EXPECT_EQ(diff, "") << diff;
+}
+
 TEST_F(KseCli, GraphOutputIsDeterministic) {
   for (const char* format : {"dot", "json"}) {
     const std::string args = std::string("graph --format ") + format + " models/Goalie";

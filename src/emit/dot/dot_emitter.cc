@@ -58,9 +58,11 @@ class DotEmitter : public Emitter {
     if (IsComposite(s)) {
       text += indent + "subgraph \"cluster_" + std::to_string(id) + "\" {\n";
       text += indent + "  label=" + Quote(s.name) + "; " + tooltip + ";";
-      text += s.kind == StateKind::kAnd ? " style=\"rounded,bold\";\n" : " style=rounded;\n";
-      if (s.parent != kNoState && chart.state(s.parent).kind == StateKind::kAnd)
-        text += indent + "  style=\"dashed\";\n";
+      // AND states bold, the OR regions of an AND dashed, other composites rounded.
+      const bool region = s.parent != kNoState && chart.state(s.parent).kind == StateKind::kAnd;
+      text += s.kind == StateKind::kAnd ? " style=\"rounded,bold\";\n"
+              : region                   ? " style=dashed;\n"
+                                         : " style=rounded;\n";
       text += indent + "  " + Id(id) + " [shape=point, style=invis];\n";
       for (StateId c : s.children) EmitState(chart, c, depth + 1, text);
       text += indent + "}\n";

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <vector>
@@ -251,7 +252,44 @@ BENCHMARK(BM_W2_switch_1000);
 BENCHMARK(BM_W3_kse);
 BENCHMARK(BM_W3_switch);
 
+// `kse_bench --loop NAME COUNT`: only COUNT iterations of one machine's step, no timing, for
+// valgrind --tool=callgrind (instructions per step = total / COUNT, stable under load).
+int Loop(const std::string& name, long count) {
+  kse::rt::ManualClock clock;
+  if (name == "W1") {
+    w1::Behavior b(&clock);
+    b.Start();
+    for (long i = 0; i < count; ++i) W1KseCycle(b);
+  } else if (name == "W2_10" || name == "W2_1000") {
+    w2_10::Behavior b10(&clock);
+    w2_1000::Behavior b1000(&clock);
+    const bool small = name == "W2_10";
+    if (small) b10.Start(); else b1000.Start();
+    for (long i = 0; i < count; ++i) {
+      if (small) {
+        b10.PostEvent(w2_10::kEvent_next);
+        b10.Step();
+      } else {
+        b1000.PostEvent(w2_1000::kEvent_next);
+        b1000.Step();
+      }
+    }
+  } else if (name == "W3") {
+    w3::Behavior b(&clock);
+    b.Start();
+    for (long i = 0; i < count; ++i) {
+      b.PostEvent(w3::kEvent_tick);
+      b.Step();
+    }
+  } else {
+    std::fprintf(stderr, "kse_bench --loop: unknown machine %s (W1, W2_10, W2_1000, W3)\n", name.c_str());
+    return 2;
+  }
+  return 0;
+}
+
 int main(int argc, char** argv) {
+  if (argc == 4 && std::string(argv[1]) == "--loop") return Loop(argv[2], std::atol(argv[3]));
   CheckW1();
   CheckW2_10();
   CheckW2_100();

@@ -72,5 +72,22 @@ TEST(CppEmitter, EscapesStringsFromTheModel) {
   EXPECT_TRUE(Contains(source, "x */  #include <evil>"));
 }
 
+TEST(CppEmitter, LineDirectivesPointGuardsBackToTheModelWhenTheProfileAsks) {
+  Profile profile = testing_chart::DemoProfile();
+  profile.line_directives = true;
+  OutputContext out;
+  DiagnosticSink sink;
+  ASSERT_TRUE(NewCppEmitter()->Generate(testing_chart::Demo(), profile, out, sink));
+  const std::string& source = out.files().at("demo_behavior.cc");
+  EXPECT_TRUE(Contains(source, "bool Guard_0_3_to_0_3(Blackboard& bb, const Engine& /*k*/) {\n#line 7 \"demo.kse.yaml\"\n"));
+  // After the function the numbering is the generated file's again: the directive names its own next line.
+  const size_t back = source.find("#line", source.find("#line 7") + 1);
+  ASSERT_NE(back, std::string::npos);
+  int line = 1;
+  for (size_t i = 0; i < back; ++i) line += source[i] == '\n';
+  EXPECT_EQ(source.substr(back, source.find('\n', back) - back),
+            "#line " + std::to_string(line + 1) + " \"demo_behavior.cc\"");
+}
+
 }  // namespace
 }  // namespace kse

@@ -61,13 +61,27 @@ std::string TransitionComment(const Statechart& chart, const Plan& plan, size_t 
   return "// " + Namer::CommentText(text) + "\n";
 }
 
-void PrintFunction(Printer& p, const FunctionPlan& f, const char* result, const char* engine, const std::string& comment) {
+/// One guard or action. With `line` (options.line_directives) its body is attributed to the model
+/// line it came from, and numbering returns to the generated file after it.
+void PrintFunction(Printer& p, const FunctionPlan& f, const char* result, const char* engine, const std::string& comment,
+                   int line, const std::string& model_file, const std::string& generated_file) {
   const std::string bb = f.uses_bb ? "bb" : "/*bb*/";
   const std::string k = f.uses_k ? "k" : "/*k*/";
   p.Print(comment);
-  p.Block({{"result", result}, {"name", f.name}, {"bb", bb}, {"engine", engine}, {"k", k}},
-          "$result$ $name$(Blackboard& $bb$, $engine$& $k$) {\n", [&] { p.Print({{"body", f.body}}, "$body$\n"); },
-          "}\n\n");
+  p.Print({{"result", result}, {"name", f.name}, {"bb", bb}, {"engine", engine}, {"k", k}},
+          "$result$ $name$(Blackboard& $bb$, $engine$& $k$) {\n");
+  if (line > 0) p.Print({{"n", std::to_string(line)}, {"file", Namer::StringLiteral(model_file)}}, "#line $n$ $file$\n");
+  p.Indent();
+  p.Print({{"body", f.body}}, "$body$\n");
+  p.Outdent();
+  p.Print("}\n");
+  if (line > 0) {
+    // The next line's number in the generated file (lines so far + this directive's own line).
+    int lines = 0;
+    for (char c : p.text()) lines += c == '\n';
+    p.Print({{"n", std::to_string(lines + 2)}, {"file", Namer::StringLiteral(generated_file)}}, "#line $n$ $file$\n");
+  }
+  p.Print("\n");
 }
 
 }  // namespace
@@ -215,8 +229,14 @@ std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile,
   p.Print("// ---- Guards and actions: one function per annotated transition part. ----\n\n");
   for (size_t i = 0; i < chart.transitions.size(); ++i) {
     const std::string comment = TransitionComment(chart, plan, i);
-    if (!plan.guards[i].name.empty()) PrintFunction(p, plan.guards[i], "bool", "const Engine", comment);
-    if (!plan.actions[i].name.empty()) PrintFunction(p, plan.actions[i], "void", "Engine", comment);
+    const int line = profile.line_directives ? plan.transition_line[i] : 0;
+    const std::string source = plan.transition_source[i].substr(0, plan.transition_source[i].find(':'));
+    if (!plan.guards[i].name.empty()) {
+      PrintFunction(p, plan.guards[i], "bool", "const Engine", comment, line, source, plan.behavior_source);
+    }
+    if (!plan.actions[i].name.empty()) {
+      PrintFunction(p, plan.actions[i], "void", "Engine", comment, line, source, plan.behavior_source);
+    }
   }
 
   // The state table: one row per state, in model order.

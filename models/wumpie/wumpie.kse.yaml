@@ -1,16 +1,12 @@
-# Annotations of the model 'wumpie' (wumpie.live): the thesis's Wumpus World hunter.
+# Annotations of the model 'wumpie' (wumpie.live): the thesis's Wumpus World hunter, a simple
+# reactive agent for the wumpus profile (frameworks/wumpus/profile.yaml).
 # Expressions are event[condition]/action; action (docs/annotations.md); empty = unguarded.
-framework: console
+framework: wumpus
 
-# The thesis variables (SPEC §5), plus bump, dir and climbed. The percepts (glitter, stench,
-# breeze, bump, scream) will come from the wumpus profile's percept; until it exists they are
-# model variables that the host writes before every step.
+# The thesis variables (SPEC §5) the agent keeps itself, plus dir and climbed. The percepts
+# (Glitter, Stench, Breeze, Bump, Scream) are the profile's `percept` instance, written by the
+# generated Agent::Process before every step; the move is the profile's `action`.
 variables:
-  glitter: {type: bool, init: false, doc: "percept: the gold is on this square"}
-  stench: {type: bool, init: false, doc: "percept: the wumpus is on or next to this square"}
-  breeze: {type: bool, init: false, doc: "percept: a pit is next to this square"}
-  bump: {type: bool, init: false, doc: "percept: the last forward move hit a wall"}
-  scream: {type: bool, init: false, doc: "percept: the arrow killed the wumpus"}
   turnedRight: {type: bool, init: false, doc: "the last move was a right turn"}
   turnedLeft: {type: bool, init: false, doc: "the last move was a left turn"}
   gold: {type: bool, init: false, doc: "the agent holds the gold"}
@@ -24,7 +20,8 @@ events:
 
 transitions:
   "start -> init": ""
-  "init -> (Play|NoPlay)+": "/posX = 1; posY = 1; dir = 0; gold = false; arrow = true; climbed = false"
+  # Every try starts at (1,1) heading east with the arrow.
+  "init -> (Play|NoPlay)+": "/posX = 1; posY = 1; dir = 0; gold = false; arrow = true; climbed = false; turnedLeft = false; turnedRight = false"
   "(Play|NoPlay)+ -> end": ""
   "(Play|NoPlay)/start -> choice": ""
   # Play while still in the cave; NoPlay is the else (the game is over).
@@ -36,16 +33,19 @@ transitions:
   "percept -> Move": ""
   "Move -> end": ""
   "Move/start -> choice": ""
-  # Guarded branches are tried in model order; forward is the else. Moving forward updates the
-  # believed position from the heading: dx = (dir+1)%2*(1-dir), dy = dir%2*(2-dir).
+  # One move per step. The guards exclude each other; forward is the else. Moving forward updates
+  # the believed position from the heading: dx = (dir+1)%2*(1-dir), dy = dir%2*(2-dir).
   "choice -> forward": "/posX += (dir + 1) % 2 * (1 - dir); posY += dir % 2 * (2 - dir); turnedLeft = false; turnedRight = false"
-  "choice -> turnLeft": "[breeze && !glitter && !gold && !turnedLeft && !turnedRight]/dir = (dir + 1) % 4; turnedLeft = true"
+  # Without the gold: turn left once on a breeze. With it: head home, south first, then west,
+  # turning left (a right turn would be taken for a bump's).
+  "choice -> turnLeft": "[!percept.Bump && (gold && !(posX == 1 && posY == 1) && !(posY > 1 && dir == 3) && !(posY == 1 && dir == 2) || !gold && !percept.Glitter && percept.Breeze && !turnedLeft && !turnedRight)]/dir = (dir + 1) % 4; turnedLeft = true"
   # A bump means the last forward move did not happen: undo it, then turn away from the wall.
-  "choice -> turnRight": "[bump && !glitter]/posX -= (dir + 1) % 2 * (1 - dir); posY -= dir % 2 * (2 - dir); dir = (dir + 3) % 4; turnedRight = true"
-  "choice -> grab": "[glitter && !gold]/gold = true"
-  "choice -> shoot": "[stench && arrow && !scream && !gold]/arrow = false"
+  "choice -> turnRight": "[percept.Bump]/posX -= (dir + 1) % 2 * (1 - dir); posY -= dir % 2 * (2 - dir); dir = (dir + 3) % 4; turnedRight = true"
+  "choice -> grab": "[percept.Glitter && !gold && !percept.Bump]/gold = true"
+  # Shoot the one arrow on the first stench (without the gold: with it the agent leaves).
+  "choice -> shoot": "[percept.Stench && arrow && !gold && !percept.Glitter && !percept.Bump && !(percept.Breeze && !turnedLeft && !turnedRight)]/arrow = false"
   # Climb with the gold at the start square (1,1).
-  "choice -> climb": "[gold && posX == 1 && posY == 1]/climbed = true"
+  "choice -> climb": "[gold && posX == 1 && posY == 1 && !percept.Bump]/climbed = true"
   "climb -> end": ""
   "shoot -> end": ""
   "grab -> end": ""
@@ -57,15 +57,15 @@ transitions:
   "(Play|NoPlay) -> (Play|NoPlay)": "[!climbed]"
   "(Play|NoPlay) -> end": ""
 
-# Basic activities: empty = a user skeleton, a profile activity name, or
-# `{call: "ns::Function", header: "file.h"}`. The wumpus profile will provide these.
+# Basic activities: the six moves are the wumpus profile's; init, NoPlay and percept do nothing
+# of their own (the guards read the percept), so they stay user skeletons.
 activities:
   init:
   NoPlay:
   percept:
-  forward:
-  turnLeft:
-  turnRight:
-  grab:
-  shoot:
-  climb:
+  forward: GoForward
+  turnLeft: TurnLeft
+  turnRight: TurnRight
+  grab: Grab
+  shoot: Shoot
+  climb: Climb

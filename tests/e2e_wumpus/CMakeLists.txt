@@ -24,10 +24,12 @@ foreach(model hunter wumpie)
     FIXTURES_SETUP e2e_wumpus_${model} TIMEOUT 600 LABELS e2e)
 endforeach()
 
-add_test(NAME e2e_wumpus.wumpie_completes_the_sample_world
+# The reactive wumpie (percept guards, position kept by the actions) takes the gold in 5 moves and
+# walks home in 9: measured 986 (14 moves), deterministic on the sample world.
+add_test(NAME e2e_wumpus.wumpie_wins_the_sample_world_with_986
   COMMAND ${CMAKE_COMMAND} -DPROGRAM=${e2e_out}/wumpie_wumpus/build/wumpsim "-DARGS=-world|testworld.txt"
-    -DWORKDIR=${sample_dir} -P ${e2e_src}/play.cmake)
-set_tests_properties(e2e_wumpus.wumpie_completes_the_sample_world PROPERTIES
+    -DWORKDIR=${sample_dir} -DMIN_AVERAGE=986 -DMIN_WINS=1 -DMAX_DEATHS=0 -P ${e2e_src}/play.cmake)
+set_tests_properties(e2e_wumpus.wumpie_wins_the_sample_world_with_986 PROPERTIES
   FIXTURES_REQUIRED e2e_wumpus_wumpie TIMEOUT 120 LABELS e2e)
 
 # The sample world's gold is reachable over provably safe squares: the hunter must win it.

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # gen_synth.sh SHAPE N DIR: a synthetic model of about N states for the generator-scale figures:
 #   seq     g = A0 . A1 . ... . A(N-1)                   (a long sequence)
-#   choice  g = A0 | A1 | ... | A(N-1)                   (a wide choice)
-#   nested  g = C0 . ... . C(N/10-1), Ci = Ai_0 | ... | Ai_8 (composites of nine leaves)
-# Writes DIR/g.live and DIR/g.kse.yaml (every activity bound to bench::Nothing; transitions unannotated).
+#   choice  g = A0 | A1 | ... | A(N-1)                   (a wide choice: branch i guarded [k == i], the last the else)
+#   nested  g = C0 . ... . C(N/10-1), Ci = Ai_0 . ... . Ai_8 (composites of nine leaves)
+# Writes DIR/g.live and DIR/g.kse.yaml (every activity bound to bench::Nothing; other transitions unannotated).
 set -euo pipefail
 shape=$1
 n=$2
@@ -29,7 +29,7 @@ case $shape in
     for ((i = 0; i < k; i++)); do
       sub="C$i = A${i}_0"
       acts+=("A${i}_0")
-      for ((j = 1; j < 9; j++)); do sub+="|A${i}_$j"; acts+=("A${i}_$j"); done
+      for ((j = 1; j < 9; j++)); do sub+=".A${i}_$j"; acts+=("A${i}_$j"); done
       echo "$sub" >>"$live"
     done
     ;;
@@ -37,6 +37,13 @@ case $shape in
 esac
 {
   echo "framework: console"
+  if [[ $shape == choice ]]; then
+    # Unguarded branches would each be a dead-branch warning: give every branch but the last a guard.
+    echo "variables:"
+    echo "  k: int"
+    echo "transitions:"
+    for ((i = 0; i + 1 < n; i++)); do echo "  \"choice -> A$i\": \"[k == $i]\""; done
+  fi
   echo "activities:"
   for a in "${acts[@]}"; do echo "  $a: {call: \"bench::Nothing\", header: \"bench_nothing.h\"}"; done
 } >"$yaml"

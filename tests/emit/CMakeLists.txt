@@ -13,7 +13,8 @@ gtest_discover_tests(emit_golden_test)
 # Compile-and-run: kse build -> the generated CMake project (-Wall -Wextra -Werror; clang syntax check)
 # -> the console host on a scenario, compared with the expected trace. Kept few: each builds a project.
 find_program(KSE_CLANGXX clang++)
-foreach(model wumpie behavior)
+# (wumpie targets the wumpus profile: tests/e2e_wumpus compiles and plays it.)
+foreach(model behavior)
   add_test(NAME CppBuild.${model}_RunsItsScenarioOnTheConsoleHost
     COMMAND ${CMAKE_COMMAND}
       -DKSE=$<TARGET_FILE:kse> -DMODEL=${PROJECT_SOURCE_DIR}/models/${model} -DFRAMEWORK=console

@@ -14,7 +14,7 @@ gtest_discover_tests(emit_golden_test)
 # -> the console host on a scenario, compared with the expected trace. Kept few: each builds a project.
 find_program(KSE_CLANGXX clang++)
 # (wumpie targets the wumpus profile: tests/e2e_wumpus compiles and plays it.)
-foreach(model behavior)
+foreach(model behavior Goalie)
   add_test(NAME CppBuild.${model}_RunsItsScenarioOnTheConsoleHost
     COMMAND ${CMAKE_COMMAND}
       -DKSE=$<TARGET_FILE:kse> -DMODEL=${PROJECT_SOURCE_DIR}/models/${model} -DFRAMEWORK=console

@@ -75,6 +75,9 @@ class Walker {
     for (std::int32_t c = doc_.Next(doc_.First(n)); c >= 0; c = doc_.Next(c)) {
       std::string_view key = doc_.Head(c);
       std::int32_t v = doc_.At(c, 1);
+      bool known = key == "t" || key == "pm" || key == "sl" || key == "sr" || key == "unum" ||
+                   key == "team";
+      if (!known) continue;  // fields of other server variants, e.g. (ti () ()) of the SPL one
       if (!doc_.IsAtom(v)) return Fail(n, "GS");
       std::string_view value = doc_.Text(v);
       bool ok = true;

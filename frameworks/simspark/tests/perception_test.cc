@@ -179,6 +179,18 @@ TEST(Perception, RejectsMalformedKnownPerceptors) {
   EXPECT_DOUBLE_EQ(p.now, 1.5);
 }
 
+TEST(Perception, SkipsUnknownGameStateFieldsOfOtherServerVariants) {
+  // Seen from a NaoTH build of rcssserver3d started with its SPL rules.
+  PerceptionParser parser;
+  Perception p;
+  std::string error;
+  ASSERT_TRUE(parser.Parse("(time (now 1.00))(GS (sl 0) (sr 0) (t 0.000) (pm initial) (k left) "
+                           "(ti () ()))", &p, &error)) << error;
+  EXPECT_EQ(p.game_state.play_mode, PlayMode::kUnknown);
+  EXPECT_DOUBLE_EQ(p.game_state.game_time, 0.0);
+  EXPECT_FALSE(parser.Parse("(GS (sl (x)))", &p, &error));
+}
+
 TEST(Perception, ReadsAnEmptySee) {
   PerceptionParser parser;
   Perception p;

@@ -40,9 +40,6 @@ add_subdirectory(frameworks)
 include(KsePackage)  # find_package(kse) for generated projects: build tree and `cmake --install`
 
 if(KSE_BUILD_TESTS)
-  enable_testing()
-  find_package(GTest REQUIRED)
-  include(GoogleTest)
   add_subdirectory(tests)
 endif()
 

@@ -18,6 +18,10 @@ target_link_libraries(kse_simspark PRIVATE $<BUILD_INTERFACE:kse_warnings>)
 add_executable(kse_simspark_agent host/agent_main.cc host/ball_chaser_main.cc)
 target_link_libraries(kse_simspark_agent PRIVATE kse_simspark $<BUILD_INTERFACE:kse_warnings>)
 
+# A walk trial for tuning the gait against a real server (stand, walk, report speed and falls).
+add_executable(kse_simspark_walk_trial host/walk_trial_main.cc)
+target_link_libraries(kse_simspark_walk_trial PRIVATE kse_simspark $<BUILD_INTERFACE:kse_warnings>)
+
 # Sends trainer commands (e.g. `(kickOff Left)`) to a server's monitor port.
 add_executable(kse_simspark_trainer host/trainer_main.cc)
 target_link_libraries(kse_simspark_trainer PRIVATE kse_simspark $<BUILD_INTERFACE:kse_warnings>)

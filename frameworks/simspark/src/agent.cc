@@ -56,7 +56,7 @@ bool ValidTeamName(const std::string& team) {
 std::string AgentUsage(const std::string& program) {
   return "usage: " + program +
          " [--host H] [--port P] [--team NAME] [--unum N] [--beam x,y,deg] [--cycles N]"
-         " [--scene RSG] [--verbose]\n";
+         " [--scene RSG] [--walk name=value,...] [--verbose]\n";
 }
 
 bool ParseAgentOptions(int argc, const char* const* argv, AgentOptions* o, bool* help,
@@ -111,6 +111,10 @@ bool ParseAgentOptions(int argc, const char* const* argv, AgentOptions* o, bool*
       o->max_cycles = n;
     } else if (arg == "--scene") {
       o->scene = value;
+    } else if (arg == "--walk") {
+      WalkGenerator::Params params;
+      if (!ParseWalkParams(value, &params, error)) return false;
+      o->walk_params = value;
     } else {
       *error = "unknown option '" + arg + "'";
       return false;
@@ -142,6 +146,11 @@ int RunAgent(const AgentOptions& options, AgentBehavior& behavior, AgentStats* s
   WorldModel world;
   world.set_team_name(options.team);
   MotionEngine engine;
+  if (!options.walk_params.empty()) {
+    WalkGenerator::Params params;
+    ParseWalkParams(options.walk_params, &params, &error);
+    engine.set_walk_params(params);
+  }
   MotionRequest motion = MotionRequest::Stand();
   AgentContext context{percept, world, motion, 0};
   std::string message, commands;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "simspark/angles.h"
 
@@ -45,13 +46,8 @@ void SetArm(JointPose* pose, BodySide side, double shoulder_pitch, double should
 }
 
 JointPose StandPose() {
-  JointPose pose{};
-  for (BodySide side : {BodySide::kLeft, BodySide::kRight}) {
-    // Hip + knee + ankle pitch sum to zero: the foot stays parallel to the torso's base.
-    SetLeg(&pose, side, 0, 0, 25, -50, 25, 0);
-    SetArm(&pose, side, -90, 8, 0, 0);
-  }
-  return pose;
+  // The walk at rest: its crouch and lean, so starting and stopping cause no jump.
+  return WalkGenerator().Step(0, 0, 0);
 }
 
 std::array<double, kJointCount> JointController::Speeds(const JointPose& current,
@@ -67,45 +63,157 @@ std::array<double, kJointCount> JointController::Speeds(const JointPose& current
   return speeds;
 }
 
-void WalkGenerator::Reset() {
-  phase_ = 0;
-  forward_ = turn_ = lift_ = 0;
+bool LegIk(double x, double z, double* hip_pitch, double* knee) {
+  constexpr double kThigh = 0.12, kShank = 0.10;  // hip to knee, knee to ankle (nao naoleg.rsg)
+  double d = std::hypot(x, z);
+  bool reachable = d <= kThigh + kShank - 1e-3 && d >= 0.05;
+  d = Clamp(d, 0.05, kThigh + kShank - 1e-3);
+  double inner = std::acos(Clamp((kThigh * kThigh + kShank * kShank - d * d) /
+                                     (2 * kThigh * kShank), -1, 1));
+  double beta = std::acos(Clamp((kThigh * kThigh + d * d - kShank * kShank) / (2 * kThigh * d),
+                                -1, 1));
+  // The knee bends forward of the hip-ankle line: the thigh leans ahead of it by beta.
+  *hip_pitch = (std::atan2(x, z) + beta) / kDeg;
+  *knee = -(kPi - inner) / kDeg;
+  return reachable;
 }
 
-JointPose WalkGenerator::Step(double dt, double forward, double turn) {
+void WalkGenerator::Reset() {
+  phase_ = 0;
+  forward_ = turn_ = amplitude_ = 0;
+  hold_ = 0;
+}
+
+JointPose WalkGenerator::Step(double dt, double forward, double turn,
+                              const WalkFeedback& feedback) {
+  const Params& p = params_;
   forward = Clamp(forward, -1, 1);
   turn = Clamp(turn, -1, 1);
-  forward_ = Approach(forward_, forward, params_.accel * dt);
-  turn_ = Approach(turn_, turn, params_.accel * 2 * dt);
+  forward_ = Approach(forward_, forward, p.accel * dt);
+  turn_ = Approach(turn_, turn, p.accel * 2 * dt);
   bool moving = std::fabs(forward) > 0.02 || std::fabs(turn) > 0.02;
-  lift_ = Approach(lift_, moving ? 1.0 : 0.0, 2.0 * dt);
-  if (lift_ > 0) phase_ = std::fmod(phase_ + 2 * kPi * params_.frequency * dt, 2 * kPi);
+  // The stepping amplitude ramps up before the robot moves and down (at the end of a step)
+  // before it stops, so it never starts or ends a step with a foot in the air.
+  double target_amp = moving ? 1.0 : 0.0;
+  amplitude_ = Approach(amplitude_, target_amp, 2.5 * dt);
+  if (amplitude_ > 0 || std::fabs(std::sin(phase_)) > 0.05) {
+    double next = phase_ + 2 * kPi * p.frequency * dt;
+    // Wait (a bounded time) at the end of a swing until the swinging foot touches down.
+    bool left_landing = phase_ < kPi && next >= kPi;
+    bool right_landing = next >= 2 * kPi;
+    bool airborne = feedback.valid && ((left_landing && !feedback.left_contact) ||
+                                       (right_landing && !feedback.right_contact));
+    if (p.wait_contact > 0 && airborne && hold_ < 0.1 * p.wait_contact) {
+      hold_ += dt;
+    } else {
+      hold_ = 0;
+      phase_ = std::fmod(next, 2 * kPi);
+    }
+  }
 
-  JointPose pose = StandPose();
-  double stride = params_.stride_deg * forward_;
-  // A positive hip roll on both legs (axis: the torso's forward y) moves the torso to the right,
-  // over the right foot, which is what the left leg's swing (cos > 0) needs.
-  double sway = params_.sway_deg * lift_ * std::cos(phase_);
+  JointPose pose{};
+  double step = p.step_length * forward_;
+  // The torso moves over the supporting foot: right during the left swing (phase in [0, pi)).
+  double sway = p.sway * amplitude_ * std::sin(phase_ + p.sway_lead);
+  double gyro_pitch = feedback.valid ? feedback.gyro_x : 0;
+  double gyro_roll = feedback.valid ? feedback.gyro_y : 0;
+  double hip_swing_total = 0;
   for (BodySide side : {BodySide::kLeft, BodySide::kRight}) {
     bool left = side == BodySide::kLeft;
-    double phi = left ? phase_ : phase_ + kPi;
-    double swing = std::max(0.0, std::cos(phi)) * lift_;   // this leg is in the air
-    double lift = params_.lift_deg * swing;
-    double opening = (1 + std::sin(phi)) / 2;             // grows in swing, returns in stance
+    double phi = left ? phase_ : std::fmod(phase_ + kPi, 2 * kPi);
+    bool swinging = phi < kPi;
+    // Foot x: forward along a half cosine in swing, back linearly in stance (the torso then
+    // moves at a constant speed over the supporting foot).
+    double x = swinging ? -step / 2 * std::cos(phi) : step / 2 - step * (phi - kPi) / kPi;
+    double lift = swinging ? p.step_height * amplitude_ * std::sin(phi) : 0;
+    double hip = 0, knee = 0;
+    LegIk(x, p.height - lift, &hip, &knee);
+    double ankle = -(hip + knee) + p.gyro_pitch * gyro_pitch;
+    hip += p.lean;
+    // Sway: both feet move to the other side of the torso (outward for one leg, inward for the
+    // other); SetLeg mirrors rolls, so a positive value is outward for either leg.
+    double roll = std::atan2(left ? sway : -sway, p.height) / kDeg;
+    double roll_fb = p.gyro_roll * gyro_roll;
+    // Turning: the leg on the turn side opens in its swing and closes in its stance.
     bool turning_this_way = left ? turn_ > 0 : turn_ < 0;
-    double yaw = turning_this_way ? -params_.turn_deg * std::fabs(turn_) * opening * lift_ : 0;
-    double hip = 25 + stride * std::sin(phi) + lift / 2;
-    double knee = -50 - lift;
-    double ankle = -(hip + knee);  // keep the foot flat
-    // Sway is the same roll on both legs (it moves the torso sideways), so undo the mirroring.
-    double roll = left ? sway : -sway;
-    SetLeg(&pose, side, yaw, roll, hip, knee, ankle, -roll);
-    // Arms swing against the legs for balance.
-    SetArm(&pose, side, -90 - 0.8 * stride * std::sin(phi), 8, 0, 0);
+    double opening = swinging ? (1 - std::cos(phi)) / 2 : (1 + std::cos(phi - kPi)) / 2;
+    double yaw = turning_this_way ? -p.turn_deg * std::fabs(turn_) * opening * amplitude_ : 0;
+    SetLeg(&pose, side, yaw, roll + (left ? roll_fb : -roll_fb), hip, knee, ankle,
+           -roll + (left ? -roll_fb : roll_fb));
+    hip_swing_total += left ? hip : -hip;
+  }
+  // Arms counter-swing the legs: the left arm goes forward with the right leg.
+  for (BodySide side : {BodySide::kLeft, BodySide::kRight}) {
+    double s = side == BodySide::kLeft ? -hip_swing_total : hip_swing_total;
+    SetArm(&pose, side, -90 + p.arm_swing * s / 2, 8, 0, 0);
   }
   return pose;
 }
 
+namespace {
+
+struct ParamField {
+  const char* name;
+  double WalkGenerator::Params::*field;
+};
+constexpr ParamField kParamFields[] = {
+    {"frequency", &WalkGenerator::Params::frequency},
+    {"step_length", &WalkGenerator::Params::step_length},
+    {"step_height", &WalkGenerator::Params::step_height},
+    {"height", &WalkGenerator::Params::height},
+    {"sway", &WalkGenerator::Params::sway},
+    {"sway_lead", &WalkGenerator::Params::sway_lead},
+    {"lean", &WalkGenerator::Params::lean},
+    {"turn_deg", &WalkGenerator::Params::turn_deg},
+    {"arm_swing", &WalkGenerator::Params::arm_swing},
+    {"gyro_pitch", &WalkGenerator::Params::gyro_pitch},
+    {"gyro_roll", &WalkGenerator::Params::gyro_roll},
+    {"wait_contact", &WalkGenerator::Params::wait_contact},
+    {"accel", &WalkGenerator::Params::accel},
+};
+
+}  // namespace
+
+bool ParseWalkParams(const std::string& text, WalkGenerator::Params* params, std::string* error) {
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find(',', start);
+    if (end == std::string::npos) end = text.size();
+    std::string item = text.substr(start, end - start);
+    start = end + 1;
+    std::size_t eq = item.find('=');
+    std::string name = item.substr(0, eq);
+    const ParamField* found = nullptr;
+    for (const ParamField& f : kParamFields) {
+      if (name == f.name) found = &f;
+    }
+    if (found == nullptr || eq == std::string::npos) {
+      *error = "bad walk parameter '" + item + "': expected name=value with a name of " +
+               FormatWalkParams(WalkGenerator::Params{});
+      return false;
+    }
+    char* stop = nullptr;
+    std::string value = item.substr(eq + 1);
+    double v = std::strtod(value.c_str(), &stop);
+    if (value.empty() || *stop != '\0' || !std::isfinite(v)) {
+      *error = "bad walk parameter value '" + item + "': expected a number";
+      return false;
+    }
+    params->*(found->field) = v;
+  }
+  return true;
+}
+
+std::string FormatWalkParams(const WalkGenerator::Params& params) {
+  std::string out;
+  char buffer[64];
+  for (const ParamField& f : kParamFields) {
+    std::snprintf(buffer, sizeof buffer, "%s%s=%g", out.empty() ? "" : ",", f.name,
+                  params.*(f.field));
+    out += buffer;
+  }
+  return out;
+}
 namespace {
 
 JointPose Pose(double arm_pitch, double arm_roll, double hip, double knee, double ankle) {
@@ -173,6 +281,16 @@ void AppendJointCommands(const std::array<double, kJointCount>& speeds, std::str
     out->append(name);
     out->append(buffer, static_cast<std::size_t>(n));
   }
+}
+
+WalkFeedback MotionEngine::Feedback(const WorldModel& world) {
+  WalkFeedback f;
+  f.valid = true;
+  f.gyro_x = world.posture().gyroX;
+  f.gyro_y = world.posture().gyroY;
+  f.left_contact = world.left_foot_contact();
+  f.right_contact = world.right_foot_contact();
+  return f;
 }
 
 void MotionEngine::StartGetUp(const WorldModel& world, const JointPose& current) {
@@ -251,7 +369,7 @@ void MotionEngine::Step(const MotionRequest& request, const WorldModel& world,
       StartGetUp(world, current);
       target = keyframes_.Step(dt);
     } else {
-      target = walk_.Step(dt, 0, 0);
+      target = walk_.Step(dt, 0, 0, Feedback(world));
     }
   } else {
     double forward = 0, turn = 0;
@@ -326,7 +444,7 @@ void MotionEngine::Step(const MotionRequest& request, const WorldModel& world,
       default:
         break;
     }
-    target = walk_.Step(dt, forward, turn);
+    target = walk_.Step(dt, forward, turn, Feedback(world));
     activity_ = std::fabs(walk_.forward()) + std::fabs(walk_.turn()) > 0.02 ? Activity::kWalk
                                                                             : Activity::kStand;
   }

@@ -193,6 +193,8 @@ void WorldModel::Update(const Perception& p) {
       joints_[static_cast<std::size_t>(j)] = p.joint_deg[static_cast<std::size_t>(j)];
     }
   }
+  left_contact_ = p.left_foot.contact;
+  right_contact_ = p.right_foot.contact;
   UpdatePosture(p);
   UpdateBall(p);
   UpdateTeam(p);

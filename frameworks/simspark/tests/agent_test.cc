@@ -143,8 +143,9 @@ TEST(Agent, WalksForwardAtAPlausibleSpeed) {
   Match m = Play(Game(520), {Beamed(-5, 0, 0)}, {&walker});
   ASSERT_EQ(m.agents.size(), 1u);
   double metres = m.agents[0].x + 5;
-  // 500 cycles = 10 s. The stand-in's walk speed comes from the gait's stride.
-  EXPECT_GT(metres, 1.5);
+  // 500 cycles = 10 s. The stand-in's walk speed comes from the gait's stride; the same gait
+  // walked 0.1-0.2 m/s on rcssserver3d (docs/frameworks/simspark.md).
+  EXPECT_GT(metres, 0.8);
   EXPECT_LT(metres, 5.0);
   EXPECT_NEAR(m.agents[0].y, 0, 0.05);
   EXPECT_NEAR(m.agents[0].heading_deg, 0, 1);

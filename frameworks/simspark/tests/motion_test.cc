@@ -11,11 +11,12 @@ namespace {
 
 double At(const JointPose& p, Joint j) { return p[static_cast<std::size_t>(j)]; }
 
-TEST(Motion, StandPoseKeepsTheFeetFlatAndTheLegsMirrored) {
+TEST(Motion, StandPoseKeepsTheFeetFlatUnderTheLeaningTorsoAndTheLegsMirrored) {
   JointPose pose = StandPose();
+  double lean = WalkGenerator::Params{}.lean;  // the hip pitch beyond a flat foot
   for (auto [hip, knee, ankle] : {std::tuple{Joint::kLLeg3, Joint::kLLeg4, Joint::kLLeg5},
                                   std::tuple{Joint::kRLeg3, Joint::kRLeg4, Joint::kRLeg5}}) {
-    EXPECT_NEAR(At(pose, hip) + At(pose, knee) + At(pose, ankle), 0, 1e-9);
+    EXPECT_NEAR(At(pose, hip) + At(pose, knee) + At(pose, ankle), lean, 1e-9);
     EXPECT_LT(At(pose, knee), 0);
   }
   EXPECT_EQ(At(pose, Joint::kLArm2), -At(pose, Joint::kRArm2));

@@ -21,6 +21,7 @@ struct AgentOptions {
   std::string scene = "rsg/agent/nao/nao.rsg";
   long max_cycles = 0;  // 0: until the server closes the connection
   int receive_timeout_ms = 10000;  // no message for this long ends the run
+  std::string walk_params;  // "name=value,..." overrides of the gait (WalkGenerator::Params)
   bool verbose = false;
 };
 

@@ -1,4 +1,4 @@
-// Skills: joint poses, a joint-speed controller, an open-loop walk, keyframes and the engine that
+// Skills: joint poses, a joint-speed controller, a closed-loop walk, keyframes and the engine that
 // turns a MotionRequest into hinge-joint effector commands each cycle.
 #pragma once
 
@@ -24,7 +24,7 @@ void SetLeg(JointPose* pose, BodySide side, double hip_yaw_pitch, double hip_rol
 void SetArm(JointPose* pose, BodySide side, double shoulder_pitch, double shoulder_roll,
             double elbow_yaw, double elbow_roll);
 
-/// A slightly crouched stance, the rest pose of every skill.
+/// A crouched stance (the walk at rest), the rest pose of every skill.
 JointPose StandPose();
 
 /// Converts target angles into joint speeds (the effectors set rad/s, which persist).
@@ -42,32 +42,59 @@ class JointController {
   bool primed_ = false;
 };
 
-/// A sinusoidal open-loop gait (central pattern generator). Untuned against real physics.
+/// Sensor feedback for the walk (what the gait closes its loop on).
+struct WalkFeedback {
+  bool valid = false;
+  double gyro_x = 0, gyro_y = 0;  // deg/s about the torso's x (right) and y (forward) axes
+  bool left_contact = false, right_contact = false;  // FRP present
+};
+
+/// A closed-loop walk: a central pattern generator over foot positions (sagittal two-link
+/// inverse kinematics, lateral sway by hip/ankle roll), with gyro damping on the ankles, a
+/// phase that waits for the swing foot's touch-down, and counter-swinging arms.
 class WalkGenerator {
  public:
   struct Params {
-    double frequency = 1.4;      // steps of both legs per second
-    double stride_deg = 14;      // hip pitch amplitude at full forward speed
-    double lift_deg = 22;        // extra knee bend of the swinging leg
-    double sway_deg = 4;         // hip and ankle roll towards the supporting leg
-    double turn_deg = 22;        // hip yaw-pitch opening at full turn
-    double accel = 1.5;          // change of the speed fractions per second
+    double frequency = 1.6;      // gait cycles (two steps) per second
+    double step_length = 0.035;  // metres per step at full forward speed
+    double step_height = 0.025;  // swing foot lift, metres
+    double height = 0.19;        // hip-to-ankle distance while walking, metres (straight: 0.22)
+    double sway = 0.025;         // lateral shift of the torso over the supporting foot, metres
+    double sway_lead = 0.0;      // phase lead of the sway, radians
+    double lean = 6;             // forward lean of the torso, degrees
+    double turn_deg = 18;        // hip yaw-pitch opening per step at full turn
+    double arm_swing = 1.2;      // arm pitch per degree of hip swing
+    double gyro_pitch = 0.05;    // ankle pitch correction, degrees per deg/s of pitch rate
+    double gyro_roll = 0.0;      // ankle and hip roll correction, degrees per deg/s of roll rate
+    double wait_contact = 1.0;   // 1: hold the phase at the step's end until the foot lands
+    double accel = 1.2;          // change of the speed fractions per second
   };
   WalkGenerator() = default;
   explicit WalkGenerator(Params params) : params_(params) {}
   /// Advances by dt towards the commanded fractions (forward, turn in [-1, 1]).
-  JointPose Step(double dt, double forward, double turn);
+  JointPose Step(double dt, double forward, double turn, const WalkFeedback& feedback = {});
   void Reset();
   double forward() const { return forward_; }
   double turn() const { return turn_; }
   double phase() const { return phase_; }
   const Params& params() const { return params_; }
+  void set_params(const Params& params) { params_ = params; }
 
  private:
   Params params_;
   double phase_ = 0;
-  double forward_ = 0, turn_ = 0, lift_ = 0;
+  double forward_ = 0, turn_ = 0, amplitude_ = 0;
+  double hold_ = 0;  // seconds the phase has waited for a touch-down
 };
+
+/// Parses "name=value,name=value" (Params field names) into `params`.
+bool ParseWalkParams(const std::string& text, WalkGenerator::Params* params, std::string* error);
+/// The parameters as "name=value,..." (for logs).
+std::string FormatWalkParams(const WalkGenerator::Params& params);
+
+/// Sagittal leg inverse kinematics: the foot at (x forward, z down) metres from the hip gives
+/// hip pitch and knee (degrees, the Nao model's signs); false when out of reach (clamped).
+bool LegIk(double x, double z, double* hip_pitch, double* knee);
 
 /// A timed list of poses, linearly interpolated.
 struct Keyframe {
@@ -99,6 +126,8 @@ class MotionEngine {
   static constexpr double kNominalTurnRate = 30.0;  // deg/s
 
   void Step(const MotionRequest& request, const WorldModel& world, std::string* commands);
+  /// The gait's parameters (defaults: tuned on rcssserver3d).
+  void set_walk_params(const WalkGenerator::Params& params) { walk_.set_params(params); }
 
   /// What the engine is doing, for tests and logs.
   enum class Activity { kStand, kWalk, kGetUp };
@@ -108,6 +137,7 @@ class MotionEngine {
 
  private:
   void StartGetUp(const WorldModel& world, const JointPose& current);
+  static WalkFeedback Feedback(const WorldModel& world);
   void WalkTowards(double rel_x, double rel_y, double stop_distance, double* forward,
                    double* turn);
 

@@ -41,6 +41,9 @@ class WorldModel {
   const FieldGeometry& field() const { return field_; }
   /// Joint angles of the last message, degrees.
   const std::array<double, kJointCount>& joints() const { return joints_; }
+  /// Whether a foot touched the ground in the last message (its FRP was present).
+  bool left_foot_contact() const { return left_contact_; }
+  bool right_foot_contact() const { return right_contact_; }
 
   /// Estimates pose from the landmarks of one See (exposed for tests). False with < 2 landmarks.
   bool Localize(const VisionPercept& v, double head_yaw_deg, SelfPose* pose) const;
@@ -69,6 +72,7 @@ class WorldModel {
   double heard_at_ = -1, claimed_at_ = -1;
   bool posture_primed_ = false;
   std::array<double, kJointCount> joints_{};
+  bool left_contact_ = false, right_contact_ = false;
 };
 
 }  // namespace kse::simspark

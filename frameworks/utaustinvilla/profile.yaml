@@ -192,6 +192,9 @@ activities:
   GuardGoal:
     cpp: "bb.theSkillRequest = kse::villa::SkillRequest::Of(kse::villa::SkillRequest::Kind::kGuardGoal);"
     doc: stand 1 m before the own goal, between its centre and the ball
+  Hold:
+    cpp: "// keeps theSkillRequest: the entering transition's action (goToTarget, kickBall, ...) set it"
+    doc: "keep executing the request the entering transition's action set (kickBall, goToTarget, getWalk, setSkill)"
   GetUp:
     cpp: "bb.theSkillRequest = kse::villa::SkillRequest::Stand();"
     doc: "stand; the base code gets up by itself before selectSkill() is called again"

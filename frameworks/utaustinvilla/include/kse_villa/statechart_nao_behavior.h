@@ -46,6 +46,12 @@ class StatechartNaoBehavior : public NaoBehavior {
       if (trace_) std::fprintf(stderr, "kse-villa fall %d t=%.2f gt=%.2f\n", falls_, worldModel->getTime(), worldModel->getGameTime());
     }
     was_fallen_ = fallen;
+    const int mode = worldModel->getPlayMode();
+    if (trace_ && mode != traced_mode_) {
+      std::fprintf(stderr, "kse-villa pm %d->%d t=%.2f gt=%.2f ball=%.2f,%.2f\n", traced_mode_, mode, worldModel->getTime(),
+                   worldModel->getGameTime(), worldModel->getBall().getX(), worldModel->getBall().getY());
+    }
+    traced_mode_ = mode;
     return action;
   }
 
@@ -185,6 +191,7 @@ class StatechartNaoBehavior : public NaoBehavior {
   bool trace_ = false;
   bool was_fallen_ = false;
   int falls_ = 0;
+  int traced_mode_ = -1;
 };
 
 }  // namespace kse::villa

@@ -65,8 +65,9 @@ bool Engine::Post(EventId event, const Payload& payload) {
     Report(ErrorId::kQueueFull, EventName(event));
     return false;
   }
-  const int slots = queue_capacity_ + 1;
-  Event& e = queue_[static_cast<std::size_t>((queue_head_ + queue_size_) % slots)];
+  int slot = queue_head_ + queue_size_;  // < 2 * slots: a subtraction wraps it (no division per post)
+  if (slot > queue_capacity_) slot -= queue_capacity_ + 1;
+  Event& e = queue_[static_cast<std::size_t>(slot)];
   e.id = event;
   e.payload = payload;
   ++queue_size_;
@@ -158,7 +159,7 @@ void Engine::BeginStep() {
   }
   if (queue_size_ > 0) {
     current_ = queue_[static_cast<std::size_t>(queue_head_)];
-    queue_head_ = (queue_head_ + 1) % (queue_capacity_ + 1);
+    if (++queue_head_ > queue_capacity_) queue_head_ = 0;
     --queue_size_;
     event_state_ = EventState::kCurrent;
   } else {
@@ -174,8 +175,7 @@ void Engine::EndStep() {
     fate = EventFate::kConsumed;
   } else if (event_state_ == EventState::kDeferred) {
     fate = EventFate::kDeferred;
-    const int slots = queue_capacity_ + 1;
-    queue_head_ = (queue_head_ + slots - 1) % slots;
+    queue_head_ = queue_head_ == 0 ? queue_capacity_ : queue_head_ - 1;
     queue_[static_cast<std::size_t>(queue_head_)] = current_;
     ++queue_size_;
   }

@@ -63,16 +63,39 @@ class Machine final : public Engine {
   enum class Try : std::uint8_t { kNo, kDeferred, kFire };
   enum class Phase : std::uint8_t { kEvent, kEventless, kBranch };
 
+  /// Derived at construction from the tables (static facts the step would otherwise recompute):
+  /// a transition as the step tries and fires it.
+  struct Candidate {
+    Guard<Bb> guard;
+    Action<Bb> action;
+    TransitionId id;        // its row in the chart's transition table
+    EventId event;
+    StateId target;
+    StateId lca;            // the least common proper ancestor (never an AND) of source and target
+    StateId top;            // the state to exit: the source's ancestor (or itself) just below lca
+    StateId first;          // where entry starts upwards: the target, or a CONDITION target's parent
+    StateId target_parent;  // whose region an entered basic target runs its activity in
+    Kind target_kind;
+  };
+  /// Per state: its candidates in trial order (guarded first, model order inside) as ranges of cand_.
+  struct StateInfo {
+    std::int16_t event_first = 0, event_count = 0;          // transitions with an event
+    std::int16_t eventless_first = 0, eventless_count = 0;  // eventless transitions
+    std::int16_t branch_first = 0, branch_count = 0;        // a CONDITION's branches (all its rows)
+    StateId start = kNoState;                               // an OR's START child
+  };
+
   static std::size_t Index(StateId s) { return static_cast<std::size_t>(s); }
   bool InRange(StateId s) const { return s >= 0 && s < chart_->state_count; }
   const State<Bb>& S(StateId s) const { return chart_->states[s]; }
   const Transition<Bb>& T(TransitionId t) const { return chart_->transitions[t]; }
 
   bool Validate();
+  void BuildIndex();
   bool Fail(ErrorId id, const char* format, int a, int b = 0);
   bool PassRegion(StateId region);
-  Try TryOutgoing(StateId state, Phase phase, int depth);
-  Try TryOne(TransitionId id, int depth);
+  Try TryRange(int first, int count, Phase phase, int depth);
+  Try TryOne(int candidate, int depth);
   bool EntersStateTwice() const;
   bool Completed(StateId state) const;
   void FireChain();
@@ -102,7 +125,9 @@ class Machine final : public Engine {
   bool livelock_ = false;
   bool event_fired_in_pass_ = false;
   int chain_len_ = 0;
-  std::array<TransitionId, kMaxDepth> chain_{};   // the segments of the transition about to fire
+  std::array<std::int16_t, kMaxDepth> chain_{};   // the segments (indices into cand_) about to fire
+  std::vector<Candidate> cand_;                   // every transition, grouped by source in trial order
+  std::vector<StateInfo> info_;                   // per state: its candidate ranges
   std::vector<StateId> active_child_;             // per OR state: its active child or kNoState
   std::vector<std::uint8_t> active_;              // per state: 1 while active
   std::vector<std::uint32_t> ran_activity_;       // per OR state: stamp of the step that ran an activity in it

@@ -27,6 +27,50 @@ Machine<Bb>::Machine(const Chart<Bb>& chart, Bb& blackboard, Clock& clock, const
   active_.assign(n, 0);
   ran_activity_.assign(n, 0u);
   entered_.assign(n, 0u);
+  BuildIndex();
+}
+
+template <class Bb>
+void Machine<Bb>::BuildIndex() {
+  const Chart<Bb>& c = *chart_;
+  info_.assign(Index(static_cast<StateId>(c.state_count)), StateInfo{});
+  cand_.reserve(static_cast<std::size_t>(c.transition_count));
+  // Appends the rows of `s` that `want` accepts, guarded ones first, model order inside (rule 8).
+  const auto add = [&](const State<Bb>& s, auto want) {
+    for (int guarded = 1; guarded >= 0; --guarded) {
+      for (int i = 0; i < s.transition_count; ++i) {
+        const TransitionId id = static_cast<TransitionId>(s.first_transition + i);
+        const Transition<Bb>& t = T(id);
+        if ((t.guard != nullptr) != (guarded == 1) || !want(t)) continue;
+        Candidate cd{t.guard, t.action, id, t.event, t.target, kNoState, t.source, t.target,
+                     S(t.target).parent, S(t.target).kind};
+        cd.lca = Lca(t.source, t.target);
+        while (S(cd.top).parent != cd.lca) cd.top = S(cd.top).parent;
+        if (cd.target_kind == Kind::kCondition) cd.first = cd.target_parent;
+        cand_.push_back(cd);
+      }
+    }
+  };
+  const auto here = [this] { return static_cast<std::int16_t>(cand_.size()); };
+  for (int i = 0; i < c.state_count; ++i) {
+    const State<Bb>& s = c.states[i];
+    StateInfo& in = info_[Index(static_cast<StateId>(i))];
+    for (StateId ch = s.first_child; s.kind == Kind::kOr && ch != kNoState; ch = S(ch).next_sibling) {
+      if (S(ch).kind == Kind::kStart) in.start = ch;
+    }
+    if (s.kind == Kind::kCondition) {
+      in.branch_first = here();
+      add(s, [](const Transition<Bb>&) { return true; });
+      in.branch_count = static_cast<std::int16_t>(here() - in.branch_first);
+      continue;
+    }
+    in.event_first = here();
+    add(s, [](const Transition<Bb>& t) { return t.event != kNoEvent; });
+    in.event_count = static_cast<std::int16_t>(here() - in.event_first);
+    in.eventless_first = here();
+    add(s, [](const Transition<Bb>& t) { return t.event == kNoEvent; });
+    in.eventless_count = static_cast<std::int16_t>(here() - in.eventless_first);
+  }
 }
 
 template <class Bb>
@@ -168,81 +212,93 @@ StepResult Machine<Bb>::Step() {
 
 template <class Bb>
 bool Machine<Bb>::PassRegion(StateId region) {
-  const StateId c = active_child_[Index(region)];
-  if (c == kNoState) return false;
-  if (EventAvailable()) {
-    const Try t = TryOutgoing(c, Phase::kEvent, 0);
-    if (t == Try::kFire) {
-      event_fired_in_pass_ = true;
+  // Rule 6 in one loop down a chain of OR states (recursion only into an AND's regions): the
+  // event phase of each level's active child, outer to inner; then the eventless phase of each
+  // completed one, inner to outer. A level whose event transition is deferred stops the descent
+  // and skips its own eventless phase; the levels above still try theirs.
+  std::array<StateId, kMaxDepth> down;
+  int n = 0;
+  for (StateId r = region;;) {
+    const StateId c = active_child_[Index(r)];
+    if (c == kNoState) break;
+    const StateInfo& in = info_[Index(c)];
+    if (in.event_count != 0 && EventAvailable()) {
+      const Try t = TryRange(in.event_first, in.event_count, Phase::kEvent, 0);
+      if (t == Try::kFire) {
+        event_fired_in_pass_ = true;
+        FireChain();
+        return true;
+      }
+      if (t == Try::kDeferred) {
+        if (event_state_ == EventState::kCurrent) event_state_ = EventState::kDeferred;
+        break;
+      }
+    }
+    down[Index(static_cast<StateId>(n++))] = c;
+    const State<Bb>& cs = S(c);
+    if (cs.kind == Kind::kOr) {
+      r = c;
+      continue;
+    }
+    if (cs.kind == Kind::kAnd) {
+      bool any = false;
+      for (StateId sub = cs.first_child; sub != kNoState; sub = S(sub).next_sibling) {
+        if (PassRegion(sub)) any = true;
+        if (livelock_ || active_[Index(c)] == 0) return true;
+      }
+      if (any) return true;
+    }
+    break;
+  }
+  while (n > 0) {
+    const StateId c = down[Index(static_cast<StateId>(--n))];
+    const StateInfo& in = info_[Index(c)];
+    if (in.eventless_count != 0 && Completed(c) &&
+        TryRange(in.eventless_first, in.eventless_count, Phase::kEventless, 0) == Try::kFire) {
       FireChain();
       return true;
     }
-    if (t == Try::kDeferred) {
-      if (event_state_ == EventState::kCurrent) event_state_ = EventState::kDeferred;
-      return false;
-    }
-  }
-  const State<Bb>& cs = S(c);
-  if (cs.kind == Kind::kOr) {
-    if (PassRegion(c)) return true;
-  } else if (cs.kind == Kind::kAnd) {
-    bool any = false;
-    for (StateId r = cs.first_child; r != kNoState; r = S(r).next_sibling) {
-      if (PassRegion(r)) any = true;
-      if (livelock_ || active_[Index(c)] == 0) return true;
-    }
-    if (any) return true;
-  }
-  if (Completed(c) && TryOutgoing(c, Phase::kEventless, 0) == Try::kFire) {
-    FireChain();
-    return true;
   }
   return false;
 }
 
 template <class Bb>
-typename Machine<Bb>::Try Machine<Bb>::TryOutgoing(StateId state, Phase phase, int depth) {
-  const State<Bb>& s = S(state);
-  for (int guarded_round = 0; guarded_round < 2; ++guarded_round) {
-    const bool want_guard = guarded_round == 0;
-    for (int i = 0; i < s.transition_count; ++i) {
-      const TransitionId id = static_cast<TransitionId>(s.first_transition + i);
-      const Transition<Bb>& t = T(id);
-      if ((t.guard != nullptr) != want_guard) continue;
-      if (t.event == kNoEvent) {
-        if (phase == Phase::kEvent) continue;
-      } else if (phase == Phase::kEventless || !EventAvailable() || t.event != current_.id) {
-        continue;
-      }
-      const Try r = TryOne(id, depth);
-      if (r != Try::kNo) return r;
+typename Machine<Bb>::Try Machine<Bb>::TryRange(int first, int count, Phase phase, int depth) {
+  for (int k = first; k < first + count; ++k) {
+    const EventId e = cand_[Index(static_cast<StateId>(k))].event;
+    // The event phase holds only event rows, the eventless phase only eventless ones; a branch
+    // with an event needs the step's event.
+    if (phase == Phase::kEvent) {
+      if (e != current_.id) continue;
+    } else if (phase == Phase::kBranch && e != kNoEvent && (!EventAvailable() || e != current_.id)) {
+      continue;
     }
+    const Try r = TryOne(k, depth);
+    if (r != Try::kNo) return r;
   }
   return Try::kNo;
 }
 
 template <class Bb>
-typename Machine<Bb>::Try Machine<Bb>::TryOne(TransitionId id, int depth) {
-  const Transition<Bb>& t = T(id);
-  if (t.guard != nullptr && !t.guard(*bb_, *this)) return Try::kNo;
-  chain_[Index(static_cast<StateId>(depth))] = id;
-  const State<Bb>& target = S(t.target);
-  if (target.kind == Kind::kCondition) {
+typename Machine<Bb>::Try Machine<Bb>::TryOne(int candidate, int depth) {
+  const Candidate& cd = cand_[Index(static_cast<StateId>(candidate))];
+  if (cd.guard != nullptr && !cd.guard(*bb_, *this)) return Try::kNo;
+  chain_[Index(static_cast<StateId>(depth))] = static_cast<std::int16_t>(candidate);
+  if (cd.target_kind == Kind::kCondition) {
     if (depth + 1 >= kMaxDepth) return Try::kNo;  // a chain of conditions longer than any template makes
-    return TryOutgoing(t.target, Phase::kBranch, depth + 1);
+    const StateInfo& ti = info_[Index(cd.target)];
+    return TryRange(ti.branch_first, ti.branch_count, Phase::kBranch, depth + 1);
   }
   chain_len_ = depth + 1;
-  if (target.kind == Kind::kBasic && ran_activity_[Index(target.parent)] == stamp_) return Try::kDeferred;
+  if (cd.target_kind == Kind::kBasic && ran_activity_[Index(cd.target_parent)] == stamp_) return Try::kDeferred;
   return EntersStateTwice() ? Try::kDeferred : Try::kFire;
 }
 
 template <class Bb>
 bool Machine<Bb>::EntersStateTwice() const {
   for (int k = 0; k < chain_len_; ++k) {
-    const Transition<Bb>& t = T(chain_[Index(static_cast<StateId>(k))]);
-    const StateId lca = Lca(t.source, t.target);
-    const StateId first = S(t.target).kind == Kind::kCondition ? S(t.target).parent : t.target;
-    for (StateId x = first; x != lca; x = S(x).parent) {
+    const Candidate& cd = cand_[Index(chain_[Index(static_cast<StateId>(k))])];
+    for (StateId x = cd.first; x != cd.lca; x = S(x).parent) {
       if (entered_[Index(x)] == stamp_) return true;
     }
   }
@@ -276,31 +332,32 @@ template <class Bb>
 void Machine<Bb>::FireChain() {
   if (fired_ >= max_microsteps_) {
     livelock_ = true;
+    const char* origin = T(cand_[Index(chain_[0])].id).origin;
     char what[160];
     std::snprintf(what, sizeof what, "more than %d transitions in one step (last tried: %s)", max_microsteps_,
-                  T(chain_[0]).origin != nullptr ? T(chain_[0]).origin : "?");
+                  origin != nullptr ? origin : "?");
     Report(ErrorId::kLivelock, what);
     return;
   }
   ++fired_;
-  const std::array<TransitionId, kMaxDepth> chain = chain_;
+  // chain_ stays as it is while the segments fire: only a pass's candidate search writes it, and
+  // actions and activities cannot start one (Step from user code is E201).
   const int len = chain_len_;
   for (int k = 0; k < len; ++k) {
-    const TransitionId id = chain[Index(static_cast<StateId>(k))];
-    const Transition<Bb>& t = T(id);
-    if (observer_ != nullptr) observer_->OnTransition(*this, id);
-    const StateId lca = Lca(t.source, t.target);
-    StateId top = t.source;
-    while (S(top).parent != lca) top = S(top).parent;
-    if (active_[Index(top)] != 0) ExitState(top);
-    if (t.action != nullptr) t.action(*bb_, *this);
-    const bool to_condition = S(t.target).kind == Kind::kCondition;
-    std::array<StateId, kMaxDepth> path;
-    int n = 0;
-    for (StateId x = to_condition ? S(t.target).parent : t.target; x != lca; x = S(x).parent) {
-      path[Index(static_cast<StateId>(n++))] = x;
+    const Candidate& cd = cand_[Index(chain_[Index(static_cast<StateId>(k))])];
+    if (observer_ != nullptr) observer_->OnTransition(*this, cd.id);
+    if (active_[Index(cd.top)] != 0) ExitState(cd.top);
+    if (cd.action != nullptr) cd.action(*bb_, *this);
+    const bool default_at_end = cd.target_kind != Kind::kCondition;
+    if (cd.first != cd.lca && S(cd.first).parent == cd.lca) {  // the common case: a path of one state
+      if (active_[Index(cd.first)] == 0) EnterState(cd.first);
+      if (default_at_end) EnterInside(cd.first);
+    } else {
+      std::array<StateId, kMaxDepth> path;
+      int n = 0;
+      for (StateId x = cd.first; x != cd.lca; x = S(x).parent) path[Index(static_cast<StateId>(n++))] = x;
+      if (n > 0) EnterPath(path.data(), n - 1, default_at_end);
     }
-    if (n > 0) EnterPath(path.data(), n - 1, !to_condition);
     if (!running_) return;  // the root reached its END
   }
 }
@@ -344,9 +401,7 @@ template <class Bb>
 void Machine<Bb>::EnterInside(StateId state) {
   const State<Bb>& s = S(state);
   if (s.kind == Kind::kOr) {
-    for (StateId c = s.first_child; c != kNoState; c = S(c).next_sibling) {
-      if (S(c).kind == Kind::kStart) return EnterDefault(c);
-    }
+    EnterDefault(info_[Index(state)].start);
   } else if (s.kind == Kind::kAnd) {
     for (StateId r = s.first_child; r != kNoState; r = S(r).next_sibling) EnterDefault(r);
   }
@@ -466,7 +521,8 @@ int Machine<Bb>::CollectFrom(StateId state, StateId* out, int n, int capacity) c
 template <class Bb>
 std::size_t Machine<Bb>::HeapBytes() const {
   return ServiceHeapBytes() + active_child_.capacity() * sizeof(StateId) + active_.capacity() +
-         (ran_activity_.capacity() + entered_.capacity()) * sizeof(std::uint32_t);
+         (ran_activity_.capacity() + entered_.capacity()) * sizeof(std::uint32_t) +
+         cand_.capacity() * sizeof(Candidate) + info_.capacity() * sizeof(StateInfo);
 }
 
 }  // namespace kse::rt

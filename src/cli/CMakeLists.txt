@@ -6,6 +6,10 @@ add_library(kse_cli STATIC
   scaffold_command.cc
   check_command.cc
   graph_command.cc
+  graph_svg.cc
+  diff_command.cc
+  diff_git.cc
+  doc_command.cc
   build_command.cc
   frameworks_command.cc
   output_writer.cc

@@ -24,5 +24,7 @@ CommandRunner SetupGraphCommand(CLI::App& command);  // graph_command.cc
 CommandRunner SetupScaffoldCommand(CLI::App& command);  // scaffold_command.cc
 CommandRunner SetupBuildCommand(CLI::App& command);       // build_command.cc
 CommandRunner SetupFrameworksCommand(CLI::App& command);  // frameworks_command.cc
+CommandRunner SetupDiffCommand(CLI::App& command);        // diff_command.cc
+CommandRunner SetupDocCommand(CLI::App& command);         // doc_command.cc
 
 }  // namespace kse

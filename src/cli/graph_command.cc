@@ -1,4 +1,4 @@
-// `kse graph [--format dot|json] MODEL`: draw the statechart on stdout.
+// `kse graph [--format dot|json|mermaid|svg] MODEL`: draw the statechart on stdout.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/graph_svg.h"
 #include "cli/pipeline.h"
+#include "emit/dot/dot_emitter.h"
 #include "emit/emitter_registry.h"
 #include "model/profile.h"
 
@@ -26,6 +28,8 @@ CommandRunner SetupGraphCommand(CLI::App& command) {
     formats.emplace_back(e.name);
     help += "\n  " + std::string(e.name) + ": " + std::string(e.summary);
   }
+  formats.emplace_back("svg");
+  help += "\n  svg: the DOT drawing rendered by Graphviz (runs `dot -Tsvg`; Debian package graphviz)";
   command.add_option("MODEL", options->model, "a .live file, or a folder holding one")->required();
   command.add_option("--format,-f", options->format, help)->check(CLI::IsMember(formats))->capture_default_str();
   return [options]() {
@@ -38,12 +42,16 @@ CommandRunner SetupGraphCommand(CLI::App& command) {
       return 1;
     }
     OutputContext out;
-    const EmitterInfo* emitter = FindEmitter(options->format);
-    if (!emitter->factory()->Generate(*result.chart, Profile{}, out, sink)) {
+    const bool svg = options->format == "svg";
+    const std::unique_ptr<Emitter> emitter = svg ? NewDotEmitter() : FindEmitter(options->format)->factory();
+    if (!emitter->Generate(*result.chart, Profile{}, out, sink)) {
       PrintDiagnostics(sink, sources, true);
       return 1;
     }
-    for (const auto& [path, contents] : out.files()) std::fwrite(contents.data(), 1, contents.size(), stdout);
+    for (const auto& [path, contents] : out.files()) {
+      if (svg) return RunGraphvizSvg(contents);
+      std::fwrite(contents.data(), 1, contents.size(), stdout);
+    }
     return 0;
   };
 }

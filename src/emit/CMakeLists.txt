@@ -9,6 +9,9 @@ add_library(kse_emit STATIC
   output_context.cc
   emitter_registry.cc
   dot/dot_emitter.cc
-  json/json_emitter.cc)
+  json/json_emitter.cc
+  mermaid/mermaid_emitter.cc
+  diff/diff_report.cc
+  doc/doc_page.cc)
 target_include_directories(kse_emit PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(kse_emit PUBLIC kse_model fmt::fmt PRIVATE $<BUILD_INTERFACE:kse_warnings>)

@@ -3,6 +3,7 @@ add_library(kse_model STATIC
   cpp_names.cc
   diagnostics.cc
   liveness_ast.cc
+  model_diff.cc
   source_files.cc
   statechart.cc
   statechart_printer.cc

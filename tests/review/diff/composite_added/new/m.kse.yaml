@@ -1,0 +1,43 @@
+# The base model of the kse diff tests: each case under tests/review/diff/ changes one thing of it.
+framework: console
+
+variables:
+  speed: {type: int, init: 1, doc: "how fast to go"}
+  blocked: {type: bool, init: false, doc: "a wall is ahead"}
+  tired: {type: bool, init: false, doc: "time to rest"}
+
+events:
+  bump:
+  hit: {fields: {strength: double}}
+
+transitions:
+  "start -> init": ""
+  "init -> Loop+": "/speed = 1"
+  "Loop+ -> end": ""
+  "start -> sense": ""
+  "sense -> Act": ""
+  "Act -> end": ""
+  "start -> choice": ""
+  "choice -> go": "[!blocked && !tired]"
+  "choice -> turn": "[blocked]/speed = 0"
+  "choice -> rest": ""
+  "rest -> end": ""
+  "turn -> end": ""
+  "go -> end": ""
+  "choice -> dance": "[tired && !blocked]"
+  "dance -> end": ""
+  "dance/start -> hop": ""
+  "hop -> skip": ""
+  "skip -> end": ""
+  "start -> Loop": ""
+  "Loop -> Loop": "[!tired]"
+  "Loop -> end": "bump"
+
+activities:
+  init:
+  sense: {call: "m::Sense", header: "m.h"}
+  go: {call: "m::Go", header: "m.h"}
+  turn:
+  rest:
+  hop:
+  skip:

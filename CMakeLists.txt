@@ -15,6 +15,7 @@ option(KSE_WERROR "Treat warnings in first-party code as errors" OFF)
 option(KSE_BUILD_TESTS "Build the test suite" ON)
 include(KseSanitize)
 include(KseWarnings)
+include(KseFuzz)  # KSE_BUILD_FUZZERS: libFuzzer instrumentation (clang)
 
 find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -38,6 +39,7 @@ add_subdirectory(src/emit)
 add_subdirectory(src/cli)
 add_subdirectory(frameworks)
 include(KsePackage)  # find_package(kse) for generated projects: build tree and `cmake --install`
+add_subdirectory(fuzz)  # libFuzzer targets (KSE_BUILD_FUZZERS); their corpora replay in the test suite
 
 if(KSE_BUILD_TESTS)
   add_subdirectory(tests)

@@ -1,6 +1,7 @@
 // ParseTransExpr: runs the generated ANTLR parser and turns its tree into kse::TransExpr at once.
 #include "parse/trans_expr_parser.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "TransExprLexer.h"
 #include "TransExprParser.h"
 #include "antlr4-runtime.h"
+#include "parse/utf8.h"
 
 namespace kse {
 namespace {
@@ -272,6 +274,19 @@ bool WithinLimits(std::string_view text, const SourceRange& start, DiagnosticSin
     sink.Error(start, "transition expression is too long (" + std::to_string(text.size()) + " characters, at most " +
                           std::to_string(kMaxLength) + ")");
     return false;
+  // ANTLR's input stream throws std::range_error on invalid UTF-8: report it before ANTLR sees it.
+  const int bad = FirstInvalidUtf8Byte(std::string(text));
+  if (bad >= 0) {
+    const std::string_view before = text.substr(0, static_cast<size_t>(bad));
+    const size_t newline = before.rfind('\n');
+    const int lines = static_cast<int>(std::count(before.begin(), before.end(), '\n'));
+    SourceRange at = start;
+    at.begin.line += lines;
+    at.begin.column = (newline == std::string_view::npos ? start.begin.column + bad : bad - static_cast<int>(newline));
+    at.end = {at.begin.line, at.begin.column + 1};
+    sink.Error(at, "invalid UTF-8 in transition expression: " + DescribeCharacter(std::string(1, text[static_cast<size_t>(bad)])));
+    return false;
+  }
   }
   int depth = 0;
   int unary = 0;

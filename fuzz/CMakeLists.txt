@@ -1,0 +1,43 @@
+# Fuzz targets, one per input kse reads (docs/robustness.md). Each NAME_fuzzer.cc defines
+# LLVMFuzzerTestOneInput. With KSE_BUILD_FUZZERS (clang) they link libFuzzer as kse_fuzz_NAME;
+# otherwise, in the test suite, replay_main.cc drives them as kse_fuzz_replay_NAME over
+# fuzz/corpus/NAME (seeds and every crash ever found) and the bundled files of that kind.
+set(_kse_fuzz_libs_liveness kse_parse kse_transform)
+set(_kse_fuzz_libs_trans_expr kse_parse)
+set(_kse_fuzz_libs_annotations kse_parse)
+set(_kse_fuzz_libs_profile kse_parse)
+set(_kse_fuzz_libs_pipeline kse_cli)
+set(_kse_fuzz_libs_sexp kse_simspark)
+
+file(GLOB _kse_fuzz_models ${PROJECT_SOURCE_DIR}/models/*/*.live)
+file(GLOB _kse_fuzz_annotations ${PROJECT_SOURCE_DIR}/models/*/*.kse.yaml ${PROJECT_SOURCE_DIR}/tests/bad/*.kse.yaml)
+file(GLOB _kse_fuzz_profiles ${PROJECT_SOURCE_DIR}/frameworks/*/profile.yaml)
+set(_kse_fuzz_bundled_liveness ${_kse_fuzz_models})
+set(_kse_fuzz_bundled_trans_expr)
+set(_kse_fuzz_bundled_annotations ${_kse_fuzz_annotations})
+set(_kse_fuzz_bundled_profile ${_kse_fuzz_profiles})
+set(_kse_fuzz_bundled_pipeline)
+set(_kse_fuzz_bundled_sexp ${PROJECT_SOURCE_DIR}/frameworks/simspark/tests/recorded)
+
+set(KSE_FUZZ_TARGETS liveness trans_expr annotations profile pipeline sexp)
+if(KSE_BUILD_FUZZERS)
+  add_custom_target(kse_fuzzers)
+endif()
+foreach(name ${KSE_FUZZ_TARGETS})
+  if(KSE_BUILD_FUZZERS)
+    set(target kse_fuzz_${name})
+    add_executable(${target} ${name}_fuzzer.cc)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+    add_dependencies(kse_fuzzers ${target})
+  elseif(KSE_BUILD_TESTS)
+    set(target kse_fuzz_replay_${name})
+    add_executable(${target} ${name}_fuzzer.cc replay_main.cc)
+    add_test(NAME fuzz.replay_${name}_corpus_without_crash
+             COMMAND ${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${_kse_fuzz_bundled_${name}})
+  else()
+    continue()
+  endif()
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(${target} PRIVATE KSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(${target} PRIVATE ${_kse_fuzz_libs_${name}} $<BUILD_INTERFACE:kse_warnings>)
+endforeach()

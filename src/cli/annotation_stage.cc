@@ -43,8 +43,9 @@ std::vector<std::string> CheckProfileDirs() {
 }
 
 std::optional<Profile> LoadFrameworkProfile(const std::string& name, const SourceRange& where, SourceFiles& sources,
-                                            DiagnosticSink& sink) {
-  const ProfileSearchPath path{CheckProfileDirs()};
+                                            DiagnosticSink& sink, const std::vector<std::string>& profile_dirs) {
+  ProfileSearchPath path{profile_dirs};
+  for (const std::string& dir : CheckProfileDirs()) path.dirs.push_back(dir);
   const std::string file = FindProfileFile(name, path);
   // The console profile is compiled into `kse build` and declares no names: type without it.
   if (file.empty() && name == "console") return Profile{};
@@ -62,7 +63,8 @@ std::optional<Profile> LoadFrameworkProfile(const std::string& name, const Sourc
 }
 
 Statechart RunAnnotationStage(const ModelFiles& files, const Statechart& chart, const std::string& framework,
-                              SourceFiles& sources, DiagnosticSink& sink) {
+                              SourceFiles& sources, DiagnosticSink& sink,
+                              const std::vector<std::string>& profile_dirs) {
   std::error_code ec;
   const int errors_before = sink.error_count();
   Annotations annotations;
@@ -75,10 +77,13 @@ Statechart RunAnnotationStage(const ModelFiles& files, const Statechart& chart, 
   std::optional<Statechart> bound = BindAnnotations(chart, annotations, sink);
   if (!bound) return chart;
   std::optional<Profile> profile;
-  const std::string name = !framework.empty() ? framework : annotations.framework;
+  std::string name = !framework.empty() ? framework : annotations.framework;
+  // On the console a model written for another framework keeps that framework's names (mocked).
+  const bool mocked = name == "console" && !annotations.framework.empty() && annotations.framework != "console";
+  if (mocked) name = annotations.framework;
   if (!name.empty()) {
-    const SourceRange where = framework.empty() ? annotations.framework_range : SourceRange{"kse", {}, {}};
-    profile = LoadFrameworkProfile(name, where, sources, sink);
+    const SourceRange where = framework.empty() || mocked ? annotations.framework_range : SourceRange{"kse", {}, {}};
+    profile = LoadFrameworkProfile(name, where, sources, sink, profile_dirs);
     // Without the profile every framework name would be reported again as unknown.
     if (!profile) return std::move(*bound);
   }

@@ -17,10 +17,13 @@ namespace kse {
 /// Reads `files.annotations_path` when it exists (a missing file means no annotations), adds its
 /// text to `sources`, binds it to `chart` and runs the checks. Expressions are typed against the
 /// framework profile named by `framework` (when non-empty) or else by the file's `framework:`
-/// (no profile when neither names one). Returns the bound chart (`chart` itself, unbound, when the
+/// (no profile when neither names one). `framework` console with a file naming another framework types
+/// against that one: the console build mocks its names (emit/framework_mock.h). `profile_dirs`
+/// (`--profile-path`) are searched first. Returns the bound chart (`chart` itself, unbound, when the
 /// file is not valid YAML).
 Statechart RunAnnotationStage(const ModelFiles& files, const Statechart& chart, const std::string& framework,
-                              SourceFiles& sources, DiagnosticSink& sink);
+                              SourceFiles& sources, DiagnosticSink& sink,
+                              const std::vector<std::string>& profile_dirs = {});
 
 /// Reads and loads the annotations file only (for `kse scaffold --update`); nullopt when it is
 /// missing (no diagnostic) or not valid YAML (reported).
@@ -31,8 +34,9 @@ std::optional<Annotations> ReadAnnotations(const std::string& path, const std::s
 /// beside the kse executable, then the frameworks/ folder of the source tree kse was built from.
 std::vector<std::string> CheckProfileDirs();
 
-/// Reads the profile of framework `name` (reporting at `where` when there is none).
+/// Reads the profile of framework `name` from `profile_dirs`, then CheckProfileDirs() (reporting at
+/// `where` when there is none).
 std::optional<Profile> LoadFrameworkProfile(const std::string& name, const SourceRange& where, SourceFiles& sources,
-                                            DiagnosticSink& sink);
+                                            DiagnosticSink& sink, const std::vector<std::string>& profile_dirs = {});
 
 }  // namespace kse

@@ -50,12 +50,9 @@ std::string LocationFile(const std::string& model, const std::string& framework_
 std::optional<Statechart> BuildModel(const std::string& model, const std::string& framework_option,
                                      const std::vector<std::string>& profile_dirs, Profile* profile_out,
                                      ModelFiles* files_out, SourceFiles& sources, DiagnosticSink& sink) {
-  PipelineResult result = RunPipeline(model, sources, sink, framework_option);
+  PipelineResult result = RunPipeline(model, sources, sink, framework_option, profile_dirs);
   if (sink.has_errors() || !result.chart || !result.files) return std::nullopt;
-  const std::string framework =
-      !framework_option.empty() ? framework_option : (!result.chart->framework.empty() ? result.chart->framework : "console");
-  std::optional<Profile> profile =
-      LoadNamedProfile(framework, DefaultProfileSearchPath(profile_dirs), sources, sink);
+  std::optional<Profile> profile = LoadBuildProfile(*result.chart, framework_option, profile_dirs, sources, sink);
   if (!profile) return std::nullopt;
   *profile_out = std::move(*profile);
   *files_out = *result.files;
@@ -108,8 +105,8 @@ CommandRunner SetupBuildCommand(CLI::App& command) {
       std::fprintf(stderr, "kse build: %s; %s was left as it was\n", error.c_str(), out_dir.c_str());
       return 1;
     }
-    std::printf("kse build: %s for %s -> %s (%d files written)\n", chart->name.c_str(), profile.name.c_str(),
-                out_dir.c_str(), report.written);
+    std::printf("kse build: %s for %s -> %s (%d files written, %d of them unchanged and kept)\n", chart->name.c_str(),
+                profile.name.c_str(), out_dir.c_str(), report.written, report.unchanged);
     for (const std::string& s : report.created_user_files) std::printf("  created skeleton %s\n", s.c_str());
     if (!report.skeletons.empty()) {
       std::printf("  activities that still do nothing (edit these files):");

@@ -108,6 +108,8 @@ bool WriteOutputFolder(const OutputContext& out, const std::string& dir, const s
       if (OutputContext::IsSafeRelativePath(line)) ours.insert(line);
     }
   }
+  const std::set<std::string> old_generated = ours;
+  std::vector<std::string> unchanged;  // generated before with these very bytes: moved over, not rewritten
   std::string manifest_text;
   std::map<std::string, std::string> all(out.files().begin(), out.files().end());
   for (const auto& [path, text] : extra) all[path] = text;
@@ -128,6 +130,12 @@ bool WriteOutputFolder(const OutputContext& out, const std::string& dir, const s
       ours.insert(path);
       manifest_text += path + "\n";
       ++report->written;
+      const fs::path existing = target / path;
+      if (old_generated.count(path) != 0 && fs::is_regular_file(fs::symlink_status(existing, ec)) &&
+          ReadFile(existing) == text) {
+        unchanged.push_back(path);
+        continue;
+      }
     }
     if (!WriteFile(tmp / path, text, error)) return fail(nullptr);
   }
@@ -136,6 +144,16 @@ bool WriteOutputFolder(const OutputContext& out, const std::string& dir, const s
 
   std::vector<std::pair<fs::path, fs::path>> moves;
   if (existed && !KeepForeignEntries(target, tmp, "", ours, moves, error)) return fail(&moves);
+  for (const std::string& path : unchanged) {
+    fs::create_directories((tmp / path).parent_path(), ec);
+    fs::rename(target / path, tmp / path, ec);
+    if (ec) {
+      *error = "cannot keep '" + (target / path).string() + "': " + ec.message();
+      return fail(&moves);
+    }
+    moves.emplace_back(target / path, tmp / path);
+    ++report->unchanged;
+  }
   if (existed) {
     fs::rename(target, old, ec);
     if (ec) {

@@ -11,7 +11,8 @@ namespace kse {
 
 /// What WriteOutputFolder did.
 struct WriteReport {
-  int written = 0;                              // generated files written
+  int written = 0;                              // generated files written (unchanged ones included)
+  int unchanged = 0;                            // of those, files whose bytes were the same: kept, mtime and all
   std::vector<std::string> created_user_files;  // user-owned files created because they were missing
   std::vector<std::string> skeletons;           // user-owned files still holding the skeleton marker
 };
@@ -23,8 +24,9 @@ inline constexpr const char kSkeletonMarker[] = "// kse: skeleton";
 /// generated but not part of the emitter's deterministic output). Builds the new folder beside
 /// `dir`, moves into it every entry of the old folder that kse did not generate (user-owned files,
 /// a build folder, anything else; generated files are listed in `dir/.kse-manifest`), then swaps
-/// the folders with renames. User-owned files that exist are never rewritten. On failure `dir` is
-/// left as it was and `error` says why.
+/// the folders with renames. User-owned files that exist are never rewritten. A generated file whose
+/// new bytes equal the old ones is moved over instead of rewritten, so its mtime stays and a build of
+/// the folder (OUT/build) has nothing to do. On failure `dir` is left as it was and `error` says why.
 bool WriteOutputFolder(const OutputContext& out, const std::string& dir, const std::map<std::string, std::string>& extra,
                        WriteReport* report, std::string* error);
 

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "cli/annotation_stage.h"
+#include "cli/profile_search.h"
+#include "emit/framework_mock.h"
 #include "model/statechart_verifier.h"
 #include "parse/file_reader.h"
 #include "parse/liveness_parser.h"
@@ -78,7 +80,7 @@ std::optional<ModelFiles> ResolveModel(const std::string& model, DiagnosticSink&
 }
 
 PipelineResult RunPipeline(const std::string& model, SourceFiles& sources, DiagnosticSink& sink,
-                           const std::string& framework) {
+                           const std::string& framework, const std::vector<std::string>& profile_dirs) {
   PipelineResult result;
   result.files = ResolveModel(model, sink);
   if (!result.files) return result;
@@ -92,8 +94,24 @@ PipelineResult RunPipeline(const std::string& model, SourceFiles& sources, Diagn
   result.chart = RunGaiaPass(result.ast, sink);
   if (!result.chart) return result;
   VerifyStatechart(*result.chart, sink);
-  result.chart = RunAnnotationStage(files, *result.chart, framework, sources, sink);
+  result.chart = RunAnnotationStage(files, *result.chart, framework, sources, sink, profile_dirs);
   return result;
+}
+
+std::optional<Profile> LoadBuildProfile(const Statechart& chart, const std::string& framework,
+                                        const std::vector<std::string>& profile_dirs, SourceFiles& sources,
+                                        DiagnosticSink& sink) {
+  const std::string name = !framework.empty() ? framework : (!chart.framework.empty() ? chart.framework : "console");
+  const ProfileSearchPath path = DefaultProfileSearchPath(profile_dirs);
+  std::optional<Profile> profile = LoadNamedProfile(name, path, sources, sink);
+  if (!profile || name != "console" || chart.framework.empty() || chart.framework == "console") return profile;
+  std::optional<Profile> mocked = LoadNamedProfile(chart.framework, path, sources, sink);
+  if (!mocked) return std::nullopt;
+  MockOptions options;
+  options.model = chart.name;
+  options.real_types = std::any_of(chart.activities.begin(), chart.activities.end(),
+                                   [](const ActivityBinding& b) { return b.kind == ActivityBinding::Kind::kUser; });
+  return MockFramework(*mocked, *profile, options);
 }
 
 std::string DiagnosticSummary(const DiagnosticSink& sink) {

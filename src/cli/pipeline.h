@@ -17,9 +17,11 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "model/diagnostics.h"
 #include "model/liveness_ast.h"
+#include "model/profile.h"
 #include "model/source_files.h"
 #include "model/statechart.h"
 
@@ -47,9 +49,19 @@ struct PipelineResult {
 
 /// Reads MODEL into `sources`, parses it, and runs the passes (Gaia, then the verifier). The Gaia
 /// pass only runs when parsing reported no error.
-/// Expressions are typed against the profile `framework` names, else the one `framework:` names.
+/// Expressions are typed against the profile `framework` names, else the one `framework:` names
+/// (console with a model of another framework: that one's, which the console build mocks); profiles
+/// are looked up on `profile_dirs` (`--profile-path`) first.
 PipelineResult RunPipeline(const std::string& model, SourceFiles& sources, DiagnosticSink& sink,
-                           const std::string& framework = "");
+                           const std::string& framework = "", const std::vector<std::string>& profile_dirs = {});
+
+/// The profile `kse build` generates for: `framework`, else the chart's `framework:`, else console;
+/// looked up on `profile_dirs` first. Console for a model written for another framework is the
+/// console profile mocking that one (emit/framework_mock.h); a model with C++ of its own (an
+/// activity bound with `call:`) keeps the framework's real types, headers and sources.
+std::optional<Profile> LoadBuildProfile(const Statechart& chart, const std::string& framework,
+                                        const std::vector<std::string>& profile_dirs, SourceFiles& sources,
+                                        DiagnosticSink& sink);
 
 /// "1 error, 2 warnings".
 std::string DiagnosticSummary(const DiagnosticSink& sink);

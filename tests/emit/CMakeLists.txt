@@ -3,6 +3,11 @@ add_executable(emit_unit_test printer_test.cc namer_test.cc cpp_emitter_test.cc)
 target_link_libraries(emit_unit_test PRIVATE kse_emit kse_model GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
 gtest_discover_tests(emit_unit_test)
 
+# The console's stand-ins for another framework (emit/framework_mock.h).
+add_executable(framework_mock_test framework_mock_test.cc)
+target_link_libraries(framework_mock_test PRIVATE kse_emit kse_parse GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
+gtest_discover_tests(framework_mock_test)
+
 # Goldens (tests/golden/<framework>/<model>/, KSE_UPDATE_GOLDENS=1 rewrites), determinism, output writer.
 add_executable(emit_golden_test golden_test.cc output_writer_test.cc)
 target_link_libraries(emit_golden_test PRIVATE kse_cli GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
@@ -13,11 +18,19 @@ gtest_discover_tests(emit_golden_test)
 # Compile-and-run: kse build -> the generated CMake project (-Wall -Wextra -Werror; clang syntax check)
 # -> the console host on a scenario, compared with the expected trace. Kept few: each builds a project.
 find_program(KSE_CLANGXX clang++)
-# (wumpie targets the wumpus profile: tests/e2e_wumpus compiles and plays it.)
-foreach(model behavior Goalie)
+# Every bundled model: one written for another framework runs with that framework mocked
+# (docs/profiles.md "Mocked frameworks"); the hunter's own C++ needs the wumpus headers.
+file(GLOB model_dirs LIST_DIRECTORIES true "${PROJECT_SOURCE_DIR}/models/*")
+set(KSE_CONSOLE_EXTRA_INCLUDES_hunter "${PROJECT_SOURCE_DIR}/frameworks/wumpus/src")
+foreach(model_dir ${model_dirs})
+  if(NOT IS_DIRECTORY "${model_dir}")
+    continue()
+  endif()
+  get_filename_component(model "${model_dir}" NAME)
   add_test(NAME CppBuild.${model}_RunsItsScenarioOnTheConsoleHost
     COMMAND ${CMAKE_COMMAND}
       -DKSE=$<TARGET_FILE:kse> -DMODEL=${PROJECT_SOURCE_DIR}/models/${model} -DFRAMEWORK=console
+      "-DEXTRA_INCLUDES=${KSE_CONSOLE_EXTRA_INCLUDES_${model}}"
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run/${model}
       -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/scenarios/${model}.scenario
       -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/scenarios/${model}.expected

@@ -1,4 +1,4 @@
-// Golden files: every bundled model x the framework it targets, generated in memory twice (determinism)
+// Golden files: every bundled model x the framework it targets and x console, generated in memory twice (determinism)
 // and compared with tests/golden/<framework>/<model>/. KSE_UPDATE_GOLDENS=1 rewrites them.
 #include <gtest/gtest.h>
 
@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 struct Pairing {
   std::string model;      // folder name under models/
-  std::string framework;  // the model's `framework:`, else console
+  std::string framework;  // the model's `framework:` (else console), or console mocking it
 };
 
 std::string ReadAll(const fs::path& path) {
@@ -52,9 +52,16 @@ std::string Framework(const fs::path& model_dir) {
 std::vector<Pairing> Pairings() {
   std::vector<Pairing> out;
   for (const auto& entry : fs::directory_iterator(fs::path(KSE_SOURCE_DIR) / "models")) {
-    if (entry.is_directory()) out.push_back({entry.path().filename().string(), Framework(entry.path())});
+    if (!entry.is_directory()) continue;
+    const std::string model = entry.path().filename().string();
+    const std::string framework = Framework(entry.path());
+    out.push_back({model, framework});
+    // Every model also builds for the console, its framework mocked (docs/profiles.md).
+    if (framework != "console") out.push_back({model, "console"});
   }
-  std::sort(out.begin(), out.end(), [](const Pairing& a, const Pairing& b) { return a.model < b.model; });
+  std::sort(out.begin(), out.end(), [](const Pairing& a, const Pairing& b) {
+    return a.model != b.model ? a.model < b.model : a.framework < b.framework;
+  });
   return out;
 }
 
@@ -80,9 +87,7 @@ bool Generate(const Pairing& p, OutputContext& out, std::string* errors) {
   // The model path as a user in the source tree would give it: diagnostics only, never in the output.
   PipelineResult result = RunPipeline(std::string(KSE_SOURCE_DIR) + "/models/" + p.model, sources, sink, p.framework);
   std::optional<Profile> profile;
-  if (!sink.has_errors() && result.chart) {
-    profile = LoadNamedProfile(p.framework, DefaultProfileSearchPath({}), sources, sink);
-  }
+  if (!sink.has_errors() && result.chart) profile = LoadBuildProfile(*result.chart, p.framework, {}, sources, sink);
   const bool ok = profile && !sink.has_errors() && NewCppEmitter()->Generate(*result.chart, *profile, out, sink);
   *errors = RenderDiagnostics(sink, sources);
   return ok && !sink.has_errors();

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -79,6 +80,45 @@ TEST_F(OutputWriter, KeepsForeignFilesAndDropsStaleGeneratedOnes) {
   EXPECT_FALSE(fs::exists(fs::path(out_dir_) / "old_glue.cc"));
   EXPECT_FALSE(fs::exists(root_ / "out.kse-tmp"));
   EXPECT_FALSE(fs::exists(root_ / "out.kse-old"));
+}
+
+TEST_F(OutputWriter, UnchangedGeneratedFilesKeepTheirMtimeAndChangedOnesAreRewritten) {
+  WriteReport report;
+  std::string error;
+  OutputContext first = Output("v1");
+  first.Write("sub/same.h", "same");
+  ASSERT_TRUE(WriteOutputFolder(first, out_dir_, {{"kse_location.cmake", "x"}}, &report, &error)) << error;
+  const fs::path same = fs::path(out_dir_) / "sub" / "same.h";
+  const fs::path changed = fs::path(out_dir_) / "a_behavior.cc";
+  const fs::path location = fs::path(out_dir_) / "kse_location.cmake";
+  // An mtime far in the past, so a rewrite (now) could not leave it equal.
+  const fs::file_time_type past = fs::last_write_time(same) - std::chrono::hours(24);
+  for (const fs::path& p : {same, changed, location}) fs::last_write_time(p, past);
+
+  OutputContext second = Output("v2");
+  second.Write("sub/same.h", "same");
+  WriteReport again;
+  ASSERT_TRUE(WriteOutputFolder(second, out_dir_, {{"kse_location.cmake", "x"}}, &again, &error)) << error;
+  EXPECT_EQ(again.written, 3);
+  EXPECT_EQ(again.unchanged, 2);
+  EXPECT_EQ(fs::last_write_time(same), past);
+  EXPECT_EQ(fs::last_write_time(location), past);
+  EXPECT_NE(fs::last_write_time(changed), past);
+  EXPECT_EQ(Read(same), "same");
+  EXPECT_EQ(Read(changed), "v2");
+  EXPECT_FALSE(fs::exists(root_ / "out.kse-tmp"));
+  EXPECT_FALSE(fs::exists(root_ / "out.kse-old"));
+}
+
+TEST_F(OutputWriter, AFileAtAGeneratedPathThatKseDidNotWriteIsNotKeptAsUnchanged) {
+  // No manifest lists it: the bytes may match, but the file is not known to be ours.
+  fs::create_directories(out_dir_);
+  std::ofstream(fs::path(out_dir_) / "a_behavior.cc") << "v1";
+  WriteReport report;
+  std::string error;
+  ASSERT_TRUE(WriteOutputFolder(Output("v1"), out_dir_, {}, &report, &error)) << error;
+  EXPECT_EQ(report.unchanged, 0);
+  EXPECT_EQ(Read(fs::path(out_dir_) / "a_behavior.cc"), "v1");
 }
 
 TEST_F(OutputWriter, AFailedWriteLeavesTheFolderAsItWas) {

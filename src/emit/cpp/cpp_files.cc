@@ -35,6 +35,41 @@ std::string DefaultInit(const std::string& type) {
   return "{}";
 }
 
+/// A value Behavior::SetVariable sets from text: `name` is also the blackboard member's path.
+struct Settable {
+  std::string name;  // "posX", "score", "percept.Glitter"
+  std::string type;  // bool, int, double or string
+};
+
+bool IsSettableType(const std::string& type) {
+  return type == "bool" || type == "int" || type == "double" || type == "string";
+}
+
+/// Built-in members of a profile type, recursively (a member of a type with members: `a.b.c`).
+void AddMembers(const Profile& profile, const std::string& path, const std::string& type, int depth,
+                std::vector<Settable>& out) {
+  if (IsSettableType(type)) {
+    out.push_back({path, type});
+    return;
+  }
+  const ProfileType* t = profile.FindType(type);
+  if (t == nullptr || depth > 4) return;
+  for (const auto& [member, member_type] : t->members) AddMembers(profile, path + "." + member, member_type, depth + 1, out);
+}
+
+/// The model's variables of built-in types, then the built-in values of the instances the
+/// blackboard owns (a console scenario sets `percept.Glitter=true` as it sets `gold=true`).
+std::vector<Settable> SettableValues(const Statechart& chart, const Profile& profile) {
+  std::vector<Settable> out;
+  for (const Variable& v : chart.variables) {
+    if (IsSettableType(v.type)) out.push_back({v.name, v.type});
+  }
+  for (const ProfileInstance& i : profile.instances) {
+    if (!i.by_reference) AddMembers(profile, i.name, i.type, 0, out);
+  }
+  return out;
+}
+
 bool HasReferences(const Profile& profile) {
   for (const ProfileInstance& i : profile.instances) {
     if (i.by_reference) return true;
@@ -148,7 +183,7 @@ std::string PrintBehaviorHeader(const Statechart& chart, const Profile& profile,
             "bool PostEvent(EventId event, const kse::rt::Payload& payload = {}) { return machine_.Post(event, payload); }\n"
             "/// Queues the event called `name`; false for an unknown name.\n"
             "bool PostEvent(std::string_view name);\n"
-            "/// Sets model variable `name` from text (true/false, 3, 2.5, any text); false if unknown or malformed.\n"
+            "/// Sets a model variable or an instance member (`percept.Glitter`) from text; false if unknown or malformed.\n"
             "bool SetVariable(std::string_view name, std::string_view value);\n"
             "/// The active leaf states' paths, joined with \", \".\n"
             "std::string ConfigurationText() const { return machine_.ConfigurationText(); }\n\n"
@@ -170,8 +205,9 @@ std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile,
   Printer p;
   p.Print(Generated(profile, plan));
   p.Print({{"h", plan.behavior_header}}, "#include \"$h$\"\n\n");
+  const std::vector<Settable> settable = SettableValues(chart, profile);
   bool any_parse = false;
-  for (const Variable& v : chart.variables) any_parse |= v.type == "int" || v.type == "double";
+  for (const Settable& v : settable) any_parse |= v.type == "int" || v.type == "double";
   p.Print(any_parse ? "#include <cstdlib>\n#include <iterator>\n#include <string>\n\n" : "#include <iterator>\n#include <string>\n\n");
   p.Print({{"a", plan.activities_header}}, "#include \"$a$\"\n");
   std::vector<std::string> headers;
@@ -297,7 +333,7 @@ std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile,
 
   // Text -> value for SetVariable, only for the types the model uses.
   bool uses[4] = {false, false, false, false};
-  for (const Variable& v : chart.variables) {
+  for (const Settable& v : settable) {
     uses[0] |= v.type == "bool";
     uses[1] |= v.type == "int";
     uses[2] |= v.type == "double";
@@ -343,9 +379,7 @@ std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile,
             "    if (name == kEventNames[id]) return machine_.Post(id);\n  }\n  return false;\n}\n\n");
   }
   p.Block({}, "bool Behavior::SetVariable(std::string_view name, std::string_view value) {\n", [&] {
-    for (const Variable& v : chart.variables) {
-      const bool settable = v.type == "bool" || v.type == "int" || v.type == "double" || v.type == "string";
-      if (!settable) continue;
+    for (const Settable& v : settable) {
       p.Print({{"lit", Namer::StringLiteral(v.name)}, {"name", v.name}},
               "if (name == $lit$) return Parse(value, &bb_.$name$);\n");
     }

@@ -3,7 +3,8 @@
 //   console [--tick MS] [SCENARIO]      (no SCENARIO: read stdin)
 //
 // Each scenario line holds items separated by spaces; `#` starts a comment:
-//   NAME=VALUE   sets a model variable (true/false, 3, 2.5, text)
+//   NAME=VALUE   sets a model variable (true/false, 3, 2.5, text) or an instance member (percept.Bump=true)
+//   NAME()=VALUE sets what the stub of function NAME returns (a model of another framework, mocked)
 //   NAME         posts the event NAME
 //   +MS          advances the clock by MS more milliseconds before this step
 //   tick         nothing: just step
@@ -87,7 +88,10 @@ int main(int argc, char** argv) {
       if (item[0] == '+' && ParseMs(item.substr(1), &ms)) {
         extra += ms;
       } else if (eq != std::string::npos) {
-        if (!behavior.SetVariable(item.substr(0, eq), item.substr(eq + 1))) {
+        std::string name = item.substr(0, eq);
+        // A mocked framework's function stubs are the blackboard's `stubs` members.
+        if (name.size() > 2 && name.compare(name.size() - 2, 2, "()") == 0) name = "stubs." + name.substr(0, name.size() - 2);
+        if (!behavior.SetVariable(name, item.substr(eq + 1))) {
           std::fprintf(stderr, "console: line %d: unknown variable or bad value in '%s'\n", line_number, item.c_str());
           ++errors;
         }

@@ -111,12 +111,23 @@ constexpr kse::rt::Chart<Blackboard> kChart = {
     "starcraft_bot", kStates, static_cast<int>(std::size(kStates)), kTransitions, static_cast<int>(std::size(kTransitions)),
     kEventNames, static_cast<int>(std::size(kEventNames)), nullptr, 0};
 
+bool Parse(std::string_view text, bool* out) {
+  if (text != "true" && text != "false") return false;
+  *out = text == "true";
+  return true;
+}
+
 bool Parse(std::string_view text, int* out) {
   const std::string s(text);
   char* end = nullptr;
   const long value = std::strtol(s.c_str(), &end, 10);
   if (s.empty() || *end != '\0' || value < -2147483647L - 1 || value > 2147483647L) return false;
   *out = static_cast<int>(value);
+  return true;
+}
+
+bool Parse(std::string_view text, std::string* out) {
+  *out = std::string(text);
   return true;
 }
 
@@ -134,6 +145,18 @@ bool Behavior::PostEvent(std::string_view name) {
 
 bool Behavior::SetVariable(std::string_view name, std::string_view value) {
   if (name == "ordersGiven") return Parse(value, &bb_.ordersGiven);
+  if (name == "game.frame") return Parse(value, &bb_.game.frame);
+  if (name == "game.minerals") return Parse(value, &bb_.game.minerals);
+  if (name == "game.gas") return Parse(value, &bb_.game.gas);
+  if (name == "game.supplyUsed") return Parse(value, &bb_.game.supplyUsed);
+  if (name == "game.supplyTotal") return Parse(value, &bb_.game.supplyTotal);
+  if (name == "game.supplyLeft") return Parse(value, &bb_.game.supplyLeft);
+  if (name == "game.workers") return Parse(value, &bb_.game.workers);
+  if (name == "game.idleWorkers") return Parse(value, &bb_.game.idleWorkers);
+  if (name == "game.workersInTraining") return Parse(value, &bb_.game.workersInTraining);
+  if (name == "game.pendingSupply") return Parse(value, &bb_.game.pendingSupply);
+  if (name == "lastText") return Parse(value, &bb_.lastText);
+  if (name == "won") return Parse(value, &bb_.won);
   return false;
 }
 

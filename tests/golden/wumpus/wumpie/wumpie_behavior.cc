@@ -249,6 +249,12 @@ bool Behavior::SetVariable(std::string_view name, std::string_view value) {
   if (name == "posY") return Parse(value, &bb_.posY);
   if (name == "dir") return Parse(value, &bb_.dir);
   if (name == "climbed") return Parse(value, &bb_.climbed);
+  if (name == "percept.Stench") return Parse(value, &bb_.percept.Stench);
+  if (name == "percept.Breeze") return Parse(value, &bb_.percept.Breeze);
+  if (name == "percept.Glitter") return Parse(value, &bb_.percept.Glitter);
+  if (name == "percept.Bump") return Parse(value, &bb_.percept.Bump);
+  if (name == "percept.Scream") return Parse(value, &bb_.percept.Scream);
+  if (name == "score") return Parse(value, &bb_.score);
   return false;
 }
 

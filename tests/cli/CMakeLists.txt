@@ -9,3 +9,8 @@ target_compile_definitions(kse_cli_tests PRIVATE
   KSE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   KSE_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(kse_cli_tests)
+
+# --profile-path reaches the type checks of the pipeline (a framework only in a temporary folder).
+add_test(NAME Cli.ProfilePathReachesThePipelineTypeChecks
+  COMMAND ${CMAKE_COMMAND} -DKSE=$<TARGET_FILE:kse> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/profile_path
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/profile_path_test.cmake)

@@ -31,9 +31,9 @@ TEST(MermaidEmitter, DrawsStartEndChoiceAndNestedCompositesWithExpressionsOnEdge
                        Edge(inner_start, a), Edge(a, inner_end, "/n = 1; m = 2"), Edge(inner, end)};
   EXPECT_EQ(MermaidDiagram(chart),
             "stateDiagram-v2\n"
-            "  state \"r\" as s0 {\n"
+            "  state \"r\" as s0{\n"
             "    state s2 <<choice>>\n"
-            "    state \"(a|b)+\" as s3 {\n"
+            "    state \"(a|b)+\" as s3{\n"
             "      state \"a\" as s5\n"
             "      [*] --> s5\n"
             "      s5 --> [*] : /n = 1#59; m = 2\n"
@@ -56,13 +56,13 @@ TEST(MermaidEmitter, SeparatesTheRegionsOfAnAndStateWithDashes) {
   chart.AddState(StateKind::kBasic, "b", "0.1.2.1", r2, {});
   EXPECT_EQ(MermaidDiagram(chart),
             "stateDiagram-v2\n"
-            "  state \"p\" as s0 {\n"
-            "    state \"a||b\" as s1 {\n"
-            "      state \"region1\" as s2 {\n"
+            "  state \"p\" as s0{\n"
+            "    state \"a||b\" as s1{\n"
+            "      state \"region1\" as s2{\n"
             "        state \"a\" as s3\n"
             "      }\n"
             "      --\n"
-            "      state \"region2\" as s4 {\n"
+            "      state \"region2\" as s4{\n"
             "        state \"b\" as s5\n"
             "      }\n"
             "    }\n"
@@ -80,8 +80,8 @@ TEST(MermaidEmitter, NamesAPseudoStateWhoseEdgeLeavesItsComposite) {
   // `[*]` inside box would mean box's own end; written at the root it must be a named node.
   EXPECT_EQ(MermaidDiagram(chart),
             "stateDiagram-v2\n"
-            "  state \"x\" as s0 {\n"
-            "    state \"box\" as s1 {\n"
+            "  state \"x\" as s0{\n"
+            "    state \"box\" as s1{\n"
             "      state \"end\" as s2\n"
             "    }\n"
             "    state \"b\" as s3\n"
@@ -106,7 +106,7 @@ TEST(MermaidEmitter, WritesNameDotMmdIntoTheOutputContext) {
   DiagnosticSink sink;
   ASSERT_TRUE(NewMermaidEmitter()->Generate(chart, Profile{}, out, sink));
   ASSERT_EQ(out.files().count("one.mmd"), 1u);
-  EXPECT_EQ(out.files().at("one.mmd"), "stateDiagram-v2\n  state \"one\" as s0 {\n  }\n");
+  EXPECT_EQ(out.files().at("one.mmd"), "stateDiagram-v2\n  state \"one\" as s0{\n  }\n");
 }
 
 }  // namespace

@@ -58,7 +58,8 @@ class Writer {
       }
       return;
     }
-    text_ += indent + "state \"" + MermaidEscape(s.name) + "\" as " + Id(id) + " {\n";
+    // No blank before `{`: Mermaid's lexer takes everything after `as` up to the brace as the id.
+    text_ += indent + "state \"" + MermaidEscape(s.name) + "\" as " + Id(id) + "{\n";
     for (size_t i = 0; i < s.children.size(); ++i) {
       // The regions of an AND state are Mermaid's concurrent parts.
       if (s.kind == StateKind::kAnd && i > 0) text_ += indent + "  --\n";

@@ -18,8 +18,11 @@ int main(int argc, char** argv) {
   auto behavior = kse::simspark::MakeAgentBehavior();
   kse::simspark::AgentStats stats;
   int rc = kse::simspark::RunAgent(options, *behavior, &stats);
+  // Cycles count from the connection; "kickoff" says which cycle the game started in.
   std::cout << "cycles " << stats.cycles << " first_ball_seen " << stats.first_ball_seen_cycle
             << " reached_ball " << stats.reached_ball_cycle << " falls " << stats.falls
+            << " kickoff " << stats.kickoff_cycle << " possession " << stats.possession_cycles
+            << " ball_at_end " << stats.last_ball.distance
             << " pose " << stats.last_pose.x << "," << stats.last_pose.y << ","
             << stats.last_pose.heading << " end: " << stats.end_reason << "\n";
   return rc;

@@ -16,6 +16,7 @@ namespace {
 struct TrialOptions {
   double stand_s = 2.0, walk_s = 20.0, forward = 1.0, turn = 0.0;
   bool trace = false;
+  bool hold_heading = false;  // steer back to the start heading (a straight walk)
 };
 
 class WalkTrial : public AgentBehavior {
@@ -35,6 +36,7 @@ class WalkTrial : public AgentBehavior {
       return;
     }
     walk_t_ = t - o_.stand_s;
+    if (!fallen && was_fallen_) ++get_ups_;
     if (fallen && !was_fallen_) {
       ++falls_;
       if (first_fall_ < 0) first_fall_ = walk_t_;
@@ -42,10 +44,22 @@ class WalkTrial : public AgentBehavior {
     was_fallen_ = fallen;
     if (fallen) {
       if (c.motion.motion != MotionRequest::kGetUp) c.motion = MotionRequest::GetUp();
-    } else if (c.motion.motion != MotionRequest::kWalk) {
-      c.motion = MotionRequest::Walk(o_.forward, o_.turn);
+    } else {
+      double turn = o_.turn;
+      if (o_.hold_heading && have_end_) {
+        // Low-pass the heading error (vision is noisy) and steer gently, as WalkToBall does.
+        error_ += 0.05 * (Wrap180(end_.heading - start_.heading) - error_);
+        turn += Clamp(-error_ / 40, -0.3, 0.3);
+      }
+      if (c.motion.motion != MotionRequest::kWalk || std::fabs(turn - c.motion.turn) > 0.05) {
+        c.motion = MotionRequest::Walk(o_.forward, turn);
+      }
     }
-    if (fresh && !fallen) end_ = self, have_end_ = true;
+    if (fresh && !fallen) {
+      if (have_end_) turned_ += Wrap180(self.heading - end_.heading);
+      end_ = self;
+      have_end_ = true;
+    }
     if (o_.trace) {
       const InertialSensor& s = w.posture();
       std::fprintf(stderr, "%.2f gyr %.1f %.1f %.1f acc %.2f %.2f %.2f frp %d%d pose %.2f %.2f %.0f\n",
@@ -61,20 +75,20 @@ class WalkTrial : public AgentBehavior {
     double across = -dx * std::sin(h) + dy * std::cos(h);
     double minutes = walk_t_ / 60;
     std::printf(
-        "trial walked %.1f s along %.2f m across %.2f m turned %.0f deg speed %.3f m/s falls %d"
-        " rate %.2f /min first_fall %.1f s pose %s\n",
-        walk_t_, along, across, Wrap180(end_.heading - start_.heading),
+        "trial walked %.1f s along %.2f m across %.2f m net %.3f m/s turned %.0f deg speed %.3f m/s falls %d"
+        " rate %.2f /min first_fall %.1f s got_up %d pose %s\n",
+        walk_t_, along, across, walk_t_ > 0 ? std::hypot(along, across) / walk_t_ : 0, turned_,
         walk_t_ > 0 ? along / walk_t_ : 0, falls_, minutes > 0 ? falls_ / minutes : 0,
-        first_fall_, have_start_ && have_end_ ? "ok" : "missing");
+        first_fall_, get_ups_, have_start_ && have_end_ ? "ok" : "missing");
   }
 
  private:
   TrialOptions o_;
   MotionRequest standing_ = MotionRequest::Stand();
-  double t0_ = -1, walk_t_ = 0, first_fall_ = -1;
+  double t0_ = -1, walk_t_ = 0, first_fall_ = -1, turned_ = 0, error_ = 0;
   SelfPose start_, end_;
   bool have_start_ = false, have_end_ = false, was_fallen_ = false;
-  int falls_ = 0;
+  int falls_ = 0, get_ups_ = 0;
 };
 
 bool TakeDouble(const std::string& value, double* out) {
@@ -99,6 +113,8 @@ int main(int argc, char** argv) {
                                                : nullptr;
     if (arg == "--trace") {
       trial.trace = true;
+    } else if (arg == "--hold-heading") {
+      trial.hold_heading = true;
     } else if (target != nullptr) {
       if (i + 1 >= argc || !TakeDouble(argv[i + 1], target)) {
         std::cerr << argv[0] << ": bad value for " << arg << "\n";
@@ -110,12 +126,13 @@ int main(int argc, char** argv) {
     }
   }
   AgentOptions options;
+  options.receive_timeout_ms = 120000;  // a niced server on a loaded machine can stall for long
   bool help = false;
   std::string error;
   if (!ParseAgentOptions(static_cast<int>(rest.size()), rest.data(), &options, &help, &error) ||
       help) {
     std::cerr << error << "\nusage: " << argv[0]
-              << " [--stand S] [--walk-seconds S] [--forward F] [--turn T] [--trace] "
+              << " [--stand S] [--walk-seconds S] [--forward F] [--turn T] [--hold-heading] [--trace] "
               << AgentUsage("").substr(8);
     return help ? 0 : 2;
   }

@@ -56,7 +56,7 @@ bool ValidTeamName(const std::string& team) {
 std::string AgentUsage(const std::string& program) {
   return "usage: " + program +
          " [--host H] [--port P] [--team NAME] [--unum N] [--beam x,y,deg] [--cycles N]"
-         " [--scene RSG] [--walk name=value,...] [--verbose]\n";
+         " [--scene RSG] [--walk name=value,...] [--timeout S] [--verbose]\n";
 }
 
 bool ParseAgentOptions(int argc, const char* const* argv, AgentOptions* o, bool* help,
@@ -111,6 +111,12 @@ bool ParseAgentOptions(int argc, const char* const* argv, AgentOptions* o, bool*
       o->max_cycles = n;
     } else if (arg == "--scene") {
       o->scene = value;
+    } else if (arg == "--timeout") {
+      if (!ParseLong(value, &n) || n < 1 || n > 3600) {
+        *error = "bad --timeout '" + value + "': expected 1..3600 seconds";
+        return false;
+      }
+      o->receive_timeout_ms = static_cast<int>(n * 1000);
     } else if (arg == "--walk") {
       WalkGenerator::Params params;
       if (!ParseWalkParams(value, &params, error)) return false;
@@ -216,13 +222,23 @@ int RunAgent(const AgentOptions& options, AgentBehavior& behavior, AgentStats* s
       s.end_reason = "server closed the connection";
       break;
     }
+    if (world.game().playing && s.kickoff_cycle < 0) s.kickoff_cycle = s.cycles;
     const BallPercept& ball = world.ball();
     if (ball.everSeen && s.first_ball_seen_cycle < 0) s.first_ball_seen_cycle = s.cycles;
     if (ball.ballFound && ball.distance < 0.3 && s.reached_ball_cycle < 0) {
       s.reached_ball_cycle = s.cycles;
     }
+    if (ball.ballFound && ball.distance < 0.3) ++s.possession_cycles;
     bool fallen = world.posture().fallen;
     if (fallen && !was_fallen) ++s.falls;
+    if (options.verbose && s.cycles % 50 == 0) {
+      char line[160];
+      std::snprintf(line, sizeof line, "cycle %ld %s motion %d ball %s %.2f m %.0f deg pose %.2f %.2f %.0f%s",
+                    s.cycles, world.game().playMode.c_str(), static_cast<int>(motion.motion),
+                    ball.ballFound ? "seen" : "lost", ball.distance, ball.horizontalAngle,
+                    world.self().x, world.self().y, world.self().heading, fallen ? " fallen" : "");
+      log(line);
+    }
     was_fallen = fallen;
   }
   if (started) behavior.Stop();

@@ -97,7 +97,10 @@ JointPose WalkGenerator::Step(double dt, double forward, double turn,
   double target_amp = moving ? 1.0 : 0.0;
   amplitude_ = Approach(amplitude_, target_amp, 2.5 * dt);
   if (amplitude_ > 0 || std::fabs(std::sin(phase_)) > 0.05) {
-    double next = phase_ + 2 * kPi * p.frequency * dt;
+    // Turning in place steps slower than walking; the phase stays continuous.
+    double speed = std::min(1.0, std::fabs(forward_) / 0.5);
+    double frequency = p.turn_frequency + (p.frequency - p.turn_frequency) * speed;
+    double next = phase_ + 2 * kPi * frequency * dt;
     // Wait (a bounded time) at the end of a swing until the swinging foot touches down.
     bool left_landing = phase_ < kPi && next >= kPi;
     bool right_landing = next >= 2 * kPi;
@@ -138,6 +141,9 @@ JointPose WalkGenerator::Step(double dt, double forward, double turn,
     bool turning_this_way = left ? turn_ > 0 : turn_ < 0;
     double opening = swinging ? (1 - std::cos(phi)) / 2 : (1 + std::cos(phi - kPi)) / 2;
     double yaw = turning_this_way ? -p.turn_deg * std::fabs(turn_) * opening * amplitude_ : 0;
+    // The yaw-pitch axis is (-0.71, 0, +-0.71): turning it by yaw also pitches the thigh by
+    // -0.71 yaw, which the hip pitch takes back.
+    hip += p.yaw_comp * 0.7071 * yaw;
     SetLeg(&pose, side, yaw, roll + (left ? roll_fb : -roll_fb), hip, knee, ankle,
            -roll + (left ? -roll_fb : roll_fb));
     hip_swing_total += left ? hip : -hip;
@@ -165,6 +171,8 @@ constexpr ParamField kParamFields[] = {
     {"sway_lead", &WalkGenerator::Params::sway_lead},
     {"lean", &WalkGenerator::Params::lean},
     {"turn_deg", &WalkGenerator::Params::turn_deg},
+    {"yaw_comp", &WalkGenerator::Params::yaw_comp},
+    {"turn_frequency", &WalkGenerator::Params::turn_frequency},
     {"arm_swing", &WalkGenerator::Params::arm_swing},
     {"gyro_pitch", &WalkGenerator::Params::gyro_pitch},
     {"gyro_roll", &WalkGenerator::Params::gyro_roll},

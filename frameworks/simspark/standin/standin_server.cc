@@ -27,6 +27,12 @@ namespace {
 
 constexpr double kDt = 0.02;
 constexpr double kLegLength = 0.2;      // hip to ankle, metres: stride = leg length x hip angle
+// The share of the ideal stride the real server's Nao makes good (its feet slip): the default gait
+// walks about 0.17 m/s on rcssserver3d against 0.31 m/s from the stride alone.
+constexpr double kStrideEfficiency = 0.55;
+// Likewise for turning: the default gait turns about 22 deg/s there, against 42 deg/s from the
+// yaw-pitch joint alone.
+constexpr double kTurnEfficiency = 0.52;
 constexpr double kYawAxisFactor = 0.7;  // the hip yaw-pitch joint is tilted 45 degrees
 constexpr double kCameraHeight = 0.55;
 constexpr double kBallRadius = 0.042;
@@ -302,11 +308,14 @@ struct StandinServer::Impl {
     if (!a.initialised || a.left_contact == a.right_contact) return;  // double support: no step
     // The supporting foot stays put: the torso moves by the leg's swing over it.
     bool left = a.left_contact;
-    double hip_delta = (left ? joint(Joint::kLLeg3) - old_hip_l : joint(Joint::kRLeg3) - old_hip_r);
-    double forward = -kLegLength * hip_delta * kDeg;
+    // The thigh's pitch: the hip pitch plus the pitch part (-0.71 x) of the tilted yaw-pitch joint.
+    double hip_delta = left ? joint(Joint::kLLeg3) - old_hip_l : joint(Joint::kRLeg3) - old_hip_r;
+    double yaw_delta = left ? joint(Joint::kLLeg1) - old_yaw_l : joint(Joint::kRLeg1) - old_yaw_r;
+    double pitch_delta = hip_delta - kYawAxisFactor * yaw_delta;
+    double forward = -kStrideEfficiency * kLegLength * pitch_delta * kDeg;
     double foot_yaw_delta = left ? -(joint(Joint::kLLeg1) - old_yaw_l)
                                  : (joint(Joint::kRLeg1) - old_yaw_r);
-    double turn = -kYawAxisFactor * foot_yaw_delta;
+    double turn = -kTurnEfficiency * kYawAxisFactor * foot_yaw_delta;
     a.theta = Wrap180(a.theta + turn);
     a.gyro_z = turn / kDt;
     a.x += forward * std::cos(a.theta * kDeg);

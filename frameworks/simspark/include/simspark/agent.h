@@ -25,7 +25,8 @@ struct AgentOptions {
   bool verbose = false;
 };
 
-/// Parses --host --port --team --unum --beam x,y,deg --cycles N --scene S --verbose.
+/// Parses --host --port --team --unum --beam x,y,deg --cycles N --scene S --walk P --timeout S
+/// --verbose.
 /// Returns false with a message (and usage) in `error`; `help` is set for --help.
 bool ParseAgentOptions(int argc, const char* const* argv, AgentOptions* options, bool* help,
                        std::string* error);
@@ -54,8 +55,10 @@ std::unique_ptr<AgentBehavior> MakeAgentBehavior();
 /// Figures of one run, for tests and for the real-server report.
 struct AgentStats {
   long cycles = 0;
+  long kickoff_cycle = -1;        // first cycle in a playing mode (after the kick-off)
   long first_ball_seen_cycle = -1;
   long reached_ball_cycle = -1;   // first cycle with the ball within 0.3 m
+  long possession_cycles = 0;    // cycles with the ball seen within 0.3 m (taken possession)
   int falls = 0;
   int parse_errors = 0;
   bool handshake_done = false;

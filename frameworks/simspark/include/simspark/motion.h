@@ -55,14 +55,16 @@ struct WalkFeedback {
 class WalkGenerator {
  public:
   struct Params {
-    double frequency = 1.6;      // gait cycles (two steps) per second
-    double step_length = 0.035;  // metres per step at full forward speed
-    double step_height = 0.025;  // swing foot lift, metres
+    double frequency = 2.4;      // gait cycles (two steps) per second
+    double step_length = 0.065;  // metres per step at full forward speed
+    double step_height = 0.02;   // swing foot lift, metres
     double height = 0.19;        // hip-to-ankle distance while walking, metres (straight: 0.22)
-    double sway = 0.025;         // lateral shift of the torso over the supporting foot, metres
+    double sway = 0.02;          // lateral shift of the torso over the supporting foot, metres
     double sway_lead = 0.0;      // phase lead of the sway, radians
     double lean = 6;             // forward lean of the torso, degrees
-    double turn_deg = 18;        // hip yaw-pitch opening per step at full turn
+    double turn_deg = 30;        // hip yaw-pitch opening per step at full turn
+    double yaw_comp = 1.0;       // cancels the hip pitch the 45-degree yaw-pitch axis adds (1: fully)
+    double turn_frequency = 2.0; // gait cycles per second when turning in place
     double arm_swing = 1.2;      // arm pitch per degree of hip swing
     double gyro_pitch = 0.05;    // ankle pitch correction, degrees per deg/s of pitch rate
     double gyro_roll = 0.0;      // ankle and hip roll correction, degrees per deg/s of roll rate
@@ -122,8 +124,8 @@ class KeyframePlayer {
 class MotionEngine {
  public:
   /// Nominal speeds of the gait at full command, used for dead reckoning in WalkTo.
-  static constexpr double kNominalSpeed = 0.25;     // m/s
-  static constexpr double kNominalTurnRate = 30.0;  // deg/s
+  static constexpr double kNominalSpeed = 0.17;     // m/s (measured on rcssserver3d)
+  static constexpr double kNominalTurnRate = 22.0;  // deg/s (measured on rcssserver3d)
 
   void Step(const MotionRequest& request, const WorldModel& world, std::string* commands);
   /// The gait's parameters (defaults: tuned on rcssserver3d).

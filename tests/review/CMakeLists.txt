@@ -1,7 +1,7 @@
 # Review tools (issue 11): mermaid/dot/doc goldens of every bundled model, kse diff on hand-made model
 # pairs (tests/review/diff/<case>/new against diff/base), kse graph --format svg, kse doc, and the
 # staleness of every models/*/README.md generated section. KSE_UPDATE_GOLDENS=1 rewrites the goldens.
-add_executable(review_unit_test mermaid_emitter_test.cc model_diff_test.cc)
+add_executable(review_unit_test mermaid_emitter_test.cc model_diff_test.cc doc_page_test.cc)
 target_link_libraries(review_unit_test PRIVATE kse_emit kse_model GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
 gtest_discover_tests(review_unit_test)
 

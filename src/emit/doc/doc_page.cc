@@ -38,14 +38,20 @@ std::string Cell(const std::string& text) {
   return out;
 }
 
-/// Plain text outside code: the characters markdown would read as markup are escaped.
+/// Plain text outside code: the characters markdown would read as markup are escaped (`|` is
+/// Cell's business: only a table reads it).
 std::string Text(const std::string& text) {
   std::string out;
   for (const char c : text) {
-    if (std::string("\\`*_[]<>|#").find(c) != std::string::npos) out += '\\';
+    if (std::string("\\`*_[]<>#").find(c) != std::string::npos) out += '\\';
     out += c == '\n' ? ' ' : c;
   }
   return out;
+}
+
+std::string BaseName(const std::string& path) {
+  const size_t slash = path.rfind('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
 class Page {
@@ -73,16 +79,16 @@ class Page {
   std::string Link(const SourceRange& r) const {
     if (!r.known()) return "";
     const auto it = options_.links.find(r.file);
-    const std::string shown = it == options_.links.end() ? r.file : it->second;
-    const std::string label = shown + ":" + std::to_string(r.begin.line);
-    if (it == options_.links.end()) return Code(label);
+    const std::string line = ":" + std::to_string(r.begin.line);
+    if (it == options_.links.end()) return Code(r.file + line);
+    const std::string label = BaseName(it->second) + line;
     return "[" + Text(label) + "](" + it->second + "#L" + std::to_string(r.begin.line) + ")";
   }
 
   std::string FileLink(const std::string& file) const {
     const auto it = options_.links.find(file);
     if (it == options_.links.end()) return Code(file);
-    return "[" + Text(it->second) + "](" + it->second + ")";
+    return "[" + Text(BaseName(it->second)) + "](" + it->second + ")";
   }
 
   void Intro() {

@@ -444,7 +444,9 @@ void MotionEngine::Step(const MotionRequest& request, const WorldModel& world,
         double th = self.heading * kDeg, dx = tx - self.x, dy = ty - self.y;
         double c = std::cos(th), s = std::sin(th);
         WalkTowards(c * dx + s * dy, -s * dx + c * dy, 0.3, &forward, &turn);
-        if (target_reached_ && ball.ballFound && std::fabs(ball.horizontalAngle) > 20) {
+        if (target_reached_ && !ball.ballFound) {
+          turn = 1;  // there, but the ball is out of sight (behind): turn until it is seen
+        } else if (target_reached_ && std::fabs(ball.horizontalAngle) > 20) {
           turn = ball.horizontalAngle > 0 ? 1 : -1;  // there: face the ball
         }
         break;

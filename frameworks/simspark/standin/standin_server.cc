@@ -28,8 +28,8 @@ namespace {
 constexpr double kDt = 0.02;
 constexpr double kLegLength = 0.2;      // hip to ankle, metres: stride = leg length x hip angle
 // The share of the ideal stride the real server's Nao makes good (its feet slip): the default gait
-// walks about 0.17 m/s on rcssserver3d against 0.31 m/s from the stride alone.
-constexpr double kStrideEfficiency = 0.55;
+// walks about 0.23 m/s on rcssserver3d against 0.33 m/s from the stride alone.
+constexpr double kStrideEfficiency = 0.7;
 // Likewise for turning: the default gait turns about 22 deg/s there, against 42 deg/s from the
 // yaw-pitch joint alone.
 constexpr double kTurnEfficiency = 0.52;

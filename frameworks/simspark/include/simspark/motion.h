@@ -124,7 +124,7 @@ class KeyframePlayer {
 class MotionEngine {
  public:
   /// Nominal speeds of the gait at full command, used for dead reckoning in WalkTo.
-  static constexpr double kNominalSpeed = 0.17;     // m/s (measured on rcssserver3d)
+  static constexpr double kNominalSpeed = 0.23;     // m/s (measured on rcssserver3d)
   static constexpr double kNominalTurnRate = 22.0;  // deg/s (measured on rcssserver3d)
 
   void Step(const MotionRequest& request, const WorldModel& world, std::string* commands);

@@ -34,7 +34,7 @@ types:
       fieldY: double
       timeSinceSeen: double
       selfLocalized: bool
-    doc: "the ball (metres, degrees positive to the left, seconds); ballFound: seen within 0.5 s"
+    doc: "the ball (metres, degrees positive to the left, seconds); ballFound: seen within 2 s (the head pans)"
   GameInfo:
     cpp: kse::villa::GameInfo
     members:
@@ -212,8 +212,8 @@ activities:
     cpp: "bb.theSkillRequest = kse::villa::SkillRequest::Of(kse::villa::SkillRequest::Kind::kSearchBall);"
     doc: "LogicalAgent: look for the ball by turning in place"
   Turn:
-    cpp: "bb.theSkillRequest = kse::villa::SkillRequest::Of(kse::villa::SkillRequest::Kind::kTurnToBall);"
-    doc: "LogicalAgent: turn towards the ball"
+    cpp: "bb.theSkillRequest = kse::villa::SkillRequest::KickBallToGoal(KICK_FORWARD).As(kse::villa::SkillRequest::Kind::kTurnToBallOrKick);"
+    doc: "LogicalAgent: turn towards the ball; within 1 m keep kickBall(KICK_FORWARD, ...) going, whose positioning turns the robot itself"
   Walk:
     cpp: "bb.theSkillRequest = kse::villa::SkillRequest::KickBallToGoal(KICK_FORWARD);"
     doc: "LogicalAgent: walk to the ball and kick it toward the opponent goal (kickBall(KICK_FORWARD, ...))"

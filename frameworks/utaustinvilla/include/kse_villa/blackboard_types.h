@@ -7,7 +7,7 @@ namespace kse::villa {
 
 /// The ball from the world model (metres, degrees positive to the left, seconds).
 struct BallPercept {
-  bool ballFound = false;      // seen within the last 0.5 s
+  bool ballFound = false;      // seen within the last 2 s (the head pans)
   bool everSeen = false;
   double distance = 0;
   double horizontalAngle = 0;  // bearing from the torso's heading
@@ -56,7 +56,7 @@ struct TeamState {
 /// What selectSkill() does from now on: set by the activities and functions, executed every call.
 struct SkillRequest {
   enum class Kind { kSkill, kWalk, kGoToTarget, kGoToTargetRelative, kKickBall, kSearchBall, kTurnToBall,
-                    kWalkToBall, kKickBallToGoal, kSupportBall, kGuardGoal };
+                    kTurnToBallOrKick, kWalkToBall, kKickBallToGoal, kSupportBall, kGuardGoal };
   Kind kind = Kind::kSkill;
   SkillType skill = SKILL_STAND;
   VecPosition target;
@@ -103,6 +103,12 @@ struct SkillRequest {
   static SkillRequest SupportBall(double distance) {
     SkillRequest r = Of(Kind::kSupportBall);
     r.speed = distance;
+    return r;
+  }
+  /// The same arguments with another kind.
+  SkillRequest As(Kind k) const {
+    SkillRequest r = *this;
+    r.kind = k;
     return r;
   }
   static SkillRequest Of(Kind kind) {

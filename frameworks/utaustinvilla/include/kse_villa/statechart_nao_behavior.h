@@ -70,7 +70,8 @@ class StatechartNaoBehavior : public NaoBehavior {
     BallPercept& b = bb.theBallPercept;
     b.timeSinceSeen = now - worldModel->getLastBallSightingTime();
     b.everSeen = worldModel->getLastBallSightingTime() > 0;
-    b.ballFound = b.everSeen && b.timeSinceSeen < 0.5;
+    // The base code pans the head: the ball leaves the view for about a second at a time.
+    b.ballFound = b.everSeen && b.timeSinceSeen < 2.0;
     getTargetDistanceAndAngle(ball, b.distance, b.horizontalAngle);
     const VecPosition rel = worldModel->g2l(ball);
     b.relX = rel.getX();
@@ -118,6 +119,9 @@ class StatechartNaoBehavior : public NaoBehavior {
       case K::kKickBall: return kickBall(r.kickType, r.target);
       case K::kSearchBall: return goToTargetRelative(VecPosition(0, 0, 0), 45);
       case K::kTurnToBall: return TurnTo(ball);
+      // Within 1 m kickBall() positions and turns the robot itself; turning in place there undoes it.
+      case K::kTurnToBallOrKick:
+        return VecPosition(me).getDistanceTo(ball) <= 1.0 ? kickBall(r.kickType, VecPosition(HALF_FIELD_X, 0, 0)) : TurnTo(ball);
       case K::kWalkToBall: return goToTarget(ball);
       case K::kKickBallToGoal: return kickBall(r.kickType, VecPosition(HALF_FIELD_X, 0, 0));
       case K::kSupportBall: return HoldAndFaceBall(Toward(ball, VecPosition(-HALF_FIELD_X, 0, 0), r.speed));

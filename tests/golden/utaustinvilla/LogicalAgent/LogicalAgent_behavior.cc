@@ -39,7 +39,7 @@ void Act_ScanBall([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
 
 // Turn: the utaustinvilla profile's activity Turn.
 void Act_Turn([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
-  bb.theSkillRequest = kse::villa::SkillRequest::Of(kse::villa::SkillRequest::Kind::kTurnToBall);
+  bb.theSkillRequest = kse::villa::SkillRequest::KickBallToGoal(KICK_FORWARD).As(kse::villa::SkillRequest::Kind::kTurnToBallOrKick);
 }
 
 // Walk: the utaustinvilla profile's activity Walk.
@@ -158,6 +158,15 @@ bool Parse(std::string_view text, bool* out) {
   return true;
 }
 
+bool Parse(std::string_view text, int* out) {
+  const std::string s(text);
+  char* end = nullptr;
+  const long value = std::strtol(s.c_str(), &end, 10);
+  if (s.empty() || *end != '\0' || value < -2147483647L - 1 || value > 2147483647L) return false;
+  *out = static_cast<int>(value);
+  return true;
+}
+
 bool Parse(std::string_view text, double* out) {
   const std::string s(text);
   char* end = nullptr;
@@ -183,6 +192,34 @@ bool Behavior::SetVariable(std::string_view name, std::string_view value) {
   if (name == "fallen") return Parse(value, &bb_.fallen);
   if (name == "playing") return Parse(value, &bb_.playing);
   if (name == "gameOver") return Parse(value, &bb_.gameOver);
+  if (name == "theBallPercept.ballFound") return Parse(value, &bb_.theBallPercept.ballFound);
+  if (name == "theBallPercept.everSeen") return Parse(value, &bb_.theBallPercept.everSeen);
+  if (name == "theBallPercept.distance") return Parse(value, &bb_.theBallPercept.distance);
+  if (name == "theBallPercept.horizontalAngle") return Parse(value, &bb_.theBallPercept.horizontalAngle);
+  if (name == "theBallPercept.relX") return Parse(value, &bb_.theBallPercept.relX);
+  if (name == "theBallPercept.relY") return Parse(value, &bb_.theBallPercept.relY);
+  if (name == "theBallPercept.fieldX") return Parse(value, &bb_.theBallPercept.fieldX);
+  if (name == "theBallPercept.fieldY") return Parse(value, &bb_.theBallPercept.fieldY);
+  if (name == "theBallPercept.timeSinceSeen") return Parse(value, &bb_.theBallPercept.timeSinceSeen);
+  if (name == "theBallPercept.selfLocalized") return Parse(value, &bb_.theBallPercept.selfLocalized);
+  if (name == "gameState.playMode") return Parse(value, &bb_.gameState.playMode);
+  if (name == "gameState.gameTime") return Parse(value, &bb_.gameState.gameTime);
+  if (name == "gameState.time") return Parse(value, &bb_.gameState.time);
+  if (name == "gameState.ownScore") return Parse(value, &bb_.gameState.ownScore);
+  if (name == "gameState.opponentScore") return Parse(value, &bb_.gameState.opponentScore);
+  if (name == "gameState.unum") return Parse(value, &bb_.gameState.unum);
+  if (name == "gameState.leftSide") return Parse(value, &bb_.gameState.leftSide);
+  if (name == "gameState.beforeKickOff") return Parse(value, &bb_.gameState.beforeKickOff);
+  if (name == "gameState.playing") return Parse(value, &bb_.gameState.playing);
+  if (name == "gameState.gameOver") return Parse(value, &bb_.gameState.gameOver);
+  if (name == "theInertialSensor.fallen") return Parse(value, &bb_.theInertialSensor.fallen);
+  if (name == "selfPose.valid") return Parse(value, &bb_.selfPose.valid);
+  if (name == "selfPose.x") return Parse(value, &bb_.selfPose.x);
+  if (name == "selfPose.y") return Parse(value, &bb_.selfPose.y);
+  if (name == "selfPose.heading") return Parse(value, &bb_.selfPose.heading);
+  if (name == "teamState.mateClaimed") return Parse(value, &bb_.teamState.mateClaimed);
+  if (name == "teamState.matesKnown") return Parse(value, &bb_.teamState.matesKnown);
+  if (name == "teamState.mateDistanceToBall") return Parse(value, &bb_.teamState.mateDistanceToBall);
   return false;
 }
 

@@ -65,7 +65,7 @@ class Behavior {
   bool PostEvent(EventId event, const kse::rt::Payload& payload = {}) { return machine_.Post(event, payload); }
   /// Queues the event called `name`; false for an unknown name.
   bool PostEvent(std::string_view name);
-  /// Sets model variable `name` from text (true/false, 3, 2.5, any text); false if unknown or malformed.
+  /// Sets a model variable or an instance member (`percept.Glitter`) from text; false if unknown or malformed.
   bool SetVariable(std::string_view name, std::string_view value);
   /// The active leaf states' paths, joined with ", ".
   std::string ConfigurationText() const { return machine_.ConfigurationText(); }

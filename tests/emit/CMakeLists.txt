@@ -40,6 +40,21 @@ foreach(model_dir ${model_dirs})
   set_tests_properties(CppBuild.${model}_RunsItsScenarioOnTheConsoleHost PROPERTIES TIMEOUT 300)
 endforeach()
 
+# Every golden's generated sources compile with clang -Werror against the bundled framework headers
+# (g++ -Werror builds them in the compile-and-run tests above and in each framework's tests).
+if(KSE_CLANGXX)
+  # The UT Austin Villa base code is not bundled: its tests' stand-in headers replace it.
+  set(KSE_GOLDEN_EXTRA_INCLUDES_utaustinvilla "${PROJECT_SOURCE_DIR}/frameworks/utaustinvilla/tests/base_standin")
+  file(GLOB golden_frameworks LIST_DIRECTORIES true "${PROJECT_SOURCE_DIR}/tests/golden/*")
+  foreach(dir ${golden_frameworks})
+    get_filename_component(framework "${dir}" NAME)
+    add_test(NAME CppGolden.${framework}_CompilesWithClangWerror
+      COMMAND ${CMAKE_COMMAND} -DFRAMEWORK=${framework} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCLANGXX=${KSE_CLANGXX}
+        "-DEXTRA_INCLUDES=${KSE_GOLDEN_EXTRA_INCLUDES_${framework}}" -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_clang.cmake)
+    set_tests_properties(CppGolden.${framework}_CompilesWithClangWerror PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()
+
 # The consumer project: cmake --install into a prefix in the build tree, then find_package(kse) and
 # kse_add_behavior() in a project of its own, which must regenerate when the model changes.
 add_test(NAME CppBuild.ConsumerProjectBuildsAgainstTheInstalledPackage

@@ -31,11 +31,13 @@ call : path LPAREN (expr (COMMA expr)*)? RPAREN ;
 path : NAME (DOT NAME)* ;
 literal : INT | DOUBLE | STRING | TRUE | FALSE ;
 
-// Actions separated by `;` (a trailing `;` is allowed).
+// Actions separated by `;` (a trailing `;` is allowed). `send P(receiver, content)` sends the
+// message P(this behavior's role, receiver, content) through the behavior's MessageHub.
 actions : action (SEMI action)* SEMI? ;
 action
   : TIMEOUT_ACTION DOT NAME DOT INT                  # timeoutAction
   | RAISE NAME                                      # raiseAction
+  | SEND NAME LPAREN messageArg COMMA messageArg RPAREN  # sendAction
   | path op=(ASSIGN | PLUS_ASSIGN | MINUS_ASSIGN) expr  # assignAction
   | call                                            # callAction
   ;
@@ -43,6 +45,7 @@ action
 TRUE : 'true' ;
 FALSE : 'false' ;
 RAISE : 'raise' ;
+SEND : 'send' ;
 TIMEOUT_ACTION : 'TimeoutAction' ;
 
 OR : '||' ;

@@ -1,18 +1,34 @@
 # Annotations of the model 'hunter' (hunter.live): a Wumpus World hunter that really plays.
 # The decisions are here (which branch of Act, in which order, under which condition); the
-# reasoning (map, pit and wumpus inference, safe paths, shots) is the user C++ of hunter_play.cc
-# over hunter_knowledge.h. Expressions are event[condition]/action; empty = unguarded.
+# reasoning (map, pit and wumpus inference, safe paths, shots) is the user C++ class
+# hunter::HunterKnowledge (hunter_knowledge.h), which the blackboard holds as `knowledge`: the
+# guards call its const queries, the activities of hunter_play.cc its commands.
+# Expressions are event[condition]/action; empty = unguarded.
 framework: wumpus
 
-# What the knowledge says after this move's percept: `sense` writes these before Act chooses.
+# The model's own C++ type: its header (beside this file) is included by hunter_behavior.h.
+types:
+  HunterKnowledge:
+    cpp: hunter::HunterKnowledge
+    header: hunter_knowledge.h
+    doc: what the percepts prove about the cave, and the moves planned from it
+    methods:
+      GlitterHere: "bool () const"
+      HasGold: "bool () const"
+      HasArrow: "bool () const"
+      AtHome: "bool () const"
+      WumpusDead: "bool () const"
+      WumpusLocated: "bool () const"
+      GoldLocated: "bool () const"
+      GoldWithinReach: "bool () const"
+      SafeUnvisitedReachable: "bool () const"
+      ShotWorthIt: "bool () const"
+      WorldSize: "int () const"
+      StartTry: "void ()"
+      Update: "void (Percept)"
+
 variables:
-  knows: {type: bool, init: false, doc: "init made this blackboard's knowledge (kept across tries, new per world)"}
-  glitterHere: {type: bool, init: false, doc: "the gold is on this square"}
-  hasGold: {type: bool, init: false, doc: "the hunter holds the gold"}
-  atHome: {type: bool, init: true, doc: "the hunter is on (1,1), where it can climb out"}
-  goldWithinReach: {type: bool, init: false, doc: "the gold's square is known from an earlier try and a safe path or a shot leads there"}
-  safeUnvisited: {type: bool, init: false, doc: "a provably safe unvisited square can be reached over safe squares"}
-  shotWorthIt: {type: bool, init: false, doc: "the arrow is left and a shot would make an unsafe square safe"}
+  knowledge: {type: HunterKnowledge, doc: "the cave as far as the percepts prove it (new per world, kept across tries)"}
   climbed: {type: bool, init: false, doc: "the last move was CLIMB: at (1,1) it ends the try"}
 
 events:
@@ -29,12 +45,12 @@ transitions:
   "Act -> end": ""
   "start -> choice": ""
   # The policy, first match wins (guarded branches in model order; giveUp is the else).
-  "choice -> grab": "[glitterHere && !hasGold]"
-  "choice -> climb": "[hasGold && atHome]"
-  "choice -> goHome": "[hasGold]"
-  "choice -> fetchGold": "[goldWithinReach]"
-  "choice -> explore": "[safeUnvisited]"
-  "choice -> shoot": "[shotWorthIt]"
+  "choice -> grab": "[knowledge.GlitterHere() && !knowledge.HasGold()]"
+  "choice -> climb": "[knowledge.HasGold() && knowledge.AtHome()]"
+  "choice -> goHome": "[knowledge.HasGold()]"
+  "choice -> fetchGold": "[knowledge.GoldWithinReach()]"
+  "choice -> explore": "[knowledge.SafeUnvisitedReachable()]"
+  "choice -> shoot": "[knowledge.ShotWorthIt()]"
   # Nothing safe is left to try: walk home without the gold and climb out.
   "choice -> giveUp": ""
   "giveUp -> end": ""

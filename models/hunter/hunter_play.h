@@ -1,9 +1,9 @@
 // hunter_play.h: the hunter statechart's user activities, bound in hunter.kse.yaml.
 //
-// Each activity runs once per entry of its basic state and gets the generated blackboard. `Sense`
-// feeds the percept to the hunter's knowledge and writes the answers of its queries into the
-// blackboard variables the guards read; each command activity asks the knowledge for its next
-// move and puts it into the framework's `action`.
+// Each activity runs once per entry of its basic state and gets the generated blackboard, which
+// holds the hunter's knowledge (`bb.knowledge`, a hunter::HunterKnowledge). `Sense` feeds it the
+// percept; the guards then call its const queries; each command activity asks it for its next
+// move and puts that into the framework's `action`.
 #ifndef HUNTER_PLAY_H
 #define HUNTER_PLAY_H
 
@@ -11,9 +11,9 @@
 
 namespace hunter::play {
 
-/// `init`: a new try (same world) or, for a fresh blackboard, a new world.
+/// `init`: a new try in the same world (the knowledge of earlier tries is kept).
 void Init(Blackboard& bb);
-/// `sense`: takes in the percept, then updates the guard variables.
+/// `sense`: takes in the percept of this move.
 void Sense(Blackboard& bb);
 /// `grab`, `climb`: GRAB, CLIMB.
 void Grab(Blackboard& bb);

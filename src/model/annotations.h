@@ -32,6 +32,8 @@ struct Annotations {
   std::vector<EventDecl> events;
   std::vector<TransitionAnnotation> transitions;
   std::vector<ActivityBinding> activities;
+  std::vector<ProfileType> types;  // the model's own C++ types, with their headers
+  std::vector<RoleDecl> roles;
 };
 
 }  // namespace kse

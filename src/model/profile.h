@@ -22,13 +22,32 @@ struct ProfileInstance {
   SourceRange origin;
 };
 
+/// A member function of a type, from a C++-like signature `bool (int, Location) const`.
+struct ProfileMethod {
+  std::string name;
+  std::string return_type = "void";
+  std::vector<std::string> parameter_types;
+  bool is_const = false;  // only const methods may be called in guards
+  SourceRange origin;
+};
+
 /// A type expressions may use, with its members (name, type) for member access checks.
 struct ProfileType {
   std::string name;
   std::string cpp;  // C++ spelling
   std::vector<std::pair<std::string, std::string>> members;
+  std::vector<ProfileMethod> methods;
+  std::string header;  // model types only: the quoted include path, relative to the model folder
   std::string doc;
   SourceRange origin;
+
+  /// The method called `n`, or nullptr.
+  const ProfileMethod* FindMethod(const std::string& n) const {
+    for (const ProfileMethod& m : methods) {
+      if (m.name == n) return &m;
+    }
+    return nullptr;
+  }
 };
 
 /// A named value expressions may use (an enum value, a framework constant).

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "model/profile.h"
 #include "model/source_location.h"
 #include "model/trans_expr.h"
 
@@ -44,6 +45,13 @@ struct EventDecl {
   SourceRange origin;
 };
 
+/// A message role (`roles:` in the annotations): a name for a MessageHub role id.
+struct RoleDecl {
+  std::string name;
+  int id = 0;
+  SourceRange origin;
+};
+
 /// How a basic state's activity is implemented.
 struct ActivityBinding {
   enum class Kind { kProfile, kUser, kSkeleton };
@@ -76,6 +84,8 @@ struct Statechart {
   std::vector<Variable> variables;
   std::vector<EventDecl> events;
   std::vector<ActivityBinding> activities;
+  std::vector<ProfileType> types;  // the model's own C++ types (`types:`), each with its header
+  std::vector<RoleDecl> roles;     // message roles (`roles:`), name -> MessageHub role id
 
   const State& state(StateId id) const { return states[static_cast<size_t>(id)]; }
   State& state(StateId id) { return states[static_cast<size_t>(id)]; }

@@ -89,8 +89,28 @@ std::string FormatAction(const Action& a) {
     case Action::Kind::kCall: return FormatExpr(a.value);
     case Action::Kind::kTimeout: return "TimeoutAction." + a.timer + "." + std::to_string(a.milliseconds);
     case Action::Kind::kRaise: return "raise " + a.event;
+    case Action::Kind::kSend: {
+      std::string out = "send " + a.event + "(";
+      for (size_t i = 0; i < a.arguments.size(); ++i) out += (i > 0 ? ", " : "") + a.arguments[i];
+      return out + ")";
+    }
   }
   return "";
+}
+
+std::string MessageArgText(const std::string& argument) {
+  if (argument.size() < 2 || argument.front() != '"' || argument.back() != '"') return argument;
+  std::string out;
+  for (size_t i = 1; i + 1 < argument.size(); ++i) {
+    char c = argument[i];
+    if (c == '\\' && i + 2 < argument.size()) {
+      c = argument[++i];
+      if (c == 'n') c = '\n';
+      if (c == 't') c = '\t';
+    }
+    out += c;
+  }
+  return out;
 }
 
 std::string FormatTrigger(const EventTrigger& t) {

@@ -37,6 +37,7 @@ struct Action {
     kCall,     // call.kind == kCall
     kTimeout,  // TimeoutAction.timer.ms
     kRaise,    // raise event
+    kSend,     // send event(receiver, content): a message P(self, receiver, content)
   };
   Kind kind = Kind::kAssign;
   std::string op;
@@ -45,8 +46,12 @@ struct Action {
   std::string timer;
   int64_t milliseconds = 0;
   std::string event;
+  std::vector<std::string> arguments;  // kSend: receiver and content, as written (see MessageArgText)
   SourceRange range;
 };
+
+/// The text a message argument stands for: a string literal's value, else the name or number as written.
+std::string MessageArgText(const std::string& argument);
 
 /// The trigger before `[`: an event name, or a message P(sender,receiver,content).
 struct EventTrigger {

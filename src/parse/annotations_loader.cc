@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "model/suggest.h"
+#include "parse/profile_loader.h"
 #include "parse/trans_expr_parser.h"
 
 namespace kse {
@@ -21,11 +22,11 @@ namespace {
 
 using Entry = std::pair<YAML::Node, YAML::Node>;
 
-const std::vector<std::string> kTopKeys = {"framework", "variables", "events", "transitions", "activities"};
+const std::vector<std::string> kTopKeys = {"framework", "types", "variables", "events", "roles", "transitions", "activities"};
 const std::vector<std::string> kVariableKeys = {"type", "init", "doc"};
 const std::vector<std::string> kEventKeys = {"fields", "doc"};
 const std::vector<std::string> kActivityKeys = {"call", "header"};
-const std::vector<std::string> kExpressionWords = {"true", "false", "raise", "TimeoutAction", "TimeoutCheck"};
+const std::vector<std::string> kExpressionWords = {"true", "false", "raise", "TimeoutAction", "TimeoutCheck", "send", "_"};
 
 bool IsIdentifier(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
@@ -85,7 +86,9 @@ class Loader {
       const std::string key = e.first.Scalar();
       if (key == "framework") Framework(e);
       if (key == "variables") ForEach(e.second, "variables", &Loader::Variable);
+      if (key == "types" && !e.second.IsNull()) out_.types = ReadModelTypes(e.second, file_, sink_);
       if (key == "events") Events(e.second);
+      if (key == "roles") ForEach(e.second, "roles", &Loader::Role);
       if (key == "transitions") ForEach(e.second, "transitions", &Loader::Transition);
       if (key == "activities") ForEach(e.second, "activities", &Loader::Activity);
     }
@@ -273,6 +276,29 @@ class Loader {
       sink_.Error(where, "'init' is allowed only for bool, int, double and string variables, not " + v.type);
     }
     return std::nullopt;
+  }
+
+  /// `name: ID`: a MessageHub role id (0..32767) that messages name as sender or receiver.
+  void Role(const Entry& e) {
+    if (!CheckName(e.first, "role")) return;
+    std::optional<std::string> value = Scalar(e.second, "a role id");
+    if (!value) return;
+    char* end = nullptr;
+    errno = 0;
+    const long long id = std::strtoll(value->c_str(), &end, 10);
+    if (value->empty() || *end != '\0' || errno == ERANGE || id < 0 || id > 32767) {
+      sink_.Error(At(e.second.Mark(), static_cast<int>(value->size())),
+                  "role '" + e.first.Scalar() + "' needs an id from 0 to 32767, found '" + *value + "'");
+      return;
+    }
+    for (const RoleDecl& other : out_.roles) {
+      if (other.id == static_cast<int>(id)) {
+        sink_.Error(At(e.second.Mark(), static_cast<int>(value->size())),
+                    "roles '" + other.name + "' and '" + e.first.Scalar() + "' have the same id " + *value);
+        return;
+      }
+    }
+    out_.roles.push_back(RoleDecl{e.first.Scalar(), static_cast<int>(id), KeyRange(e.first)});
   }
 
   void Events(const YAML::Node& section) {

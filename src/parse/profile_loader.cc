@@ -220,7 +220,65 @@ void ReadInstances(Reader& r, const YAML::Node& node, Profile& p, std::vector<Ty
   });
 }
 
-void ReadTypes(Reader& r, const YAML::Node& node, Profile& p, std::vector<TypeUse>& uses) {
+/// `RET (T1, T2) const`: the return type (or void), the parameter types, then an optional const.
+bool SplitSignature(const std::string& text, ProfileMethod& m, std::string& problem) {
+  const size_t open = text.find('(');
+  const size_t close = text.rfind(')');
+  auto trim = [](const std::string& s) {
+    const size_t b = s.find_first_not_of(" \t");
+    return b == std::string::npos ? std::string() : s.substr(b, s.find_last_not_of(" \t") - b + 1);
+  };
+  if (open == std::string::npos || close == std::string::npos || close < open) {
+    problem = "must look like 'bool (int, Location) const': a return type, the parameter types in parentheses, "
+              "then optionally 'const'";
+    return false;
+  }
+  m.return_type = trim(text.substr(0, open));
+  const std::string tail = trim(text.substr(close + 1));
+  if (!tail.empty() && tail != "const") {
+    problem = "may end only with 'const', found '" + tail + "'";
+    return false;
+  }
+  m.is_const = tail == "const";
+  if (!IsCppIdentifierSyntax(m.return_type)) {
+    problem = "needs a return type name (or void) before '(', found '" + m.return_type + "'";
+    return false;
+  }
+  const std::string params = trim(text.substr(open + 1, close - open - 1));
+  m.parameter_types.clear();
+  if (params.empty() || params == "void") return true;
+  size_t start = 0;
+  while (start <= params.size()) {
+    const size_t comma = std::min(params.find(',', start), params.size());
+    const std::string type = trim(params.substr(start, comma - start));
+    if (!IsCppIdentifierSyntax(type)) {
+      problem = "parameter " + std::to_string(m.parameter_types.size() + 1) + " must be a type name, found '" + type + "'";
+      return false;
+    }
+    m.parameter_types.push_back(type);
+    start = comma + 1;
+  }
+  if (m.parameter_types.size() > 10) {
+    problem = "has more than 10 parameters";
+    return false;
+  }
+  return true;
+}
+
+/// A C++ name that may be namespace-qualified: `hunter::HunterKnowledge`, `::Location`.
+bool IsQualifiedCppName(const std::string& s) {
+  size_t start = s.rfind("::", 0) == 0 ? 2 : 0;
+  while (true) {
+    const size_t next = s.find("::", start);
+    if (!IsCppIdentifierSyntax(s.substr(start, next == std::string::npos ? std::string::npos : next - start))) return false;
+    if (next == std::string::npos) return true;
+    start = next + 2;
+  }
+}
+
+/// The `types:` section of a profile, or of a model (`model`: a qualified `cpp` name and a `header`).
+void ReadTypes(Reader& r, const YAML::Node& node, std::vector<ProfileType>& types, std::vector<TypeUse>& uses,
+               bool model) {
   r.NamedMap(node, "'types'", [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
     ProfileType type;
     type.name = name;
@@ -230,14 +288,26 @@ void ReadTypes(Reader& r, const YAML::Node& node, Profile& p, std::vector<TypeUs
     if (std::find(kBuiltinTypes.begin(), kBuiltinTypes.end(), name) != kBuiltinTypes.end()) {
       r.Error(key, "type '" + name + "' is built in and cannot be redefined");
     }
+    std::vector<std::string> fields = {"cpp", "members", "methods", "doc"};
+    if (model) fields.insert(fields.begin() + 1, "header");
     if (!v.IsNull()) {
-      r.Map(v, "type '" + name + "'", {"cpp", "members", "doc"}, [&](const YAML::Node& k, const YAML::Node& x) {
+      r.Map(v, "type '" + name + "'", fields, [&](const YAML::Node& k, const YAML::Node& x) {
         const std::string field = k.Scalar();
         if (field == "cpp") {
           type.cpp = r.Line(x, "'cpp'");
+          if (model && !IsQualifiedCppName(type.cpp)) {
+            r.Error(x, "'cpp' of type '" + name + "' must be a C++ name like 'ns::Type', found '" + type.cpp + "'");
+          }
+        } else if (field == "header") {
+          type.header = r.Line(x, "'header'");
+          if (r.RelativePath(x, type.header, "header") &&
+              type.header.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./+") !=
+                  std::string::npos) {
+            r.Error(x, "header '" + type.header + "' may use only letters, digits and '_-./+'");
+          }
         } else if (field == "doc") {
           type.doc = r.String(x, "'doc'");
-        } else {
+        } else if (field == "members") {
           r.NamedMap(x, "'members' of type '" + name + "'",
                      [&](const std::string& member, const YAML::Node& mk, const YAML::Node& mv) {
                        r.Identifier(mk, member, "member name");
@@ -245,10 +315,35 @@ void ReadTypes(Reader& r, const YAML::Node& node, Profile& p, std::vector<TypeUs
                        uses.push_back({mv, mt, "member '" + name + "." + member + "'"});
                        type.members.emplace_back(member, mt);
                      });
+        } else {
+          r.NamedMap(x, "'methods' of type '" + name + "'",
+                     [&](const std::string& method, const YAML::Node& mk, const YAML::Node& mv) {
+                       ProfileMethod m;
+                       m.name = method;
+                       m.origin = r.Range(mk);
+                       r.Identifier(mk, method, "method name");
+                       const std::string text = r.Line(mv, "the signature of method '" + name + "." + method + "'");
+                       std::string problem;
+                       if (text.empty()) return;
+                       if (!SplitSignature(text, m, problem)) {
+                         r.Error(mv, "the signature of method '" + name + "." + method + "' " + problem);
+                         return;
+                       }
+                       uses.push_back({mv, m.return_type, "the result of method '" + name + "." + method + "'", true});
+                       for (const std::string& t : m.parameter_types) {
+                         uses.push_back({mv, t, "a parameter of method '" + name + "." + method + "'"});
+                       }
+                       type.methods.push_back(std::move(m));
+                     });
         }
       });
     }
-    p.types.push_back(std::move(type));
+    for (const ProfileMethod& m : type.methods) {
+      for (const auto& member : type.members) {
+        if (member.first == m.name) r.Error(key, "type '" + name + "' has a member and a method called '" + m.name + "'");
+      }
+    }
+    types.push_back(std::move(type));
   });
 }
 
@@ -499,7 +594,7 @@ std::optional<Profile> ParseProfile(const std::string& text, const std::string& 
       } else if (key == "instances") {
         ReadInstances(r, x, p, uses);
       } else if (key == "types") {
-        ReadTypes(r, x, p, uses);
+        ReadTypes(r, x, p.types, uses, false);
       } else if (key == "constants") {
         ReadConstants(r, x, p, uses);
       } else if (key == "functions") {
@@ -535,6 +630,14 @@ std::optional<Profile> ParseProfile(const std::string& text, const std::string& 
   for (const ProfileFunction& f : p.functions) claim(f.name, f.origin, "function");
   if (sink.error_count() > errors_before) return std::nullopt;
   return p;
+}
+
+std::vector<ProfileType> ReadModelTypes(const YAML::Node& node, const std::string& file, DiagnosticSink& sink) {
+  Reader r(file, sink);
+  std::vector<ProfileType> types;
+  std::vector<TypeUse> uses;  // check-types checks them: it knows the profile's types too
+  ReadTypes(r, node, types, uses, true);
+  return types;
 }
 
 std::optional<Profile> LoadProfileFile(const std::string& path, const std::string& display_name,

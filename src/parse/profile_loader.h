@@ -8,6 +8,10 @@
 #include "model/diagnostics.h"
 #include "model/profile.h"
 
+namespace YAML {
+class Node;
+}  // namespace YAML
+
 namespace kse {
 
 /// The placeholders a glue template may use (docs/profiles.md), sorted.
@@ -18,6 +22,10 @@ const std::vector<std::string>& GluePlaceholders();
 /// file:line:col and returns nullopt when there was an error.
 std::optional<Profile> ParseProfile(const std::string& text, const std::string& display_name,
                                     const std::string& dir, DiagnosticSink& sink);
+
+/// A model's `types:` section (docs/annotations.md): the profile schema plus `header`, with a
+/// qualified `cpp` name. Type names inside members and methods are left to check-types.
+std::vector<ProfileType> ReadModelTypes(const YAML::Node& node, const std::string& file, DiagnosticSink& sink);
 
 /// Reads and parses `path`; `dir` is the folder holding it.
 std::optional<Profile> LoadProfileFile(const std::string& path, const std::string& display_name,

@@ -240,6 +240,10 @@ class Builder {
     } else if (auto* raise = dynamic_cast<TransExprParser::RaiseActionContext*>(ctx)) {
       a.kind = Action::Kind::kRaise;
       a.event = raise->NAME()->getText();
+    } else if (auto* send = dynamic_cast<TransExprParser::SendActionContext*>(ctx)) {
+      a.kind = Action::Kind::kSend;
+      a.event = send->NAME()->getText();
+      for (TransExprParser::MessageArgContext* arg : send->messageArg()) a.arguments.push_back(arg->getText());
     } else if (auto* assign = dynamic_cast<TransExprParser::AssignActionContext*>(ctx)) {
       a.kind = Action::Kind::kAssign;
       a.op = assign->op->getText();

@@ -105,6 +105,8 @@ class Binder {
     out_.framework = annotations_.framework;
     out_.variables = annotations_.variables;
     out_.events = annotations_.events;
+    out_.types = annotations_.types;
+    out_.roles = annotations_.roles;
     for (const TransitionAnnotation& a : annotations_.transitions) Bind(a);
     Activities();
     return std::move(out_);

@@ -12,6 +12,8 @@ namespace kse {
 namespace {
 
 const char kUnknown[] = "";  // a type already reported as wrong: no further errors about it
+// Message content travels as Payload::Text: at most kCapacity - 1 characters.
+constexpr size_t kMaxContent = 31;
 
 bool IsNumeric(const std::string& t) { return t == "int" || t == "double"; }
 bool IsBuiltin(const std::string& t) { return t == "bool" || IsNumeric(t) || t == "string"; }
@@ -45,6 +47,7 @@ class TypeChecker {
   }
 
   void Run() {
+    CheckModelTypes();
     for (const Variable& v : chart_.variables) {
       CheckTypeName(v.type, "variable '" + v.name + "'", v.origin);
       // The blackboard holds both: one name cannot be a model variable and a framework value.
@@ -79,9 +82,35 @@ class TypeChecker {
     if (profile_ != nullptr) {
       for (const ProfileType& p : profile_->types) names.push_back(p.name);
     }
+    for (const ProfileType& t : chart_.types) names.push_back(t.name);
     sink_.Error(where, "unknown type '" + type + "' of " + what + DidYouMean(type, names) +
                            " (expected bool, int, double, string" +
-                           (profile_ != nullptr ? " or a type of profile '" + profile_->name + "'" : "") + ")");
+                           (profile_ != nullptr ? " or a type of profile '" + profile_->name + "'" : "") +
+                           (chart_.types.empty() ? "" : " or under 'types'") + ")");
+  }
+
+  /// The model's own types: no clash with the profile's; their members and methods use known types.
+  void CheckModelTypes() {
+    for (size_t i = 0; i < chart_.types.size(); ++i) {
+      const ProfileType& t = chart_.types[i];
+      if (profile_ != nullptr && profile_->FindType(t.name) != nullptr) {
+        sink_.Error(t.origin, "type '" + t.name + "' is already a type of profile '" + profile_->name + "'");
+      }
+      for (size_t j = 0; j < i; ++j) {
+        if (chart_.types[j].name == t.name) sink_.Error(t.origin, "type '" + t.name + "' is declared twice");
+      }
+      for (const auto& member : t.members) {
+        CheckTypeName(member.second, "member '" + t.name + "." + member.first + "'", t.origin);
+      }
+      for (const ProfileMethod& m : t.methods) {
+        if (m.return_type != "void") {
+          CheckTypeName(m.return_type, "the result of method '" + t.name + "." + m.name + "'", m.origin);
+        }
+        for (const std::string& p : m.parameter_types) {
+          CheckTypeName(p, "a parameter of method '" + t.name + "." + m.name + "'", m.origin);
+        }
+      }
+    }
   }
 
   void CheckActivities() {
@@ -101,11 +130,39 @@ class TypeChecker {
       sink_.Error(e.event->range, "unknown event '" + e.event->name + "'" + DidYouMean(e.event->name, events_) +
                                       " (declare it under 'events')");
     }
+    if (e.event && e.event->is_message && e.event->arguments.size() == 3) {
+      CheckRole(e.event->arguments[0], "sender", e.event->range);
+      CheckRole(e.event->arguments[1], "receiver", e.event->range);
+      CheckContent(e.event->arguments[2], e.event->range);
+    }
     if (e.guard) {
+      in_guard_ = true;
       const std::string type = TypeOf(*e.guard);
+      in_guard_ = false;
       if (type != kUnknown && type != "bool") sink_.Error(e.guard->range, "condition must be bool, found " + type);
     }
     for (const Action& a : e.actions) CheckAction(a);
+  }
+
+  /// A message's role: `_` (any; broadcast when sending), a declared role, or a role id.
+  void CheckRole(const std::string& role, const std::string& what, const SourceRange& where) {
+    if (role == "_" || (!role.empty() && role.find_first_not_of("0123456789") == std::string::npos)) return;
+    std::vector<std::string> names;
+    for (const RoleDecl& r : chart_.roles) {
+      if (r.name == role) return;
+      names.push_back(r.name);
+    }
+    sink_.Error(where, "unknown " + what + " role '" + role + "'" + DidYouMean(role, names) +
+                           " (declare it under 'roles', or write '_' for any)");
+  }
+
+  /// A message's content is compared as text: at most what a payload holds.
+  void CheckContent(const std::string& content, const SourceRange& where) {
+    const std::string text = MessageArgText(content);
+    if (text.size() > kMaxContent) {
+      sink_.Error(where, "message content '" + text + "' has " + std::to_string(text.size()) +
+                             " characters; a payload holds at most " + std::to_string(kMaxContent));
+    }
   }
 
   void CheckAction(const Action& a) {
@@ -129,6 +186,12 @@ class TypeChecker {
       }
       case Action::Kind::kCall: CallType(a.value, true); return;
       case Action::Kind::kTimeout: return;
+      case Action::Kind::kSend:
+        if (a.arguments.size() == 2) {
+          CheckRole(a.arguments[0], "receiver", a.range);
+          CheckContent(a.arguments[1], a.range);
+        }
+        [[fallthrough]];
       case Action::Kind::kRaise:
         if (std::find(events_.begin(), events_.end(), a.event) == events_.end()) {
           sink_.Error(a.range, "unknown event '" + a.event + "'" + DidYouMean(a.event, events_) +
@@ -211,8 +274,12 @@ class TypeChecker {
   }
 
   const ProfileType* FindType(const std::string& name) const {
-    if (profile_ == nullptr) return nullptr;
-    for (const ProfileType& t : profile_->types) {
+    if (profile_ != nullptr) {
+      for (const ProfileType& t : profile_->types) {
+        if (t.name == name) return &t;
+      }
+    }
+    for (const ProfileType& t : chart_.types) {
       if (t.name == name) return &t;
     }
     return nullptr;
@@ -261,6 +328,11 @@ class TypeChecker {
       }
       auto member = std::find_if(type->members.begin(), type->members.end(),
                                  [&](const auto& m) { return m.first == e.path[i]; });
+      if (member == type->members.end() && type->FindMethod(e.path[i]) != nullptr) {
+        sink_.Error(e.range, "'" + e.path[i] + "' is a method of type '" + v.type + "': call it, as in " +
+                                 owner + "." + e.path[i] + "()");
+        return Value{};
+      }
       if (member == type->members.end()) {
         std::vector<std::string> names;
         for (const auto& m : type->members) names.push_back(m.first);
@@ -273,6 +345,7 @@ class TypeChecker {
   }
 
   std::string CallType(const Expr& e, bool as_action) {
+    if (e.path.size() > 1) return MethodType(e, as_action);
     const std::string name = JoinPath(e.path);
     if (name == "TimeoutCheck") return TimeoutCheckType(e);
     const ProfileFunction* f = nullptr;
@@ -289,22 +362,65 @@ class TypeChecker {
       for (const Expr& arg : e.operands) TypeOf(arg);
       return kUnknown;
     }
-    if (e.operands.size() != f->parameter_types.size()) {
-      sink_.Error(e.range, "'" + name + "' takes " + std::to_string(f->parameter_types.size()) + " argument" +
-                               (f->parameter_types.size() == 1 ? "" : "s") + ", found " +
-                               std::to_string(e.operands.size()));
+    return Signature(e, "'" + name + "'", f->parameter_types, f->return_type, as_action);
+  }
+
+  /// `object.Method(args)`: a method of the object's type; a guard may call only const ones.
+  std::string MethodType(const Expr& e, bool as_action) {
+    Expr object = e;
+    object.kind = Expr::Kind::kName;
+    object.path.pop_back();
+    object.operands.clear();
+    const std::string& method = e.path.back();
+    const std::string owner = JoinPath(object.path);
+    const Value value = Resolve(object);
+    if (value.type == kUnknown) {
+      for (const Expr& arg : e.operands) TypeOf(arg);
+      return kUnknown;
+    }
+    const ProfileType* type = FindType(value.type);
+    const ProfileMethod* m = type == nullptr ? nullptr : type->FindMethod(method);
+    if (m == nullptr) {
+      std::vector<std::string> names;
+      if (type != nullptr) {
+        for (const ProfileMethod& candidate : type->methods) names.push_back(candidate.name);
+      }
+      sink_.Error(e.range, "'" + owner + "' has type " + value.type + ", which has no method '" + method + "'" +
+                               DidYouMean(method, names));
+      for (const Expr& arg : e.operands) TypeOf(arg);
+      return kUnknown;
+    }
+    const std::string what = "'" + value.type + "." + method + "'";
+    if (!m->is_const && in_guard_) {
+      sink_.Error(e.range, "non-const method " + what + " in a condition: a guard sees the blackboard read-only and "
+                               "may call only const methods (call it in an action)");
+      return kUnknown;
+    }
+    if (!m->is_const && !value.writable) {
+      sink_.Error(e.range, "cannot call non-const method " + what + " on read-only framework value '" + owner + "'");
+      return kUnknown;
+    }
+    return Signature(e, what, m->parameter_types, m->return_type, as_action);
+  }
+
+  /// Arity, argument types and a usable result of a call to a function or method `what`.
+  std::string Signature(const Expr& e, const std::string& what, const std::vector<std::string>& params,
+                        const std::string& return_type, bool as_action) {
+    if (e.operands.size() != params.size()) {
+      sink_.Error(e.range, what + " takes " + std::to_string(params.size()) + " argument" +
+                               (params.size() == 1 ? "" : "s") + ", found " + std::to_string(e.operands.size()));
       return kUnknown;
     }
     for (size_t i = 0; i < e.operands.size(); ++i) {
       const std::string t = TypeOf(e.operands[i]);
-      if (t != kUnknown && !Assignable(f->parameter_types[i], t)) {
-        sink_.Error(e.operands[i].range, "argument " + std::to_string(i + 1) + " of '" + name + "' must be " +
-                                             f->parameter_types[i] + ", found " + t);
+      if (t != kUnknown && !Assignable(params[i], t)) {
+        sink_.Error(e.operands[i].range, "argument " + std::to_string(i + 1) + " of " + what + " must be " +
+                                             params[i] + ", found " + t);
       }
     }
-    const std::string result = f->return_type.empty() ? "void" : f->return_type;
+    const std::string result = return_type.empty() ? "void" : return_type;
     if (result == "void" && !as_action) {
-      sink_.Error(e.range, "'" + name + "' returns nothing and cannot be used in a condition");
+      sink_.Error(e.range, what + " returns nothing and cannot be used in a condition");
       return kUnknown;
     }
     return result;
@@ -329,6 +445,7 @@ class TypeChecker {
   DiagnosticSink& sink_;
   std::set<std::string> armed_;
   std::vector<std::string> events_;
+  bool in_guard_ = false;  // checking a condition: only const methods
 };
 
 }  // namespace

@@ -5,6 +5,7 @@ add_executable(annotations_tests
   check_behavior_test.cc
   check_structure_test.cc
   check_types_test.cc
+  model_types_test.cc
   scaffold_test.cc
   trans_expr_parser_test.cc)
 target_link_libraries(annotations_tests PRIVATE kse_cli kse_parse kse_transform kse_model GTest::gtest_main

@@ -106,7 +106,7 @@ TEST(AnnotationsLoader, UnknownKeysSuggestTheClosest) {
   Loaded l = Load("framwork: console\nvariables:\n  x: {type: int, iinit: 2}\n");
   EXPECT_EQ(l.diagnostics,
             "m.kse.yaml:1:1: error: unknown key 'framwork'; did you mean 'framework'? (expected 'framework', "
-            "'variables', 'events', 'transitions' and 'activities')\n"
+            "'types', 'variables', 'events', 'roles', 'transitions' and 'activities')\n"
             "m.kse.yaml:3:18: error: unknown key 'iinit'; did you mean 'init'? (expected 'type', 'init' and 'doc')\n");
 }
 
@@ -185,8 +185,8 @@ TEST(AnnotationsLoader, InvalidYamlIsOneError) {
 TEST(AnnotationsLoader, TopLevelMustBeAMapping) {
   Loaded l = Load("- a\n- b\n");
   EXPECT_FALSE(l.annotations.has_value());
-  EXPECT_EQ(l.diagnostics, "m.kse.yaml:1:1: error: expected a mapping with the keys 'framework', 'variables', "
-                           "'events', 'transitions' and 'activities'\n");
+  EXPECT_EQ(l.diagnostics, "m.kse.yaml:1:1: error: expected a mapping with the keys 'framework', 'types', "
+                           "'variables', 'events', 'roles', 'transitions' and 'activities'\n");
 }
 
 TEST(AnnotationsLoader, SplitTransitionKey) {

@@ -16,8 +16,11 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 
 class CppEmitter final : public Emitter {
  public:
-  bool Generate(const Statechart& chart, const Profile& profile, OutputContext& out,
+  bool Generate(const Statechart& chart, const Profile& framework, OutputContext& out,
                 DiagnosticSink& sink) const override {
+    // The model's own types (`types:` in its .kse.yaml) join the profile's for this behavior.
+    Profile profile = framework;
+    profile.types.insert(profile.types.end(), chart.types.begin(), chart.types.end());
     const Namer namer(profile);
     cpp::Plan plan;
     if (!cpp::BuildPlan(chart, profile, namer, plan, sink)) return false;

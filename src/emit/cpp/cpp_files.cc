@@ -1,4 +1,5 @@
 // The C++ emitter's printers for the behavior header and source: blackboard, tables, guards, actions.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,19 @@ std::vector<Settable> SettableValues(const Statechart& chart, const Profile& pro
   return out;
 }
 
+/// The model sends or matches messages P(sender, receiver, content), or declares roles for them.
+bool UsesMessages(const Statechart& chart) {
+  if (!chart.roles.empty()) return true;
+  for (const Transition& t : chart.transitions) {
+    if (!t.expr) continue;
+    if (t.expr->event && t.expr->event->is_message) return true;
+    for (const Action& a : t.expr->actions) {
+      if (a.kind == Action::Kind::kSend) return true;
+    }
+  }
+  return false;
+}
+
 bool HasReferences(const Profile& profile) {
   for (const ProfileInstance& i : profile.instances) {
     if (i.by_reference) return true;
@@ -129,6 +143,17 @@ std::string PrintBehaviorHeader(const Statechart& chart, const Profile& profile,
   for (const std::string& inc : profile.includes) {
     p.Print({{"inc", inc.front() == '<' ? inc : "\"" + inc + "\""}}, "#include $inc$\n");
   }
+  if (UsesMessages(chart)) p.Print("#include \"kse/runtime/message_hub.h\"\n");
+  std::vector<std::string> type_headers;  // the model's own types, in declaration order
+  for (const ProfileType& t : chart.types) {
+    if (!t.header.empty() && std::find(type_headers.begin(), type_headers.end(), t.header) == type_headers.end()) {
+      type_headers.push_back(t.header);
+    }
+  }
+  if (!type_headers.empty()) {
+    p.Print({{"file", plan.annotations_file}}, "// The model's own types ($file$ `types:`).\n");
+    for (const std::string& h : type_headers) p.Print({{"h", h}}, "#include \"$h$\"\n");
+  }
   p.Print({{"ns", plan.model}}, "\nnamespace $ns$ {\n\n");
   p.Print({{"model", plan.model}, {"file", plan.annotations_file.empty() ? "none" : plan.annotations_file}},
           "/// $model$'s data: the framework's instances, then the model's variables ($file$).\n");
@@ -158,9 +183,19 @@ std::string PrintBehaviorHeader(const Statechart& chart, const Profile& profile,
       const std::string type = CppType(profile, var.type);
       const bool builtin = var.type == "bool" || var.type == "int" || var.type == "double";
       Printer::Vars v = {{"type", type}, {"name", var.name}, {"cref", builtin ? type : "const " + type + "&"}};
-      p.Print(v, "$cref$ getVar_$name$() const { return $name$; }\nvoid setVar_$name$($cref$ value) { $name$ = value; }\n");
+      // A model type may not be copyable: it gets the getter only.
+      const bool model_type = std::any_of(chart.types.begin(), chart.types.end(),
+                                          [&](const ProfileType& t) { return t.name == var.type; });
+      p.Print(v, model_type ? "$cref$ getVar_$name$() const { return $name$; }\n"
+                            : "$cref$ getVar_$name$() const { return $name$; }\nvoid setVar_$name$($cref$ value) { $name$ = value; }\n");
     }
   }, "};\n\n");
+  if (!chart.roles.empty()) {
+    p.Print({{"file", plan.annotations_file}}, "/// Message roles ($file$ `roles:`): JoinHub(hub, kRole_x) takes one.\n");
+    p.Block({}, "enum RoleId : kse::rt::RoleId {\n", [&] {
+      for (const RoleDecl& r : chart.roles) p.Print({{"r", r.name}, {"id", std::to_string(r.id)}}, "kRole_$r$ = $id$,\n");
+    }, "};\n\n");
+  }
   p.Print("/// Event ids for Behavior::PostEvent.\n");
   p.Block({}, "enum EventId : kse::rt::EventId {\n", [&] {
     for (const std::string& e : plan.events) p.Print({{"e", e}}, "kEvent_$e$,\n");
@@ -191,6 +226,11 @@ std::string PrintBehaviorHeader(const Statechart& chart, const Profile& profile,
             "const Blackboard& blackboard() const { return bb_; }\n"
             "kse::rt::Machine<Blackboard>& machine() { return machine_; }\n"
             "const kse::rt::Machine<Blackboard>& machine() const { return machine_; }\n");
+  if (UsesMessages(chart)) {
+    p.Print("\n/// Joins `hub` as `role`: send actions go out through it, P(sender, receiver, content) triggers\n"
+            "/// see what it delivers (MessageHub::Deliver or StepAll, once per cycle).\n"
+            "bool JoinHub(kse::rt::MessageHub& hub, kse::rt::RoleId role) { return hub.Join(machine_, role); }\n");
+  }
   p.Outdent();
   p.Print("\n private:\n");
   p.Indent();
@@ -239,6 +279,13 @@ std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile,
     }, "};\n\n");
   }
 
+  if (plan.uses_messages) {
+    p.Print("// The step's message: a P(sender, receiver, content) trigger tests its roles and content.\n"
+            "const kse::rt::Payload& Message(const Engine& k) { return k.CurrentEvent().payload; }\n"
+            "bool ContentIs(const kse::rt::Payload& p, std::string_view text) {\n"
+            "  return p.size == text.size() + 1 && std::char_traits<char>::compare(p.AsText(), text.data(), text.size()) == 0;\n"
+            "}\n\n");
+  }
   p.Print("// ---- Activities: each runs once per entry of its basic state. ----\n\n");
   for (const ActivityPlan& a : plan.activities) {
     Printer::Vars v = {{"name", a.name}};

@@ -45,6 +45,7 @@ struct Plan {
   std::vector<int> transition_event;             // per transition: event index or -1
   std::vector<std::string> transition_source;    // per transition: "wumpie.kse.yaml:14" or "wumpie.live:3"
   std::vector<int> transition_line;              // per transition: the line for #line, 0 = none
+  bool uses_messages = false;                    // some trigger tests a message payload
   std::string behavior_header, behavior_source, activities_header;
 };
 

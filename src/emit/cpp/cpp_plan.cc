@@ -52,6 +52,15 @@ class ExprWriter {
         if (it == plan_.events.end()) return Fail(a.range, "unknown event '" + a.event + "'");
         return "k.Raise(kEvent_" + a.event + ");";
       }
+      case kse::Action::Kind::kSend: {
+        uses_k = true;
+        const auto it = std::find(plan_.events.begin(), plan_.events.end(), a.event);
+        if (it == plan_.events.end()) return Fail(a.range, "unknown event '" + a.event + "'");
+        if (a.arguments.size() != 2) return Fail(a.range, "send takes a receiver and a content");
+        const std::string receiver = a.arguments[0] == "_" ? "kse::rt::kAnyRole" : Role(a.arguments[0], a.range);
+        return "k.Send(" + receiver + ", kEvent_" + a.event + ", kse::rt::Payload::Text(" +
+               Namer::StringLiteral(MessageArgText(a.arguments[1])) + "));";
+      }
     }
     return Fail(a.range, "unknown action");
   }
@@ -115,6 +124,7 @@ class ExprWriter {
       }
       return "k.TimeoutCheck(" + Timer(e.operands[0].path[0], e.range) + ")";
     }
+    if (e.path.size() > 1) return Method(e);
     const ProfileFunction* f = e.path.size() == 1 ? profile_.FindFunction(name) : nullptr;
     if (f == nullptr) return Fail(e, "unknown function '" + name + "'");
     if (f->parameter_types.size() != e.operands.size()) return Fail(e, "wrong number of arguments to '" + name + "'");
@@ -136,6 +146,46 @@ class ExprWriter {
     return "(" + out + ")";
   }
 
+  /// `object.Method(args)` (check-types checked the method and its constness): plain C++ member call.
+  std::string Method(const kse::Expr& e) {
+    kse::Expr object = e;
+    object.kind = kse::Expr::Kind::kName;
+    object.path.pop_back();
+    object.operands.clear();
+    if (!CppIdentifierProblemFree(e.path.back())) return Fail(e, "method '" + e.path.back() + "' is not a C++ identifier");
+    std::string args;
+    for (const kse::Expr& a : e.operands) args += (args.empty() ? "" : ", ") + Expr(a);
+    return Name(object) + "." + e.path.back() + "(" + args + ")";
+  }
+
+ public:
+  /// A message role: `kRole_NAME` for a declared role, the id for a number.
+  std::string Role(const std::string& role, const SourceRange& at) {
+    if (!role.empty() && role.find_first_not_of("0123456789") == std::string::npos) {
+      return "static_cast<kse::rt::RoleId>(" + role + ")";
+    }
+    for (const RoleDecl& r : chart_.roles) {
+      if (r.name == role) return "kRole_" + role;
+    }
+    return Fail(at, "unknown role '" + role + "'");
+  }
+
+  /// The C++ test of a `P(sender, receiver, content)` trigger against the step's message ("" = any).
+  std::string MessageMatch(const EventTrigger& t) {
+    if (t.arguments.size() != 3) return Fail(t.range, "a message trigger takes sender, receiver and content");
+    std::vector<std::string> tests;
+    if (t.arguments[0] != "_") tests.push_back("Message(k).sender == " + Role(t.arguments[0], t.range));
+    if (t.arguments[1] != "_") tests.push_back("Message(k).receiver == " + Role(t.arguments[1], t.range));
+    if (t.arguments[2] != "_") {
+      tests.push_back("ContentIs(Message(k), " + Namer::StringLiteral(MessageArgText(t.arguments[2])) + ")");
+    }
+    std::string out;
+    for (const std::string& test : tests) out += (out.empty() ? "" : " && ") + test;
+    if (!out.empty()) uses_k = true;
+    return out;
+  }
+
+ private:
   std::string Timer(const std::string& name, const SourceRange& at) {
     if (std::find(plan_.timers.begin(), plan_.timers.end(), name) == plan_.timers.end()) {
       return Fail(at, "unknown timer '" + name + "'");
@@ -227,6 +277,7 @@ bool BuildPlan(const Statechart& chart, const Profile& profile, const Namer& nam
     }
   }
   for (const std::string& t : plan.timers) namer.Check(t, root_origin, "timer", sink);
+  for (const RoleDecl& r : chart.roles) namer.Check(r.name, r.origin, "role", sink);
 
   // Activities: one per unique basic-state name, in model order.
   for (const State& s : chart.states) {
@@ -294,11 +345,21 @@ bool BuildPlan(const Statechart& chart, const Profile& profile, const Namer& nam
       const auto it = std::find(plan.events.begin(), plan.events.end(), t.expr->event->name);
       plan.transition_event[i] = static_cast<int>(it - plan.events.begin());
     }
-    if (t.expr->guard) {
+    // A message trigger P(sender, receiver, content) also tests the payload: part of the guard.
+    std::string message_test;
+    if (t.expr->event && t.expr->event->is_message) {
+      ExprWriter w(chart, profile, plan, sink);
+      message_test = w.MessageMatch(*t.expr->event);
+      plan.uses_messages |= !message_test.empty();
+    }
+    if (t.expr->guard || !message_test.empty()) {
       ExprWriter w(chart, profile, plan, sink);
       FunctionPlan& g = plan.guards[i];
       g.name = "Guard_" + base;
-      g.body = "return " + w.Expr(*t.expr->guard) + ";";
+      std::string test = message_test;
+      if (t.expr->guard) test += (test.empty() ? "" : " && ") + w.Expr(*t.expr->guard);
+      w.uses_k |= !message_test.empty();
+      g.body = "return " + test + ";";
       g.uses_bb = w.uses_bb;
       g.uses_k = w.uses_k;
     }

@@ -11,6 +11,8 @@
 #include "Orientation.h"
 #include "Percept.h"
 #include "hunter_mock.h"
+// The model's own types (hunter.kse.yaml `types:`).
+#include "hunter_knowledge.h"
 
 namespace hunter {
 
@@ -20,30 +22,11 @@ struct Blackboard {
   Action action{CLIMB};  // the action Agent::Process returns; reset to CLIMB (harmless away from (1,1)) before each step
   int score{0};  // the score of the last try, written by Agent::GameOver
   hunter_mock::FunctionStubs stubs{};  // what each stubbed wumpus function returns; the scenario sets NAME()=VALUE
-  bool knows = false;  // init made this blackboard's knowledge (kept across tries, new per world)
-  bool glitterHere = false;  // the gold is on this square
-  bool hasGold = false;  // the hunter holds the gold
-  bool atHome = true;  // the hunter is on (1,1), where it can climb out
-  bool goldWithinReach = false;  // the gold's square is known from an earlier try and a safe path or a shot leads there
-  bool safeUnvisited = false;  // a provably safe unvisited square can be reached over safe squares
-  bool shotWorthIt = false;  // the arrow is left and a shot would make an unsafe square safe
+  hunter::HunterKnowledge knowledge{};  // the cave as far as the percepts prove it (new per world, kept across tries)
   bool climbed = false;  // the last move was CLIMB: at (1,1) it ends the try
 
   // The original KSE accessors.
-  bool getVar_knows() const { return knows; }
-  void setVar_knows(bool value) { knows = value; }
-  bool getVar_glitterHere() const { return glitterHere; }
-  void setVar_glitterHere(bool value) { glitterHere = value; }
-  bool getVar_hasGold() const { return hasGold; }
-  void setVar_hasGold(bool value) { hasGold = value; }
-  bool getVar_atHome() const { return atHome; }
-  void setVar_atHome(bool value) { atHome = value; }
-  bool getVar_goldWithinReach() const { return goldWithinReach; }
-  void setVar_goldWithinReach(bool value) { goldWithinReach = value; }
-  bool getVar_safeUnvisited() const { return safeUnvisited; }
-  void setVar_safeUnvisited(bool value) { safeUnvisited = value; }
-  bool getVar_shotWorthIt() const { return shotWorthIt; }
-  void setVar_shotWorthIt(bool value) { shotWorthIt = value; }
+  const hunter::HunterKnowledge& getVar_knowledge() const { return knowledge; }
   bool getVar_climbed() const { return climbed; }
   void setVar_climbed(bool value) { climbed = value; }
 };

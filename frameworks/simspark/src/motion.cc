@@ -196,8 +196,9 @@ bool ParseWalkParams(const std::string& text, WalkGenerator::Params* params, std
       if (name == f.name) found = &f;
     }
     if (found == nullptr || eq == std::string::npos) {
-      *error = "bad walk parameter '" + item + "': expected name=value with a name of " +
-               FormatWalkParams(WalkGenerator::Params{});
+      std::string names;
+      for (const ParamField& f : kParamFields) names += std::string(names.empty() ? "" : " ") + f.name;
+      *error = "bad walk parameter '" + item + "': expected name=value, the name one of " + names;
       return false;
     }
     char* stop = nullptr;

@@ -116,6 +116,25 @@ TEST(AgentOptions, RejectsBadValuesWithAMessage) {
   EXPECT_EQ(error, "unknown option '--speed'");
 }
 
+TEST(AgentOptions, TakesWalkParametersAndATimeout) {
+  AgentOptions o;
+  bool help = false;
+  std::string error;
+  const char* good[] = {"agent", "--walk", "frequency=2,step_length=0.05", "--timeout", "90"};
+  ASSERT_TRUE(ParseAgentOptions(5, good, &o, &help, &error)) << error;
+  EXPECT_EQ(o.walk_params, "frequency=2,step_length=0.05");
+  EXPECT_EQ(o.receive_timeout_ms, 90000);
+  const char* bad_walk[] = {"agent", "--walk", "stride=3"};
+  EXPECT_FALSE(ParseAgentOptions(3, bad_walk, &o, &help, &error));
+  EXPECT_EQ(error.rfind("bad walk parameter 'stride=3': expected name=value, the name one of "
+                        "frequency step_length ", 0),
+            0u)
+      << error;
+  const char* bad_timeout[] = {"agent", "--timeout", "0"};
+  EXPECT_FALSE(ParseAgentOptions(3, bad_timeout, &o, &help, &error));
+  EXPECT_EQ(error, "bad --timeout '0': expected 1..3600 seconds");
+}
+
 TEST(Agent, FailsCleanlyWhenNoServerListens) {
   AgentOptions o;
   o.port = 1;  // nothing listens on port 1 of the loopback

@@ -73,6 +73,84 @@ TEST(Motion, TurningOpensOnlyTheHipOnTheTurnSide) {
   }
 }
 
+TEST(Motion, LegIkStraightensAtFullLengthAndSwingsTheThighTowardsTheFoot) {
+  double hip = 0, knee = 0;
+  EXPECT_TRUE(LegIk(0, 0.219, &hip, &knee));
+  EXPECT_GT(knee, -15);  // nearly straight
+  EXPECT_NEAR(hip, 0, 5);
+  double hip_ahead = 0, knee_ahead = 0;
+  EXPECT_TRUE(LegIk(0.04, 0.19, &hip_ahead, &knee_ahead));
+  double hip_under = 0, knee_under = 0;
+  EXPECT_TRUE(LegIk(0, 0.19, &hip_under, &knee_under));
+  EXPECT_LT(knee_under, -30);  // a crouch bends the knee (negative on the Nao model)
+  EXPECT_GT(hip_ahead, hip_under);  // a foot ahead pitches the thigh forward
+  EXPECT_FALSE(LegIk(0, 0.5, &hip, &knee));  // out of reach: clamped, and said so
+}
+
+TEST(Motion, WalkParametersParseAndFormatRoundTrip) {
+  WalkGenerator::Params p;
+  std::string error;
+  ASSERT_TRUE(ParseWalkParams("frequency=1.5,turn_deg=12", &p, &error)) << error;
+  EXPECT_EQ(p.frequency, 1.5);
+  EXPECT_EQ(p.turn_deg, 12);
+  WalkGenerator::Params back;
+  ASSERT_TRUE(ParseWalkParams(FormatWalkParams(p), &back, &error)) << error;
+  EXPECT_EQ(FormatWalkParams(back), FormatWalkParams(p));
+  EXPECT_FALSE(ParseWalkParams("frequency=fast", &p, &error));
+  EXPECT_EQ(error, "bad walk parameter value 'frequency=fast': expected a number");
+  EXPECT_FALSE(ParseWalkParams("frequency", &p, &error));
+}
+
+TEST(Motion, PitchRateFeedbackMovesTheAnklesAgainstAForwardFall) {
+  WalkFeedback falling_forward;
+  falling_forward.valid = true;
+  falling_forward.gyro_x = -100;  // deg/s: the torso pitches forward
+  falling_forward.left_contact = falling_forward.right_contact = true;
+  WalkGenerator calm, corrected;
+  JointPose a = calm.Step(0.02, 0, 0), b = corrected.Step(0.02, 0, 0, falling_forward);
+  double gain = WalkGenerator::Params{}.gyro_pitch;
+  // Toes down (a smaller ankle pitch) pushes the centre of pressure forward.
+  EXPECT_NEAR(At(b, Joint::kLLeg5) - At(a, Joint::kLLeg5), -100 * gain, 1e-9);
+  EXPECT_NEAR(At(b, Joint::kRLeg5) - At(a, Joint::kRLeg5), -100 * gain, 1e-9);
+}
+
+TEST(Motion, PhaseWaitsBoundedlyForTheSwingFootToLand) {
+  WalkFeedback air;  // valid, but no foot reports ground contact
+  air.valid = true;
+  WalkGenerator walk;
+  double held_phase = -1;
+  int held = 0, run = 0, longest = 0;
+  for (int k = 0; k < 400; ++k) {
+    double before = walk.phase();
+    walk.Step(0.02, 1, 0, air);
+    bool waiting = walk.phase() == before && walk.phase() > 0;
+    run = waiting ? run + 1 : 0;
+    longest = std::max(longest, run);
+    if (waiting) {
+      held_phase = before;
+      ++held;
+    }
+  }
+  EXPECT_GT(held, 0);        // it waited at the end of a swing ...
+  EXPECT_LE(longest, 6);     // ... but never longer than 0.1 s (5 cycles) at a time
+  EXPECT_LT(held, 400 / 2);  // and it kept walking
+  EXPECT_NEAR(std::sin(held_phase), 0, 0.2);
+}
+
+TEST(Motion, TurningTakesBackTheYawPitchJointsPitchAtTheHip) {
+  WalkGenerator::Params with, without;
+  without.yaw_comp = 0;
+  WalkGenerator a(with), b(without);
+  double largest = 0;
+  for (int k = 0; k < 150; ++k) {
+    JointPose pa = a.Step(0.02, 0, 1), pb = b.Step(0.02, 0, 1);
+    double yaw = At(pa, Joint::kLLeg1);
+    EXPECT_NEAR(At(pa, Joint::kLLeg3) - At(pb, Joint::kLLeg3), 0.7071 * yaw, 1e-9);
+    largest = std::min(largest, yaw);
+  }
+  EXPECT_LT(largest, -20);  // the left leg opened while turning left
+}
+
 TEST(Motion, KeyframesInterpolateAndFinish) {
   KeyframePlayer player;
   JointPose from{}, to{};

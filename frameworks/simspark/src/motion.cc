@@ -333,6 +333,7 @@ void MotionEngine::Step(const MotionRequest& request, const WorldModel& world,
   if (dt == 0) dt = kDefaultDt;
   last_now_ = world.now();
   const JointPose& current = world.joints();
+  lying_for_ = world.posture().fallen && activity_ != Activity::kGetUp ? lying_for_ + dt : 0;
 
   bool fresh = request.serial != last_serial_;
   last_serial_ = request.serial;
@@ -373,7 +374,8 @@ void MotionEngine::Step(const MotionRequest& request, const WorldModel& world,
       activity_ = Activity::kStand;
       walk_.Reset();
     }
-  } else if (request.motion == MotionRequest::kGetUp) {
+  } else if (request.motion == MotionRequest::kGetUp || lying_for_ > kReflexSeconds) {
+    // A behavior that never asks (or is stuck in another state) still gets up, after a while.
     if (world.posture().fallen) {
       StartGetUp(world, current);
       target = keyframes_.Step(dt);

@@ -209,6 +209,19 @@ TEST(Agent, GetsUpFromTheFrontAndFromTheBack) {
   }
 }
 
+TEST(Agent, GetsUpByReflexWhenTheBehaviorKeepsAskingToWalk) {
+  // Seen on rcssserver3d: a behavior stuck in a state that does not check for falls.
+  StandinConfig config = Game(400);
+  config.knock_downs.push_back({1, 60, true});
+  MotionRequest walk = MotionRequest::Walk(1, 0);
+  Scripted walker([&](AgentContext& c) { c.motion = walk; });
+  Match m = Play(config, {Beamed(-3, 0, 0)}, {&walker});
+  ASSERT_EQ(m.agents.size(), 1u);
+  EXPECT_EQ(m.stats[0].falls, 1);
+  EXPECT_EQ(m.agents[0].get_ups, 1);
+  EXPECT_FALSE(m.agents[0].fallen);
+}
+
 TEST(Agent, BallChaserFindsTurnsToAndReachesTheBall) {
   BallChaser chaser;
   // Facing away from the ball: it has to search, turn and walk.

@@ -126,6 +126,8 @@ class MotionEngine {
   /// Nominal speeds of the gait at full command, used for dead reckoning in WalkTo.
   static constexpr double kNominalSpeed = 0.23;     // m/s (measured on rcssserver3d)
   static constexpr double kNominalTurnRate = 22.0;  // deg/s (measured on rcssserver3d)
+  /// Lying this long without a GetUp request starts one anyway (the get-up reflex).
+  static constexpr double kReflexSeconds = 1.0;
 
   void Step(const MotionRequest& request, const WorldModel& world, std::string* commands);
   /// The gait's parameters (defaults: tuned on rcssserver3d).
@@ -152,6 +154,7 @@ class MotionEngine {
   double last_now_ = -1;
   bool target_reached_ = false;
   int get_ups_ = 0;
+  double lying_for_ = 0;  // seconds fallen without a get-up under way
   // Dead reckoning for WalkTo: odometry pose and the target in its frame.
   double odo_x_ = 0, odo_y_ = 0, odo_theta_ = 0;
   double target_x_ = 0, target_y_ = 0;

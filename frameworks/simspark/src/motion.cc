@@ -237,11 +237,14 @@ JointPose Pose(double arm_pitch, double arm_roll, double hip, double knee, doubl
 }  // namespace
 
 std::vector<Keyframe> GetUpFromFront() {
-  // Lying on the belly: hands ahead, pull the knees under the hips, push up, crouch, stand.
+  // Lying on the belly: push the chest up, pull the knees under the hips, then the arms swing on
+  // over the head. On rcssserver3d that rolls the robot onto its back (the first version, which
+  // swung the arms back instead, never got up there); GetUp then continues from the back.
   return {
-      {0.4, Pose(0, 10, 0, 0, 0)},
-      {0.5, Pose(-60, 20, 90, -120, 60)},
-      {0.5, Pose(-110, 20, 100, -130, 45)},
+      {0.3, Pose(0, 10, 0, 0, 0)},
+      {0.5, Pose(0, 10, 100, -130, 60)},
+      {0.5, Pose(45, 10, 100, -130, 60)},
+      {0.5, Pose(90, 10, 80, -130, 50)},
       {0.7, Pose(-90, 10, 55, -95, 40)},
       {0.6, StandPose()},
   };

@@ -64,3 +64,12 @@ add_test(NAME CppBuild.ConsumerProjectBuildsAgainstTheInstalledPackage
     -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(CppBuild.ConsumerProjectBuildsAgainstTheInstalledPackage PROPERTIES TIMEOUT 300)
+
+# Messages P(sender, receiver, content) end to end: two generated behaviors in one process talk
+# through a MessageHub (tests/emit/messages: ping and pong, and the driver that hosts both).
+add_test(NAME CppBuild.TwoBehaviorsExchangeMessagesThroughAMessageHub
+  COMMAND ${CMAKE_COMMAND}
+    -DKSE=$<TARGET_FILE:kse> -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/messages -DWORK=${CMAKE_CURRENT_BINARY_DIR}/messages
+    -DKSE_DIR=${PROJECT_BINARY_DIR} -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/messages_test.cmake)
+set_tests_properties(CppBuild.TwoBehaviorsExchangeMessagesThroughAMessageHub PROPERTIES TIMEOUT 300)

@@ -281,8 +281,32 @@ int Loop(const std::string& name, long count) {
       b.PostEvent(w3::kEvent_tick);
       b.Step();
     }
+  } else if (name == "W1_switch") {
+    ref::W1 r;
+    for (long i = 0; i < count; ++i) r.Step();
+    benchmark::DoNotOptimize(r.hash);
+  } else if (name == "W2_10_switch" || name == "W2_1000_switch") {
+    ref_w2_10::Ring r10;
+    ref_w2_1000::Ring r1000;
+    const bool small = name == "W2_10_switch";
+    for (long i = 0; i < count; ++i) {
+      if (small) {
+        r10.Dispatch(ref_w2_10::kNext);
+        benchmark::DoNotOptimize(r10.state);
+      } else {
+        r1000.Dispatch(ref_w2_1000::kNext);
+        benchmark::DoNotOptimize(r1000.state);
+      }
+    }
+  } else if (name == "W3_switch") {
+    ref::W3 r;
+    for (long i = 0; i < count; ++i) {
+      r.Dispatch(ref::W3::kTick);
+      benchmark::DoNotOptimize(r.region);
+    }
   } else {
-    std::fprintf(stderr, "kse_bench --loop: unknown machine %s (W1, W2_10, W2_1000, W3)\n", name.c_str());
+    std::fprintf(stderr, "kse_bench --loop: unknown machine %s (W1, W2_10, W2_1000, W3, or one of them + _switch)\n",
+                 name.c_str());
     return 2;
   }
   return 0;

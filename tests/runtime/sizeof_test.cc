@@ -25,9 +25,9 @@ TEST(Sizeof, PerInstanceFootprint) {
   ManualClock clock;
   Options options;
   Machine<TB> m(chart, bb, clock, options);
-  // Per state: active child, active flag, two stamps, and 14 bytes of candidate ranges; per
+  // Per state: active child, active flag, two stamps, and 16 bytes of candidate ranges; per
   // transition: one 32-byte candidate (guard, action, ids, least common ancestor, exit and entry).
-  const std::size_t per_state = sizeof(StateId) + 1 + 2 * sizeof(std::uint32_t) + 14;
+  const std::size_t per_state = sizeof(StateId) + 1 + 2 * sizeof(std::uint32_t) + 16;
   const std::size_t per_transition = 32;
   const std::size_t queue = static_cast<std::size_t>(options.queue_capacity + 1) * sizeof(Event);
   EXPECT_EQ(m.HeapBytes(), static_cast<std::size_t>(chart.state_count) * per_state +

@@ -83,6 +83,8 @@ class Machine final : public Engine {
     std::int16_t eventless_first = 0, eventless_count = 0;  // eventless transitions
     std::int16_t branch_first = 0, branch_count = 0;        // a CONDITION's branches (all its rows)
     StateId start = kNoState;                               // an OR's START child
+    std::int8_t ready_weight = 0;  // ready_ change on entry (basic, START: own eventless rows; END: its OR's)
+    bool ready_and = false;        // an END in a region of an AND with eventless rows: that AND may complete
   };
 
   static std::size_t Index(StateId s) { return static_cast<std::size_t>(s); }
@@ -124,6 +126,7 @@ class Machine final : public Engine {
   int fired_ = 0;
   bool livelock_ = false;
   bool event_fired_in_pass_ = false;
+  std::int16_t ready_ = 0;  // active states with eventless transitions that have completed (rule 7)
   int chain_len_ = 0;
   std::array<std::int16_t, kMaxDepth> chain_{};   // the segments (indices into cand_) about to fire
   std::vector<Candidate> cand_;                   // every transition, grouped by source in trial order

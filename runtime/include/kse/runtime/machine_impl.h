@@ -71,6 +71,15 @@ void Machine<Bb>::BuildIndex() {
     add(s, [](const Transition<Bb>& t) { return t.event == kNoEvent; });
     in.eventless_count = static_cast<std::int16_t>(here() - in.eventless_first);
   }
+  for (int i = 0; i < c.state_count; ++i) {
+    const State<Bb>& s = c.states[i];
+    StateInfo& in = info_[Index(static_cast<StateId>(i))];
+    if (s.kind == Kind::kBasic || s.kind == Kind::kStart) in.ready_weight = in.eventless_count != 0;
+    if (s.kind != Kind::kEnd) continue;
+    in.ready_weight = info_[Index(s.parent)].eventless_count != 0;
+    const StateId g = S(s.parent).parent;
+    in.ready_and = g != kNoState && S(g).kind == Kind::kAnd && info_[Index(g)].eventless_count != 0;
+  }
 }
 
 template <class Bb>
@@ -192,6 +201,9 @@ StepResult Machine<Bb>::Step() {
   fired_ = 0;
   livelock_ = false;
   for (;;) {
+    // A pass without an event and without an active completed state that has eventless
+    // transitions tries no candidate and fires nothing (rule 6's last pass): skip it.
+    if (ready_ == 0 && !EventAvailable()) break;
     event_fired_in_pass_ = false;
     const bool progressed = PassRegion(0);
     if (event_fired_in_pass_) event_state_ = EventState::kSpent;
@@ -387,6 +399,12 @@ void Machine<Bb>::EnterState(StateId state) {
   active_[Index(state)] = 1;
   entered_[Index(state)] = stamp_;
   if (s.parent != kNoState && S(s.parent).kind == Kind::kOr) active_child_[Index(s.parent)] = state;
+  // ready_: an entered basic or START has completed; an entered END completes its OR (which was
+  // not complete: its previous child has exited), and maybe the AND of which that OR is a region.
+  // An entered OR or AND has no active child yet, so it has not completed.
+  const StateInfo& in = info_[Index(state)];
+  ready_ = static_cast<std::int16_t>(ready_ + in.ready_weight);
+  if (in.ready_and && Completed(S(s.parent).parent)) ++ready_;
   if (observer_ != nullptr) observer_->OnEntered(*this, state);
   if (s.kind == Kind::kBasic) {
     ran_activity_[Index(s.parent)] = stamp_;
@@ -437,6 +455,10 @@ void Machine<Bb>::ExitState(StateId state) {
   } else if (s.kind == Kind::kAnd) {
     ExitChildrenReverse(s.first_child);
   }
+  // ready_, the mirror of EnterState: an exiting OR or AND has no active child left (not complete).
+  const StateInfo& in = info_[Index(state)];
+  ready_ = static_cast<std::int16_t>(ready_ - in.ready_weight);
+  if (in.ready_and && Completed(S(s.parent).parent)) --ready_;
   active_[Index(state)] = 0;
   if (s.parent != kNoState && S(s.parent).kind == Kind::kOr) active_child_[Index(s.parent)] = kNoState;
   if (observer_ != nullptr) observer_->OnExited(*this, state);
@@ -454,6 +476,7 @@ bool Machine<Bb>::SetConfigurationForTest(std::initializer_list<StateId> leaves)
   if (!valid_ || in_step_) return false;
   std::fill(active_.begin(), active_.end(), std::uint8_t{0});
   std::fill(active_child_.begin(), active_child_.end(), kNoState);
+  ready_ = 0;
   running_ = false;
   finished_ = false;
   for (const StateId leaf : leaves) {
@@ -466,6 +489,7 @@ bool Machine<Bb>::SetConfigurationForTest(std::initializer_list<StateId> leaves)
       if (child != kNoState && child != x) {
         std::fill(active_.begin(), active_.end(), std::uint8_t{0});
         std::fill(active_child_.begin(), active_child_.end(), kNoState);
+        ready_ = 0;
         return false;
       }
       child = x;
@@ -473,6 +497,10 @@ bool Machine<Bb>::SetConfigurationForTest(std::initializer_list<StateId> leaves)
   }
   active_[0] = 1;
   CompleteSilently(0);
+  for (int i = 0; i < chart_->state_count; ++i) {
+    const StateId x = static_cast<StateId>(i);
+    ready_ += active_[Index(x)] != 0 && info_[Index(x)].eventless_count != 0 && Completed(x);
+  }
   const StateId top = active_child_[0];
   finished_ = top != kNoState && S(top).kind == Kind::kEnd;
   running_ = !finished_;

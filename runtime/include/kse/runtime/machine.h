@@ -18,7 +18,9 @@
 //      step fires at most one transition per state of the chart.
 //   3. the event is spent after the pass in which it fired something; an event whose transition
 //      was deferred goes back to the head of the queue; any other unused event is discarded.
-// No heap allocation happens in Start(), Step() or Stop(): all storage is sized at construction.
+// No heap allocation happens in Start(), Step() or Stop(): all storage is sized at construction,
+// where the tables are also indexed once (per transition its least common ancestor, the state to
+// exit and where entry starts; per state its candidates in trial order), so a step recomputes none.
 #pragma once
 
 #include <algorithm>

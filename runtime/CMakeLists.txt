@@ -11,6 +11,8 @@ target_include_directories(kse_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_compile_features(kse_runtime PUBLIC cxx_std_17)
+# Position-independent: generated projects link it into loadable modules too (profile build.module).
+set_target_properties(kse_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(kse_runtime PUBLIC Threads::Threads PRIVATE $<BUILD_INTERFACE:kse_warnings>)
 
 # Examples: hand-written tables in the shape the C++ emitter generates; built in CI.

@@ -327,6 +327,10 @@ build:
     - bwapi/src/unitset.cc
     - runner/match.cc
   libraries: [dl]
+  # The bot as BWAPI 4.x hosts load it: starcraft_bot.so exporting newAIModule/gameInit (a DLL with
+  # the real BWAPI on Windows); the stand-in host runs it with --module.
+  module:
+    sources: [bwapi_module.cc]
   host:
     name: bwapi_standin_host
     sources: [runner/host_main.cc]

@@ -103,6 +103,13 @@ struct ProfileHost {
   std::vector<std::string> sources;  // relative to the framework folder
 };
 
+/// A loadable module (a CMake MODULE library, named after the model) the framework's own host loads,
+/// e.g. a BWAPI AIModule exporting newAIModule/gameInit; built beside the behavior library.
+struct ProfileModule {
+  std::vector<std::string> sources;    // compiled into the module: glue file paths or framework-relative
+  std::vector<std::string> libraries;  // linked into the module besides the behavior library
+};
+
 /// Hints for the generated CMakeLists.txt; paths are relative to the framework folder.
 struct ProfileBuild {
   std::vector<std::string> include_dirs;
@@ -111,6 +118,7 @@ struct ProfileBuild {
   std::vector<std::string> libraries;    // linked into the behavior library
   std::vector<std::string> definitions;  // compile definitions
   std::optional<ProfileHost> host;
+  std::optional<ProfileModule> module;
 };
 
 /// File suffixes and extra reserved words (framework globals no model name may take).

@@ -475,7 +475,7 @@ void ReadBuild(Reader& r, const YAML::Node& node, Profile& p) {
     }
     return out;
   };
-  r.Map(node, "'build'", {"include_dirs", "sources", "packages", "libraries", "definitions", "host"},
+  r.Map(node, "'build'", {"include_dirs", "sources", "packages", "libraries", "definitions", "host", "module"},
         [&](const YAML::Node& k, const YAML::Node& x) {
           const std::string field = k.Scalar();
           if (field == "include_dirs") {
@@ -488,6 +488,17 @@ void ReadBuild(Reader& r, const YAML::Node& node, Profile& p) {
             p.build.libraries = r.Strings(x, "'libraries'");
           } else if (field == "definitions") {
             p.build.definitions = r.Strings(x, "'definitions'");
+          } else if (field == "module") {
+            ProfileModule module;
+            r.Map(x, "'module'", {"sources", "libraries"}, [&](const YAML::Node& mk, const YAML::Node& mx) {
+              if (mk.Scalar() == "sources") {
+                module.sources = paths(mx, "'sources'");
+              } else {
+                module.libraries = r.Strings(mx, "'libraries'");
+              }
+            });
+            if (x.IsMap() && module.sources.empty()) r.Error(k, "'module' has no 'sources'");
+            p.build.module = std::move(module);
           } else {
             ProfileHost host;
             r.Map(x, "'host'", {"name", "sources"}, [&](const YAML::Node& hk, const YAML::Node& hx) {

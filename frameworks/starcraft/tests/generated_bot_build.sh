@@ -1,7 +1,7 @@
 #!/bin/bash
-# `kse build --framework starcraft MODEL`, build the generated project with CMake (the behavior and its
-# stand-in host), then build the same generated files as a loadable bot module (newAIModule/gameInit),
-# and hold both to the outcome limits.
+# `kse build --framework starcraft MODEL`, build the generated project with CMake alone (the behavior, its
+# stand-in host and the loadable bot module MODEL.so exporting newAIModule/gameInit), and hold both the
+# linked-in host and the runner loading the module with --module to the outcome limits.
 # Usage: generated_bot_build.sh KSE RUNNER SOURCE_DIR WORK_DIR MODEL FRAMES "LIMITS" [SANITIZE]
 #   LIMITS: -D options for check_outcome.cmake, e.g. "-DMIN_WORKERS=4 -DMAX_IDLE=24"
 set -euo pipefail
@@ -28,29 +28,18 @@ fi
 generator=()
 command -v ninja > /dev/null && generator=(-G Ninja)
 
-# 1. The generated project as kse writes it: behavior library + bwapi_standin_host (position-independent,
-#    so that step 2 can reuse its library).
-cmake -S "$work/out" -B "$work/out/build" "${generator[@]}" "${flags[@]}" -DCMAKE_POSITION_INDEPENDENT_CODE=ON \
-  > "$work/configure.log"
+# 1. The generated project as kse writes it, nothing else: the behavior library, the stand-in host with the
+#    bot linked in, and the loadable module MODEL.so (profile build.module) exporting newAIModule/gameInit.
+cmake -S "$work/out" -B "$work/out/build" "${generator[@]}" "${flags[@]}" > "$work/configure.log"
 cmake --build "$work/out/build" -j 2 > "$work/build.log" || { cat "$work/build.log"; exit 1; }
+module=$work/out/build/$model.so
+[[ -f $module ]] || { echo "the generated project built no module $module"; ls "$work/out/build"; exit 1; }
+for symbol in newAIModule gameInit; do
+  nm -D --defined-only "$module" | grep -qw "$symbol" || { echo "$module does not export $symbol"; exit 1; }
+done
 cmake -DPROGRAM="$work/out/build/bwapi_standin_host" "-DARGS=--frames|$frames|--quiet" "${limits[@]}" \
   -P "$here/check_outcome.cmake"
 
-# 2. The same behavior library as a bot module, loaded by the runner through newAIModule and gameInit
-#    (the runtime is compiled in again, position-independent).
-mkdir -p "$work/module"
-cat > "$work/module/CMakeLists.txt" <<CMAKE
-cmake_minimum_required(VERSION 3.18)
-project(${model}_module LANGUAGES CXX)
-set(CMAKE_CXX_STANDARD 17)
-find_package(Threads REQUIRED)
-file(GLOB runtime "$source_dir/runtime/src/*.cc")
-add_library(${model}_bot MODULE \${runtime})
-target_include_directories(${model}_bot PRIVATE "$source_dir/runtime/include")
-target_link_libraries(${model}_bot PRIVATE
-  -Wl,--whole-archive "$work/out/build/lib${model}_behavior.a" -Wl,--no-whole-archive Threads::Threads dl)
-CMAKE
-cmake -S "$work/module" -B "$work/module/build" "${generator[@]}" "${flags[@]}" > "$work/module-configure.log"
-cmake --build "$work/module/build" -j 2 > "$work/module-build.log" || { cat "$work/module-build.log"; exit 1; }
-cmake -DPROGRAM="$runner" "-DARGS=--module|$work/module/build/lib${model}_bot.so|--frames|$frames|--quiet" \
+# 2. That module, loaded by the runner through newAIModule and gameInit as BWAPI 4.x hosts load a bot.
+cmake -DPROGRAM="$runner" "-DARGS=--module|$module|--frames|$frames|--quiet" \
   "${limits[@]}" -P "$here/check_outcome.cmake"

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "model/diagnostics.h"
 #include "parse/profile_loader.h"
@@ -40,6 +41,25 @@ TEST(StarcraftProfileTest, LoadsWithoutDiagnosticsAndOffersTheEconomyVocabulary)
   ASSERT_EQ(p->glue.files.size(), 2u);
   EXPECT_NE(p->glue.files[1].text.find("newAIModule"), std::string::npos);
   EXPECT_NE(p->glue.files[1].text.find("gameInit"), std::string::npos);
+}
+
+TEST(StarcraftProfileTest, BuildsTheGlueThatExportsNewAIModuleAsALoadableModule) {
+  DiagnosticSink sink;
+  std::optional<Profile> p = LoadProfileFile(std::string(KSE_STARCRAFT_DIR) + "/profile.yaml", "profile.yaml", sink);
+  ASSERT_TRUE(p.has_value()) << Render(sink);
+  ASSERT_TRUE(p->build.module.has_value());
+  EXPECT_EQ(p->build.module->sources, std::vector<std::string>{"bwapi_module.cc"});
+  ASSERT_TRUE(p->build.host.has_value());
+  EXPECT_EQ(p->build.host->name, "bwapi_standin_host");
+}
+
+TEST(StarcraftProfileTest, AModuleWithoutSourcesOrWithAnUnknownKeyIsAnError) {
+  DiagnosticSink sink;
+  EXPECT_FALSE(ParseProfile("name: x\ndescription: d\nbuild:\n  module: {libraries: [dl]}\n", "p.yaml", "", sink).has_value());
+  EXPECT_EQ(Render(sink), "p.yaml:4:3: 'module' has no 'sources'\n");
+  DiagnosticSink sink2;
+  EXPECT_FALSE(ParseProfile("name: x\ndescription: d\nbuild:\n  module: {sources: [m.cc], name: y}\n", "p.yaml", "", sink2).has_value());
+  EXPECT_NE(Render(sink2).find("name"), std::string::npos) << Render(sink2);
 }
 
 }  // namespace

@@ -20,6 +20,37 @@ std::string Quoted(const std::string& s) {
 
 std::string FrameworkPath(const std::string& rel) { return "\"${_kse_framework_dir}/" + rel + "\""; }
 
+/// A glue file's path as generated, else a file of the framework folder.
+std::string SourcePath(const Profile& profile, const std::string& s) {
+  bool generated = false;
+  for (const ProfileGlueFile& g : profile.glue.files) generated |= g.path == s;
+  return generated ? Quoted(s) : FrameworkPath(s);
+}
+
+/// build.module: a MODULE library named after the model (no `lib` prefix: MODEL.so, MODEL.dll) from
+/// the module's sources, linked with the behavior library, which becomes position-independent.
+void PrintModule(Printer& p, const Profile& profile, const Plan& plan) {
+  const ProfileModule& module = *profile.build.module;
+  p.Print({{"model", plan.model}},
+          "\n# The loadable module the framework's host loads (KSE_NO_MODULE=ON skips it): $model$.so / $model$.dll.\n"
+          "if(NOT KSE_NO_MODULE)\n"
+          "  set_target_properties($${KSE_BEHAVIOR_TARGET} PROPERTIES POSITION_INDEPENDENT_CODE ON)\n"
+          "  add_library($${KSE_BEHAVIOR_TARGET}_module MODULE\n");
+  p.Indent();
+  p.Indent();
+  for (const std::string& s : module.sources) p.Print({{"s", SourcePath(profile, s)}}, "$s$\n");
+  p.Outdent();
+  p.Print(")\n");
+  p.Print({{"model", plan.model}},
+          "set_target_properties($${KSE_BEHAVIOR_TARGET}_module PROPERTIES OUTPUT_NAME $model$ PREFIX \"\")\n"
+          "target_link_libraries($${KSE_BEHAVIOR_TARGET}_module PRIVATE $${KSE_BEHAVIOR_TARGET})\n");
+  for (const std::string& lib : module.libraries) {
+    p.Print({{"l", lib}}, "target_link_libraries($${KSE_BEHAVIOR_TARGET}_module PRIVATE $l$)\n");
+  }
+  p.Outdent();
+  p.Print("endif()\n");
+}
+
 }  // namespace
 
 std::string PrintCMakeLists(const Profile& profile, const Plan& plan, const std::vector<std::string>& sources) {
@@ -69,6 +100,7 @@ std::string PrintCMakeLists(const Profile& profile, const Plan& plan, const std:
   for (const std::string& def : profile.build.definitions) {
     p.Print({{"d", Quoted(def)}}, "target_compile_definitions($${KSE_BEHAVIOR_TARGET} PUBLIC $d$)\n");
   }
+  if (profile.build.module) PrintModule(p, profile, plan);
   if (profile.build.host) {
     const ProfileHost& host = *profile.build.host;
     p.Print({{"host", host.name}},
@@ -77,11 +109,7 @@ std::string PrintCMakeLists(const Profile& profile, const Plan& plan, const std:
             "  add_executable($${KSE_BEHAVIOR_TARGET}_$host$\n");
     p.Indent();
     p.Indent();
-    for (const std::string& s : host.sources) {
-      bool generated = false;
-      for (const ProfileGlueFile& g : profile.glue.files) generated |= g.path == s;
-      p.Print({{"s", generated ? Quoted(s) : FrameworkPath(s)}}, "$s$\n");
-    }
+    for (const std::string& s : host.sources) p.Print({{"s", SourcePath(profile, s)}}, "$s$\n");
     p.Outdent();
     p.Print(")\n");
     p.Print({{"host", host.name}},

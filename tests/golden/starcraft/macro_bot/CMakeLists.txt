@@ -44,6 +44,16 @@ if(KSE_macro_bot_MODEL_DIR)
 endif()
 target_link_libraries(${KSE_BEHAVIOR_TARGET} PUBLIC dl)
 
+# The loadable module the framework's host loads (KSE_NO_MODULE=ON skips it): macro_bot.so / macro_bot.dll.
+if(NOT KSE_NO_MODULE)
+  set_target_properties(${KSE_BEHAVIOR_TARGET} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_library(${KSE_BEHAVIOR_TARGET}_module MODULE
+    "bwapi_module.cc"
+  )
+  set_target_properties(${KSE_BEHAVIOR_TARGET}_module PROPERTIES OUTPUT_NAME macro_bot PREFIX "")
+  target_link_libraries(${KSE_BEHAVIOR_TARGET}_module PRIVATE ${KSE_BEHAVIOR_TARGET})
+endif()
+
 # The bwapi_standin_host program (KSE_NO_HOST=ON skips it, e.g. when the behavior is part of your own program).
 if(NOT KSE_NO_HOST)
   add_executable(${KSE_BEHAVIOR_TARGET}_bwapi_standin_host

@@ -50,4 +50,5 @@ install(FILES ${PROJECT_BINARY_DIR}/install/kseConfig.cmake ${PROJECT_BINARY_DIR
         DESTINATION lib/cmake/kse)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/frameworks/ DESTINATION share/kse/frameworks
         PATTERN tests EXCLUDE PATTERN CMakeLists.txt EXCLUDE)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/schemas/ DESTINATION share/kse/schemas)  # `kse scaffold` points here
 install(FILES ${PROJECT_SOURCE_DIR}/docs/profiles.md DESTINATION share/doc/kse OPTIONAL)

@@ -37,9 +37,6 @@ transitions:
   "start -> init": ""
   "init -> Hunt~": "/climbed = false"
   "Hunt~ -> end": ""
-  # One move per step while in the cave: take in the percept, then act.
-  "start -> Hunt": ""
-  "Hunt -> Hunt": "[!climbed]"
   "start -> sense": ""
   "sense -> Act": ""
   "Act -> end": ""
@@ -60,6 +57,9 @@ transitions:
   "goHome -> end": ""
   "climb -> end": ""
   "grab -> end": ""
+  # One move per step while in the cave: take in the percept, then act.
+  "start -> Hunt": ""
+  "Hunt -> Hunt": "[!climbed]"
 
 # Every activity is user code in hunter_play.cc (the knowledge must see each move it makes).
 activities:

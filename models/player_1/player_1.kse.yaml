@@ -8,16 +8,16 @@ transitions:
   "(Play|NoPlay)/choice -> Play": "[gameState.playing]"
   "(Play|NoPlay)/choice -> NoPlay": ""
   "NoPlay -> end": "[gameState.playing]"
-  "(Play|NoPlay) -> (Play|NoPlay)": "[!gameState.gameOver]"
   "[StandUp]/choice -> StandUp": "[theInertialSensor.fallen]"
   "[StandUp]/choice -> end": ""
   "StandUp -> end": "[!theInertialSensor.fallen]"
   "choice -> Attack": "[theBallPercept.ballFound && (theBallPercept.distance < 1.5) && !teamState.mateClaimed]"
   "choice -> Support": "[theBallPercept.ballFound]"
   "choice -> Search": ""
-  "Attack -> end": "[teamState.mateClaimed || !theBallPercept.ballFound || theInertialSensor.fallen || !gameState.playing]"
-  "Support -> end": "[!theBallPercept.ballFound || theInertialSensor.fallen || !gameState.playing || ((theBallPercept.distance < 1.5) && !teamState.mateClaimed)]"
   "Search -> end": "[theBallPercept.ballFound || theInertialSensor.fallen || !gameState.playing]"
+  "Support -> end": "[!theBallPercept.ballFound || theInertialSensor.fallen || !gameState.playing || ((theBallPercept.distance < 1.5) && !teamState.mateClaimed)]"
+  "Attack -> end": "[teamState.mateClaimed || !theBallPercept.ballFound || theInertialSensor.fallen || !gameState.playing]"
+  "(Play|NoPlay) -> (Play|NoPlay)": "[!gameState.gameOver]"
 
 activities:
   Attack: ClaimBall

@@ -8,14 +8,14 @@ transitions:
   "(Play|NoPlay)/choice -> Play": "[gameState.playing]"
   "(Play|NoPlay)/choice -> NoPlay": ""
   "NoPlay -> end": "[gameState.playing]"
-  "(Play|NoPlay) -> (Play|NoPlay)": "[!gameState.gameOver]"
   "[StandUp]/choice -> StandUp": "[theInertialSensor.fallen]"
   "[StandUp]/choice -> end": ""
   "StandUp -> end": "[!theInertialSensor.fallen]"
   "choice -> Clear": "[theBallPercept.ballFound && theBallPercept.selfLocalized && (theBallPercept.fieldX < -9) && !teamState.mateClaimed]"
   "choice -> Guard": ""
-  "Clear -> end": "[!theBallPercept.ballFound || (theBallPercept.fieldX > -7) || teamState.mateClaimed || theInertialSensor.fallen || !gameState.playing]"
   "Guard -> end": "[theInertialSensor.fallen || !gameState.playing || (theBallPercept.ballFound && theBallPercept.selfLocalized && (theBallPercept.fieldX < -9) && !teamState.mateClaimed)]"
+  "Clear -> end": "[!theBallPercept.ballFound || (theBallPercept.fieldX > -7) || teamState.mateClaimed || theInertialSensor.fallen || !gameState.playing]"
+  "(Play|NoPlay) -> (Play|NoPlay)": "[!gameState.gameOver]"
 
 activities:
   Clear: ClaimBall

@@ -15,13 +15,13 @@ transitions:
   "(Play|Wait)/choice -> Play": "[gameState.playing && (getPlayMode() != PM_GAME_OVER)]/mateTwoX = getX(getTeammate(2)); mateTwoHeard = (getTime() - getTeammateLastHeardTime(2)) < 1.0; ballAhead = getX(g2l(ball)) > 0.0"
   "(Play|Wait)/choice -> Wait": ""
   "Wait -> end": "[gameState.playing]"
-  "(Play|Wait) -> (Play|Wait)": "[getPlayMode() != PM_GAME_OVER]"
-  "Play/choice -> Shoot": "[theBallPercept.ballFound && (getDistanceTo(me, ball) < 1.5)]/kickBall(KICK_IK, VecPosition(HALF_FIELD_X, 0.0)); kicks += 1"
-  "Play/choice -> Go": "[theBallPercept.ballFound && (getDistanceTo(me, ball) >= 1.5)]"
   "Play/choice -> Look": ""
-  "Look -> end": "[theBallPercept.ballFound || !gameState.playing]"
-  "Go -> end": "[!theBallPercept.ballFound || (getDistanceTo(getMyPosition(), getBall()) < 1.5) || !gameState.playing]"
+  "Play/choice -> Go": "[theBallPercept.ballFound && (getDistanceTo(me, ball) >= 1.5)]"
+  "Play/choice -> Shoot": "[theBallPercept.ballFound && (getDistanceTo(me, ball) < 1.5)]/kickBall(KICK_IK, VecPosition(HALF_FIELD_X, 0.0)); kicks += 1"
   "Shoot -> end": "[!theBallPercept.ballFound || (getDistanceTo(me, ball) > 2.0) || !gameState.playing || (getX(ball) > HALF_FIELD_X)]"
+  "Go -> end": "[!theBallPercept.ballFound || (getDistanceTo(getMyPosition(), getBall()) < 1.5) || !gameState.playing]"
+  "Look -> end": "[theBallPercept.ballFound || !gameState.playing]"
+  "(Play|Wait) -> (Play|Wait)": "[getPlayMode() != PM_GAME_OVER]"
 
 activities:
   Wait: Stand

@@ -12,6 +12,8 @@ add_library(kse_cli STATIC
   doc_command.cc
   build_command.cc
   frameworks_command.cc
+  fmt_command.cc
+  fmt_file.cc
   output_writer.cc
   profile_search.cc
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_profiles.cc)
@@ -21,7 +23,7 @@ configure_file(embedded_profiles.cc.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_prof
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/frameworks/console/profile.yaml)
 target_compile_definitions(kse_cli PRIVATE KSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KSE_BINARY_DIR="${PROJECT_BINARY_DIR}")
 target_include_directories(kse_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(kse_cli PUBLIC kse_parse kse_transform kse_emit CLI11::CLI11 fmt::fmt PRIVATE $<BUILD_INTERFACE:kse_warnings>)
+target_link_libraries(kse_cli PUBLIC kse_parse kse_transform kse_emit kse_format CLI11::CLI11 fmt::fmt PRIVATE $<BUILD_INTERFACE:kse_warnings>)
 
 add_executable(kse main.cc)
 target_link_libraries(kse PRIVATE kse_cli $<BUILD_INTERFACE:kse_warnings>)

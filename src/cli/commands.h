@@ -26,5 +26,6 @@ CommandRunner SetupBuildCommand(CLI::App& command);       // build_command.cc
 CommandRunner SetupFrameworksCommand(CLI::App& command);  // frameworks_command.cc
 CommandRunner SetupDiffCommand(CLI::App& command);        // diff_command.cc
 CommandRunner SetupDocCommand(CLI::App& command);         // doc_command.cc
+CommandRunner SetupFmtCommand(CLI::App& command);         // fmt_command.cc
 
 }  // namespace kse

@@ -20,6 +20,7 @@ const kse::CommandSpec kCommands[] = {
     {"scaffold", "print a .kse.yaml skeleton of a model, or complete one (--update)", kse::SetupScaffoldCommand},
     {"build", "generate C++ for a framework into an output folder with its CMakeLists.txt", kse::SetupBuildCommand},
     {"frameworks", "list the framework profiles kse can find", kse::SetupFrameworksCommand},
+    {"fmt", "rewrite .live and .kse.yaml files in their canonical layout (--check: only report)", kse::SetupFmtCommand},
 };
 
 }  // namespace

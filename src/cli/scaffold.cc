@@ -2,7 +2,9 @@
 #include "cli/scaffold.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "parse/annotations_loader.h"
@@ -122,10 +124,23 @@ std::string SectionIndent(const std::vector<std::string>& lines, const std::stri
 
 }  // namespace
 
-std::string ScaffoldText(const Statechart& chart, const std::string& live_file_name) {
+std::string DefaultSchemaReference(const std::string& model_folder) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  // <prefix>/share/kse/schemas when this kse runs as an installed <prefix>/bin/kse.
+  fs::path schema = fs::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "share/kse/schemas";
+  if (ec || !fs::is_directory(schema, ec)) schema = fs::path(KSE_SOURCE_DIR) / "schemas";
+  schema /= "kse.schema.json";
+  const fs::path folder = fs::absolute(model_folder.empty() ? "." : model_folder, ec);
+  const fs::path relative = fs::weakly_canonical(schema, ec).lexically_relative(fs::weakly_canonical(folder, ec));
+  return relative.empty() ? schema.string() : relative.string();
+}
+
+std::string ScaffoldText(const Statechart& chart, const std::string& live_file_name, const std::string& schema) {
   std::vector<size_t> all;
   for (size_t i = 0; i < chart.transitions.size(); ++i) all.push_back(i);
   std::string out;
+  if (!schema.empty()) out += "# yaml-language-server: $schema=" + schema + "\n";
   out += "# Annotations of the model '" + chart.name + "' (" + live_file_name + "), started by `kse scaffold`.\n";
   out += "# Expressions are event[condition]/action; action (docs/annotations.md); empty = unguarded.\n";
   out += "framework: console\n\n";

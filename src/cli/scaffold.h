@@ -11,7 +11,13 @@ namespace kse {
 
 /// A complete NAME.kse.yaml skeleton: every transition key in model order with an empty
 /// expression and its original label pair as a comment, the basic activities, empty variables.
-std::string ScaffoldText(const Statechart& chart, const std::string& live_file_name);
+/// A non-empty `schema` (a path or URL) becomes the first line `# yaml-language-server: $schema=...`
+/// that editors with the YAML language server read to validate and complete the file.
+std::string ScaffoldText(const Statechart& chart, const std::string& live_file_name, const std::string& schema = "");
+
+/// The kse.schema.json this kse ships (installed share/kse/schemas, else the source tree's
+/// schemas/), as a path relative to `model_folder` (so that it works from the model's folder).
+std::string DefaultSchemaReference(const std::string& model_folder);
 
 /// What an update adds: the entry lines for the transitions and activities `annotations` lacks.
 struct ScaffoldUpdate {

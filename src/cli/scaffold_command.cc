@@ -75,8 +75,8 @@ bool WriteAtomically(const std::string& path, const std::string& text, std::stri
 }
 
 /// Completes (or creates) the annotations file; `summary` receives the line printed last.
-int Update(const std::string& argument, const PipelineResult& result, SourceFiles& sources, DiagnosticSink& sink,
-           std::string& summary) {
+int Update(const std::string& argument, const std::string& schema, const PipelineResult& result, SourceFiles& sources,
+           DiagnosticSink& sink, std::string& summary) {
   const ModelFiles& files = *result.files;
   const std::string path = EndsWith(argument, ".kse.yaml") ? argument : files.annotations_path;
   std::string text;
@@ -85,7 +85,8 @@ int Update(const std::string& argument, const PipelineResult& result, SourceFile
   std::error_code ec;
   if (!annotations && !fs::exists(path, ec)) {
     std::string error;
-    if (!WriteAtomically(path, ScaffoldText(*result.chart, fs::path(files.live_path).filename().string()), error)) {
+    if (!WriteAtomically(path, ScaffoldText(*result.chart, fs::path(files.live_path).filename().string(), schema),
+                         error)) {
       sink.Error(SourceRange{path, {}, {}}, error);
       return 1;
     }
@@ -130,6 +131,8 @@ CommandRunner SetupScaffoldCommand(CLI::App& command) {
   struct Options {
     std::string model;
     bool update = false;
+    std::string schema;
+    bool no_schema = false;
   };
   auto options = std::make_shared<Options>();
   command.add_option("MODEL", options->model,
@@ -138,6 +141,10 @@ CommandRunner SetupScaffoldCommand(CLI::App& command) {
   command.add_flag("--update", options->update,
                    "add the missing transitions and activities to the model's .kse.yaml (created if missing), "
                    "keeping everything already written; report stale keys");
+  command.add_option("--schema", options->schema,
+                     "what the first line `# yaml-language-server: $schema=...` points to (a path or URL; "
+                     "default: this kse's schemas/kse.schema.json relative to the model's folder)");
+  command.add_flag("--no-schema", options->no_schema, "leave out the `# yaml-language-server` line");
   return [options]() {
     std::string model = options->model;
     if (EndsWith(model, ".kse.yaml")) model = model.substr(0, model.size() - 9) + ".live";
@@ -154,14 +161,18 @@ CommandRunner SetupScaffoldCommand(CLI::App& command) {
       PrintDiagnostics(model_sink, sources, true);
       return 1;
     }
+    const std::string schema = options->no_schema        ? ""
+                               : !options->schema.empty() ? options->schema
+                                                          : DefaultSchemaReference(result.files->folder);
     if (!options->update) {
-      const std::string text = ScaffoldText(*result.chart, fs::path(result.files->live_path).filename().string());
+      const std::string text =
+          ScaffoldText(*result.chart, fs::path(result.files->live_path).filename().string(), schema);
       std::fwrite(text.data(), 1, text.size(), stdout);
       return 0;
     }
     DiagnosticSink update_sink;
     std::string summary;
-    const int status = Update(options->model, result, sources, update_sink, summary);
+    const int status = Update(options->model, schema, result, sources, update_sink, summary);
     if (!update_sink.diagnostics().empty()) PrintDiagnostics(update_sink, sources, false);
     std::cerr << summary;
     return status;

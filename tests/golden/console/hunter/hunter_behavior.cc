@@ -70,37 +70,37 @@ void Action_0_2_to_0_3(Blackboard& bb, Engine& /*k*/) {
   bb.climbed = false;
 }
 
-// hunter.kse.yaml:48  0.3.2.3.2TO0.3.2.3.3  choice -> grab  [knowledge.GlitterHere() && !knowledge.HasGold()]
+// hunter.kse.yaml:45  0.3.2.3.2TO0.3.2.3.3  choice -> grab  [knowledge.GlitterHere() && !knowledge.HasGold()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_3(Blackboard& bb, const Engine& /*k*/) {
   return (bb.knowledge.GlitterHere() && (!bb.knowledge.HasGold()));
 }
 
-// hunter.kse.yaml:49  0.3.2.3.2TO0.3.2.3.4  choice -> climb  [knowledge.HasGold() && knowledge.AtHome()]
+// hunter.kse.yaml:46  0.3.2.3.2TO0.3.2.3.4  choice -> climb  [knowledge.HasGold() && knowledge.AtHome()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_4(Blackboard& bb, const Engine& /*k*/) {
   return (bb.knowledge.HasGold() && bb.knowledge.AtHome());
 }
 
-// hunter.kse.yaml:50  0.3.2.3.2TO0.3.2.3.5  choice -> goHome  [knowledge.HasGold()]
+// hunter.kse.yaml:47  0.3.2.3.2TO0.3.2.3.5  choice -> goHome  [knowledge.HasGold()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_5(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.HasGold();
 }
 
-// hunter.kse.yaml:51  0.3.2.3.2TO0.3.2.3.6  choice -> fetchGold  [knowledge.GoldWithinReach()]
+// hunter.kse.yaml:48  0.3.2.3.2TO0.3.2.3.6  choice -> fetchGold  [knowledge.GoldWithinReach()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_6(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.GoldWithinReach();
 }
 
-// hunter.kse.yaml:52  0.3.2.3.2TO0.3.2.3.7  choice -> explore  [knowledge.SafeUnvisitedReachable()]
+// hunter.kse.yaml:49  0.3.2.3.2TO0.3.2.3.7  choice -> explore  [knowledge.SafeUnvisitedReachable()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_7(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.SafeUnvisitedReachable();
 }
 
-// hunter.kse.yaml:53  0.3.2.3.2TO0.3.2.3.8  choice -> shoot  [knowledge.ShotWorthIt()]
+// hunter.kse.yaml:50  0.3.2.3.2TO0.3.2.3.8  choice -> shoot  [knowledge.ShotWorthIt()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_8(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.ShotWorthIt();
 }
 
-// hunter.kse.yaml:42  0.3.2TO0.3.2  Hunt -> Hunt  [!climbed]
+// hunter.kse.yaml:62  0.3.2TO0.3.2  Hunt -> Hunt  [!climbed]
 bool Guard_0_3_2_to_0_3_2(Blackboard& bb, const Engine& /*k*/) {
   return (!bb.climbed);
 }
@@ -136,26 +136,26 @@ constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
   {1,       2,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:37 0.1TO0.2"},
   {2,       3,     kNoEvent, nullptr,                       &Action_0_2_to_0_3, "hunter.kse.yaml:38 0.2TO0.3"},
   {3,       4,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:39 0.3TO0.4"},
-  {5,       6,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:41 0.3.1TO0.3.2"},
-  {6,       6,     kNoEvent, &Guard_0_3_2_to_0_3_2,         nullptr,            "hunter.kse.yaml:42 0.3.2TO0.3.2"},
-  {7,       8,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:43 0.3.2.1TO0.3.2.2"},
-  {8,       9,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:44 0.3.2.2TO0.3.2.3"},
-  {9,       10,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:45 0.3.2.3TO0.3.2.4"},
-  {11,      12,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:46 0.3.2.3.1TO0.3.2.3.2"},
-  {12,      13,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_3, nullptr,            "hunter.kse.yaml:48 0.3.2.3.2TO0.3.2.3.3"},
-  {12,      14,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_4, nullptr,            "hunter.kse.yaml:49 0.3.2.3.2TO0.3.2.3.4"},
-  {12,      15,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_5, nullptr,            "hunter.kse.yaml:50 0.3.2.3.2TO0.3.2.3.5"},
-  {12,      16,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_6, nullptr,            "hunter.kse.yaml:51 0.3.2.3.2TO0.3.2.3.6"},
-  {12,      17,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_7, nullptr,            "hunter.kse.yaml:52 0.3.2.3.2TO0.3.2.3.7"},
-  {12,      18,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_8, nullptr,            "hunter.kse.yaml:53 0.3.2.3.2TO0.3.2.3.8"},
-  {12,      19,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:55 0.3.2.3.2TO0.3.2.3.9"},
-  {13,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:62 0.3.2.3.3TO0.3.2.3.10"},
-  {14,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:61 0.3.2.3.4TO0.3.2.3.10"},
-  {15,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:60 0.3.2.3.5TO0.3.2.3.10"},
-  {16,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:59 0.3.2.3.6TO0.3.2.3.10"},
-  {17,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:58 0.3.2.3.7TO0.3.2.3.10"},
-  {18,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:57 0.3.2.3.8TO0.3.2.3.10"},
-  {19,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:56 0.3.2.3.9TO0.3.2.3.10"},
+  {5,       6,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:61 0.3.1TO0.3.2"},
+  {6,       6,     kNoEvent, &Guard_0_3_2_to_0_3_2,         nullptr,            "hunter.kse.yaml:62 0.3.2TO0.3.2"},
+  {7,       8,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:40 0.3.2.1TO0.3.2.2"},
+  {8,       9,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:41 0.3.2.2TO0.3.2.3"},
+  {9,       10,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:42 0.3.2.3TO0.3.2.4"},
+  {11,      12,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:43 0.3.2.3.1TO0.3.2.3.2"},
+  {12,      13,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_3, nullptr,            "hunter.kse.yaml:45 0.3.2.3.2TO0.3.2.3.3"},
+  {12,      14,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_4, nullptr,            "hunter.kse.yaml:46 0.3.2.3.2TO0.3.2.3.4"},
+  {12,      15,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_5, nullptr,            "hunter.kse.yaml:47 0.3.2.3.2TO0.3.2.3.5"},
+  {12,      16,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_6, nullptr,            "hunter.kse.yaml:48 0.3.2.3.2TO0.3.2.3.6"},
+  {12,      17,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_7, nullptr,            "hunter.kse.yaml:49 0.3.2.3.2TO0.3.2.3.7"},
+  {12,      18,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_8, nullptr,            "hunter.kse.yaml:50 0.3.2.3.2TO0.3.2.3.8"},
+  {12,      19,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:52 0.3.2.3.2TO0.3.2.3.9"},
+  {13,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:59 0.3.2.3.3TO0.3.2.3.10"},
+  {14,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:58 0.3.2.3.4TO0.3.2.3.10"},
+  {15,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:57 0.3.2.3.5TO0.3.2.3.10"},
+  {16,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:56 0.3.2.3.6TO0.3.2.3.10"},
+  {17,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:55 0.3.2.3.7TO0.3.2.3.10"},
+  {18,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:54 0.3.2.3.8TO0.3.2.3.10"},
+  {19,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:53 0.3.2.3.9TO0.3.2.3.10"},
 };
 // clang-format on
 

@@ -64,42 +64,42 @@ bool Guard_0_3_2_4_to_0_3_2_5(Blackboard& bb, const Engine& /*k*/) {
   return bb.gameState.playing;
 }
 
-// player_1.kse.yaml:12  0.3.2.3.2.2TO0.3.2.3.2.3  choice -> StandUp  [theInertialSensor.fallen]
+// player_1.kse.yaml:11  0.3.2.3.2.2TO0.3.2.3.2.3  choice -> StandUp  [theInertialSensor.fallen]
 bool Guard_0_3_2_3_2_2_to_0_3_2_3_2_3(Blackboard& bb, const Engine& /*k*/) {
   return bb.theInertialSensor.fallen;
 }
 
-// player_1.kse.yaml:14  0.3.2.3.2.3TO0.3.2.3.2.4  StandUp -> end  [!theInertialSensor.fallen]
+// player_1.kse.yaml:13  0.3.2.3.2.3TO0.3.2.3.2.4  StandUp -> end  [!theInertialSensor.fallen]
 bool Guard_0_3_2_3_2_3_to_0_3_2_3_2_4(Blackboard& bb, const Engine& /*k*/) {
   return (!bb.theInertialSensor.fallen);
 }
 
-// player_1.kse.yaml:15  0.3.2.3.3.2TO0.3.2.3.3.3  choice -> Attack  [theBallPercept.ballFound && theBallPercept.distance < 1.5 && !teamState.mateClaimed]
+// player_1.kse.yaml:14  0.3.2.3.3.2TO0.3.2.3.3.3  choice -> Attack  [theBallPercept.ballFound && theBallPercept.distance < 1.5 && !teamState.mateClaimed]
 bool Guard_0_3_2_3_3_2_to_0_3_2_3_3_3(Blackboard& bb, const Engine& /*k*/) {
   return ((bb.theBallPercept.ballFound && (bb.theBallPercept.distance < 1.5)) && (!bb.teamState.mateClaimed));
 }
 
-// player_1.kse.yaml:16  0.3.2.3.3.2TO0.3.2.3.3.4  choice -> Support  [theBallPercept.ballFound]
+// player_1.kse.yaml:15  0.3.2.3.3.2TO0.3.2.3.3.4  choice -> Support  [theBallPercept.ballFound]
 bool Guard_0_3_2_3_3_2_to_0_3_2_3_3_4(Blackboard& bb, const Engine& /*k*/) {
   return bb.theBallPercept.ballFound;
 }
 
-// player_1.kse.yaml:20  0.3.2.3.3.5TO0.3.2.3.3.6  Search -> end  [theBallPercept.ballFound || theInertialSensor.fallen || !gameState.playing]
+// player_1.kse.yaml:17  0.3.2.3.3.5TO0.3.2.3.3.6  Search -> end  [theBallPercept.ballFound || theInertialSensor.fallen || !gameState.playing]
 bool Guard_0_3_2_3_3_5_to_0_3_2_3_3_6(Blackboard& bb, const Engine& /*k*/) {
   return ((bb.theBallPercept.ballFound || bb.theInertialSensor.fallen) || (!bb.gameState.playing));
 }
 
-// player_1.kse.yaml:19  0.3.2.3.3.4TO0.3.2.3.3.6  Support -> end  [!theBallPercept.ballFound || theInertialSensor.fallen || !gameState.playing || theBallPercept.distance < 1.5 && !teamState.mateClaimed]
+// player_1.kse.yaml:18  0.3.2.3.3.4TO0.3.2.3.3.6  Support -> end  [!theBallPercept.ballFound || theInertialSensor.fallen || !gameState.playing || theBallPercept.distance < 1.5 && !teamState.mateClaimed]
 bool Guard_0_3_2_3_3_4_to_0_3_2_3_3_6(Blackboard& bb, const Engine& /*k*/) {
   return ((((!bb.theBallPercept.ballFound) || bb.theInertialSensor.fallen) || (!bb.gameState.playing)) || ((bb.theBallPercept.distance < 1.5) && (!bb.teamState.mateClaimed)));
 }
 
-// player_1.kse.yaml:18  0.3.2.3.3.3TO0.3.2.3.3.6  Attack -> end  [teamState.mateClaimed || !theBallPercept.ballFound || theInertialSensor.fallen || !gameState.playing]
+// player_1.kse.yaml:19  0.3.2.3.3.3TO0.3.2.3.3.6  Attack -> end  [teamState.mateClaimed || !theBallPercept.ballFound || theInertialSensor.fallen || !gameState.playing]
 bool Guard_0_3_2_3_3_3_to_0_3_2_3_3_6(Blackboard& bb, const Engine& /*k*/) {
   return (((bb.teamState.mateClaimed || (!bb.theBallPercept.ballFound)) || bb.theInertialSensor.fallen) || (!bb.gameState.playing));
 }
 
-// player_1.kse.yaml:11  0.3.2TO0.3.2  (Play|NoPlay) -> (Play|NoPlay)  [!gameState.gameOver]
+// player_1.kse.yaml:20  0.3.2TO0.3.2  (Play|NoPlay) -> (Play|NoPlay)  [!gameState.gameOver]
 bool Guard_0_3_2_to_0_3_2(Blackboard& bb, const Engine& /*k*/) {
   return (!bb.gameState.gameOver);
 }
@@ -142,7 +142,7 @@ constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
   {2,       3,     kNoEvent, nullptr,                           nullptr, "player_1.live:1 0.2TO0.3"},
   {3,       4,     kNoEvent, nullptr,                           nullptr, "player_1.live:1 0.3TO0.4"},
   {5,       6,     kNoEvent, nullptr,                           nullptr, "player_1.live:1 0.3.1TO0.3.2"},
-  {6,       6,     kNoEvent, &Guard_0_3_2_to_0_3_2,             nullptr, "player_1.kse.yaml:11 0.3.2TO0.3.2"},
+  {6,       6,     kNoEvent, &Guard_0_3_2_to_0_3_2,             nullptr, "player_1.kse.yaml:20 0.3.2TO0.3.2"},
   {6,       26,    kNoEvent, nullptr,                           nullptr, "player_1.live:1 0.3.2TO0.3.3"},
   {7,       8,     kNoEvent, nullptr,                           nullptr, "player_1.live:1 0.3.2.1TO0.3.2.2"},
   {8,       9,     kNoEvent, &Guard_0_3_2_2_to_0_3_2_3,         nullptr, "player_1.kse.yaml:8 0.3.2.2TO0.3.2.3"},
@@ -153,16 +153,16 @@ constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
   {13,      14,    kNoEvent, nullptr,                           nullptr, "player_1.live:2 0.3.2.3.2TO0.3.2.3.3"},
   {14,      15,    kNoEvent, nullptr,                           nullptr, "player_1.live:2 0.3.2.3.3TO0.3.2.3.4"},
   {16,      17,    kNoEvent, nullptr,                           nullptr, "player_1.live:2 0.3.2.3.2.1TO0.3.2.3.2.2"},
-  {17,      18,    kNoEvent, &Guard_0_3_2_3_2_2_to_0_3_2_3_2_3, nullptr, "player_1.kse.yaml:12 0.3.2.3.2.2TO0.3.2.3.2.3"},
-  {17,      19,    kNoEvent, nullptr,                           nullptr, "player_1.kse.yaml:13 0.3.2.3.2.2TO0.3.2.3.2.4"},
-  {18,      19,    kNoEvent, &Guard_0_3_2_3_2_3_to_0_3_2_3_2_4, nullptr, "player_1.kse.yaml:14 0.3.2.3.2.3TO0.3.2.3.2.4"},
+  {17,      18,    kNoEvent, &Guard_0_3_2_3_2_2_to_0_3_2_3_2_3, nullptr, "player_1.kse.yaml:11 0.3.2.3.2.2TO0.3.2.3.2.3"},
+  {17,      19,    kNoEvent, nullptr,                           nullptr, "player_1.kse.yaml:12 0.3.2.3.2.2TO0.3.2.3.2.4"},
+  {18,      19,    kNoEvent, &Guard_0_3_2_3_2_3_to_0_3_2_3_2_4, nullptr, "player_1.kse.yaml:13 0.3.2.3.2.3TO0.3.2.3.2.4"},
   {20,      21,    kNoEvent, nullptr,                           nullptr, "player_1.live:2 0.3.2.3.3.1TO0.3.2.3.3.2"},
-  {21,      22,    kNoEvent, &Guard_0_3_2_3_3_2_to_0_3_2_3_3_3, nullptr, "player_1.kse.yaml:15 0.3.2.3.3.2TO0.3.2.3.3.3"},
-  {21,      23,    kNoEvent, &Guard_0_3_2_3_3_2_to_0_3_2_3_3_4, nullptr, "player_1.kse.yaml:16 0.3.2.3.3.2TO0.3.2.3.3.4"},
-  {21,      24,    kNoEvent, nullptr,                           nullptr, "player_1.kse.yaml:17 0.3.2.3.3.2TO0.3.2.3.3.5"},
-  {22,      25,    kNoEvent, &Guard_0_3_2_3_3_3_to_0_3_2_3_3_6, nullptr, "player_1.kse.yaml:18 0.3.2.3.3.3TO0.3.2.3.3.6"},
-  {23,      25,    kNoEvent, &Guard_0_3_2_3_3_4_to_0_3_2_3_3_6, nullptr, "player_1.kse.yaml:19 0.3.2.3.3.4TO0.3.2.3.3.6"},
-  {24,      25,    kNoEvent, &Guard_0_3_2_3_3_5_to_0_3_2_3_3_6, nullptr, "player_1.kse.yaml:20 0.3.2.3.3.5TO0.3.2.3.3.6"},
+  {21,      22,    kNoEvent, &Guard_0_3_2_3_3_2_to_0_3_2_3_3_3, nullptr, "player_1.kse.yaml:14 0.3.2.3.3.2TO0.3.2.3.3.3"},
+  {21,      23,    kNoEvent, &Guard_0_3_2_3_3_2_to_0_3_2_3_3_4, nullptr, "player_1.kse.yaml:15 0.3.2.3.3.2TO0.3.2.3.3.4"},
+  {21,      24,    kNoEvent, nullptr,                           nullptr, "player_1.kse.yaml:16 0.3.2.3.3.2TO0.3.2.3.3.5"},
+  {22,      25,    kNoEvent, &Guard_0_3_2_3_3_3_to_0_3_2_3_3_6, nullptr, "player_1.kse.yaml:19 0.3.2.3.3.3TO0.3.2.3.3.6"},
+  {23,      25,    kNoEvent, &Guard_0_3_2_3_3_4_to_0_3_2_3_3_6, nullptr, "player_1.kse.yaml:18 0.3.2.3.3.4TO0.3.2.3.3.6"},
+  {24,      25,    kNoEvent, &Guard_0_3_2_3_3_5_to_0_3_2_3_3_6, nullptr, "player_1.kse.yaml:17 0.3.2.3.3.5TO0.3.2.3.3.6"},
 };
 // clang-format on
 

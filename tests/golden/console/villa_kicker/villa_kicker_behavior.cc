@@ -61,38 +61,38 @@ bool Guard_0_3_2_4_to_0_3_2_5(Blackboard& bb, const Engine& /*k*/) {
   return bb.gameState.playing;
 }
 
-// villa_kicker.kse.yaml:20  0.3.2.3.2TO0.3.2.3.4  choice -> Go  [theBallPercept.ballFound && getDistanceTo(me, ball) >= 1.5]
+// villa_kicker.kse.yaml:19  0.3.2.3.2TO0.3.2.3.4  choice -> Go  [theBallPercept.ballFound && getDistanceTo(me, ball) >= 1.5]
 bool Guard_0_3_2_3_2_to_0_3_2_3_4(Blackboard& bb, const Engine& /*k*/) {
   return (bb.theBallPercept.ballFound && (((static_cast<void>((bb.me)), static_cast<void>((bb.ball)), bb.stubs.getDistanceTo)) >= 1.5));
 }
 
-// villa_kicker.kse.yaml:19  0.3.2.3.2TO0.3.2.3.5  choice -> Shoot  [theBallPercept.ballFound && getDistanceTo(me, ball) < 1.5]/kickBall(KICK_IK, VecPosition(HALF_FIELD_X, 0.0)); kicks += 1
+// villa_kicker.kse.yaml:20  0.3.2.3.2TO0.3.2.3.5  choice -> Shoot  [theBallPercept.ballFound && getDistanceTo(me, ball) < 1.5]/kickBall(KICK_IK, VecPosition(HALF_FIELD_X, 0.0)); kicks += 1
 bool Guard_0_3_2_3_2_to_0_3_2_3_5(Blackboard& bb, const Engine& /*k*/) {
   return (bb.theBallPercept.ballFound && (((static_cast<void>((bb.me)), static_cast<void>((bb.ball)), bb.stubs.getDistanceTo)) < 1.5));
 }
 
-// villa_kicker.kse.yaml:19  0.3.2.3.2TO0.3.2.3.5  choice -> Shoot  [theBallPercept.ballFound && getDistanceTo(me, ball) < 1.5]/kickBall(KICK_IK, VecPosition(HALF_FIELD_X, 0.0)); kicks += 1
+// villa_kicker.kse.yaml:20  0.3.2.3.2TO0.3.2.3.5  choice -> Shoot  [theBallPercept.ballFound && getDistanceTo(me, ball) < 1.5]/kickBall(KICK_IK, VecPosition(HALF_FIELD_X, 0.0)); kicks += 1
 void Action_0_3_2_3_2_to_0_3_2_3_5(Blackboard& bb, Engine& /*k*/) {
   static_cast<void>(((static_cast<void>((12)), static_cast<void>((((static_cast<void>((1.0)), static_cast<void>((0.0)), bb.stubs.VecPosition)))))));
   bb.kicks += 1;
 }
 
-// villa_kicker.kse.yaml:24  0.3.2.3.5TO0.3.2.3.6  Shoot -> end  [!theBallPercept.ballFound || getDistanceTo(me, ball) > 2.0 || !gameState.playing || getX(ball) > HALF_FIELD_X]
+// villa_kicker.kse.yaml:21  0.3.2.3.5TO0.3.2.3.6  Shoot -> end  [!theBallPercept.ballFound || getDistanceTo(me, ball) > 2.0 || !gameState.playing || getX(ball) > HALF_FIELD_X]
 bool Guard_0_3_2_3_5_to_0_3_2_3_6(Blackboard& bb, const Engine& /*k*/) {
   return ((((!bb.theBallPercept.ballFound) || (((static_cast<void>((bb.me)), static_cast<void>((bb.ball)), bb.stubs.getDistanceTo)) > 2.0)) || (!bb.gameState.playing)) || (((static_cast<void>((bb.ball)), bb.stubs.getX)) > 1.0));
 }
 
-// villa_kicker.kse.yaml:23  0.3.2.3.4TO0.3.2.3.6  Go -> end  [!theBallPercept.ballFound || getDistanceTo(getMyPosition(), getBall()) < 1.5 || !gameState.playing]
+// villa_kicker.kse.yaml:22  0.3.2.3.4TO0.3.2.3.6  Go -> end  [!theBallPercept.ballFound || getDistanceTo(getMyPosition(), getBall()) < 1.5 || !gameState.playing]
 bool Guard_0_3_2_3_4_to_0_3_2_3_6(Blackboard& bb, const Engine& /*k*/) {
   return (((!bb.theBallPercept.ballFound) || (((static_cast<void>(((bb.stubs.getMyPosition))), static_cast<void>(((bb.stubs.getBall))), bb.stubs.getDistanceTo)) < 1.5)) || (!bb.gameState.playing));
 }
 
-// villa_kicker.kse.yaml:22  0.3.2.3.3TO0.3.2.3.6  Look -> end  [theBallPercept.ballFound || !gameState.playing]
+// villa_kicker.kse.yaml:23  0.3.2.3.3TO0.3.2.3.6  Look -> end  [theBallPercept.ballFound || !gameState.playing]
 bool Guard_0_3_2_3_3_to_0_3_2_3_6(Blackboard& bb, const Engine& /*k*/) {
   return (bb.theBallPercept.ballFound || (!bb.gameState.playing));
 }
 
-// villa_kicker.kse.yaml:18  0.3.2TO0.3.2  (Play|Wait) -> (Play|Wait)  [getPlayMode() != PM_GAME_OVER]
+// villa_kicker.kse.yaml:24  0.3.2TO0.3.2  (Play|Wait) -> (Play|Wait)  [getPlayMode() != PM_GAME_OVER]
 bool Guard_0_3_2_to_0_3_2(Blackboard& bb, const Engine& /*k*/) {
   return ((bb.stubs.getPlayMode) != 7);
 }
@@ -127,7 +127,7 @@ constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
   {2,       3,     kNoEvent, nullptr,                       nullptr,                        "villa_kicker.live:1 0.2TO0.3"},
   {3,       4,     kNoEvent, nullptr,                       nullptr,                        "villa_kicker.live:1 0.3TO0.4"},
   {5,       6,     kNoEvent, nullptr,                       nullptr,                        "villa_kicker.live:1 0.3.1TO0.3.2"},
-  {6,       6,     kNoEvent, &Guard_0_3_2_to_0_3_2,         nullptr,                        "villa_kicker.kse.yaml:18 0.3.2TO0.3.2"},
+  {6,       6,     kNoEvent, &Guard_0_3_2_to_0_3_2,         nullptr,                        "villa_kicker.kse.yaml:24 0.3.2TO0.3.2"},
   {6,       18,    kNoEvent, nullptr,                       nullptr,                        "villa_kicker.live:1 0.3.2TO0.3.3"},
   {7,       8,     kNoEvent, nullptr,                       nullptr,                        "villa_kicker.live:1 0.3.2.1TO0.3.2.2"},
   {8,       9,     kNoEvent, &Guard_0_3_2_2_to_0_3_2_3,     &Action_0_3_2_2_to_0_3_2_3,     "villa_kicker.kse.yaml:15 0.3.2.2TO0.3.2.3"},
@@ -135,12 +135,12 @@ constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
   {9,       11,    kNoEvent, nullptr,                       nullptr,                        "villa_kicker.live:1 0.3.2.3TO0.3.2.5"},
   {10,      11,    kNoEvent, &Guard_0_3_2_4_to_0_3_2_5,     nullptr,                        "villa_kicker.kse.yaml:17 0.3.2.4TO0.3.2.5"},
   {12,      13,    kNoEvent, nullptr,                       nullptr,                        "villa_kicker.live:2 0.3.2.3.1TO0.3.2.3.2"},
-  {13,      14,    kNoEvent, nullptr,                       nullptr,                        "villa_kicker.kse.yaml:21 0.3.2.3.2TO0.3.2.3.3"},
-  {13,      15,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_4, nullptr,                        "villa_kicker.kse.yaml:20 0.3.2.3.2TO0.3.2.3.4"},
-  {13,      16,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_5, &Action_0_3_2_3_2_to_0_3_2_3_5, "villa_kicker.kse.yaml:19 0.3.2.3.2TO0.3.2.3.5"},
-  {14,      17,    kNoEvent, &Guard_0_3_2_3_3_to_0_3_2_3_6, nullptr,                        "villa_kicker.kse.yaml:22 0.3.2.3.3TO0.3.2.3.6"},
-  {15,      17,    kNoEvent, &Guard_0_3_2_3_4_to_0_3_2_3_6, nullptr,                        "villa_kicker.kse.yaml:23 0.3.2.3.4TO0.3.2.3.6"},
-  {16,      17,    kNoEvent, &Guard_0_3_2_3_5_to_0_3_2_3_6, nullptr,                        "villa_kicker.kse.yaml:24 0.3.2.3.5TO0.3.2.3.6"},
+  {13,      14,    kNoEvent, nullptr,                       nullptr,                        "villa_kicker.kse.yaml:18 0.3.2.3.2TO0.3.2.3.3"},
+  {13,      15,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_4, nullptr,                        "villa_kicker.kse.yaml:19 0.3.2.3.2TO0.3.2.3.4"},
+  {13,      16,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_5, &Action_0_3_2_3_2_to_0_3_2_3_5, "villa_kicker.kse.yaml:20 0.3.2.3.2TO0.3.2.3.5"},
+  {14,      17,    kNoEvent, &Guard_0_3_2_3_3_to_0_3_2_3_6, nullptr,                        "villa_kicker.kse.yaml:23 0.3.2.3.3TO0.3.2.3.6"},
+  {15,      17,    kNoEvent, &Guard_0_3_2_3_4_to_0_3_2_3_6, nullptr,                        "villa_kicker.kse.yaml:22 0.3.2.3.4TO0.3.2.3.6"},
+  {16,      17,    kNoEvent, &Guard_0_3_2_3_5_to_0_3_2_3_6, nullptr,                        "villa_kicker.kse.yaml:21 0.3.2.3.5TO0.3.2.3.6"},
 };
 // clang-format on
 

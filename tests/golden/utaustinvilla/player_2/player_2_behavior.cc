@@ -54,22 +54,22 @@ bool Guard_0_3_2_4_to_0_3_2_5(Blackboard& bb, const Engine& /*k*/) {
   return bb.gameState.playing;
 }
 
-// player_2.kse.yaml:12  0.3.2.3.2.2TO0.3.2.3.2.3  choice -> StandUp  [theInertialSensor.fallen]
+// player_2.kse.yaml:11  0.3.2.3.2.2TO0.3.2.3.2.3  choice -> StandUp  [theInertialSensor.fallen]
 bool Guard_0_3_2_3_2_2_to_0_3_2_3_2_3(Blackboard& bb, const Engine& /*k*/) {
   return bb.theInertialSensor.fallen;
 }
 
-// player_2.kse.yaml:14  0.3.2.3.2.3TO0.3.2.3.2.4  StandUp -> end  [!theInertialSensor.fallen]
+// player_2.kse.yaml:13  0.3.2.3.2.3TO0.3.2.3.2.4  StandUp -> end  [!theInertialSensor.fallen]
 bool Guard_0_3_2_3_2_3_to_0_3_2_3_2_4(Blackboard& bb, const Engine& /*k*/) {
   return (!bb.theInertialSensor.fallen);
 }
 
-// player_2.kse.yaml:15  0.3.2.3.3.2TO0.3.2.3.3.3  choice -> Clear  [theBallPercept.ballFound && theBallPercept.selfLocalized && theBallPercept.fieldX < -9 && !teamState.mateClaimed]
+// player_2.kse.yaml:14  0.3.2.3.3.2TO0.3.2.3.3.3  choice -> Clear  [theBallPercept.ballFound && theBallPercept.selfLocalized && theBallPercept.fieldX < -9 && !teamState.mateClaimed]
 bool Guard_0_3_2_3_3_2_to_0_3_2_3_3_3(Blackboard& bb, const Engine& /*k*/) {
   return (((bb.theBallPercept.ballFound && bb.theBallPercept.selfLocalized) && (bb.theBallPercept.fieldX < (-9))) && (!bb.teamState.mateClaimed));
 }
 
-// player_2.kse.yaml:18  0.3.2.3.3.4TO0.3.2.3.3.5  Guard -> end  [theInertialSensor.fallen || !gameState.playing || theBallPercept.ballFound && theBallPercept.selfLocalized && theBallPercept.fieldX < -9 && !teamState.mateClaimed]
+// player_2.kse.yaml:16  0.3.2.3.3.4TO0.3.2.3.3.5  Guard -> end  [theInertialSensor.fallen || !gameState.playing || theBallPercept.ballFound && theBallPercept.selfLocalized && theBallPercept.fieldX < -9 && !teamState.mateClaimed]
 bool Guard_0_3_2_3_3_4_to_0_3_2_3_3_5(Blackboard& bb, const Engine& /*k*/) {
   return ((bb.theInertialSensor.fallen || (!bb.gameState.playing)) || (((bb.theBallPercept.ballFound && bb.theBallPercept.selfLocalized) && (bb.theBallPercept.fieldX < (-9))) && (!bb.teamState.mateClaimed)));
 }
@@ -79,7 +79,7 @@ bool Guard_0_3_2_3_3_3_to_0_3_2_3_3_5(Blackboard& bb, const Engine& /*k*/) {
   return (((((!bb.theBallPercept.ballFound) || (bb.theBallPercept.fieldX > (-7))) || bb.teamState.mateClaimed) || bb.theInertialSensor.fallen) || (!bb.gameState.playing));
 }
 
-// player_2.kse.yaml:11  0.3.2TO0.3.2  (Play|NoPlay) -> (Play|NoPlay)  [!gameState.gameOver]
+// player_2.kse.yaml:18  0.3.2TO0.3.2  (Play|NoPlay) -> (Play|NoPlay)  [!gameState.gameOver]
 bool Guard_0_3_2_to_0_3_2(Blackboard& bb, const Engine& /*k*/) {
   return (!bb.gameState.gameOver);
 }
@@ -121,7 +121,7 @@ constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
   {2,       3,     kNoEvent, nullptr,                           nullptr, "player_2.live:1 0.2TO0.3"},
   {3,       4,     kNoEvent, nullptr,                           nullptr, "player_2.live:1 0.3TO0.4"},
   {5,       6,     kNoEvent, nullptr,                           nullptr, "player_2.live:1 0.3.1TO0.3.2"},
-  {6,       6,     kNoEvent, &Guard_0_3_2_to_0_3_2,             nullptr, "player_2.kse.yaml:11 0.3.2TO0.3.2"},
+  {6,       6,     kNoEvent, &Guard_0_3_2_to_0_3_2,             nullptr, "player_2.kse.yaml:18 0.3.2TO0.3.2"},
   {6,       25,    kNoEvent, nullptr,                           nullptr, "player_2.live:1 0.3.2TO0.3.3"},
   {7,       8,     kNoEvent, nullptr,                           nullptr, "player_2.live:1 0.3.2.1TO0.3.2.2"},
   {8,       9,     kNoEvent, &Guard_0_3_2_2_to_0_3_2_3,         nullptr, "player_2.kse.yaml:8 0.3.2.2TO0.3.2.3"},
@@ -132,14 +132,14 @@ constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
   {13,      14,    kNoEvent, nullptr,                           nullptr, "player_2.live:2 0.3.2.3.2TO0.3.2.3.3"},
   {14,      15,    kNoEvent, nullptr,                           nullptr, "player_2.live:2 0.3.2.3.3TO0.3.2.3.4"},
   {16,      17,    kNoEvent, nullptr,                           nullptr, "player_2.live:2 0.3.2.3.2.1TO0.3.2.3.2.2"},
-  {17,      18,    kNoEvent, &Guard_0_3_2_3_2_2_to_0_3_2_3_2_3, nullptr, "player_2.kse.yaml:12 0.3.2.3.2.2TO0.3.2.3.2.3"},
-  {17,      19,    kNoEvent, nullptr,                           nullptr, "player_2.kse.yaml:13 0.3.2.3.2.2TO0.3.2.3.2.4"},
-  {18,      19,    kNoEvent, &Guard_0_3_2_3_2_3_to_0_3_2_3_2_4, nullptr, "player_2.kse.yaml:14 0.3.2.3.2.3TO0.3.2.3.2.4"},
+  {17,      18,    kNoEvent, &Guard_0_3_2_3_2_2_to_0_3_2_3_2_3, nullptr, "player_2.kse.yaml:11 0.3.2.3.2.2TO0.3.2.3.2.3"},
+  {17,      19,    kNoEvent, nullptr,                           nullptr, "player_2.kse.yaml:12 0.3.2.3.2.2TO0.3.2.3.2.4"},
+  {18,      19,    kNoEvent, &Guard_0_3_2_3_2_3_to_0_3_2_3_2_4, nullptr, "player_2.kse.yaml:13 0.3.2.3.2.3TO0.3.2.3.2.4"},
   {20,      21,    kNoEvent, nullptr,                           nullptr, "player_2.live:2 0.3.2.3.3.1TO0.3.2.3.3.2"},
-  {21,      22,    kNoEvent, &Guard_0_3_2_3_3_2_to_0_3_2_3_3_3, nullptr, "player_2.kse.yaml:15 0.3.2.3.3.2TO0.3.2.3.3.3"},
-  {21,      23,    kNoEvent, nullptr,                           nullptr, "player_2.kse.yaml:16 0.3.2.3.3.2TO0.3.2.3.3.4"},
+  {21,      22,    kNoEvent, &Guard_0_3_2_3_3_2_to_0_3_2_3_3_3, nullptr, "player_2.kse.yaml:14 0.3.2.3.3.2TO0.3.2.3.3.3"},
+  {21,      23,    kNoEvent, nullptr,                           nullptr, "player_2.kse.yaml:15 0.3.2.3.3.2TO0.3.2.3.3.4"},
   {22,      24,    kNoEvent, &Guard_0_3_2_3_3_3_to_0_3_2_3_3_5, nullptr, "player_2.kse.yaml:17 0.3.2.3.3.3TO0.3.2.3.3.5"},
-  {23,      24,    kNoEvent, &Guard_0_3_2_3_3_4_to_0_3_2_3_3_5, nullptr, "player_2.kse.yaml:18 0.3.2.3.3.4TO0.3.2.3.3.5"},
+  {23,      24,    kNoEvent, &Guard_0_3_2_3_3_4_to_0_3_2_3_3_5, nullptr, "player_2.kse.yaml:16 0.3.2.3.3.4TO0.3.2.3.3.5"},
 };
 // clang-format on
 

@@ -1,0 +1,3 @@
+framework: console
+transitions:
+  "a -> b": [x]

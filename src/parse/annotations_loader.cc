@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <set>
 #include <string>
 #include <utility>
@@ -121,7 +122,7 @@ class Loader {
   /// The entries of a mapping, keys checked: scalars, listed in `allowed` (if non-empty), no duplicates.
   std::vector<Entry> Entries(const YAML::Node& map, const std::vector<std::string>& allowed) {
     std::vector<Entry> entries;
-    std::vector<std::pair<std::string, int>> seen;
+    std::map<std::string, int> seen;  // key -> its line (a map: sections hold thousands of keys)
     for (const auto& pair : map) {
       const YAML::Node key = pair.first;
       if (!key.IsScalar()) {
@@ -129,15 +130,11 @@ class Loader {
         continue;
       }
       const std::string name = key.Scalar();
-      bool duplicate = false;
-      for (const auto& [other, line] : seen) {
-        if (other == name) {
-          sink_.Error(KeyRange(key), "duplicate key '" + name + "'; the first is on line " + std::to_string(line));
-          duplicate = true;
-        }
+      const auto [first, inserted] = seen.emplace(name, key.Mark().line + 1);
+      if (!inserted) {
+        sink_.Error(KeyRange(key), "duplicate key '" + name + "'; the first is on line " + std::to_string(first->second));
+        continue;
       }
-      if (duplicate) continue;
-      seen.emplace_back(name, key.Mark().line + 1);
       if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
         sink_.Error(KeyRange(key), "unknown key '" + name + "'" + DidYouMean(name, allowed) + " (expected " +
                                        QuotedList(allowed) + ")");

@@ -34,8 +34,8 @@ std::string Suffix(const std::vector<std::string>& parts, size_t n) {
   return out;
 }
 
-/// State paths computed once, and transitions indexed by their target's name, so that matching a
-/// key looks only at the transitions whose target could match.
+/// State paths computed once, and transitions indexed by their source's and target's names, so that
+/// matching a key looks only at the transitions whose ends could match.
 class KeyIndex {
  public:
   explicit KeyIndex(const Statechart& chart) : chart_(chart) {
@@ -43,15 +43,15 @@ class KeyIndex {
     for (size_t s = 0; s < chart.states.size(); ++s) paths_.push_back(chart.Path(static_cast<StateId>(s)));
     for (size_t i = 0; i < chart.transitions.size(); ++i) {
       const Transition& t = chart.transitions[i];
-      by_target_name_[chart.state(t.target).name].push_back(i);
+      by_names_[{chart.state(t.source).name, chart.state(t.target).name}].push_back(i);
       pair_counts_[{t.source, t.target}]++;
     }
   }
 
   std::vector<size_t> Match(const std::string& source_ref, const std::string& target_ref, int index) const {
     std::vector<size_t> found;
-    auto it = by_target_name_.find(LastComponent(target_ref));
-    if (it == by_target_name_.end()) return found;
+    auto it = by_names_.find({LastComponent(source_ref), LastComponent(target_ref)});
+    if (it == by_names_.end()) return found;
     for (size_t i : it->second) {
       const Transition& t = chart_.transitions[i];
       if (!PathMatches(path(t.source), source_ref) || !PathMatches(path(t.target), target_ref)) continue;
@@ -91,7 +91,9 @@ class KeyIndex {
  private:
   const Statechart& chart_;
   std::vector<std::string> paths_;
-  std::map<std::string, std::vector<size_t>> by_target_name_;
+  // Keyed by the last path components of source and target: a key's two refs end with those names,
+  // so a match looks only at transitions between states of the same names (linear Key() per transition).
+  std::map<std::pair<std::string, std::string>, std::vector<size_t>> by_names_;
   std::map<std::pair<StateId, StateId>, int> pair_counts_;
 };
 
@@ -178,14 +180,15 @@ class Binder {
   }
 
   void Activities() {
-    std::vector<std::string> activities;
+    std::vector<std::string> activities;  // model order, for the "did you mean" list
+    std::set<std::string> known;
     for (const State& s : out_.states) {
       if (s.kind != StateKind::kBasic) continue;
       const std::string name = ActivityName(s);
-      if (std::find(activities.begin(), activities.end(), name) == activities.end()) activities.push_back(name);
+      if (known.insert(name).second) activities.push_back(name);
     }
     for (const ActivityBinding& b : annotations_.activities) {
-      if (std::find(activities.begin(), activities.end(), b.state) == activities.end()) {
+      if (known.count(b.state) == 0) {
         sink_.Error(b.origin, "activity '" + b.state + "' is not a basic state of the model" +
                                   DidYouMean(b.state, activities));
         continue;

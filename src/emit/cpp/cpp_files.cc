@@ -1,5 +1,6 @@
 // The C++ emitter's printers for the behavior header and source: blackboard, tables, guards, actions.
 #include <algorithm>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -250,14 +251,10 @@ std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile,
   for (const Settable& v : settable) any_parse |= v.type == "int" || v.type == "double";
   p.Print(any_parse ? "#include <cstdlib>\n#include <iterator>\n#include <string>\n\n" : "#include <iterator>\n#include <string>\n\n");
   p.Print({{"a", plan.activities_header}}, "#include \"$a$\"\n");
-  std::vector<std::string> headers;
+  std::set<std::string> included;  // each user header once, in first-use order
   for (const ActivityPlan& a : plan.activities) {
-    if (a.kind == ActivityPlan::Kind::kUser && !a.header.empty()) headers.push_back(a.header);
-  }
-  for (size_t i = 0; i < headers.size(); ++i) {
-    bool seen = false;
-    for (size_t j = 0; j < i; ++j) seen |= headers[j] == headers[i];
-    if (!seen) p.Print({{"h", headers[i]}}, "#include \"$h$\"\n");
+    if (a.kind != ActivityPlan::Kind::kUser || a.header.empty() || !included.insert(a.header).second) continue;
+    p.Print({{"h", a.header}}, "#include \"$h$\"\n");
   }
   p.Print({{"ns", plan.model}}, "\nnamespace $ns$ {\nnamespace {\n\n");
   p.Print("using kse::rt::Engine;\nusing kse::rt::Kind;\nconstexpr kse::rt::StateId kNone = kse::rt::kNoState;\n");

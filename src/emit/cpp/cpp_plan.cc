@@ -1,5 +1,6 @@
 // The C++ emitter's plan: validated names, event/timer tables, activities, guards and actions as C++.
 #include <algorithm>
+#include <map>
 #include <set>
 #include <utility>
 
@@ -280,16 +281,16 @@ bool BuildPlan(const Statechart& chart, const Profile& profile, const Namer& nam
   for (const RoleDecl& r : chart.roles) namer.Check(r.name, r.origin, "role", sink);
 
   // Activities: one per unique basic-state name, in model order.
+  std::map<std::string, const ActivityBinding*> bindings;  // the last binding of a name wins
+  for (const ActivityBinding& b : chart.activities) bindings[b.state] = &b;
   for (const State& s : chart.states) {
     const std::string name = ActivityOf(s);
     if (s.kind != StateKind::kBasic || plan.activity_index.count(name) != 0) continue;
     if (!namer.Check(name, s.origin, "activity", sink)) continue;
     ActivityPlan a;
     a.name = name;
-    const ActivityBinding* binding = nullptr;
-    for (const ActivityBinding& b : chart.activities) {
-      if (b.state == name) binding = &b;
-    }
+    const auto bound = bindings.find(name);
+    const ActivityBinding* binding = bound == bindings.end() ? nullptr : bound->second;
     if (binding != nullptr && binding->kind == ActivityBinding::Kind::kUser) {
       a.kind = ActivityPlan::Kind::kUser;
       a.call = binding->target;

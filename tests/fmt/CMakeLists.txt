@@ -45,6 +45,11 @@ add_test(NAME fmt.cli.rejects_files_that_are_neither_live_nor_kse_yaml
                  "-DCONTAINS=error: kse fmt formats .live and .kse.yaml files, found 'profile.yaml'"
                  "-DUNCHANGED=profile.yaml" ${_fmt_script})
 
+add_test(NAME fmt.cli.a_new_scaffold_is_already_formatted
+         COMMAND ${_fmt_cli} -DWORK=${_fmt_work}/scaffold "-DCOPY=${PROJECT_SOURCE_DIR}/models/hunter/hunter.live"
+                 "-DARGS=scaffold^--update^hunter.live" -DSTATUS=0 "-DCONTAINS=kse scaffold: wrote hunter.kse.yaml"
+                 "-DARGS2=fmt^--check^hunter.kse.yaml" -DSTATUS2=0 ${_fmt_script})
+
 # Every bundled model file stays formatted: `kse fmt --check` over all of them.
 file(GLOB _fmt_bundled RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/models/*/*.live
      ${PROJECT_SOURCE_DIR}/models/*/*.kse.yaml)

@@ -59,7 +59,7 @@ class Differ {
 
   ModelDiff Run() {
     if (old_.framework != new_.framework) {
-      Add(Subject::kFramework, Kind::kChanged, "framework", "", Or(old_.framework), Or(new_.framework), {});
+      Add(Subject::kFramework, Kind::kChanged, "", "", Or(old_.framework), Or(new_.framework), {});
     }
     if (!old_.states.empty() && !new_.states.empty()) {
       Pair(0, 0);
@@ -70,6 +70,8 @@ class Differ {
     Variables();
     Events();
     Activities();
+    Types();
+    Roles();
     return std::move(diff_);
   }
 
@@ -300,6 +302,66 @@ class Differ {
     return nullptr;
   }
 
+  /// A model type's members and methods as one line: `a: int; f: bool (int) const`.
+  static std::string TypeShape(const ProfileType& t) {
+    std::string text;
+    for (const auto& [name, type] : t.members) text += (text.empty() ? "" : "; ") + name + ": " + type;
+    for (const ProfileMethod& m : t.methods) {
+      std::string params;
+      for (const std::string& p : m.parameter_types) params += (params.empty() ? "" : ", ") + p;
+      text += (text.empty() ? "" : "; ") + m.name + ": " + m.return_type + " (" + params + ")" +
+              (m.is_const ? " const" : "");
+    }
+    return text.empty() ? "no members" : text;
+  }
+
+  void Types() {
+    auto find = [](const Statechart& chart, const std::string& name) -> const ProfileType* {
+      for (const ProfileType& t : chart.types) {
+        if (t.name == name) return &t;
+      }
+      return nullptr;
+    };
+    for (const ProfileType& t : old_.types) {
+      if (find(new_, t.name) == nullptr) Add(Subject::kType, Kind::kRemoved, t.name, "", t.cpp, "", t.origin);
+    }
+    for (const ProfileType& t : new_.types) {
+      const ProfileType* o = find(old_, t.name);
+      if (o == nullptr) {
+        Add(Subject::kType, Kind::kAdded, t.name, "", "", t.cpp, t.origin);
+        continue;
+      }
+      if (o->cpp != t.cpp) Add(Subject::kType, Kind::kChanged, t.name, "cpp", o->cpp, t.cpp, t.origin);
+      if (o->header != t.header) Add(Subject::kType, Kind::kChanged, t.name, "header", o->header, t.header, t.origin);
+      if (TypeShape(*o) != TypeShape(t)) {
+        Add(Subject::kType, Kind::kChanged, t.name, "members", TypeShape(*o), TypeShape(t), t.origin);
+      }
+      if (o->doc != t.doc) Add(Subject::kType, Kind::kChanged, t.name, "doc", o->doc, t.doc, t.origin, false);
+    }
+  }
+
+  void Roles() {
+    auto find = [](const Statechart& chart, const std::string& name) -> const RoleDecl* {
+      for (const RoleDecl& r : chart.roles) {
+        if (r.name == name) return &r;
+      }
+      return nullptr;
+    };
+    for (const RoleDecl& r : old_.roles) {
+      if (find(new_, r.name) == nullptr) {
+        Add(Subject::kRole, Kind::kRemoved, r.name, "", std::to_string(r.id), "", r.origin);
+      }
+    }
+    for (const RoleDecl& r : new_.roles) {
+      const RoleDecl* o = find(old_, r.name);
+      if (o == nullptr) {
+        Add(Subject::kRole, Kind::kAdded, r.name, "", "", std::to_string(r.id), r.origin);
+      } else if (o->id != r.id) {
+        Add(Subject::kRole, Kind::kChanged, r.name, "id", std::to_string(o->id), std::to_string(r.id), r.origin);
+      }
+    }
+  }
+
   const Statechart& old_;
   const Statechart& new_;
   std::vector<StateId> to_new_;  // old state id -> matched new state id, or kNoState
@@ -325,6 +387,8 @@ const char* ChangeSubjectName(ModelChange::Subject subject) {
     case Subject::kVariable: return "variable";
     case Subject::kEvent: return "event";
     case Subject::kActivity: return "activity";
+    case Subject::kType: return "type";
+    case Subject::kRole: return "role";
   }
   return "state";
 }

@@ -12,7 +12,7 @@ namespace kse {
 /// One difference. `what` names the thing (a state path, `SCOPE: src -> tgt`, a variable name);
 /// `before`/`after` are the old and new values ("" when there is none).
 struct ModelChange {
-  enum class Subject { kFramework, kState, kTransition, kPriority, kVariable, kEvent, kActivity };
+  enum class Subject { kFramework, kState, kTransition, kPriority, kVariable, kEvent, kActivity, kType, kRole };
   enum class Kind { kAdded, kRemoved, kChanged };
   Subject subject = Subject::kState;
   Kind kind = Kind::kChanged;
@@ -32,14 +32,15 @@ struct ModelDiff {
   bool behavior_changed() const;
 };
 
-/// "state", "transition", "priority", "variable", "event", "activity", "framework".
+/// "state", "transition", "priority", "variable", "event", "activity", "type", "role", "framework".
 const char* ChangeSubjectName(ModelChange::Subject subject);
 /// "added", "removed", "changed".
 const char* ChangeKindName(ModelChange::Kind kind);
 
 /// Compares two statecharts. States are matched by name under matched parents, then a remaining
 /// pair of the same kind, label and shape is taken as a rename; transitions by their matched ends
-/// (and index); variables, events and activity bindings by name. Source positions, comments,
+/// (and index); variables, events, activity bindings, the model's own types and message roles by
+/// name. Source positions, comments,
 /// formula order and expression spelling are not compared: they leave the behavior the same.
 ModelDiff DiffModels(const Statechart& old_chart, const Statechart& new_chart);
 

@@ -84,7 +84,7 @@ const DiffCase kDiffCases[] = {
     {"composite_added", 1},    {"kind_changed", 1},     {"transition_added_removed", 1},
     {"expression_changed", 1}, {"priority_changed", 1}, {"variables", 1},
     {"variables_removed", 1},  {"events", 1},           {"activities", 1},
-    {"framework", 1},          {"parse_error", 2},
+    {"framework", 1},          {"types_roles", 1},      {"parse_error", 2},
 };
 
 class ReviewDiff : public Review, public ::testing::WithParamInterface<DiffCase> {};
@@ -93,7 +93,9 @@ TEST_P(ReviewDiff, TextAndMarkdownMatchTheCaseAndTheExitStatusSaysWhetherBehavio
   const DiffCase& c = GetParam();
   const std::string cases = std::string(KSE_TEST_DIR) + "/diff";
   const std::string folder = cases + "/" + c.name;
-  const Result text = Kse(std::string("diff base ") + c.name + "/new", cases);
+  // Most cases change the base model; a case with an old/ folder of its own compares the two.
+  const std::string old = fs::exists(folder + "/old") ? std::string(c.name) + "/old" : "base";
+  const Result text = Kse("diff " + old + " " + c.name + "/new", cases);
   EXPECT_EQ(text.status, c.status) << text.out << text.err;
   if (c.status == 2) {
     EXPECT_EQ(text.out, "");
@@ -104,7 +106,7 @@ TEST_P(ReviewDiff, TextAndMarkdownMatchTheCaseAndTheExitStatusSaysWhetherBehavio
   EXPECT_EQ(text.err, "");
   std::string diff = kse::testing::CheckGoldenFile(folder + "/expected.txt", text.out);
   EXPECT_EQ(diff, "") << diff;
-  const Result markdown = Kse(std::string("diff --format markdown base ") + c.name + "/new", cases);
+  const Result markdown = Kse("diff --format markdown " + old + " " + c.name + "/new", cases);
   EXPECT_EQ(markdown.status, c.status);
   diff = kse::testing::CheckGoldenFile(folder + "/expected.md", markdown.out);
   EXPECT_EQ(diff, "") << diff;

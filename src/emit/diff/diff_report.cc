@@ -66,6 +66,8 @@ const char* SectionTitle(Subject s) {
     case Subject::kVariable: return "Variables";
     case Subject::kEvent: return "Events";
     case Subject::kActivity: return "Activity bindings";
+    case Subject::kType: return "Model types";
+    case Subject::kRole: return "Message roles";
   }
   return "";
 }
@@ -75,7 +77,7 @@ const char* SectionTitle(Subject s) {
 std::string DiffReportText(const ModelDiff& diff, const std::string& name) {
   std::string text = Summary(diff, name) + "\n";
   for (const ModelChange& c : diff.changes) {
-    text += std::string(ChangeSubjectName(c.subject)) + " " + ChangeKindName(c.kind) + ": " + c.what;
+    text += std::string(ChangeSubjectName(c.subject)) + " " + ChangeKindName(c.kind) + (c.what.empty() ? "" : ": " + c.what);
     if (!c.aspect.empty()) text += " (" + c.aspect + ")";
     if (Inline(c)) text += " (" + (c.kind == Kind::kAdded ? c.after : c.before) + ")";
     if (!c.behavioral) text += " [no behavior change]";
@@ -101,7 +103,7 @@ std::string DiffReportMarkdown(const ModelDiff& diff, const std::string& name) {
       section = c.subject;
       first = false;
     }
-    text += std::string("- **") + ChangeKindName(c.kind) + "** " + Code(c.what);
+    text += std::string("- **") + ChangeKindName(c.kind) + "**" + (c.what.empty() ? "" : " " + Code(c.what));
     if (!c.aspect.empty()) text += " (" + c.aspect + ")";
     if (Inline(c)) text += " (" + (c.kind == Kind::kAdded ? c.after : c.before) + ")";
     if (!c.behavioral) text += " *(no behavior change)*";

@@ -70,6 +70,8 @@ class Page {
     Variables();
     Events();
     Activities();
+    Types();
+    Roles();
     Transitions();
     return text_;
   }
@@ -144,6 +146,32 @@ class Page {
         case ActivityBinding::Kind::kSkeleton: by = "a generated skeleton"; break;
       }
       text_ += "| " + Code(Cell(a.state)) + " | " + by + " | " + Link(a.origin) + " |\n";
+    }
+  }
+
+  void Types() {
+    if (chart_.types.empty()) return;
+    text_ += "\n" + section_ + " Model types\n\n| type | C++ | header | members | meaning | source |\n";
+    text_ += "|---|---|---|---|---|---|\n";
+    for (const ProfileType& t : chart_.types) {
+      std::string members;
+      for (const auto& [name, type] : t.members) members += (members.empty() ? "" : "; ") + name + ": " + type;
+      for (const ProfileMethod& m : t.methods) {
+        std::string params;
+        for (const std::string& p : m.parameter_types) params += (params.empty() ? "" : ", ") + p;
+        members += (members.empty() ? "" : "; ") + m.name + ": " + m.return_type + " (" + params + ")" +
+                   (m.is_const ? " const" : "");
+      }
+      text_ += "| " + Code(Cell(t.name)) + " | " + Code(Cell(t.cpp)) + " | " + Code(Cell(t.header)) + " | " +
+               Code(Cell(members)) + " | " + Cell(Text(t.doc)) + " | " + Link(t.origin) + " |\n";
+    }
+  }
+
+  void Roles() {
+    if (chart_.roles.empty()) return;
+    text_ += "\n" + section_ + " Message roles\n\n| role | id | source |\n|---|---|---|\n";
+    for (const RoleDecl& r : chart_.roles) {
+      text_ += "| " + Code(Cell(r.name)) + " | " + std::to_string(r.id) + " | " + Link(r.origin) + " |\n";
     }
   }
 

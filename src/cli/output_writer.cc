@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <system_error>
@@ -33,6 +34,30 @@ std::string ReadFile(const fs::path& path) {
   std::stringstream s;
   s << f.rdbuf();
   return s.str();
+}
+
+/// Why kse may not put `path` into `dir`, or "" when it may: every folder on the way must be a real
+/// folder, and an entry at `path` itself must be one kse may replace or keep (`may_exist`: listed in
+/// the manifest, or a user-owned file) or already hold exactly `text`. Links and files kse did not
+/// write are never replaced, so they are never lost.
+std::string Obstacle(const fs::path& dir, const std::string& path, const std::string& text, bool may_exist) {
+  fs::path at = dir;
+  const fs::path rel(path);
+  for (auto it = rel.begin(); it != rel.end(); ++it) {
+    at /= *it;
+    std::error_code ec;
+    const fs::file_status status = fs::symlink_status(at, ec);
+    if (!fs::exists(status)) return "";
+    if (std::next(it) == rel.end()) break;
+    if (!fs::is_directory(status)) {
+      return "refusing to write '" + (dir / path).string() + "': '" + at.string() +
+             "' is not a folder and kse did not make it (kse writes through no link and replaces no file of yours)";
+    }
+  }
+  std::error_code ec;
+  if (may_exist || (fs::is_regular_file(fs::symlink_status(at, ec)) && ReadFile(at) == text)) return "";
+  return "refusing to replace '" + at.string() + "': kse did not write it (it is not in " + kManifest +
+         "); move it away or delete it";
 }
 
 /// Moves the entries of `from` that kse does not own into `to` (same relative paths), recursing
@@ -118,9 +143,13 @@ bool WriteOutputFolder(const OutputContext& out, const std::string& dir, const s
       *error = "refusing to write '" + path + "' outside the output folder";
       return fail(nullptr);
     }
+    if (existed) {
+      *error = Obstacle(target, path, text, ours.count(path) != 0 || out.IsUserOwned(path));
+      if (!error->empty()) return fail(nullptr);
+    }
     if (out.IsUserOwned(path)) {
       const fs::path existing = target / path;
-      if (existed && fs::is_regular_file(fs::symlink_status(existing, ec))) {
+      if (existed && fs::exists(fs::symlink_status(existing, ec))) {  // a file or a link of the user's
         if (ReadFile(existing).find(kSkeletonMarker) != std::string::npos) report->skeletons.push_back(path);
         continue;  // the user's: kept by KeepForeignEntries
       }

@@ -55,9 +55,19 @@ std::string Namer::StringLiteral(std::string_view text) {
 
 std::string Namer::CommentText(std::string_view text) {
   std::string out;
-  for (char ch : text) {
-    const auto c = static_cast<unsigned char>(ch);
-    out += (c < 0x20 || c == 0x7f) ? ' ' : ch;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    // Bidirectional controls (U+202A-U+202E, U+2066-U+2069, U+200E/F) could make a comment read
+    // differently from what the compiler sees ("Trojan Source"); g++ rejects them with -Werror.
+    const auto c1 = i + 2 < text.size() ? static_cast<unsigned char>(text[i + 1]) : 0;
+    const auto c2 = i + 2 < text.size() ? static_cast<unsigned char>(text[i + 2]) : 0;
+    if (c == 0xe2 && ((c1 == 0x80 && ((c2 >= 0xaa && c2 <= 0xae) || c2 == 0x8e || c2 == 0x8f)) ||
+                      (c1 == 0x81 && c2 >= 0xa6 && c2 <= 0xa9))) {
+      out += ' ';
+      i += 2;
+      continue;
+    }
+    out += (c < 0x20 || c == 0x7f) ? ' ' : text[i];
   }
   while (!out.empty() && (out.back() == '\\' || out.back() == ' ')) out.pop_back();
   // "??/" would be a trigraph line splice in pre-C++17 dialects.

@@ -26,7 +26,23 @@ void RenderOne(const Diagnostic& d, const SourceFiles& sources, std::string& out
   }
   out += SeverityName(d.severity);
   out += ": ";
-  out += d.message;
+  // Messages quote model text: a control byte in it must not start a line that looks like a
+  // diagnostic of its own (or move the terminal's cursor), so it is shown escaped.
+  static const char kHex[] = "0123456789abcdef";
+  for (char ch : d.message) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if ((c < 0x20 && c != '\t') || c == 0x7f) {
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    } else {
+      out += ch;
+    }
+  }
   out += '\n';
   if (!d.range.known()) return;
   std::string line = sources.Line(d.range.file, d.range.begin.line);

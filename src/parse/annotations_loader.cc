@@ -1,6 +1,7 @@
 // LoadAnnotations: yaml-cpp nodes -> kse::Annotations, every problem a diagnostic at a YAML position.
 #include "parse/annotations_loader.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -74,6 +75,9 @@ class Loader {
     YAML::Node root;
     try {
       root = YAML::Load(text_);
+    } catch (const YAML::DeepRecursion& e) {  // its own message is only "bad file"
+      sink_.Error(At(e.mark), "invalid YAML: nested too deeply (yaml-cpp allows 2000 levels)");
+      return std::nullopt;
     } catch (const YAML::ParserException& e) {
       sink_.Error(At(e.mark), "invalid YAML: " + e.msg + BracketHint(e.mark));
       return std::nullopt;

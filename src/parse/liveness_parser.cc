@@ -291,9 +291,15 @@ class Transformer {
       return out;
     };
     const std::string second = other->getText();
+    // A huge formula must not give a message of megabytes: the readings are cut after kMaxReading.
+    constexpr size_t kMaxReading = 120;
+    auto shown = [&](const std::string& tight) {
+      std::string text = reading(tight);
+      return text.size() <= kMaxReading ? text : text.substr(0, kMaxReading) + "...";
+    };
     sink_.Error(Range(other), "operators '" + first + "' and '" + second +
                                   "' are mixed without parentheses (kse gives them no precedence); write '" +
-                                  reading(first) + "' or '" + reading(second) + "'");
+                                  shown(first) + "' or '" + shown(second) + "'");
   }
 
   bool TooDeep(const SourceRange& range) {

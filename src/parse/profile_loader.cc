@@ -1,6 +1,7 @@
 // Profile reader: yaml-cpp nodes -> Profile, with file:line:col diagnostics for every problem.
 #include "parse/profile_loader.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -563,7 +564,9 @@ std::optional<Profile> ParseProfile(const std::string& text, const std::string& 
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     SourceRange at{display_name, {e.mark.line + 1, e.mark.column + 1}, {e.mark.line + 1, e.mark.column + 1}};
-    sink.Error(at, "invalid YAML: " + e.msg);
+    // yaml-cpp's DeepRecursion says only "bad file".
+    const bool deep = dynamic_cast<const YAML::DeepRecursion*>(&e) != nullptr;
+    sink.Error(at, "invalid YAML: " + (deep ? std::string("nested too deeply (yaml-cpp allows 2000 levels)") : e.msg));
     return std::nullopt;
   }
   Reader r(display_name, sink);

@@ -29,6 +29,22 @@ std::string Generated(const Profile& profile, const Plan& plan) {
          " framework. Do not edit: `kse build` rewrites it.\n";
 }
 
+/// A string variable's initializer: its kse literal (`"a\"b"`, escapes \" \\ \n \t, every other byte
+/// as is) re-escaped for C++ by Namer::StringLiteral, so no control byte, bidi character or trigraph
+/// of the model reaches the generated source raw.
+std::string CppStringInit(const std::string& kse_literal) {
+  std::string value;
+  for (size_t i = 1; i + 1 < kse_literal.size(); ++i) {
+    char c = kse_literal[i];
+    if (c == '\\' && i + 2 < kse_literal.size()) {
+      c = kse_literal[++i];
+      c = c == 'n' ? '\n' : c == 't' ? '\t' : c;
+    }
+    value += c;
+  }
+  return Namer::StringLiteral(value);
+}
+
 std::string DefaultInit(const std::string& type) {
   if (type == "bool") return " = false";
   if (type == "int") return " = 0";
@@ -167,7 +183,7 @@ std::string PrintBehaviorHeader(const Statechart& chart, const Profile& profile,
     }
     for (const Variable& var : chart.variables) {
       Printer::Vars v = {{"type", CppType(profile, var.type)}, {"name", var.name}, {"doc", Namer::CommentText(var.doc)}};
-      v["init"] = var.init ? " = " + *var.init : DefaultInit(var.type);
+      v["init"] = var.init ? " = " + (var.type == "string" ? CppStringInit(*var.init) : *var.init) : DefaultInit(var.type);
       p.Print(v, var.doc.empty() ? "$type$ $name$$init$;\n" : "$type$ $name$$init$;  // $doc$\n");
     }
     if (HasReferences(profile)) {

@@ -238,6 +238,17 @@ bool BuildPlan(const Statechart& chart, const Profile& profile, const Namer& nam
   plan.live_file = BaseName(chart.live_file);
   plan.annotations_file = BaseName(chart.annotations_file);
   if (!namer.Check(chart.name, root_origin, "behavior name", sink)) return false;
+  // The runtime refuses, at start, a state with kse::rt::kMaxDepth (16) ancestors: say so here instead.
+  constexpr int kRuntimeMaxDepth = 16;
+  for (const State& s : chart.states) {
+    int ancestors = 0;
+    for (StateId p = s.parent; p != kNoState; p = chart.states[static_cast<size_t>(p)].parent) ++ancestors;
+    if (ancestors >= kRuntimeMaxDepth) {
+      sink.Error(s.origin, "state '" + s.name + "' is nested " + std::to_string(ancestors) +
+                               " levels deep; the kse runtime supports at most " + std::to_string(kRuntimeMaxDepth - 1));
+      return false;
+    }
+  }
   plan.behavior_header = namer.HeaderFile(chart.name + "_behavior");
   plan.behavior_source = namer.SourceFile(chart.name + "_behavior");
   plan.activities_header = namer.HeaderFile(chart.name + "_activities");

@@ -1,0 +1,4 @@
+variables:
+  x: int
+transitions:
+  "b -> c":	"[x >	0]/x += 1"

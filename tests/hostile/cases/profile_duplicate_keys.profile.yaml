@@ -1,0 +1,6 @@
+name: m
+description: d
+name: n
+types:
+  T: {}
+  T: {}

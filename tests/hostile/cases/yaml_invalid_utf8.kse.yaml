@@ -1,0 +1,4 @@
+variables:
+  xÿ: int
+transitions:
+  "b -> c": "[x > 0]/x = \"þ\""

@@ -11,3 +11,9 @@ add_test(NAME safety.BuildWritesOnlyInsideOutAndNeverClobbersUserFiles
                  -DPROFILES=${CMAKE_CURRENT_SOURCE_DIR}/profiles -DWORK=${CMAKE_CURRENT_BINARY_DIR}/output
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/output_safety_test.cmake)
 set_tests_properties(safety.BuildWritesOnlyInsideOutAndNeverClobbersUserFiles PROPERTIES TIMEOUT 120)
+
+# Timer edge cases beyond tests/runtime/timers_test.cc, on the runtime's own test charts.
+add_executable(kse_clock_edges_tests clock_edges_test.cc ${PROJECT_SOURCE_DIR}/tests/runtime/test_chart.cc)
+target_include_directories(kse_clock_edges_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime)
+target_link_libraries(kse_clock_edges_tests PRIVATE kse::runtime GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
+gtest_discover_tests(kse_clock_edges_tests TEST_PREFIX "safety.")

@@ -35,7 +35,7 @@ struct SkillRequest {
 inline bool operator==(SkillRequest a, SkillRequest b) { return a.id == b.id; }
 inline bool operator!=(SkillRequest a, SkillRequest b) { return a.id != b.id; }
 
-/// utaustinvilla type BallPercept: the ball (metres, degrees positive to the left, seconds); ballFound: seen within 0.5 s
+/// utaustinvilla type BallPercept: the ball (metres, degrees positive to the left, seconds); ballFound: seen within 2 s (the head pans)
 struct BallPercept {
   bool ballFound = false;
   bool everSeen = false;

@@ -274,10 +274,6 @@ constexpr int kMaxNesting = 64;
 constexpr int kMaxUnary = 256;
 
 bool WithinLimits(std::string_view text, const SourceRange& start, DiagnosticSink& sink) {
-  if (text.size() > kMaxLength) {
-    sink.Error(start, "transition expression is too long (" + std::to_string(text.size()) + " characters, at most " +
-                          std::to_string(kMaxLength) + ")");
-    return false;
   // ANTLR's input stream throws std::range_error on invalid UTF-8: report it before ANTLR sees it.
   const int bad = FirstInvalidUtf8Byte(std::string(text));
   if (bad >= 0) {
@@ -291,6 +287,10 @@ bool WithinLimits(std::string_view text, const SourceRange& start, DiagnosticSin
     sink.Error(at, "invalid UTF-8 in transition expression: " + DescribeCharacter(std::string(1, text[static_cast<size_t>(bad)])));
     return false;
   }
+  if (text.size() > kMaxLength) {
+    sink.Error(start, "transition expression is too long (" + std::to_string(text.size()) + " characters, at most " +
+                          std::to_string(kMaxLength) + ")");
+    return false;
   }
   int depth = 0;
   int unary = 0;

@@ -3,6 +3,7 @@ add_library(kse_cli STATIC
   pipeline.cc
   annotation_stage.cc
   scaffold.cc
+  atomic_file.cc
   scaffold_command.cc
   check_command.cc
   graph_command.cc

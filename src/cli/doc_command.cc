@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "cli/atomic_file.h"
 #include "cli/commands.h"
 #include "cli/pipeline.h"
 #include "emit/doc/doc_page.h"
@@ -116,10 +117,9 @@ CommandRunner SetupDocCommand(CLI::App& command) {
       }
       std::error_code ec;
       if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
-      std::ofstream f(path, std::ios::binary);
-      f << text;
-      if (!f) {
-        std::fprintf(stderr, "kse doc: cannot write %s\n", path.string().c_str());
+      std::string error;
+      if (!WriteFileAtomically(path.string(), text, error)) {
+        std::fprintf(stderr, "kse doc: cannot write %s: %s\n", path.string().c_str(), error.c_str());
         return 1;
       }
     }

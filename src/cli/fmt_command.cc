@@ -1,13 +1,9 @@
 // `kse fmt [--check] FILE...`: rewrites `.live` and `.kse.yaml` files in their canonical layout.
 #include <CLI/CLI.hpp>
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -15,6 +11,7 @@
 #include <system_error>
 #include <vector>
 
+#include "cli/atomic_file.h"
 #include "cli/commands.h"
 #include "cli/fmt_file.h"
 #include "cli/pipeline.h"
@@ -28,39 +25,6 @@ namespace fs = std::filesystem;
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-/// Writes `text` to `path` through a temporary file in the same folder, fsync and rename, keeping
-/// the old file's permissions: a crash leaves the old or the new file, never half of one.
-bool WriteAtomically(const std::string& path, const std::string& text, std::string& error) {
-  const fs::path target(path);
-  const std::string dir = target.has_parent_path() ? target.parent_path().string() : ".";
-  std::string temp = dir + "/." + target.filename().string() + ".XXXXXX";
-  std::vector<char> name(temp.begin(), temp.end());
-  name.push_back('\0');
-  const int fd = mkstemp(name.data());
-  if (fd < 0) {
-    error = std::string("cannot create a temporary file: ") + std::strerror(errno);
-    return false;
-  }
-  temp = name.data();
-  bool ok = true;
-  for (size_t written = 0; ok && written < text.size();) {
-    const ssize_t n = write(fd, text.data() + written, text.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    ok = n >= 0;
-    if (ok) written += static_cast<size_t>(n);
-  }
-  ok = ok && fsync(fd) == 0;
-  ok = close(fd) == 0 && ok;
-  std::error_code ec;
-  if (ok) fs::permissions(temp, fs::status(target, ec).permissions(), ec);
-  ok = ok && std::rename(temp.c_str(), path.c_str()) == 0;
-  if (!ok) {
-    error = std::string("cannot write the file: ") + std::strerror(errno);
-    unlink(temp.c_str());
-  }
-  return ok;
 }
 
 /// FILE arguments: files as given; a folder stands for its `.live` and `.kse.yaml` files.
@@ -103,7 +67,7 @@ void Format(const std::string& path, bool check, SourceFiles& sources, Diagnosti
     return;
   }
   std::string error;
-  if (!WriteAtomically(path, *formatted, error)) {
+  if (!WriteFileAtomically(path, *formatted, error)) {
     sink.Error(SourceRange{path, {}, {}}, error);
     return;
   }

@@ -1,12 +1,8 @@
 // `kse scaffold MODEL` prints a .kse.yaml skeleton; `kse scaffold --update FILE|MODEL` completes one.
 #include <CLI/CLI.hpp>
 
-#include <unistd.h>
-
-#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -15,6 +11,7 @@
 #include <vector>
 
 #include "cli/annotation_stage.h"
+#include "cli/atomic_file.h"
 #include "cli/commands.h"
 #include "cli/pipeline.h"
 #include "cli/scaffold.h"
@@ -30,50 +27,6 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-/// Writes `text` to `path` through a temporary file in the same folder and a rename, keeping the
-/// old file's permissions: a crash leaves either the old or the new file, never half of one.
-bool WriteAtomically(const std::string& path, const std::string& text, std::string& error) {
-  const fs::path target(path);
-  const std::string dir = target.has_parent_path() ? target.parent_path().string() : ".";
-  std::string temp = dir + "/." + target.filename().string() + ".XXXXXX";
-  std::vector<char> name(temp.begin(), temp.end());
-  name.push_back('\0');
-  const int fd = mkstemp(name.data());
-  if (fd < 0) {
-    error = std::string("cannot create a temporary file: ") + std::strerror(errno);
-    return false;
-  }
-  temp = name.data();
-  size_t written = 0;
-  while (written < text.size()) {
-    const ssize_t n = write(fd, text.data() + written, text.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      error = std::string("cannot write: ") + std::strerror(errno);
-      close(fd);
-      unlink(temp.c_str());
-      return false;
-    }
-    written += static_cast<size_t>(n);
-  }
-  if (fsync(fd) != 0 || close(fd) != 0) {
-    error = std::string("cannot write: ") + std::strerror(errno);
-    unlink(temp.c_str());
-    return false;
-  }
-  std::error_code ec;
-  const fs::file_status old = fs::status(target, ec);
-  fs::permissions(temp, ec ? fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read
-                           : old.permissions(),
-                  ec);
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    error = std::string("cannot replace the file: ") + std::strerror(errno);
-    unlink(temp.c_str());
-    return false;
-  }
-  return true;
-}
-
 /// Completes (or creates) the annotations file; `summary` receives the line printed last.
 int Update(const std::string& argument, const std::string& schema, const PipelineResult& result, SourceFiles& sources,
            DiagnosticSink& sink, std::string& summary) {
@@ -85,7 +38,7 @@ int Update(const std::string& argument, const std::string& schema, const Pipelin
   std::error_code ec;
   if (!annotations && !fs::exists(path, ec)) {
     std::string error;
-    if (!WriteAtomically(path, ScaffoldText(*result.chart, fs::path(files.live_path).filename().string(), schema),
+    if (!WriteFileAtomically(path, ScaffoldText(*result.chart, fs::path(files.live_path).filename().string(), schema),
                          error)) {
       sink.Error(SourceRange{path, {}, {}}, error);
       return 1;
@@ -114,7 +67,7 @@ int Update(const std::string& argument, const std::string& schema, const Pipelin
   }
   if (update.text != text) {
     std::string error;
-    if (!WriteAtomically(path, update.text, error)) {
+    if (!WriteFileAtomically(path, update.text, error)) {
       sink.Error(SourceRange{path, {}, {}}, error);
       return 1;
     }

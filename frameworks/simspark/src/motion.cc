@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <initializer_list>
 
 #include "simspark/angles.h"
 
@@ -225,6 +226,44 @@ std::string FormatWalkParams(const WalkGenerator::Params& params) {
 }
 namespace {
 
+// One get-up keyframe: both legs and both arms. Roll and yaw angles are given for the left side
+// and mirrored for the right (as SetLeg and SetArm do), so a sequence may be asymmetric only by
+// giving the right side its own angles.
+struct Leg {
+  double hip_yaw_pitch, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll;
+};
+struct Arm {
+  double shoulder_pitch, shoulder_roll, elbow_yaw, elbow_roll;
+};
+struct GetUpFrame {
+  double seconds;
+  Leg left_leg, right_leg;
+  Arm left_arm, right_arm;
+};
+
+GetUpFrame Both(double seconds, Leg leg, Arm arm) { return {seconds, leg, leg, arm, arm}; }
+
+JointPose FramePose(const GetUpFrame& f) {
+  JointPose pose{};
+  for (BodySide side : {BodySide::kLeft, BodySide::kRight}) {
+    bool left = side == BodySide::kLeft;
+    const Leg& l = left ? f.left_leg : f.right_leg;
+    const Arm& a = left ? f.left_arm : f.right_arm;
+    SetLeg(&pose, side, l.hip_yaw_pitch, l.hip_roll, l.hip_pitch, l.knee, l.ankle_pitch,
+           l.ankle_roll);
+    SetArm(&pose, side, a.shoulder_pitch, a.shoulder_roll, a.elbow_yaw, a.elbow_roll);
+  }
+  return pose;
+}
+
+// The frames, then the stand pose (the walk at rest) over `stand_seconds`.
+std::vector<Keyframe> Sequence(std::initializer_list<GetUpFrame> frames, double stand_seconds) {
+  std::vector<Keyframe> out;
+  for (const GetUpFrame& f : frames) out.push_back({f.seconds, FramePose(f)});
+  out.push_back({stand_seconds, StandPose()});
+  return out;
+}
+
 JointPose Pose(double arm_pitch, double arm_roll, double hip, double knee, double ankle) {
   JointPose pose{};
   for (BodySide side : {BodySide::kLeft, BodySide::kRight}) {
@@ -237,17 +276,23 @@ JointPose Pose(double arm_pitch, double arm_roll, double hip, double knee, doubl
 }  // namespace
 
 std::vector<Keyframe> GetUpFromFront() {
-  // Lying on the belly: push the chest up, pull the knees under the hips, then the arms swing on
-  // over the head. On rcssserver3d that rolls the robot onto its back (the first version, which
-  // swung the arms back instead, never got up there); GetUp then continues from the back.
-  return {
-      {0.3, Pose(0, 10, 0, 0, 0)},
-      {0.5, Pose(0, 10, 100, -130, 60)},
-      {0.5, Pose(45, 10, 100, -130, 60)},
-      {0.5, Pose(90, 10, 80, -130, 50)},
-      {0.7, Pose(-90, 10, 55, -95, 40)},
-      {0.6, StandPose()},
-  };
+  // Lying on the belly. Found by a hill-climbing search on rcssserver3d 0.7.1 (official Nao
+  // model) from a continuous fitness (torso height and weight on the feet): pike the hips up
+  // with the arms back along the body, snap the knees under the hips while the arms swing out,
+  // open the hip yaw-pitch (it adds hip flexion beyond the hip pitch's 100-degree limit), so the
+  // hips can sit back between the heels; then the ankles flex fully to put the feet flat under
+  // the hips, and from that squat the robot rises. See docs/frameworks/simspark-real-server.md.
+  // Legs: {hip yaw-pitch, hip roll, hip pitch, knee, ankle pitch, ankle roll};
+  // arms: {shoulder pitch, shoulder roll, elbow yaw, elbow roll}.
+  return Sequence(
+      {
+          Both(0.59, {-10, -15, 100, 1, -24, 12}, {-120, 20, -67, -90}),  // pike, arms back
+          Both(0.13, {-23, 5, 98, -95, -12, -2}, {38, 50, 23, -22}),     // knees under
+          Both(0.54, {-37, 12, 100, -84, 15, -6}, {-22, 53, -106, -14}),  // sit back
+          Both(0.10, {-24, -12, 90, -100, 75, 12}, {-37, 57, -104, -14}), // feet flat
+          Both(0.56, {-29, -15, 91, -118, 67, 11}, {17, 11, -39, -10}),   // squat, arms ahead
+      },
+      0.8);
 }
 
 std::vector<Keyframe> GetUpFromBack() {
@@ -308,6 +353,7 @@ WalkFeedback MotionEngine::Feedback(const WorldModel& world) {
 void MotionEngine::StartGetUp(const WorldModel& world, const JointPose& current) {
   keyframes_.Start(world.posture().fallenBack ? GetUpFromBack() : GetUpFromFront(), current);
   activity_ = Activity::kGetUp;
+  settle_for_ = 0;
   ++get_ups_;
 }
 
@@ -379,9 +425,18 @@ void MotionEngine::Step(const MotionRequest& request, const WorldModel& world,
     }
   } else if (request.motion == MotionRequest::kGetUp || lying_for_ > kReflexSeconds) {
     // A behavior that never asks (or is stuck in another state) still gets up, after a while.
-    if (world.posture().fallen) {
+    // The get-up waits until the body has come to rest (at most kSettleSeconds): started while
+    // the robot was still falling, the front get-up failed its first attempt in 4 of 6 falls
+    // on rcssserver3d, because it then begins from a posture it was not made for.
+    const InertialSensor& s = world.posture();
+    settle_for_ = world.posture().fallen ? settle_for_ + dt : 0;
+    bool still = std::max({std::fabs(s.gyroX), std::fabs(s.gyroY), std::fabs(s.gyroZ)}) <
+                 kStillRate;
+    if (world.posture().fallen && (still || settle_for_ >= kSettleSeconds)) {
       StartGetUp(world, current);
       target = keyframes_.Step(dt);
+    } else if (world.posture().fallen) {
+      target = walk_.Step(dt, 0, 0, Feedback(world));
     } else {
       target = walk_.Step(dt, 0, 0, Feedback(world));
     }

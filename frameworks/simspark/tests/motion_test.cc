@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <tuple>
 
 namespace kse::simspark {
@@ -179,9 +181,73 @@ TEST(Motion, KeyframesInterpolateAndFinish) {
   JointPose end = player.Step(0.2);
   EXPECT_TRUE(player.done());
   EXPECT_EQ(end[3], 40);
-  EXPECT_FALSE(GetUpFromFront().empty());
-  EXPECT_FALSE(GetUpFromBack().empty());
-  EXPECT_EQ(GetUpFromBack().back().pose, StandPose());
+}
+
+TEST(Motion, GetUpsEndInTheStandPoseWithinTheNaoJointLimits) {
+  // The official Nao model's limits (rcssserver3d naoleg.rsg / naoarm.rsg), left side; a target
+  // beyond a stop only pushes against it, which hides what a keyframe table means.
+  struct Range { Joint joint; double lo, hi; };
+  const Range ranges[] = {
+      {Joint::kLLeg1, -90, 1},   {Joint::kLLeg2, -25, 45},   {Joint::kLLeg3, -25, 100},
+      {Joint::kLLeg4, -130, 1},  {Joint::kLLeg5, -45, 75},   {Joint::kLLeg6, -45, 25},
+      {Joint::kLArm1, -120, 120}, {Joint::kLArm2, -1, 95},   {Joint::kLArm3, -120, 120},
+      {Joint::kLArm4, -90, 1},
+  };
+  for (const auto& frames : {GetUpFromFront(), GetUpFromBack()}) {
+    ASSERT_FALSE(frames.empty());
+    EXPECT_EQ(frames.back().pose, StandPose());
+    for (const Keyframe& k : frames) {
+      EXPECT_GT(k.seconds, 0);
+      for (const Range& r : ranges) {
+        EXPECT_GE(At(k.pose, r.joint), r.lo) << static_cast<int>(r.joint);
+        EXPECT_LE(At(k.pose, r.joint), r.hi) << static_cast<int>(r.joint);
+      }
+    }
+  }
+}
+
+// One perception: lying on the belly (ACC along -y) with the given gyro rates.
+Perception Lying(double now, double gyro) {
+  PerceptionParser parser;
+  Perception p;
+  std::string error;
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "(time (now %.2f))(GS (t 0.00) (pm PlayOn))(GYR (n torso) (rt %.1f 0 0))"
+                "(ACC (n torso) (a 0 -9.8 0))",
+                now, gyro);
+  EXPECT_TRUE(parser.Parse(text, &p, &error)) << error;
+  return p;
+}
+
+TEST(Motion, GetUpWaitsUntilTheBodyIsAtRestOrTheSettleTimeIsOver) {
+  for (double gyro : {0.0, 200.0}) {
+    MotionEngine engine;
+    WorldModel world;
+    double now = 1.0;
+    int cycles = 0;
+    std::string commands;
+    // The accelerometer is low-pass filtered: step until the world model calls it a fall.
+    while (!world.posture().fallen && cycles < 200) {
+      world.Update(Lying(now += 0.02, gyro));
+      ++cycles;
+    }
+    ASSERT_TRUE(world.posture().fallen);
+    int waited = 0;
+    while (engine.activity() != MotionEngine::Activity::kGetUp && waited < 100) {
+      world.Update(Lying(now += 0.02, gyro));
+      engine.Step(MotionRequest::GetUp(), world, &commands);
+      ++waited;
+    }
+    EXPECT_EQ(engine.activity(), MotionEngine::Activity::kGetUp) << gyro;
+    if (gyro == 0) {
+      EXPECT_EQ(waited, 1);  // at rest: at once
+    } else {
+      // Still turning: only after the settle time (30 cycles of 0.02 s).
+      EXPECT_NEAR(waited * 0.02, MotionEngine::kSettleSeconds, 0.03);
+    }
+    EXPECT_EQ(engine.get_ups(), 1);
+  }
 }
 
 TEST(Motion, EffectorCommandsNameEveryJoint) {

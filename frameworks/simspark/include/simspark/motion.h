@@ -131,6 +131,10 @@ class MotionEngine {
   static constexpr double kNominalTurnRate = 34.0;  // deg/s (measured on rcssserver3d)
   /// Lying this long without a GetUp request starts one anyway (the get-up reflex).
   static constexpr double kReflexSeconds = 1.0;
+  /// A get-up starts once the body is at rest (every gyro rate below kStillRate, deg/s), or
+  /// kSettleSeconds after the request at the latest.
+  static constexpr double kStillRate = 40.0;
+  static constexpr double kSettleSeconds = 0.6;
 
   void Step(const MotionRequest& request, const WorldModel& world, std::string* commands);
   /// The gait's parameters (defaults: tuned on rcssserver3d).
@@ -158,6 +162,7 @@ class MotionEngine {
   bool target_reached_ = false;
   int get_ups_ = 0;
   double lying_for_ = 0;  // seconds fallen without a get-up under way
+  double settle_for_ = 0;  // seconds a get-up has waited for the body to come to rest
   // Dead reckoning for WalkTo: odometry pose and the target in its frame.
   double odo_x_ = 0, odo_y_ = 0, odo_theta_ = 0;
   double target_x_ = 0, target_y_ = 0;

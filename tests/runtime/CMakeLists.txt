@@ -8,6 +8,7 @@ add_executable(kse_runtime_tests
   chart_validation_test.cc
   choice_test.cc
   completion_test.cc
+  configuration_store_test.cc
   entry_exit_order_test.cc
   events_and_messages_test.cc
   livelock_test.cc

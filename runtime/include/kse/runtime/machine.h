@@ -30,12 +30,15 @@
 #include <vector>
 
 #include "kse/runtime/chart.h"
+#include "kse/runtime/chart_engine.h"
 #include "kse/runtime/engine.h"
 
 namespace kse::rt {
 
 template <class Bb>
-class Machine final : public Engine {
+class Machine final : public ChartEngine<Bb> {
+  using Base = ChartEngine<Bb>;
+
  public:
   /// Checks the chart (OnError and IsValid() == false when broken) and sizes all storage.
   /// `chart`, `blackboard` and `clock` must outlive the machine.
@@ -46,13 +49,8 @@ class Machine final : public Engine {
   StepResult Step() override;
   /// Post(event, payload) then Step(), the event bypassing the queue when it is empty (same step).
   StepResult Dispatch(EventId event, const Payload& payload = {}) {
-    if (!PreloadEvent(event, payload)) Post(event, payload);
+    if (!this->PreloadEvent(event, payload)) this->Post(event, payload);
     return Step();
-  }
-  bool IsActive(StateId state) const override { return valid_ && InRange(state) && active_[Index(state)] != 0; }
-  const char* StatePath(StateId state) const override { return InRange(state) ? S(state).path : "?"; }
-  const char* TransitionOrigin(TransitionId t) const override {
-    return t >= 0 && t < chart_->transition_count ? chart_->transitions[t].origin : "?";
   }
   std::size_t HeapBytes() const override;
 
@@ -62,11 +60,38 @@ class Machine final : public Engine {
   /// (and the machine stopped) if two leaves are siblings in one OR or a leaf is out of range.
   bool SetConfigurationForTest(std::initializer_list<StateId> leaves);
 
-  Bb& blackboard() { return *bb_; }
-  const Bb& blackboard() const { return *bb_; }
-  const Chart<Bb>& chart() const { return *chart_; }
-
  private:
+  // What the step names unqualified from its base (a dependent one: lookup needs the names).
+  using Base::active_;
+  using Base::active_child_;
+  using Base::bb_;
+  using Base::BeginRun;
+  using Base::chart_;
+  using Base::current_;
+  using Base::DeferEvent;
+  using Base::EndPass;
+  using Base::EndRun;
+  using Base::entered_;
+  using Base::EventAvailable;
+  using Base::event_fired_in_pass_;
+  using Base::Finish;
+  using Base::in_step_;
+  using Base::Index;
+  using Base::InRange;
+  using Base::livelock_;
+  using Base::MayFire;
+  using Base::MayStart;
+  using Base::MayStop;
+  using Base::observer_;
+  using Base::PlaceConfiguration;
+  using Base::ran_activity_;
+  using Base::Report;
+  using Base::running_;
+  using Base::stamp_;
+  using Base::Started;
+  using Base::Stopped;
+  using Base::valid_;
+
   enum class Try : std::uint8_t { kNo, kDeferred, kFire };
   enum class Phase : std::uint8_t { kEvent, kEventless, kBranch };
 
@@ -94,8 +119,6 @@ class Machine final : public Engine {
     bool ready_and = false;        // an END in a region of an AND with eventless rows: that AND may complete
   };
 
-  static std::size_t Index(StateId s) { return static_cast<std::size_t>(s); }
-  bool InRange(StateId s) const { return s >= 0 && s < chart_->state_count; }
   const State<Bb>& S(StateId s) const { return chart_->states[s]; }
   const Transition<Bb>& T(TransitionId t) const { return chart_->transitions[t]; }
 
@@ -118,30 +141,12 @@ class Machine final : public Engine {
   void ExitState(StateId state);
   void ExitChildrenReverse(StateId first);
   StateId Lca(StateId a, StateId b) const;
-  void CompleteSilently(StateId state);
-  int CollectActiveLeaves(StateId* out, int capacity) const override;
-  int CollectFrom(StateId state, StateId* out, int n, int capacity) const;
-  int StateCount() const override { return chart_->state_count; }
-  void ClearActivityMarks() override {
-    std::fill(ran_activity_.begin(), ran_activity_.end(), 0u);
-    std::fill(entered_.begin(), entered_.end(), 0u);
-  }
 
-  const Chart<Bb>* chart_;
-  Bb* bb_;
-  int max_microsteps_;
-  int fired_ = 0;
-  bool livelock_ = false;
-  bool event_fired_in_pass_ = false;
   std::int16_t ready_ = 0;  // active states with eventless transitions that have completed (rule 7)
   int chain_len_ = 0;
   std::array<std::int16_t, kMaxDepth> chain_{};   // the segments (indices into cand_) about to fire
   std::vector<Candidate> cand_;                   // every transition, grouped by source in trial order
   std::vector<StateInfo> info_;                   // per state: its candidate ranges
-  std::vector<StateId> active_child_;             // per OR state: its active child or kNoState
-  std::vector<std::uint8_t> active_;              // per state: 1 while active
-  std::vector<std::uint32_t> ran_activity_;       // per OR state: stamp of the step that ran an activity in it
-  std::vector<std::uint32_t> entered_;            // per state: stamp of the step that last entered it
 };
 
 }  // namespace kse::rt

@@ -13,20 +13,11 @@ namespace kse::rt {
 
 template <class Bb>
 Machine<Bb>::Machine(const Chart<Bb>& chart, Bb& blackboard, Clock& clock, const Options& options)
-    : Engine(chart.name, chart.event_names, chart.event_count, chart.timer_names, chart.timer_count, clock,
-             options),
-      chart_(&chart),
-      bb_(&blackboard),
-      max_microsteps_(options.max_microsteps > 0 ? options.max_microsteps
-                                                    : 16 + chart.state_count + chart.transition_count) {
+    : Base(chart, blackboard, clock, options) {
   if (!valid_) return;
   valid_ = Validate();
   if (!valid_) return;
-  const std::size_t n = Index(static_cast<StateId>(chart.state_count));
-  active_child_.assign(n, kNoState);
-  active_.assign(n, 0);
-  ran_activity_.assign(n, 0u);
-  entered_.assign(n, 0u);
+  this->SizeConfiguration(chart.state_count);
   BuildIndex();
 }
 
@@ -164,62 +155,30 @@ bool Machine<Bb>::Validate() {
 
 template <class Bb>
 void Machine<Bb>::Start() {
-  if (in_step_) return Report(ErrorId::kReentrantStep, "Start() called from a guard, action or activity");
-  if (!valid_ || running_) return;
+  if (!MayStart()) return;
   if (active_[0] != 0) ExitState(0);  // a finished run still shows root/END
-  ResetTimers();
-  finished_ = false;
-  running_ = true;
-  SampleClock();
+  Started();
   EnterDefault(0);
 }
 
 template <class Bb>
 void Machine<Bb>::Stop() {
-  if (in_step_) return Report(ErrorId::kReentrantStep, "Stop() called from a guard, action or activity");
-  if (!valid_) return;
+  if (!MayStop()) return;
   if (active_[0] != 0) ExitState(0);
-  running_ = false;
-  finished_ = false;
-  ResetServices();
+  Stopped();
 }
 
 template <class Bb>
 StepResult Machine<Bb>::Step() {
   StepResult result;
-  if (in_step_) {
-    Report(ErrorId::kReentrantStep, "Step() called from a guard, action or activity");
-    result.status = StepStatus::kError;
-    return result;
-  }
-  if (!running_) {
-    result.status = finished_ ? StepStatus::kFinished : StepStatus::kNotRunning;
-    return result;
-  }
-  in_step_ = true;
-  BeginStep();
-  fired_ = 0;
-  livelock_ = false;
-  for (;;) {
-    // A pass without an event and without an active completed state that has eventless
-    // transitions tries no candidate and fires nothing (rule 6's last pass): skip it.
-    if (ready_ == 0 && !EventAvailable()) break;
+  if (!BeginRun(&result, true)) return result;
+  // A pass without an event and without an active completed state that has eventless
+  // transitions tries no candidate and fires nothing (rule 6's last pass): skip it.
+  while (ready_ != 0 || EventAvailable()) {
     event_fired_in_pass_ = false;
-    const bool progressed = PassRegion(0);
-    if (event_fired_in_pass_) event_state_ = EventState::kSpent;
-    if (livelock_ || !progressed || !running_) break;
+    if (!EndPass(PassRegion(0))) break;
   }
-  EndStep();
-  in_step_ = false;
-  result.fired = fired_;
-  if (livelock_) {
-    result.status = StepStatus::kError;
-  } else if (finished_) {
-    result.status = StepStatus::kFinished;
-  } else {
-    result.status = fired_ > 0 ? StepStatus::kProgressed : StepStatus::kIdle;
-  }
-  return result;
+  return EndRun();
 }
 
 template <class Bb>
@@ -242,7 +201,7 @@ bool Machine<Bb>::PassRegion(StateId region) {
         return true;
       }
       if (t == Try::kDeferred) {
-        if (event_state_ == EventState::kCurrent) event_state_ = EventState::kDeferred;
+        DeferEvent();
         break;
       }
     }
@@ -342,16 +301,7 @@ bool Machine<Bb>::Completed(StateId state) const {
 
 template <class Bb>
 void Machine<Bb>::FireChain() {
-  if (fired_ >= max_microsteps_) {
-    livelock_ = true;
-    const char* origin = T(cand_[Index(chain_[0])].id).origin;
-    char what[160];
-    std::snprintf(what, sizeof what, "more than %d transitions in one step (last tried: %s)", max_microsteps_,
-                  origin != nullptr ? origin : "?");
-    Report(ErrorId::kLivelock, what);
-    return;
-  }
-  ++fired_;
+  if (!MayFire(cand_[Index(chain_[0])].id)) return;
   // chain_ stays as it is while the segments fire: only a pass's candidate search writes it, and
   // actions and activities cannot start one (Step from user code is E201).
   const int len = chain_len_;
@@ -410,8 +360,7 @@ void Machine<Bb>::EnterState(StateId state) {
     ran_activity_[Index(s.parent)] = stamp_;
     if (s.activity != nullptr) s.activity(*bb_, *this);
   } else if (s.kind == Kind::kEnd && s.parent == 0) {
-    finished_ = true;
-    running_ = false;
+    Finish();
   }
 }
 
@@ -474,83 +423,19 @@ void Machine<Bb>::ExitChildrenReverse(StateId first) {
 template <class Bb>
 bool Machine<Bb>::SetConfigurationForTest(std::initializer_list<StateId> leaves) {
   if (!valid_ || in_step_) return false;
-  std::fill(active_.begin(), active_.end(), std::uint8_t{0});
-  std::fill(active_child_.begin(), active_child_.end(), kNoState);
   ready_ = 0;
-  running_ = false;
-  finished_ = false;
-  for (const StateId leaf : leaves) {
-    if (!InRange(leaf)) return false;
-    for (StateId x = leaf; x != kNoState; x = S(x).parent) {
-      active_[Index(x)] = 1;
-      const StateId p = S(x).parent;
-      if (p == kNoState || S(p).kind != Kind::kOr) continue;
-      StateId& child = active_child_[Index(p)];
-      if (child != kNoState && child != x) {
-        std::fill(active_.begin(), active_.end(), std::uint8_t{0});
-        std::fill(active_child_.begin(), active_child_.end(), kNoState);
-        ready_ = 0;
-        return false;
-      }
-      child = x;
-    }
-  }
-  active_[0] = 1;
-  CompleteSilently(0);
+  if (!PlaceConfiguration(leaves)) return false;
   for (int i = 0; i < chart_->state_count; ++i) {
     const StateId x = static_cast<StateId>(i);
     ready_ += active_[Index(x)] != 0 && info_[Index(x)].eventless_count != 0 && Completed(x);
   }
-  const StateId top = active_child_[0];
-  finished_ = top != kNoState && S(top).kind == Kind::kEnd;
-  running_ = !finished_;
   return true;
 }
 
 template <class Bb>
-void Machine<Bb>::CompleteSilently(StateId state) {
-  const State<Bb>& s = S(state);
-  if (s.kind == Kind::kOr) {
-    StateId c = active_child_[Index(state)];
-    if (c == kNoState) {
-      for (c = s.first_child; S(c).kind != Kind::kStart; c = S(c).next_sibling) {
-      }
-      active_child_[Index(state)] = c;
-      active_[Index(c)] = 1;
-    }
-    CompleteSilently(c);
-  } else if (s.kind == Kind::kAnd) {
-    for (StateId r = s.first_child; r != kNoState; r = S(r).next_sibling) {
-      active_[Index(r)] = 1;
-      CompleteSilently(r);
-    }
-  }
-}
-
-template <class Bb>
-int Machine<Bb>::CollectActiveLeaves(StateId* out, int capacity) const {
-  if (!valid_ || active_[0] == 0) return 0;
-  return CollectFrom(0, out, 0, capacity);
-}
-
-template <class Bb>
-int Machine<Bb>::CollectFrom(StateId state, StateId* out, int n, int capacity) const {
-  bool has_active_child = false;
-  for (StateId c = S(state).first_child; c != kNoState; c = S(c).next_sibling) {
-    if (active_[Index(c)] != 0) {
-      has_active_child = true;
-      n = CollectFrom(c, out, n, capacity);
-    }
-  }
-  if (!has_active_child && n < capacity) out[n++] = state;
-  return n;
-}
-
-template <class Bb>
 std::size_t Machine<Bb>::HeapBytes() const {
-  return ServiceHeapBytes() + active_child_.capacity() * sizeof(StateId) + active_.capacity() +
-         (ran_activity_.capacity() + entered_.capacity()) * sizeof(std::uint32_t) +
-         cand_.capacity() * sizeof(Candidate) + info_.capacity() * sizeof(StateInfo);
+  return this->ServiceHeapBytes() + this->ConfigurationHeapBytes() + cand_.capacity() * sizeof(Candidate) +
+         info_.capacity() * sizeof(StateInfo);
 }
 
 }  // namespace kse::rt

@@ -281,7 +281,9 @@ std::vector<Keyframe> GetUpFromFront() {
   // with the arms back along the body, snap the knees under the hips while the arms swing out,
   // open the hip yaw-pitch (it adds hip flexion beyond the hip pitch's 100-degree limit), so the
   // hips can sit back between the heels; then the ankles flex fully to put the feet flat under
-  // the hips, and from that squat the robot rises. See docs/frameworks/simspark-real-server.md.
+  // the hips, and from that squat the robot rises. It stood up after 14 of 15 front falls on
+  // official 0.7.1 and 6 of 6 on NaoTH 0.7.3 (docs/frameworks/simspark-real-server.md). The
+  // angles are the search's own: a candidate rounded to whole degrees failed 2 times in 3.
   // Legs: {hip yaw-pitch, hip roll, hip pitch, knee, ankle pitch, ankle roll};
   // arms: {shoulder pitch, shoulder roll, elbow yaw, elbow roll}.
   return Sequence(
@@ -297,6 +299,9 @@ std::vector<Keyframe> GetUpFromFront() {
 
 std::vector<Keyframe> GetUpFromBack() {
   // Lying on the back: hands behind, sit up, feet under the hips, arms forward, crouch, stand.
+  // On rcssserver3d this only sits the robot up (torso about 0.3 m high): the tuck tips it back
+  // over, and neither hand-made variants nor hill climbing found a sequence that stands up from
+  // a plain fall onto the back (docs/frameworks/simspark-real-server.md, "Getting up").
   return {
       {0.4, Pose(-120, 20, 0, 0, 0)},
       {0.5, Pose(-120, 20, 100, 0, 0)},
@@ -426,8 +431,8 @@ void MotionEngine::Step(const MotionRequest& request, const WorldModel& world,
   } else if (request.motion == MotionRequest::kGetUp || lying_for_ > kReflexSeconds) {
     // A behavior that never asks (or is stuck in another state) still gets up, after a while.
     // The get-up waits until the body has come to rest (at most kSettleSeconds): started while
-    // the robot was still falling, the front get-up failed its first attempt in 4 of 6 falls
-    // on rcssserver3d, because it then begins from a posture it was not made for.
+    // the robot was still falling, a front get-up failed its first attempt in 4 of 6 falls on
+    // rcssserver3d (1 in 6 with the wait): it then begins from a posture it was not made for.
     const InertialSensor& s = world.posture();
     settle_for_ = world.posture().fallen ? settle_for_ + dt : 0;
     bool still = std::max({std::fabs(s.gyroX), std::fabs(s.gyroY), std::fabs(s.gyroZ)}) <

@@ -1,7 +1,19 @@
 // The SimSpark agent program: one behavior (from MakeAgentBehavior) per process.
+#include <csignal>
 #include <iostream>
 
 #include "simspark/agent.h"
+
+namespace {
+
+// Set by SIGTERM/SIGINT: the agent ends its run at the next message (or within 0.2 s of silence)
+// and still prints its figures; tools/team.sh stops a team this way.
+std::atomic<bool> stop_requested{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
+
+void RequestStop(int) { stop_requested.store(true); }
+
+}  // namespace
 
 int main(int argc, char** argv) {
   kse::simspark::AgentOptions options;
@@ -17,7 +29,12 @@ int main(int argc, char** argv) {
   }
   auto behavior = kse::simspark::MakeAgentBehavior();
   kse::simspark::AgentStats stats;
-  int rc = kse::simspark::RunAgent(options, *behavior, &stats);
+  struct sigaction action{};
+  action.sa_handler = RequestStop;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGTERM, &action, nullptr);
+  sigaction(SIGINT, &action, nullptr);
+  int rc = kse::simspark::RunAgent(options, *behavior, &stats, &stop_requested);
   // Cycles count from the connection; "kickoff" says which cycle the game started in.
   std::cout << "cycles " << stats.cycles << " first_ball_seen " << stats.first_ball_seen_cycle
             << " reached_ball " << stats.reached_ball_cycle << " falls " << stats.falls

@@ -1,8 +1,10 @@
 // The agent host: handshake, then per cycle parse, update the world model, step, send with (syn).
 #include "simspark/agent.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -52,13 +54,20 @@ bool ValidTeamName(const std::string& team) {
   return true;
 }
 
+constexpr int kReceiveSliceMs = 200;
+
+// Creates a launcher's marker file; false when it cannot be written.
+bool WriteMarker(const std::string& path, const char* text) {
+  return path.empty() || static_cast<bool>(std::ofstream(path) << text << "\n");
+}
+
 }  // namespace
 
 std::string AgentUsage(const std::string& program) {
   return "usage: " + program +
          " [--host H] [--port P] [--team NAME] [--unum N] [--beam x,y,deg] [--cycles N]"
          " [--scene RSG] [--walk name=value,...] [--timeout S] [--role N] [--say-slots N]"
-         " [--ready-file PATH] [--verbose]\n";
+         " [--ready-file PATH] [--connected-file PATH] [--verbose]\n";
 }
 
 bool ParseAgentOptions(int argc, const char* const* argv, AgentOptions* o, bool* help,
@@ -133,6 +142,8 @@ bool ParseAgentOptions(int argc, const char* const* argv, AgentOptions* o, bool*
       o->say_slots = static_cast<int>(n);
     } else if (arg == "--ready-file") {
       o->ready_file = value;
+    } else if (arg == "--connected-file") {
+      o->connected_file = value;
     } else if (arg == "--walk") {
       WalkGenerator::Params params;
       if (!ParseWalkParams(value, &params, error)) return false;
@@ -152,17 +163,37 @@ int RunAgent(const AgentOptions& options, AgentBehavior& behavior, AgentStats* s
   auto log = [&](const std::string& line) {
     if (options.verbose) std::cerr << "agent " << options.unum << ": " << line << "\n";
   };
+  // The time since connected_at, for the handshake's log lines.
+  auto connected_at = std::chrono::steady_clock::now();
+  auto since_connect = [&] {
+    std::chrono::duration<double, std::milli> ms = std::chrono::steady_clock::now() - connected_at;
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f ms", ms.count());
+    return std::string(text);
+  };
   Connection connection;
   std::string error;
+  connected_at = std::chrono::steady_clock::now();
   if (!connection.Connect(options.host, options.port, &error)) {
     s.end_reason = error;
     std::cerr << "agent: " << error << "\n";
     return 1;
   }
+  std::string connect_time = since_connect();
+  connected_at = std::chrono::steady_clock::now();
+  // The scene goes out at once: a sync-mode rcssserver3d counts a new agent as synced for its
+  // first 5 cycles only, and builds its body (and with it the (syn) effector and the perceptors)
+  // only once the scene is read. A scene read 5 or more cycles after the accept leaves the server
+  // waiting for a (syn) the agent cannot send, forever (docs/frameworks/simspark-real-server.md).
   if (connection.Send("(scene " + options.scene + ")") != Connection::Result::kOk) {
     s.end_reason = "cannot send scene";
     return 1;
   }
+  if (!WriteMarker(options.connected_file, "scene sent")) {
+    log("cannot write --connected-file '" + options.connected_file + "'");
+  }
+  log("connected to " + options.host + ":" + std::to_string(options.port) + " in " + connect_time +
+      ", scene sent " + since_connect() + " later");
   PerceptionParser parser;
   Perception percept;
   WorldModel world;
@@ -179,6 +210,9 @@ int RunAgent(const AgentOptions& options, AgentBehavior& behavior, AgentStats* s
   radio.set_slots(options.say_slots, TeamRadio::kDefaultSlotCycles);
   AgentContext context{percept, world, motion, 0, radio};
   std::string message, commands;
+  // Verbose mode logs what changes: each mate's heard message, our own say, the ball's sight.
+  std::string last_said, last_heard[kWireMaxRole + 1];
+  bool ball_was_found = false;
   bool init_sent = false, started = false, beam_sent = false, was_fallen = false;
   int exit_code = 0;
   for (;;) {
@@ -190,7 +224,17 @@ int RunAgent(const AgentOptions& options, AgentBehavior& behavior, AgentStats* s
       s.end_reason = "cycle limit";
       break;
     }
-    auto r = connection.Receive(&message, options.receive_timeout_ms);
+    // Receive in slices, so a stop request (SIGTERM in the host program) ends a silent wait too.
+    Connection::Result r = Connection::Result::kTimeout;
+    for (int waited = 0; waited < options.receive_timeout_ms; waited += kReceiveSliceMs) {
+      int slice = std::min(kReceiveSliceMs, options.receive_timeout_ms - waited);
+      r = connection.Receive(&message, slice);
+      if (r != Connection::Result::kTimeout || (stop != nullptr && stop->load())) break;
+    }
+    if (r == Connection::Result::kTimeout && stop != nullptr && stop->load()) {
+      s.end_reason = "stopped";
+      break;
+    }
     if (r == Connection::Result::kClosed) {
       s.server_closed = true;
       s.end_reason = "server closed the connection";
@@ -211,9 +255,21 @@ int RunAgent(const AgentOptions& options, AgentBehavior& behavior, AgentStats* s
     }
     world.Update(percept);
     radio.Hear(percept);
+    if (options.verbose) {
+      for (const TeamMessage& m : radio.incoming()) {
+        std::string text = m.event + "(" + std::to_string(m.sender) + "," +
+                           (m.receiver == kWireAnyRole ? "_" : std::to_string(m.receiver)) + "," +
+                           m.content + ")";
+        if (m.sender >= 0 && m.sender <= kWireMaxRole && last_heard[m.sender] != text) {
+          log("cycle " + std::to_string(s.cycles + 1) + " heard " + text);
+          last_heard[m.sender] = text;
+        }
+      }
+    }
     commands.clear();
     if (!init_sent) {
-      // The first perception arrives right after (scene); init goes out in reply to it.
+      log("first message " + since_connect() + " after connecting");
+      // The first perception follows the scene; init goes out in reply to it.
       commands = "(init (unum " + std::to_string(options.unum) + ")(teamname " + options.team + "))";
       init_sent = true;
     } else {
@@ -221,9 +277,11 @@ int RunAgent(const AgentOptions& options, AgentBehavior& behavior, AgentStats* s
       if (!started && s.handshake_done) {
         // The server has placed our body: a launcher may connect the next agent now (two bodies
         // connected before the first one's init overlap at the spawn spot and are thrown apart).
-        if (!options.ready_file.empty() && !(std::ofstream(options.ready_file) << "ready\n")) {
+        if (!WriteMarker(options.ready_file, "ready")) {
           log("cannot write --ready-file '" + options.ready_file + "'");
         }
+        log("placed as unum " + std::to_string(world.game().unum) + " " + since_connect() +
+            " after connecting");
         radio.set_unum(world.game().unum);
         radio.set_role(options.role >= 0 ? options.role : world.game().unum);
         behavior.Start(context);
@@ -244,6 +302,10 @@ int RunAgent(const AgentOptions& options, AgentBehavior& behavior, AgentStats* s
         std::string say;
         if (radio.TakeSay(world.now(), commands.find("(say ") != std::string::npos, &say)) {
           commands.append("(say ").append(say).append(")");
+          if (options.verbose && say != last_said) {
+            log("cycle " + std::to_string(s.cycles + 1) + " says " + say);
+            last_said = say;
+          }
         }
       }
     }
@@ -263,6 +325,14 @@ int RunAgent(const AgentOptions& options, AgentBehavior& behavior, AgentStats* s
     if (ball.ballFound && ball.distance < 0.3) ++s.possession_cycles;
     bool fallen = world.posture().fallen;
     if (fallen && !was_fallen) ++s.falls;
+    if (options.verbose && started && ball.ballFound != ball_was_found) {
+      char line[128];
+      std::snprintf(line, sizeof line, "cycle %ld ball %s at %.2f m %.0f deg (unseen for %.2f s)",
+                    s.cycles, ball.ballFound ? "found" : "lost", ball.distance,
+                    ball.horizontalAngle, ball.timeSinceSeen);
+      log(line);
+    }
+    ball_was_found = ball.ballFound;
     if (options.verbose && s.cycles % 50 == 0) {
       char line[160];
       std::snprintf(line, sizeof line, "cycle %ld %s motion %d ball %s %.2f m %.0f deg pose %.2f %.2f %.0f%s",

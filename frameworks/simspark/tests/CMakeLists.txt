@@ -36,6 +36,12 @@ add_test(NAME simspark.TeamLauncherRunsThreeAgentsAgainstTheStandinProgram
 set_tests_properties(simspark.TeamLauncherRunsThreeAgentsAgainstTheStandinProgram
   PROPERTIES TIMEOUT 60)
 
+# tools/team.sh's start protocol with stub agents: the hold while an agent connects, the messages.
+add_test(NAME simspark.TeamLauncherHoldsTheTeamWhileAnAgentConnectsAndNamesTheMissedStep
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/team_launcher.sh)
+set_tests_properties(simspark.TeamLauncherHoldsTheTeamWhileAnAgentConnectsAndNamesTheMissedStep
+  PROPERTIES TIMEOUT 120)
+
 # The generated behaviors (models/LogicalAgent, player_1, player_2 with the simspark profile), built
 # by CMake from `kse build`'s output, play against the stand-in program: alone, and as a team.
 add_test(NAME simspark.GeneratedAgentsBuildAndPlayAloneAndAsATeamAgainstTheStandin

@@ -26,11 +26,14 @@ struct AgentOptions {
   int role = -1;            // the message role (P messages); -1: the unum
   int say_slots = TeamRadio::kDefaultSlots;  // turns of the team's say schedule (the team size)
   std::string ready_file;  // created once the server has taken our init (launchers wait for it)
+  // Created once the (scene) message has gone out: a launcher holding the other agents of a
+  // sync-mode server resumes them then (tools/team.sh; docs/frameworks/simspark.md).
+  std::string connected_file;
   bool verbose = false;
 };
 
 /// Parses --host --port --team --unum --beam x,y,deg --cycles N --scene S --walk P --timeout S
-/// --role N --say-slots N --ready-file PATH --verbose.
+/// --role N --say-slots N --ready-file PATH --connected-file PATH --verbose.
 /// Returns false with a message (and usage) in `error`; `help` is set for --help.
 bool ParseAgentOptions(int argc, const char* const* argv, AgentOptions* options, bool* help,
                        std::string* error);

@@ -66,6 +66,20 @@ signal_all() {
   local pid
   for pid in "${pids[@]}"; do kill "-$1" "$pid" 2>/dev/null; done
 }
+# Waits (up to 1 s) until every agent started so far is stopped: a signal takes effect only when
+# its target next runs, which a loaded machine may delay. Without /proc it does not wait.
+wait_stopped() {
+  local pid state
+  for pid in "${pids[@]}"; do
+    for _ in $(seq 50); do
+      [[ -r /proc/$pid/stat ]] || break
+      state=$(sed 's/.*) //' "/proc/$pid/stat" 2>/dev/null) || break
+      state=${state%% *}
+      [[ $state == [TtZ] ]] && break
+      sleep 0.02
+    done
+  done
+}
 # Waits until file $1 exists while agent pid $2 runs; 0 = there, 1 = the agent ended, 2 = timeout.
 wait_file() {
   local deadline=$((SECONDS + ready_timeout))
@@ -105,6 +119,7 @@ for agent in "$@"; do
   if ((hold && unum > 1)); then
     # Hold the agents on the field, so the server cannot step before it has read the scene.
     signal_all STOP
+    wait_stopped
     held=1
   fi
   limit=()

@@ -8,6 +8,15 @@
 #include "kse/runtime/configuration.h"
 #include "kse/runtime/engine.h"
 
+// The step's helpers below run once per step or per transition of both engines: inlined always, as
+// each was when every engine had its own copy (g++ -O2 stops inlining a helper that two engines
+// of one chart call: kse_bench, which runs both, measured +27 instructions per W2 step).
+#if defined(__GNUC__)
+#define KSE_RT_STEP_INLINE inline __attribute__((always_inline))
+#else
+#define KSE_RT_STEP_INLINE inline
+#endif
+
 namespace kse::rt {
 
 /// The base of the two engines that run a Chart<Bb>: the table engine Machine<Bb> (the reference)
@@ -85,23 +94,15 @@ class ChartEngine : public Engine, protected ConfigurationStore {
     ResetServices();
   }
   /// The root's END was entered.
-  void Finish() {
+  KSE_RT_STEP_INLINE void Finish() {
     finished_ = true;
     running_ = false;
   }
 
   /// Step()'s prologue: false (and *result set) when the step must not run; else the step's clock
   /// (when `sample_clock`), event and timers, with nothing fired yet.
-  bool BeginRun(StepResult* result, bool sample_clock) {
-    if (in_step_) {
-      Report(ErrorId::kReentrantStep, "Step() called from a guard, action or activity");
-      result->status = StepStatus::kError;
-      return false;
-    }
-    if (!running_) {
-      result->status = finished_ ? StepStatus::kFinished : StepStatus::kNotRunning;
-      return false;
-    }
+  KSE_RT_STEP_INLINE bool BeginRun(StepResult* result, bool sample_clock) {
+    if (in_step_ || !running_) return RefuseStep(result);
     in_step_ = true;
     BeginStep(sample_clock);
     fired_ = 0;
@@ -109,7 +110,7 @@ class ChartEngine : public Engine, protected ConfigurationStore {
     return true;
   }
   /// Step()'s epilogue: settles the event and says what the step did.
-  StepResult EndRun() {
+  KSE_RT_STEP_INLINE StepResult EndRun() {
     EndStep();
     in_step_ = false;
     StepResult result;
@@ -124,27 +125,42 @@ class ChartEngine : public Engine, protected ConfigurationStore {
     return result;
   }
   /// After each pass: true when another pass must run (the event is spent once a pass used it: rule 14).
-  bool EndPass(bool progressed) {
+  KSE_RT_STEP_INLINE bool EndPass(bool progressed) {
     if (event_fired_in_pass_) event_state_ = EventState::kSpent;
     return !livelock_ && progressed && running_;
   }
   /// An event-phase candidate was deferred (rule 13): the event stays for the next step.
-  void DeferEvent() {
+  KSE_RT_STEP_INLINE void DeferEvent() {
     if (event_state_ == EventState::kCurrent) event_state_ = EventState::kDeferred;
   }
   /// Rule 15: false (E200 reported, the step ends) when the step already fired its bound;
   /// `first` is the first row of the (compound) transition about to fire.
-  bool MayFire(TransitionId first) {
+  KSE_RT_STEP_INLINE bool MayFire(TransitionId first) {
     if (fired_ < max_microsteps_) {
       ++fired_;
       return true;
     }
+    ReportLivelock(first);
+    return false;
+  }
+  /// MayFire's cold half: the step ends with E200 (`first` as for MayFire).
+  void ReportLivelock(TransitionId first) {
     livelock_ = true;
     const char* origin = chart_->transitions[first].origin;
     char what[160];
     std::snprintf(what, sizeof what, "more than %d transitions in one step (last tried: %s)", max_microsteps_,
                   origin != nullptr ? origin : "?");
     Report(ErrorId::kLivelock, what);
+  }
+
+  /// BeginRun's cold half: a step from user code (E201), or one while not running.
+  bool RefuseStep(StepResult* result) {
+    if (in_step_) {
+      Report(ErrorId::kReentrantStep, "Step() called from a guard, action or activity");
+      result->status = StepStatus::kError;
+    } else {
+      result->status = finished_ ? StepStatus::kFinished : StepStatus::kNotRunning;
+    }
     return false;
   }
 

@@ -71,14 +71,14 @@ class CompiledMachine : public ChartEngine<Bb> {
   }
 
   /// Step()'s prologue: false (and *result set) when the step must not run.
-  bool BeginCompiledStep(StepResult* result) { return this->BeginRun(result, sample_clock_); }
+  KSE_RT_STEP_INLINE bool BeginCompiledStep(StepResult* result) { return this->BeginRun(result, sample_clock_); }
   /// Before each pass: the event the pass may use (constant during a pass: rule 14).
-  void BeginPass() {
+  KSE_RT_STEP_INLINE void BeginPass() {
     this->event_fired_in_pass_ = false;
     pass_event_ = this->EventAvailable() ? this->current_.id : kNoPassEvent;
   }
   /// Step()'s epilogue.
-  StepResult EndCompiledStep() { return this->EndRun(); }
+  KSE_RT_STEP_INLINE StepResult EndCompiledStep() { return this->EndRun(); }
 
   bool sample_clock_;  // rule 4 needs the step's time only when the chart has timers
   EventId pass_event_ = kNoPassEvent;

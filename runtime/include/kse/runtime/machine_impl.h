@@ -301,7 +301,9 @@ bool Machine<Bb>::Completed(StateId state) const {
 
 template <class Bb>
 void Machine<Bb>::FireChain() {
-  if (!MayFire(cand_[Index(chain_[0])].id)) return;
+  // MayFire without its argument on the hot path: the row is looked up only for the error.
+  if (fired_ >= max_microsteps_) return ReportLivelock(cand_[Index(chain_[0])].id);
+  ++fired_;
   // chain_ stays as it is while the segments fire: only a pass's candidate search writes it, and
   // actions and activities cannot start one (Step from user code is E201).
   const int len = chain_len_;

@@ -264,15 +264,6 @@ std::vector<Keyframe> Sequence(std::initializer_list<GetUpFrame> frames, double 
   return out;
 }
 
-JointPose Pose(double arm_pitch, double arm_roll, double hip, double knee, double ankle) {
-  JointPose pose{};
-  for (BodySide side : {BodySide::kLeft, BodySide::kRight}) {
-    SetLeg(&pose, side, 0, 0, hip, knee, ankle, 0);
-    SetArm(&pose, side, arm_pitch, arm_roll, 0, 0);
-  }
-  return pose;
-}
-
 }  // namespace
 
 std::vector<Keyframe> GetUpFromFront() {
@@ -298,17 +289,27 @@ std::vector<Keyframe> GetUpFromFront() {
 }
 
 std::vector<Keyframe> GetUpFromBack() {
-  // Lying on the back: hands behind, sit up, feet under the hips, arms forward, crouch, stand.
-  // On rcssserver3d this only sits the robot up (torso about 0.3 m high): the tuck tips it back
-  // over, and neither hand-made variants nor hill climbing found a sequence that stands up from
-  // a plain fall onto the back (docs/frameworks/simspark-real-server.md, "Getting up").
-  return {
-      {0.4, Pose(-120, 20, 0, 0, 0)},
-      {0.5, Pose(-120, 20, 100, 0, 0)},
-      {0.6, Pose(-110, 20, 100, -130, 60)},
-      {0.7, Pose(0, 10, 60, -100, 45)},
-      {0.6, StandPose()},
-  };
+  // Lying on the back: a "frog" squat. A plain sit-up and tuck tips the robot back over (the hip
+  // pitch stops at 100 degrees with the feet in front of the hips). Instead the hip yaw-pitch
+  // opens to -67..-82 degrees and the hips roll out 45 degrees, so the legs spread wide and the
+  // tilted joints add hip flexion; the arms, down behind the back, prop the torso up while the
+  // knees tuck and the ankles flex fully, which puts the feet beside the hips instead of in front
+  // of them; then the arms swing forward, the legs close under the hips and the robot rises from
+  // that squat. Found by a hill-climbing search on rcssserver3d 0.7.1 (official Nao model) from
+  // the same continuous fitness as GetUpFromFront, seeded by hand with this frog shape
+  // (docs/frameworks/simspark-real-server.md, "Getting up"). It stood up after 13 of 13 back
+  // falls on official 0.7.1 and 3 of 3 on NaoTH 0.7.3. The angles are the search's own.
+  // Legs: {hip yaw-pitch, hip roll, hip pitch, knee, ankle pitch, ankle roll};
+  // arms: {shoulder pitch, shoulder roll, elbow yaw, elbow roll}.
+  return Sequence(
+      {
+          Both(0.741, {1, -13.1, -22.5, 1, -20.5, 0.1}, {-120, 26, 45.3, -4.5}),  // arms behind
+          Both(1.022, {-66.7, 43.4, 100, -54.8, -29.4, 13.9}, {-120, -0.1, 59, 1}),  // sit, spread
+          Both(0.701, {-75.2, 44.5, 100, -95.6, 38.6, -2.6}, {-92.9, 55.1, -55.7, -25.6}),  // tuck
+          Both(0.371, {-82.2, 45, 71.3, -130, 75, 1.1}, {7.1, 56.6, 88.7, -50.8}),  // frog squat
+          Both(0.541, {-14.4, -14.9, 100, -103.5, 47.4, 12}, {-5, 4.5, 97.5, 0.5}),  // legs in
+      },
+      0.8);
 }
 
 void KeyframePlayer::Start(std::vector<Keyframe> frames, const JointPose& from) {

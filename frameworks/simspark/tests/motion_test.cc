@@ -206,6 +206,21 @@ TEST(Motion, GetUpsEndInTheStandPoseWithinTheNaoJointLimits) {
   }
 }
 
+TEST(Motion, BackGetUpSquatsWithTheLegsSpreadAndTheFeetBesideTheHips) {
+  // On rcssserver3d a sit-up and tuck with the feet in front of the hips tips the robot back
+  // over; the back get-up that stands up goes through a "frog" squat: hip yaw-pitch opened, both
+  // hips rolled out, knees and ankles fully flexed, both sides alike (rolls mirrored).
+  bool frog = false;
+  for (const Keyframe& k : GetUpFromBack()) {
+    const JointPose& p = k.pose;
+    frog = frog || (At(p, Joint::kLLeg1) <= -60 && At(p, Joint::kRLeg1) <= -60 &&
+                    At(p, Joint::kLLeg2) >= 40 && At(p, Joint::kRLeg2) <= -40 &&
+                    At(p, Joint::kLLeg4) <= -125 && At(p, Joint::kRLeg4) <= -125 &&
+                    At(p, Joint::kLLeg5) >= 70 && At(p, Joint::kRLeg5) >= 70);
+  }
+  EXPECT_TRUE(frog);
+}
+
 // One perception: lying on the belly (ACC along -y) with the given gyro rates.
 Perception Lying(double now, double gyro) {
   PerceptionParser parser;

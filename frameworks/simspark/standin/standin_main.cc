@@ -13,10 +13,12 @@ namespace {
 
 const char kUsage[] =
     "usage: kse_simspark_standin [--port P] [--trainer-port P] [--cycles N] [--kickoff-after N]\n"
-    "                            [--half-time S] [--cycle-ms MS] [--wall-timeout S]\n"
+    "                            [--kickoff-agents N] [--half-time S] [--cycle-ms MS]\n"
+    "                            [--wall-timeout S]\n"
     "                            [--port-file FILE] [--hear-interval N] [--hear-range M]\n"
     "                            [--knock-down UNUM:CYCLE] [--say-log FILE]\n"
     "  ports default to 0 (ephemeral); --port-file receives \"AGENT_PORT TRAINER_PORT\";\n"
+    "  --kickoff-agents N: count --kickoff-after from the Nth agent's init (default 1)\n"
     "  --cycle-ms 20 paces like the real server in real-time mode (default 0: free-running)\n"
     "  --hear-interval N: a player hears one message per team every N cycles (default 2);\n"
     "  --hear-range M: no farther than M metres (default 50); --knock-down U:C throws unum U\n"
@@ -76,6 +78,8 @@ int main(int argc, char** argv) {
       config.max_cycles = static_cast<long>(v);
     } else if (arg == "--kickoff-after") {
       config.kickoff_after = static_cast<long>(v);
+    } else if (arg == "--kickoff-agents") {
+      config.kickoff_agents = static_cast<int>(v);
     } else if (arg == "--half-time") {
       config.half_time = v;
     } else if (arg == "--cycle-ms") {

@@ -122,7 +122,8 @@ struct StandinServer::Impl {
   double game_time = 0;
   double mode_since = 0;
   PlayMode mode = PlayMode::kBeforeKickOff;
-  long first_init_cycle = -1;
+  long kickoff_count_from = -1;  // the cycle config.kickoff_agents agents had been initialised
+  int agents_initialised = 0;
   double ball_x = 0, ball_y = 0;
   bool ball_touched = false;
   bool had_agents = false;
@@ -247,7 +248,7 @@ struct StandinServer::Impl {
     a.x = mirror * -14.2;
     a.y = mirror * (9.1 - 1.5 * (unum - 1));
     a.theta = a.side == Side::kLeft ? 0 : 180;
-    if (first_init_cycle < 0) first_init_cycle = cycle;
+    if (++agents_initialised == config.kickoff_agents) kickoff_count_from = cycle;
     if (initialised_count != nullptr) ++*initialised_count;
   }
 
@@ -348,8 +349,8 @@ struct StandinServer::Impl {
   }
 
   void Referee() {
-    if (first_init_cycle >= 0 && config.kickoff_after >= 0 && mode == PlayMode::kBeforeKickOff &&
-        cycle - first_init_cycle == config.kickoff_after) {
+    if (kickoff_count_from >= 0 && config.kickoff_after >= 0 && mode == PlayMode::kBeforeKickOff &&
+        cycle - kickoff_count_from == config.kickoff_after) {
       SetMode(PlayMode::kKickOffLeft);
     }
     if (mode == PlayMode::kBeforeKickOff || mode == PlayMode::kGameOver) return;

@@ -19,6 +19,9 @@ struct StandinConfig {
   double wall_timeout_s = 60;  // stop after this much real time whatever happens
   double cycle_ms = 0;         // least real time per cycle (20: real time; 0: free-running)
   long kickoff_after = -1;     // (kickOff Left) by itself this many cycles after the first init
+  // ... counted instead from the init of this many agents: a second agent that joins after the
+  // kick-off may no longer beam, and on a loaded machine it can join any number of cycles late.
+  int kickoff_agents = 1;
   double kickoff_timeout = 15; // game seconds of KickOff_* before the referee drops the ball
   double half_time = 300;      // game seconds until GameOver
   bool stop_when_empty = true; // stop once every agent that came has left

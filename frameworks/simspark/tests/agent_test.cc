@@ -242,7 +242,9 @@ TEST(Agent, SupportKeepsTwoMetresBehindTheBallAndGuardStaysBeforeTheGoal) {
   MotionRequest guard = MotionRequest::GuardGoal();
   Scripted supporter([&](AgentContext& c) { c.motion = support; });
   Scripted goalie([&](AgentContext& c) { c.motion = guard; });
-  Match m = Play(Game(2500), {Beamed(-6, 3, 0, 1), Beamed(-9, -3, 0, 2)}, {&supporter, &goalie});
+  StandinConfig config = Game(2500);
+  config.kickoff_agents = 2;  // both beamed before the kick-off, however late the second joins
+  Match m = Play(config, {Beamed(-6, 3, 0, 1), Beamed(-9, -3, 0, 2)}, {&supporter, &goalie});
   ASSERT_EQ(m.agents.size(), 2u);
   // Supporter: on the ball-to-own-goal line, 2 m from the ball at the origin.
   EXPECT_NEAR(m.agents[0].x, -2.0, 0.45);
@@ -266,8 +268,11 @@ TEST(Agent, BallChaserPausesWhenTheGameIsOver) {
 
 TEST(Agent, TwoAgentsPlayTogether) {
   BallChaser one, two;
-  // Generous: agent 2 may join some hundred cycles late on a loaded machine.
-  Match m = Play(Game(3000), {Beamed(-3, 2, 0, 1), Beamed(-3, -2, 0, 2)}, {&one, &two});
+  // Agent 2 may join some hundred cycles late on a loaded machine: the kick-off waits for it
+  // (joined after the kick-off, it could not beam and started 16 m from the ball).
+  StandinConfig config = Game(3000);
+  config.kickoff_agents = 2;
+  Match m = Play(config, {Beamed(-3, 2, 0, 1), Beamed(-3, -2, 0, 2)}, {&one, &two});
   ASSERT_EQ(m.agents.size(), 2u);
   EXPECT_EQ(m.agents[0].unum, 1);
   EXPECT_EQ(m.agents[1].unum, 2);

@@ -47,7 +47,7 @@ cleanup() {
   rm -rf "$dir"
 }
 trap cleanup EXIT
-"$standin" --port-file "$dir/ports" --kickoff-after 150 --cycles "$cycles" --cycle-ms 4 --wall-timeout 40 \
+"$standin" --port-file "$dir/ports" --kickoff-after 150 --kickoff-agents 3 --cycles "$cycles" --cycle-ms 4 --wall-timeout 40 \
   --say-log "$dir/says" "${standin_options[@]}" > "$dir/standin.out" 2>&1 &
 server_pid=$!
 for _ in $(seq 100); do

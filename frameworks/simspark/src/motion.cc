@@ -441,10 +441,8 @@ void MotionEngine::Step(const MotionRequest& request, const WorldModel& world,
     if (world.posture().fallen && (still || settle_for_ >= kSettleSeconds)) {
       StartGetUp(world, current);
       target = keyframes_.Step(dt);
-    } else if (world.posture().fallen) {
-      target = walk_.Step(dt, 0, 0, Feedback(world));
     } else {
-      target = walk_.Step(dt, 0, 0, Feedback(world));
+      target = walk_.Step(dt, 0, 0, Feedback(world));  // settling, or not fallen after all
     }
   } else {
     double forward = 0, turn = 0;

@@ -358,6 +358,26 @@ BENCHMARK(BM_W3_kse);
 BENCHMARK(BM_W3_table);
 BENCHMARK(BM_W3_switch);
 
+// Either engine of a ring or of W3: as the timed loops, the first step takes START -> Loop -> S0,
+// so each event then finds the queue empty (without it one deferred event would stay queued ahead
+// of every Dispatch).
+template <class Machine, class Event>
+void DispatchLoop(Machine& m, Event event, long count) {
+  m.Start();
+  m.Step();
+  for (long i = 0; i < count; ++i) m.Dispatch(event);
+}
+
+// The hand-written switch of a ring.
+template <class Ring, class Event>
+void RingLoop(Event event, long count) {
+  Ring r;
+  for (long i = 0; i < count; ++i) {
+    r.Dispatch(event);
+    benchmark::DoNotOptimize(r.state);
+  }
+}
+
 // `kse_bench --loop NAME COUNT`: only COUNT iterations of one machine's step, no timing, for
 // valgrind --tool=callgrind (instructions per step = total / COUNT, stable under load).
 int Loop(const std::string& name, long count) {
@@ -366,86 +386,40 @@ int Loop(const std::string& name, long count) {
     w1::Behavior b(&clock);
     b.Start();
     for (long i = 0; i < count; ++i) W1KseCycle(b);
-  } else if (name == "W2_10" || name == "W2_1000") {
-    w2_10::Behavior b10(&clock);
-    w2_1000::Behavior b1000(&clock);
-    const bool small = name == "W2_10";
-    // As the timed loops: the first step takes START -> Loop -> S0, so each event then finds the
-    // queue empty (without it one deferred event would stay queued ahead of every Dispatch).
-    if (small) {
-      b10.Start();
-      b10.Step();
-    } else {
-      b1000.Start();
-      b1000.Step();
-    }
-    for (long i = 0; i < count; ++i) {
-      if (small) {
-        b10.Dispatch(w2_10::kEvent_next);
-
-      } else {
-        b1000.Dispatch(w2_1000::kEvent_next);
-
-      }
-    }
+  } else if (name == "W2_10") {
+    w2_10::Behavior b(&clock);
+    DispatchLoop(b, w2_10::kEvent_next, count);
+  } else if (name == "W2_1000") {
+    w2_1000::Behavior b(&clock);
+    DispatchLoop(b, w2_1000::kEvent_next, count);
   } else if (name == "W3") {
     w3::Behavior b(&clock);
-    b.Start();
-    b.Step();
-    for (long i = 0; i < count; ++i) {
-      b.Dispatch(w3::kEvent_tick);
-
-    }
+    DispatchLoop(b, w3::kEvent_tick, count);
   } else if (name == "W1_table") {
     w1::Blackboard bb;
     kse::rt::Machine<w1::Blackboard> m(w1::ChartTable(), bb, clock);
     m.Start();
     for (long i = 0; i < count; ++i) W1TableCycle(m);
-  } else if (name == "W2_10_table" || name == "W2_1000_table") {
-    w2_10::Blackboard bb10;
-    w2_1000::Blackboard bb1000;
-    kse::rt::Machine<w2_10::Blackboard> m10(w2_10::ChartTable(), bb10, clock);
-    kse::rt::Machine<w2_1000::Blackboard> m1000(w2_1000::ChartTable(), bb1000, clock);
-    const bool small = name == "W2_10_table";
-    if (small) {
-      m10.Start();
-      m10.Step();
-    } else {
-      m1000.Start();
-      m1000.Step();
-    }
-    for (long i = 0; i < count; ++i) {
-      if (small) {
-        m10.Dispatch(w2_10::kEvent_next);
-      } else {
-        m1000.Dispatch(w2_1000::kEvent_next);
-      }
-    }
+  } else if (name == "W2_10_table") {
+    w2_10::Blackboard bb;
+    kse::rt::Machine<w2_10::Blackboard> m(w2_10::ChartTable(), bb, clock);
+    DispatchLoop(m, w2_10::kEvent_next, count);
+  } else if (name == "W2_1000_table") {
+    w2_1000::Blackboard bb;
+    kse::rt::Machine<w2_1000::Blackboard> m(w2_1000::ChartTable(), bb, clock);
+    DispatchLoop(m, w2_1000::kEvent_next, count);
   } else if (name == "W3_table") {
     w3::Blackboard bb;
     kse::rt::Machine<w3::Blackboard> m(w3::ChartTable(), bb, clock);
-    m.Start();
-    m.Step();
-    for (long i = 0; i < count; ++i) {
-      m.Dispatch(w3::kEvent_tick);
-    }
+    DispatchLoop(m, w3::kEvent_tick, count);
   } else if (name == "W1_switch") {
     ref::W1 r;
     for (long i = 0; i < count; ++i) r.Step();
     benchmark::DoNotOptimize(r.hash);
-  } else if (name == "W2_10_switch" || name == "W2_1000_switch") {
-    ref_w2_10::Ring r10;
-    ref_w2_1000::Ring r1000;
-    const bool small = name == "W2_10_switch";
-    for (long i = 0; i < count; ++i) {
-      if (small) {
-        r10.Dispatch(ref_w2_10::kNext);
-        benchmark::DoNotOptimize(r10.state);
-      } else {
-        r1000.Dispatch(ref_w2_1000::kNext);
-        benchmark::DoNotOptimize(r1000.state);
-      }
-    }
+  } else if (name == "W2_10_switch") {
+    RingLoop<ref_w2_10::Ring>(ref_w2_10::kNext, count);
+  } else if (name == "W2_1000_switch") {
+    RingLoop<ref_w2_1000::Ring>(ref_w2_1000::kNext, count);
   } else if (name == "W3_switch") {
     ref::W3 r;
     for (long i = 0; i < count; ++i) {

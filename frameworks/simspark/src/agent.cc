@@ -163,24 +163,25 @@ int RunAgent(const AgentOptions& options, AgentBehavior& behavior, AgentStats* s
   auto log = [&](const std::string& line) {
     if (options.verbose) std::cerr << "agent " << options.unum << ": " << line << "\n";
   };
-  // The time since connected_at, for the handshake's log lines.
-  auto connected_at = std::chrono::steady_clock::now();
-  auto since_connect = [&] {
-    std::chrono::duration<double, std::milli> ms = std::chrono::steady_clock::now() - connected_at;
+  // The time since `start`, for the handshake's log lines.
+  using SteadyClock = std::chrono::steady_clock;
+  auto elapsed_since = [](SteadyClock::time_point start) {
+    std::chrono::duration<double, std::milli> ms = SteadyClock::now() - start;
     char text[32];
     std::snprintf(text, sizeof text, "%.1f ms", ms.count());
     return std::string(text);
   };
   Connection connection;
   std::string error;
-  connected_at = std::chrono::steady_clock::now();
+  const SteadyClock::time_point connecting_at = SteadyClock::now();
   if (!connection.Connect(options.host, options.port, &error)) {
     s.end_reason = error;
     std::cerr << "agent: " << error << "\n";
     return 1;
   }
-  std::string connect_time = since_connect();
-  connected_at = std::chrono::steady_clock::now();
+  const SteadyClock::time_point connected_at = SteadyClock::now();
+  const std::string connect_time = elapsed_since(connecting_at);
+  auto since_connect = [&] { return elapsed_since(connected_at); };
   // The scene goes out at once: a sync-mode rcssserver3d counts a new agent as synced for its
   // first 5 cycles only, and builds its body (and with it the (syn) effector and the perceptors)
   // only once the scene is read. A scene read 5 or more cycles after the accept leaves the server

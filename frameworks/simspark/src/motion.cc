@@ -435,10 +435,10 @@ void MotionEngine::Step(const MotionRequest& request, const WorldModel& world,
     // the robot was still falling, a front get-up failed its first attempt in 4 of 6 falls on
     // rcssserver3d (1 in 6 with the wait): it then begins from a posture it was not made for.
     const InertialSensor& s = world.posture();
-    settle_for_ = world.posture().fallen ? settle_for_ + dt : 0;
+    settle_for_ = s.fallen ? settle_for_ + dt : 0;
     bool still = std::max({std::fabs(s.gyroX), std::fabs(s.gyroY), std::fabs(s.gyroZ)}) <
                  kStillRate;
-    if (world.posture().fallen && (still || settle_for_ >= kSettleSeconds)) {
+    if (s.fallen && (still || settle_for_ >= kSettleSeconds)) {
       StartGetUp(world, current);
       target = keyframes_.Step(dt);
     } else {

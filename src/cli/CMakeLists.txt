@@ -16,6 +16,9 @@ add_library(kse_cli STATIC
   frameworks_command.cc
   fmt_command.cc
   fmt_file.cc
+  output_fs.cc
+  output_lock.cc
+  output_recovery.cc
   output_writer.cc
   profile_search.cc
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_profiles.cc)

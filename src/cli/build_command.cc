@@ -43,6 +43,28 @@ std::string LocationFile(const std::string& model, const std::string& framework_
   return text;
 }
 
+/// For --no-user-files: false, with the reason on stderr, when `out` holds user-owned files.
+bool RefuseUserFiles(const OutputContext& out, const std::string& out_dir) {
+  std::vector<std::string> owned;
+  for (const auto& [path, text] : out.files()) {
+    if (out.IsUserOwned(path)) owned.push_back(path);
+  }
+  if (owned.empty()) return true;
+  std::fprintf(stderr,
+               "kse build: error: these activities have no implementation, and their skeletons would be files of "
+               "yours in %s, which --no-user-files forbids (a build tree is deleted with `rm -rf build`):\n",
+               out_dir.c_str());
+  std::error_code ec;
+  for (const std::string& path : owned) {
+    const bool exists = fs::exists(fs::symlink_status(fs::path(out_dir) / path, ec));
+    std::fprintf(stderr, "  %s%s\n", path.c_str(), exists ? " (exists: copy your code out of it first)" : "");
+  }
+  std::fprintf(stderr,
+               "  bind each in the model's .kse.yaml (`activities: NAME: {call: \"ns::Function\"}`) and define it in a "
+               ".cc beside the model (every *.cc there is compiled in), or write OUT outside the build tree\n");
+  return false;
+}
+
 }  // namespace
 
 /// parse -> Gaia -> bind NAME.kse.yaml -> type checks against the profile (RunPipeline), then the
@@ -66,6 +88,7 @@ CommandRunner SetupBuildCommand(CLI::App& command) {
     std::string out;
     std::vector<std::string> profile_dirs;
     bool werror = false;
+    bool no_user_files = false;
   };
   auto options = std::make_shared<Options>();
   command.add_option("MODEL", options->model, "a .live file, or a folder holding one")->required();
@@ -74,6 +97,9 @@ CommandRunner SetupBuildCommand(CLI::App& command) {
   command.add_option("-o,--output", options->out, "the output folder (default: out/MODEL_FRAMEWORK)");
   command.add_option("--profile-path", options->profile_dirs, "a folder holding NAME/profile.yaml (repeatable)");
   command.add_flag("--werror", options->werror, "treat warnings as errors");
+  command.add_flag("--no-user-files", options->no_user_files,
+                   "fail, writing nothing, when the model needs files of the user's in OUT (activity skeletons); "
+                   "kse_add_behavior() passes it for an OUT in the build tree");
   return [options]() {
     DiagnosticSink sink;
     SourceFiles sources;
@@ -98,15 +124,24 @@ CommandRunner SetupBuildCommand(CLI::App& command) {
     const std::string framework_dir = profile.dir.empty() ? "" : fs::absolute(profile.dir, ec).lexically_normal().string();
     const std::string model_dir =
         fs::absolute(files.folder.empty() ? "." : files.folder, ec).lexically_normal().string();
+    if (options->no_user_files && !RefuseUserFiles(out, out_dir)) return 1;
     WriteReport report;
+    WriteOptions write_options;
+    write_options.on_wait = [](const std::string& lock) {
+      std::fprintf(stderr, "kse build: waiting for another kse build of the same folder (it holds %s)\n", lock.c_str());
+    };
     std::string error;
-    if (!WriteOutputFolder(out, out_dir, {{"kse_location.cmake", LocationFile(chart->name, framework_dir, model_dir)}},
-                           &report, &error)) {
-      std::fprintf(stderr, "kse build: %s; %s was left as it was\n", error.c_str(), out_dir.c_str());
+    const bool written =
+        WriteOutputFolder(out, out_dir, {{"kse_location.cmake", LocationFile(chart->name, framework_dir, model_dir)}},
+                          &report, &error, write_options);
+    for (const std::string& note : report.notes) std::fprintf(stderr, "kse build: %s\n", note.c_str());
+    if (!written) {
+      std::fprintf(stderr, "kse build: %s; %s keeps every file it had\n", error.c_str(), out_dir.c_str());
       return 1;
     }
-    std::printf("kse build: %s for %s -> %s (%d files written, %d of them unchanged and kept)\n", chart->name.c_str(),
-                profile.name.c_str(), out_dir.c_str(), report.written, report.unchanged);
+    std::printf("kse build: %s for %s -> %s (%d files written, %d of them unchanged and kept%s)\n", chart->name.c_str(),
+                profile.name.c_str(), out_dir.c_str(), report.written, report.unchanged,
+                report.in_place ? "; updated in place" : "");
     for (const std::string& s : report.created_user_files) std::printf("  created skeleton %s\n", s.c_str());
     if (!report.skeletons.empty()) {
       std::printf("  activities that still do nothing (edit these files):");

@@ -17,3 +17,13 @@ add_executable(kse_clock_edges_tests clock_edges_test.cc ${PROJECT_SOURCE_DIR}/t
 target_include_directories(kse_clock_edges_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime)
 target_link_libraries(kse_clock_edges_tests PRIVATE kse::runtime GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
 gtest_discover_tests(kse_clock_edges_tests TEST_PREFIX "safety.")
+
+# `kse build` killed (SIGKILL through the test-only KSE_TEST_CRASH_AT hook) at every step of a swap,
+# of an in-place write and on a mount point, and four builds racing on one OUT for 200 rounds
+# (KSE_RACE_ROUNDS changes it): after each, every user file is there with its last content.
+add_executable(kse_output_crash_tests output_crash_test.cc)
+target_link_libraries(kse_output_crash_tests PRIVATE GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
+add_dependencies(kse_output_crash_tests kse)
+target_compile_definitions(kse_output_crash_tests PRIVATE KSE_BINARY="$<TARGET_FILE:kse>"
+                           KSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KSE_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(kse_output_crash_tests TEST_PREFIX "safety." PROPERTIES TIMEOUT 240)

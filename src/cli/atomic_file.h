@@ -10,4 +10,9 @@ namespace kse {
 /// file is untouched.
 bool WriteFileAtomically(const std::string& path, const std::string& text, std::string& error);
 
+/// Creates `path` holding `text` (rw-r--r--), through a temporary file, fsync and a rename that
+/// never replaces: when `path` exists (also when it appears meanwhile) nothing is written, `exists`
+/// is set and `error` says so. A reader sees no file or the whole file, never a part.
+bool WriteNewFileAtomically(const std::string& path, const std::string& text, bool* exists, std::string& error);
+
 }  // namespace kse

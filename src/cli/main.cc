@@ -17,7 +17,7 @@ const kse::CommandSpec kCommands[] = {
     {"graph", "draw a model's statechart on stdout (DOT, JSON, Mermaid, or SVG through Graphviz)", kse::SetupGraphCommand},
     {"diff", "semantic diff of two models, or of a model against a git revision; exit 1 when the behavior changed", kse::SetupDiffCommand},
     {"doc", "markdown pages of models: formulas, Mermaid diagram, variables, transitions (--readme: into README.md)", kse::SetupDocCommand},
-    {"scaffold", "print a .kse.yaml skeleton of a model, or complete one (--update)", kse::SetupScaffoldCommand},
+    {"scaffold", "print a .kse.yaml skeleton of a model (-o FILE: write a new file), or complete one (--update)", kse::SetupScaffoldCommand},
     {"build", "generate C++ for a framework into an output folder with its CMakeLists.txt", kse::SetupBuildCommand},
     {"frameworks", "list the framework profiles kse can find", kse::SetupFrameworksCommand},
     {"fmt", "rewrite .live and .kse.yaml files in their canonical layout (--check: only report)", kse::SetupFmtCommand},

@@ -1,5 +1,8 @@
-// `kse scaffold MODEL` prints a .kse.yaml skeleton; `kse scaffold --update FILE|MODEL` completes one.
+// `kse scaffold MODEL` prints a .kse.yaml skeleton (`-o FILE` writes a new file, never over one);
+// `kse scaffold --update FILE|MODEL` completes one.
 #include <CLI/CLI.hpp>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -75,6 +78,15 @@ int Update(const std::string& argument, const std::string& schema, const Pipelin
   return 0;
 }
 
+/// True when stdout is the file at `path`: `kse scaffold M > M/M.kse.yaml`, which the shell emptied
+/// before kse started.
+bool StdoutIs(const std::string& path) {
+  struct stat out {};
+  struct stat file {};
+  return fstat(STDOUT_FILENO, &out) == 0 && S_ISREG(out.st_mode) && stat(path.c_str(), &file) == 0 &&
+         out.st_dev == file.st_dev && out.st_ino == file.st_ino;
+}
+
 }  // namespace
 
 CommandRunner SetupScaffoldCommand(CLI::App& command) {
@@ -83,14 +95,20 @@ CommandRunner SetupScaffoldCommand(CLI::App& command) {
     bool update = false;
     std::string schema;
     bool no_schema = false;
+    std::string output;
   };
   auto options = std::make_shared<Options>();
   command.add_option("MODEL", options->model,
                      "a .live file or a folder holding one; with --update also the NAME.kse.yaml to complete")
       ->required();
-  command.add_flag("--update", options->update,
+  CLI::Option* output = command.add_option(
+      "-o,--output", options->output,
+      "write the skeleton to this new file (atomically); an existing file is never overwritten: "
+      "--update completes it");
+  CLI::Option* update = command.add_flag("--update", options->update,
                    "add the missing transitions and activities to the model's .kse.yaml (created if missing), "
                    "keeping everything already written; report stale keys");
+  output->excludes(update);
   command.add_option("--schema", options->schema,
                      "what the first line `# yaml-language-server: $schema=...` points to (a path or URL; "
                      "default: this kse's schemas/kse.schema.json relative to the model's folder)");
@@ -117,6 +135,30 @@ CommandRunner SetupScaffoldCommand(CLI::App& command) {
     if (!options->update) {
       const std::string text =
           ScaffoldText(*result.chart, fs::path(result.files->live_path).filename().string(), schema);
+      if (!options->output.empty()) {
+        bool exists = false;
+        std::string error;
+        if (!WriteNewFileAtomically(options->output, text, &exists, error)) {
+          if (exists) {
+            std::fprintf(stderr,
+                         "%s: error: the file exists and `kse scaffold -o` never overwrites a file; "
+                         "`kse scaffold --update %s` adds what is missing and keeps what is there\n",
+                         options->output.c_str(), options->output.c_str());
+          } else {
+            std::fprintf(stderr, "%s: error: %s\n", options->output.c_str(), error.c_str());
+          }
+          return 1;
+        }
+        std::fprintf(stderr, "kse scaffold: wrote %s\n", options->output.c_str());
+        return 0;
+      }
+      if (StdoutIs(result.files->annotations_path)) {
+        std::fprintf(stderr,
+                     "%s: warning: the output goes to the model's annotations file, which the shell emptied before "
+                     "kse started; `kse scaffold -o FILE` refuses to overwrite a file, `kse scaffold --update` "
+                     "completes one\n",
+                     result.files->annotations_path.c_str());
+      }
       std::fwrite(text.data(), 1, text.size(), stdout);
       return 0;
     }

@@ -3,9 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "chart_builder.h"
+#include "cli/atomic_file.h"
 #include "model/source_files.h"
 #include "parse/annotations_loader.h"
 #include "transform/bind_annotations.h"
@@ -161,4 +165,23 @@ TEST(Scaffold, UpdateRefusesAFlowMappingWithEntries) {
 }
 
 }  // namespace
+// `kse scaffold -o FILE` writes through this: a new file, whole or not at all, never over one.
+TEST(Scaffold, WriteNewFileAtomicallyCreatesAFileAndNeverReplacesOne) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "kse_scaffold_new_file";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "m.kse.yaml").string();
+  bool exists = true;
+  std::string error;
+  ASSERT_TRUE(WriteNewFileAtomically(path, "first\n", &exists, error)) << error;
+  EXPECT_FALSE(exists);
+  EXPECT_FALSE(WriteNewFileAtomically(path, "second\n", &exists, error));
+  EXPECT_TRUE(exists);
+  std::ifstream f(path);
+  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "first\n");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace kse

@@ -2,10 +2,12 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "casefile/case_file.h"
 
@@ -212,6 +214,46 @@ TEST_F(KseCli, GraphOfABrokenModelPrintsDiagnosticsAndNoGraph) {
   EXPECT_EQ(r.err,
             "b.live:1:5: error: expected ')' to close this '(', found end of line\nb = (x\n    ^\n"
             "1 error, 0 warnings\n");
+}
+
+// `kse scaffold M > M/M.kse.yaml` run again wiped the annotations (the shell empties the file
+// first): `-o FILE` writes a new file and never overwrites one.
+TEST_F(KseCli, ScaffoldToAFileWritesItOnceAndNeverOverwritesIt) {
+  Write("door/door.live", "door = open.close\n");
+  const Result printed = Kse("scaffold --no-schema door");
+  ASSERT_EQ(printed.status, 0) << printed.err;
+  const Result first = Kse("scaffold --no-schema -o door/door.kse.yaml door");
+  EXPECT_EQ(first.status, 0) << first.err;
+  EXPECT_EQ(first.out, "");
+  EXPECT_EQ(first.err, "kse scaffold: wrote door/door.kse.yaml\n");
+  EXPECT_EQ(kse::testing::ReadFile((dir_ / "door" / "door.kse.yaml").string()), printed.out);
+
+  const std::string annotated = printed.out + "# my annotations\n";
+  Write("door/door.kse.yaml", annotated);
+  const Result again = Kse("scaffold --no-schema -o door/door.kse.yaml door");
+  EXPECT_EQ(again.status, 1);
+  EXPECT_EQ(again.err,
+            "door/door.kse.yaml: error: the file exists and `kse scaffold -o` never overwrites a file; "
+            "`kse scaffold --update door/door.kse.yaml` adds what is missing and keeps what is there\n");
+  EXPECT_EQ(kse::testing::ReadFile((dir_ / "door" / "door.kse.yaml").string()), annotated);
+  std::vector<std::string> names;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir_ / "door")) names.push_back(e.path().filename());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"door.kse.yaml", "door.live"}));  // no temporary left
+
+  EXPECT_EQ(Kse("scaffold -o door/other.kse.yaml --update door").status, 2);  // one or the other
+}
+
+TEST_F(KseCli, ScaffoldWarnsWhenTheShellEmptiedTheAnnotationsFileItPrintsTo) {
+  Write("door/door.live", "door = open.close\n");
+  Write("door/door.kse.yaml", "# annotations the redirection is about to lose\n");
+  const std::string command = "cd '" + dir_.string() + "' && '" + KSE_BINARY +
+                              "' scaffold --no-schema door > door/door.kse.yaml 2>err.txt";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  EXPECT_EQ(kse::testing::ReadFile((dir_ / "err.txt").string()),
+            "door/door.kse.yaml: warning: the output goes to the model's annotations file, which the shell emptied "
+            "before kse started; `kse scaffold -o FILE` refuses to overwrite a file, `kse scaffold --update` "
+            "completes one\n");
 }
 
 }  // namespace

@@ -65,6 +65,15 @@ add_test(NAME CppBuild.ConsumerProjectBuildsAgainstTheInstalledPackage
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(CppBuild.ConsumerProjectBuildsAgainstTheInstalledPackage PROPERTIES TIMEOUT 300)
 
+# kse_add_behavior() keeps user-owned skeletons out of the build tree (refused there, with where the
+# code goes), and an OUTPUT_DIR in the source tree keeps them across `rm -rf build`.
+add_test(NAME CppBuild.AddBehaviorKeepsTheUsersCodeOutOfTheBuildTree
+  COMMAND ${CMAKE_COMMAND}
+    -DKSE_DIR=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/add_behavior
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/add_behavior -DMODELS=${PROJECT_SOURCE_DIR}/models -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/add_behavior_test.cmake)
+set_tests_properties(CppBuild.AddBehaviorKeepsTheUsersCodeOutOfTheBuildTree PROPERTIES TIMEOUT 300)
+
 # Messages P(sender, receiver, content) end to end: two generated behaviors in one process talk
 # through a MessageHub (tests/emit/messages: ping and pong, and the driver that hosts both).
 add_test(NAME CppBuild.TwoBehaviorsExchangeMessagesThroughAMessageHub

@@ -23,7 +23,8 @@ endforeach()
 # A copy of the model, so the test can edit it.
 file(COPY "${MODEL}/" DESTINATION "${WORK}/model")
 run("${CMAKE_COMMAND}" -S "${CONSUMER_SOURCE}" -B "${WORK}/build" -G "${GENERATOR}" "-DCMAKE_CXX_COMPILER=${CXX}"
-    "-DCMAKE_PREFIX_PATH=${WORK}/prefix" "-DKSE_TEST_MODEL=${WORK}/model" "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Werror")
+    "-DCMAKE_PREFIX_PATH=${WORK}/prefix" "-DKSE_TEST_MODEL=${WORK}/model" "-DKSE_TEST_OUTPUT_DIR=${WORK}/wumpie_bot"
+    "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Werror")
 run("${CMAKE_COMMAND}" --build "${WORK}/build")
 run("${WORK}/build/consumer")
 if(NOT run_output MATCHES "initial posY=1\n")

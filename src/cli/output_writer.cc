@@ -372,13 +372,13 @@ bool WriteOutputFolder(const OutputContext& out, const std::string& dir, const s
   // inside OUT, and then OUT can only be written in place.
   OutputLock lock;
   bool lock_inside = false;
-  const std::function<void()> on_wait = [&] {
-    if (options.on_wait) options.on_wait(lock_inside ? (paths.out / ".kse-lock").string() : paths.lock.string());
-  };
   if (access(paths.out.parent_path().c_str(), W_OK) != 0 && IsRealDir(paths.out)) {
     lock_inside = true;
     paths.lock = paths.out / ".kse-lock";
   }
+  const std::function<void()> on_wait = [&] {
+    if (options.on_wait) options.on_wait(paths.lock.string());
+  };
   if (!lock.Acquire(paths.lock, options.lock_timeout, on_wait, error)) return false;
 
   if (!RecoverInterruptedBuild(paths.out, paths.tmp, paths.old, &report->notes, error)) return false;

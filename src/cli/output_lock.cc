@@ -48,9 +48,9 @@ bool OutputLock::Acquire(const std::filesystem::path& path, std::chrono::millise
       return false;
     }
     if (std::chrono::steady_clock::now() >= deadline) {
-      const std::string waited = timeout.count() % 1000 == 0 ? std::to_string(timeout.count() / 1000) + " s"
+      const std::string how_long = timeout.count() % 1000 == 0 ? std::to_string(timeout.count() / 1000) + " s"
                                                               : std::to_string(timeout.count()) + " ms";
-      *error = "another kse build has been writing the same folder for " + waited + " (it holds the lock '" +
+      *error = "another kse build has been writing the same folder for " + how_long + " (it holds the lock '" +
                path.string() + "'); nothing was written";
       return false;
     }

@@ -307,6 +307,36 @@ TEST_F(OutputWriter, AMountPointIsWrittenInPlace) {
   EXPECT_TRUE(still_mounted);
 }
 
+// A volume mounted in a read-only parent (a container's /out): no lock file, temporary or old
+// folder can go beside it, so the lock goes inside and OUT is written in place.
+TEST_F(OutputWriter, AVolumeInAReadOnlyParentIsLockedInsideAndWrittenInPlace) {
+  if (geteuid() != 0) GTEST_SKIP() << "mounting needs root";
+  const fs::path parent = root_ / "ro";
+  const fs::path out = parent / "out";
+  fs::create_directories(parent);
+  if (mount("kse-test", parent.c_str(), "tmpfs", 0, "size=4m") != 0) GTEST_SKIP() << "cannot mount a tmpfs here";
+  fs::create_directories(out);
+  const bool mounted = mount(out.c_str(), out.c_str(), nullptr, MS_BIND, nullptr) == 0 &&
+                       mount(nullptr, parent.c_str(), nullptr, MS_REMOUNT | MS_BIND | MS_RDONLY, nullptr) == 0;
+  WriteReport first;
+  WriteReport second;
+  std::string error;
+  bool ok = mounted && WriteOutputFolder(Output("v1"), out.string(), {}, &first, &error);
+  if (ok) Write(out / "NOTES.md", "notes");
+  ok = ok && WriteOutputFolder(Output("v2"), out.string(), {}, &second, &error);
+  const std::string behavior = Read(out / "a_behavior.cc");
+  const std::string notes = Read(out / "NOTES.md");
+  const bool lock_left = fs::exists(out / ".kse-lock");
+  umount2(out.c_str(), MNT_DETACH);
+  umount2(parent.c_str(), MNT_DETACH);
+  ASSERT_TRUE(mounted) << "cannot bind-mount and remount read-only";
+  ASSERT_TRUE(ok) << error;
+  EXPECT_TRUE(first.in_place && second.in_place);
+  EXPECT_EQ(behavior, "v2");
+  EXPECT_EQ(notes, "notes");
+  EXPECT_FALSE(lock_left);
+}
+
 // Builds into one folder are serialised: while another holds the lock, a build waits, then fails
 // clearly without writing anything.
 TEST_F(OutputWriter, ASecondBuildWaitsForTheLockThenFailsClearly) {

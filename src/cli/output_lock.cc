@@ -27,6 +27,12 @@ bool OutputLock::Acquire(const std::filesystem::path& path, std::chrono::millise
       *error = "cannot create the lock file '" + path.string() + "': " + std::strerror(errno);
       return false;
     }
+    struct stat opened {};
+    if (fstat(fd, &opened) != 0 || !S_ISREG(opened.st_mode) || opened.st_size != 0) {
+      close(fd);  // kse's lock files are empty: this one is somebody's file, and Release would remove it
+      *error = "'" + path.string() + "' is in the way: kse locks the output folder with a file of that name; move it away";
+      return false;
+    }
     if (flock(fd, LOCK_EX | LOCK_NB) == 0) {
       // The previous holder removes the file before it unlocks: a lock on a file no longer at
       // `path` guards nothing, so start again with the file that is there now.

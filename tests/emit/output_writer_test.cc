@@ -432,6 +432,15 @@ TEST_F(OutputWriter, ALeftoverOldFolderKeepsWhatKseDidNotWrite) {
   EXPECT_FALSE(fs::exists(old));
 }
 
+TEST_F(OutputWriter, AFileInTheWayOfTheLockFileIsKeptAndRefused) {
+  Write(root_ / "out.kse-lock", "the user's file");
+  WriteReport report;
+  std::string error;
+  EXPECT_FALSE(WriteOutputFolder(Output("v1"), out_dir_, {}, &report, &error));
+  EXPECT_NE(error.find("is in the way"), std::string::npos) << error;
+  EXPECT_EQ(Read(root_ / "out.kse-lock"), "the user's file");
+}
+
 TEST_F(OutputWriter, AFileInTheWayOfTheTemporaryFolderIsKeptAndRefused) {
   Write(root_ / "out.kse-tmp", "the user's file");
   WriteReport report;

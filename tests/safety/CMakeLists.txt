@@ -20,10 +20,18 @@ gtest_discover_tests(kse_clock_edges_tests TEST_PREFIX "safety.")
 
 # `kse build` killed (SIGKILL through the test-only KSE_TEST_CRASH_AT hook) at every step of a swap,
 # of an in-place write and on a mount point, and four builds racing on one OUT for 200 rounds
-# (KSE_RACE_ROUNDS changes it): after each, every user file is there with its last content.
+# (25 under the sanitizers; KSE_RACE_ROUNDS changes it): after each, every user file is there with
+# its last content.
 add_executable(kse_output_crash_tests output_crash_test.cc)
 target_link_libraries(kse_output_crash_tests PRIVATE GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
 add_dependencies(kse_output_crash_tests kse)
 target_compile_definitions(kse_output_crash_tests PRIVATE KSE_BINARY="$<TARGET_FILE:kse>"
                            KSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KSE_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-gtest_discover_tests(kse_output_crash_tests TEST_PREFIX "safety." PROPERTIES TIMEOUT 240)
+# Under the sanitizers each kse run is about ten times slower: 25 rounds keep the race in ~60 s there.
+if(KSE_SANITIZE)
+  set(_kse_race_rounds 25)
+else()
+  set(_kse_race_rounds 200)
+endif()
+gtest_discover_tests(kse_output_crash_tests TEST_PREFIX "safety."
+                     PROPERTIES TIMEOUT 240 ENVIRONMENT "KSE_RACE_ROUNDS=${_kse_race_rounds}")

@@ -13,8 +13,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char kTempSuffix[] = ".kse-new";
-
 bool IsRealDir(const fs::path& p) {
   std::error_code ec;
   return fs::is_directory(fs::symlink_status(p, ec));
@@ -124,7 +122,7 @@ std::set<std::string> ReadManifest(const fs::path& dir) {
 
 bool IsOurs(const std::string& rel, const std::set<std::string>& manifest) {
   if (rel == kOutputManifest || rel == ".kse-lock" || manifest.count(rel) != 0) return true;
-  const std::string suffix = kTempSuffix;
+  const std::string suffix = kOutputTempSuffix;
   if (!EndsWith(rel, suffix)) return false;
   const std::string base = rel.substr(0, rel.size() - suffix.size());
   return base == kOutputManifest || manifest.count(base) != 0;

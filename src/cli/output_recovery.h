@@ -11,6 +11,9 @@ namespace kse {
 /// The file that lists the generated files of an output folder, one relative path a line.
 inline constexpr const char kOutputManifest[] = ".kse-manifest";
 
+/// What an in-place write of NAME goes to first (renamed over NAME once it is whole).
+inline constexpr const char kOutputTempSuffix[] = ".kse-new";
+
 /// The safe relative paths `dir`/.kse-manifest lists (none when it is missing).
 std::set<std::string> ReadManifest(const std::filesystem::path& dir);
 

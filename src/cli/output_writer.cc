@@ -21,8 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char kTempSuffix[] = ".kse-new";
-
 /// OUT and the names kse uses beside it.
 struct OutputPaths {
   fs::path out;
@@ -274,7 +272,7 @@ bool ReplaceFile(const fs::path& dir, const std::string& rel, const std::string&
                  std::string* error) {
   std::error_code ec;
   const fs::path path = dir / rel;
-  const fs::path temp = dir / (rel + kTempSuffix);
+  const fs::path temp = dir / (rel + kOutputTempSuffix);
   if (!output_fs::MakeDirs(path.parent_path(), ec)) {
     *error = "cannot create '" + path.parent_path().string() + "'";
     return false;
@@ -318,7 +316,7 @@ bool WriteInPlace(const Plan& plan, const OutputPaths& paths, WriteReport* repor
   for (const auto& [path, text] : plan.creates) known.insert(path);
   known.insert(kOutputManifest);
   for (const std::string& path : known) {
-    const fs::path temp = paths.out / (path + kTempSuffix);
+    const fs::path temp = paths.out / (path + kOutputTempSuffix);
     if (fs::is_regular_file(fs::symlink_status(temp, ec))) output_fs::Remove(temp, ec);
   }
   std::set<std::string> both = plan.old_generated;

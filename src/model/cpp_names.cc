@@ -2,8 +2,8 @@
 #include "model/cpp_names.h"
 
 #include <algorithm>
-#include <iterator>
 #include <cctype>
+#include <iterator>
 
 namespace kse {
 namespace {
@@ -28,11 +28,22 @@ constexpr std::string_view kKeywords[] = {
     "void",      "volatile",     "wchar_t",      "while",     "xor",          "xor_eq",
     "_Pragma"};
 
-// Names generated code uses or that standard headers may define as macros.
-constexpr std::string_view kReserved[] = {
-    "EOF",    "NULL",   "assert", "bb",     "errno",  "kse",    "main",   "offsetof",
-    "setjmp", "std",    "stderr", "stdin",  "stdout", "va_arg", "va_end", "va_start",
-    "Behavior", "Blackboard", "activities", "BUFSIZ", "EXIT_FAILURE", "EXIT_SUCCESS"};
+// Macros every generated translation unit may see (tools/list-cpp-macros made the list): the C++
+// standard library's and the runtime's, and those g++ and clang++ predefine on this platform.
+constexpr std::string_view kHeaderMacros[] = {
+#include "model/cpp_macro_names.inc"
+};
+
+// Macros g++ and clang++ predefine on other targets under -std=gnu++17 (found with
+// `clang++ --target=T -std=gnu++17 -dM -E -x c++ /dev/null` for i386, mips, sparc, m68k, Solaris,
+// MinGW and others; names with a leading '_' are rejected as reserved anyway). `unix` and `linux`
+// are in kHeaderMacros too; a behavior compiled elsewhere must not break on them either.
+constexpr std::string_view kTargetMacros[] = {"MIPSEB", "MIPSEL", "WIN32", "WIN64", "WINNT", "i386",
+                                              "linux", "mc68000", "mips", "sparc", "sun", "unix"};
+
+// Names generated code declares or uses unqualified where a model name could shadow them.
+constexpr std::string_view kGeneratedNames[] = {
+    "Behavior", "Blackboard", "activities", "bb", "kse", "main", "std"};
 
 }  // namespace
 
@@ -50,16 +61,24 @@ bool IsCppKeyword(std::string_view name) {
   return std::find(std::begin(kKeywords), std::end(kKeywords), name) != std::end(kKeywords);
 }
 
+bool IsCppMacroName(std::string_view name) {
+  return std::binary_search(std::begin(kHeaderMacros), std::end(kHeaderMacros), name) ||
+         std::find(std::begin(kTargetMacros), std::end(kTargetMacros), name) != std::end(kTargetMacros);
+}
+
 bool IsReservedCppName(std::string_view name) {
-  if (name.size() >= 2 && name[0] == '_' && std::isupper(static_cast<unsigned char>(name[1]))) return true;
+  // C++ reserves `_X...` and `__` everywhere and `_x...` at global scope; compilers and libraries
+  // define macros of all three forms (`_mips`, `_cdecl`), so no model name starts with '_'.
+  if (!name.empty() && name[0] == '_') return true;
   if (name.find("__") != std::string_view::npos) return true;
-  return std::find(std::begin(kReserved), std::end(kReserved), name) != std::end(kReserved);
+  return std::find(std::begin(kGeneratedNames), std::end(kGeneratedNames), name) != std::end(kGeneratedNames);
 }
 
 std::string CppIdentifierProblem(std::string_view name) {
   const std::string quoted = "'" + std::string(name) + "'";
   if (!IsCppIdentifierSyntax(name)) return quoted + " is not a C++ identifier (letters, digits and '_', not starting with a digit)";
   if (IsCppKeyword(name)) return quoted + " is a C++ keyword";
+  if (IsCppMacroName(name)) return quoted + " is a macro of the C++ compiler or standard library";
   if (IsReservedCppName(name)) return quoted + " is a reserved name in generated C++";
   return "";
 }

@@ -13,12 +13,23 @@ bool IsCppIdentifierSyntax(std::string_view name);
 /// True for a C++17/20 keyword or alternative token (`and`, `not`, ...).
 bool IsCppKeyword(std::string_view name);
 
-/// True for a name the implementation reserves: `_X...`, anything with `__`, or a well-known
-/// macro or global that generated code must not shadow (`assert`, `errno`, `main`, `NULL`, ...).
+/// True for a macro a generated translation unit may see: one g++ or clang++ predefines (`unix`,
+/// `linux`, `i386`, ...) or one the C++ standard library or the kse runtime defines (`SIZE_MAX`,
+/// `EOF`, `NULL`, `errno`, `assert`, ...). The list is made by tools/list-cpp-macros.
+bool IsCppMacroName(std::string_view name);
+
+/// True for a name C++ or generated code reserves: a leading `_`, anything with `__`, or a name
+/// generated code uses where a model name would shadow it (`std`, `kse`, `bb`, `Blackboard`, `main`).
 bool IsReservedCppName(std::string_view name);
 
 /// Why `name` cannot be a generated identifier ("" when it can); e.g. "'class' is a C++ keyword".
+/// The one rule for every name a model gives (behavior, variables, events, timers, roles,
+/// activities, its types' members): `kse check` and the C++ emitter both apply it.
 std::string CppIdentifierProblem(std::string_view name);
+
+/// The accessors the C++ emitter generates for a model variable `x`: getVar_x() and setVar_x().
+inline constexpr std::string_view kGetterPrefix = "getVar_";
+inline constexpr std::string_view kSetterPrefix = "setVar_";
 
 /// Levenshtein distance, for "did you mean" suggestions.
 int EditDistance(std::string_view a, std::string_view b);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "model/cpp_names.h"
 #include "model/suggest.h"
 
 namespace kse {
@@ -47,6 +48,7 @@ class TypeChecker {
   }
 
   void Run() {
+    CheckNames();
     CheckModelTypes();
     for (const Variable& v : chart_.variables) {
       CheckTypeName(v.type, "variable '" + v.name + "'", v.origin);
@@ -87,6 +89,90 @@ class TypeChecker {
                            " (expected bool, int, double, string" +
                            (profile_ != nullptr ? " or a type of profile '" + profile_->name + "'" : "") +
                            (chart_.types.empty() ? "" : " or under 'types'") + ")");
+  }
+
+  /// The one naming rule (model/cpp_names.h), as the C++ emitter applies it, to every name of the
+  /// model that becomes a C++ identifier, where it is written: `kse check` accepts no model whose
+  /// names would break the generated C++. Each name is reported once, at its first occurrence.
+  void CheckNames() {
+    const SourceRange root = chart_.states.empty() ? SourceRange{} : chart_.states[0].origin;
+    CheckName(chart_.name, "behavior name", root);
+    for (const Variable& v : chart_.variables) CheckName(v.name, "variable", v.origin);
+    for (const EventDecl& e : chart_.events) CheckName(e.name, "event", e.origin);
+    for (const RoleDecl& r : chart_.roles) CheckName(r.name, "role", r.origin);
+    for (const Transition& t : chart_.transitions) {
+      if (!t.expr) continue;
+      for (const Action& a : t.expr->actions) {
+        if (a.kind == Action::Kind::kTimeout) CheckName(a.timer, "timer", a.range);
+      }
+    }
+    for (const State& s : chart_.states) {
+      if (s.kind == StateKind::kBasic) CheckName(s.name.substr(0, s.name.find('#')), "activity", s.origin);
+    }
+    for (const ProfileType& t : chart_.types) {
+      for (const auto& member : t.members) CheckName(member.first, "member of type '" + t.name + "'", t.origin);
+      for (const ProfileMethod& m : t.methods) CheckName(m.name, "method of type '" + t.name + "'", m.origin);
+    }
+    CheckBlackboardNames();
+    CheckDepth();
+  }
+
+  /// The runtime refuses, at start, a state with kse::rt::kMaxDepth (16) ancestors; the C++ emitter
+  /// reports it too, and `kse check` must not accept what `kse build` rejects.
+  void CheckDepth() {
+    constexpr int kRuntimeMaxDepth = 16;
+    for (const State& s : chart_.states) {
+      int ancestors = 0;
+      for (StateId p = s.parent; p != kNoState; p = chart_.states[static_cast<size_t>(p)].parent) ++ancestors;
+      if (ancestors >= kRuntimeMaxDepth) {
+        sink_.Error(s.origin, "state '" + s.name + "' is nested " + std::to_string(ancestors) +
+                                  " levels deep; the kse runtime supports at most " + std::to_string(kRuntimeMaxDepth - 1));
+        return;
+      }
+    }
+  }
+
+  void CheckName(const std::string& name, const std::string& what, const SourceRange& where) {
+    if (!checked_names_.insert(what + " " + name).second) return;
+    std::string problem = CppIdentifierProblem(name);
+    if (problem.empty() && profile_ != nullptr) {
+      const std::vector<std::string>& reserved = profile_->naming.reserved;
+      if (std::find(reserved.begin(), reserved.end(), name) != reserved.end()) {
+        problem = "'" + name + "' is reserved by the framework profile";
+      }
+    }
+    if (!problem.empty()) sink_.Error(where, what + " " + problem);
+  }
+
+  /// The generated Blackboard declares each variable beside the framework's instances, the
+  /// accessors getVar_x()/setVar_x() of each variable and members of the profile's and the
+  /// model's C++ types: a variable must not take any of those names.
+  void CheckBlackboardNames() {
+    std::set<std::string> types;  // the first name of each C++ type spelling: `Pose`, `wumpus`
+    auto add_type = [&](const ProfileType& t) {
+      const std::string cpp = t.cpp.empty() ? t.name : t.cpp;
+      const size_t end = cpp.find_first_of(":<");
+      if (end != 0) types.insert(cpp.substr(0, end));
+    };
+    if (profile_ != nullptr) {
+      for (const ProfileType& t : profile_->types) add_type(t);
+    }
+    for (const ProfileType& t : chart_.types) add_type(t);
+    for (const Variable& v : chart_.variables) {
+      if (types.count(v.name) != 0) {
+        sink_.Error(v.origin, "variable '" + v.name + "' has the name of a C++ type the generated blackboard uses");
+      }
+      for (const std::string_view prefix : {kGetterPrefix, kSetterPrefix}) {
+        if (v.name.compare(0, prefix.size(), prefix) != 0) continue;
+        const std::string accessed = v.name.substr(prefix.size());
+        for (const Variable& other : chart_.variables) {
+          if (other.name == accessed) {
+            sink_.Error(v.origin, "variable '" + v.name + "' has the name of the accessor kse generates for variable '" +
+                                      accessed + "'");
+          }
+        }
+      }
+    }
   }
 
   /// The model's own types: no clash with the profile's; their members and methods use known types.
@@ -444,6 +530,7 @@ class TypeChecker {
   const Profile* profile_;
   DiagnosticSink& sink_;
   std::set<std::string> armed_;
+  std::set<std::string> checked_names_;  // "variable x", "event e": the names CheckName reported on
   std::vector<std::string> events_;
   bool in_guard_ = false;  // checking a condition: only const methods
 };

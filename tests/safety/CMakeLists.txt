@@ -1,8 +1,9 @@
 # tests/safety: no code injection into generated C++, and `kse build` output safety (writes only
 # inside OUT, leaves OUT as it was on failure, never clobbers files kse did not write).
+find_program(KSE_SAFETY_CLANGXX clang++)
 add_test(NAME safety.HostileNamesAreRejectedAndHostileStringsCompileEscaped
          COMMAND ${CMAKE_COMMAND} -DKSE=$<TARGET_FILE:kse> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/injection
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/injection -DCXX=${CMAKE_CXX_COMPILER}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/injection -DCXX=${CMAKE_CXX_COMPILER} -DCLANGXX=${KSE_SAFETY_CLANGXX}
                  -DRUNTIME_INCLUDE=${PROJECT_SOURCE_DIR}/runtime/include
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/injection_test.cmake)
 set_tests_properties(safety.HostileNamesAreRejectedAndHostileStringsCompileEscaped PROPERTIES TIMEOUT 300)
@@ -17,3 +18,13 @@ add_executable(kse_clock_edges_tests clock_edges_test.cc ${PROJECT_SOURCE_DIR}/t
 target_include_directories(kse_clock_edges_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime)
 target_link_libraries(kse_clock_edges_tests PRIVATE kse::runtime GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
 gtest_discover_tests(kse_clock_edges_tests TEST_PREFIX "safety.")
+
+# The naming rule, fuzzed: seeded random identifiers through `kse check`; what it accepts must build
+# and compile with g++ and clang++ (tests/safety/names_fuzz_test.cc). About 40 s of compilers.
+add_executable(kse_names_fuzz_test names_fuzz_test.cc)
+target_link_libraries(kse_names_fuzz_test PRIVATE GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
+target_compile_definitions(kse_names_fuzz_test PRIVATE
+  KSE_BIN="$<TARGET_FILE:kse>" KSE_CXX="${CMAKE_CXX_COMPILER}" KSE_CLANGXX="${KSE_SAFETY_CLANGXX}"
+  KSE_RUNTIME_INCLUDE="${PROJECT_SOURCE_DIR}/runtime/include" KSE_FUZZ_WORK="${CMAKE_CURRENT_BINARY_DIR}/names_fuzz")
+add_dependencies(kse_names_fuzz_test kse)
+gtest_discover_tests(kse_names_fuzz_test TEST_PREFIX "safety." PROPERTIES TIMEOUT 300)

@@ -1,9 +1,10 @@
 # No code injection (cmake -P): every model in rejected/ must fail `kse build` with exactly the
-# diagnostics of its NAME.expected (header lines and summary) and write nothing; accepted.live,
+# diagnostics of its NAME.expected (header lines and summary) and write nothing, and `kse check`
+# must reject it with the same diagnostics (one naming rule for both); accepted.live,
 # whose strings and docs are built to break out of generated C++, and deepest.live (as deep as the
 # runtime allows) must build, and every generated source must compile (-fsyntax-only -Werror)
 # with no line the hostile text tried to inject.
-# Inputs: KSE, SRC (this folder's injection/), WORK, CXX, RUNTIME_INCLUDE.
+# Inputs: KSE, SRC (this folder's injection/), WORK, CXX, CLANGXX (optional), RUNTIME_INCLUDE.
 cmake_minimum_required(VERSION 3.18)
 
 # The `file:line:col: severity: message` lines and the summary of a kse run's stderr.
@@ -45,6 +46,15 @@ foreach(model ${models})
   if(EXISTS "${dir}/out")
     string(APPEND failures "${name}: a rejected model wrote ${dir}/out\n")
   endif()
+  # One naming rule: `kse check` rejects the model with the same diagnostics as `kse build`.
+  execute_process(COMMAND "${KSE}" check "${name}.live" WORKING_DIRECTORY "${dir}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  diagnostic_headers("${err}" checked)
+  if(rc EQUAL 0)
+    string(APPEND failures "${name}: kse check accepted it\n")
+  elseif(NOT checked STREQUAL expected)
+    string(APPEND failures "${name}: kse check's diagnostics differ from ${expected_file}\n--- expected\n${expected}--- got\n${checked}")
+  endif()
 endforeach()
 
 foreach(model accepted deepest)
@@ -65,12 +75,17 @@ foreach(model accepted deepest)
       string(APPEND failures "${model}: ${file} holds injected text: ${injected}\n")
     endif()
     if(file MATCHES "\\.cc$")
-      execute_process(COMMAND "${CXX}" -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
-                              -I "${dir}/out" -I "${RUNTIME_INCLUDE}" "${file}"
-                      RESULT_VARIABLE crc ERROR_VARIABLE cerr)
-      if(NOT crc EQUAL 0)
-        string(APPEND failures "${model}: ${file} does not compile:\n${cerr}")
-      endif()
+      foreach(compiler "${CXX}" "${CLANGXX}")
+        if(NOT compiler)
+          continue()
+        endif()
+        execute_process(COMMAND "${compiler}" -std=gnu++17 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
+                                -I "${dir}/out" -I "${RUNTIME_INCLUDE}" "${file}"
+                        RESULT_VARIABLE crc ERROR_VARIABLE cerr)
+        if(NOT crc EQUAL 0)
+          string(APPEND failures "${model}: ${file} does not compile with ${compiler}:\n${cerr}")
+        endif()
+      endforeach()
     endif()
   endforeach()
   list(LENGTH generated count)

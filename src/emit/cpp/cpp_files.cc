@@ -6,6 +6,7 @@
 
 #include "emit/cpp/cpp_model.h"
 #include "emit/printer.h"
+#include "model/cpp_names.h"
 
 namespace kse::cpp {
 namespace {
@@ -200,12 +201,16 @@ std::string PrintBehaviorHeader(const Statechart& chart, const Profile& profile,
     for (const Variable& var : chart.variables) {
       const std::string type = CppType(profile, var.type);
       const bool builtin = var.type == "bool" || var.type == "int" || var.type == "double";
-      Printer::Vars v = {{"type", type}, {"name", var.name}, {"cref", builtin ? type : "const " + type + "&"}};
+      // The accessor names come from model/cpp_names.h, whose naming rule keeps them unique.
+      Printer::Vars v = {{"type", type}, {"name", var.name}, {"cref", builtin ? type : "const " + type + "&"},
+                         {"get", std::string(kGetterPrefix)}, {"set", std::string(kSetterPrefix)},
+                         // The setter's parameter is `value`: a variable of that name is this->value.
+                         {"member", var.name == "value" ? "this->value" : var.name}};
       // A model type may not be copyable: it gets the getter only.
       const bool model_type = std::any_of(chart.types.begin(), chart.types.end(),
                                           [&](const ProfileType& t) { return t.name == var.type; });
-      p.Print(v, model_type ? "$cref$ getVar_$name$() const { return $name$; }\n"
-                            : "$cref$ getVar_$name$() const { return $name$; }\nvoid setVar_$name$($cref$ value) { $name$ = value; }\n");
+      p.Print(v, model_type ? "$cref$ $get$$name$() const { return $name$; }\n"
+                            : "$cref$ $get$$name$() const { return $name$; }\nvoid $set$$name$($cref$ value) { $member$ = value; }\n");
     }
   }, "};\n\n");
   if (!chart.roles.empty()) {

@@ -5,6 +5,12 @@ variables:
   trigraph: {type: string, init: "??/\n??= ??' \\", doc: "ends in a line splice \\"}
   look: {type: string, init: "ʀᴇᴛᴜʀɴ — \u202e \u0000 end", doc: "line\u2028separator, \u202e reversed \u2066 isolate, \r carriage return ??/"}
   count: {type: int, init: 0, doc: "$behavior$ $$ $ not a placeholder"}
+  # The setter's own parameter is called `value`: setVar_value must still set the member.
+  value: {type: int, init: 0}
+  # Names near the reserved ones that are fine: a macro's name in another case, prefixes of generated names.
+  size_max: int
+  kTimer_x: bool
+  Act_seek: bool
 events:
   hit: {doc: "\n#define count 42"}
 transitions:

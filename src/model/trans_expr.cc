@@ -1,6 +1,10 @@
 // Normalised text of transition expressions, shared by the checker, the scaffold and the emitters.
 #include "model/trans_expr.h"
 
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <limits>
 #include <string>
 
 namespace kse {
@@ -44,6 +48,112 @@ std::string Wrap(const Expr& e, bool parenthesise) {
 
 }  // namespace
 
+Folded FoldLiteral(const Expr& e, bool negated) {
+  Folded out;
+  if (e.kind == Expr::Kind::kInt) {
+    constexpr std::int64_t kLimit = std::int64_t{std::numeric_limits<std::int32_t>::max()} + 1;
+    std::int64_t value = 0;
+    for (char c : e.text) {
+      if (c < '0' || c > '9') return out;
+      value = value * 10 + (c - '0');
+      if (value > kLimit) break;  // saturate: the literal is too big already
+    }
+    if (value > kLimit || (value == kLimit && !negated)) {
+      out.status = Folded::Status::kOverflow;
+      return out;
+    }
+    out.status = Folded::Status::kValue;
+    out.value.i = negated ? -value : value;
+    return out;
+  }
+  if (e.kind == Expr::Kind::kDouble) {
+    const double value = std::strtod(e.text.c_str(), nullptr);
+    out.status = std::isfinite(value) ? Folded::Status::kValue : Folded::Status::kOverflow;
+    out.value.is_int = false;
+    out.value.d = negated ? -value : value;
+  }
+  return out;
+}
+
+namespace {
+
+Folded IntResult(std::int64_t value) {
+  Folded out;
+  const bool fits = value >= std::numeric_limits<std::int32_t>::min() && value <= std::numeric_limits<std::int32_t>::max();
+  out.status = fits ? Folded::Status::kValue : Folded::Status::kOverflow;
+  out.value.i = value;
+  return out;
+}
+
+Folded DoubleResult(double value) {
+  Folded out;
+  out.status = std::isfinite(value) ? Folded::Status::kValue : Folded::Status::kOverflow;
+  out.value.is_int = false;
+  out.value.d = value;
+  return out;
+}
+
+}  // namespace
+
+Folded FoldUnary(const std::string& op, const ConstantValue& v) {
+  if (op == "+") return v.is_int ? IntResult(v.i) : DoubleResult(v.d);
+  if (op == "-") return v.is_int ? IntResult(-v.i) : DoubleResult(-v.d);
+  return Folded{};
+}
+
+Folded FoldBinary(const std::string& op, const ConstantValue& l, const ConstantValue& r) {
+  const bool divides = op == "/" || op == "%";
+  if (divides && (r.is_int ? r.i == 0 : r.d == 0)) return Folded{Folded::Status::kDivisionByZero, {}};
+  if (l.is_int && r.is_int) {
+    // Both within int32: every result below fits in int64.
+    if (op == "+") return IntResult(l.i + r.i);
+    if (op == "-") return IntResult(l.i - r.i);
+    if (op == "*") return IntResult(l.i * r.i);
+    if (op == "/") return IntResult(l.i / r.i);  // C++ truncates toward zero, as int64 does
+    if (op == "%") return IntResult(l.i % r.i);
+    return Folded{};
+  }
+  const double a = l.AsDouble();
+  const double b = r.AsDouble();
+  if (op == "+") return DoubleResult(a + b);
+  if (op == "-") return DoubleResult(a - b);
+  if (op == "*") return DoubleResult(a * b);
+  if (op == "/") return DoubleResult(a / b);
+  return Folded{};
+}
+
+std::optional<ConstantValue> FoldConstant(const Expr& e) {
+  Folded f;
+  switch (e.kind) {
+    case Expr::Kind::kInt:
+    case Expr::Kind::kDouble: f = FoldLiteral(e); break;
+    case Expr::Kind::kUnary: {
+      if (e.operands.size() != 1) return std::nullopt;
+      const Expr& operand = e.operands[0];
+      if (e.op == "-" && (operand.kind == Expr::Kind::kInt || operand.kind == Expr::Kind::kDouble)) {
+        f = FoldLiteral(operand, true);
+        break;
+      }
+      const std::optional<ConstantValue> v = FoldConstant(operand);
+      if (!v) return std::nullopt;
+      f = FoldUnary(e.op, *v);
+      break;
+    }
+    case Expr::Kind::kBinary: {
+      if (e.operands.size() != 2) return std::nullopt;
+      const std::optional<ConstantValue> l = FoldConstant(e.operands[0]);
+      if (!l) return std::nullopt;
+      const std::optional<ConstantValue> r = FoldConstant(e.operands[1]);
+      if (!r) return std::nullopt;
+      f = FoldBinary(e.op, *l, *r);
+      break;
+    }
+    default: return std::nullopt;
+  }
+  if (f.status != Folded::Status::kValue) return std::nullopt;
+  return f.value;
+}
+
 int BinaryPrecedence(const std::string& op) {
   if (op == "||") return 1;
   if (op == "&&") return 2;
@@ -64,7 +174,9 @@ std::string FormatExpr(const Expr& e) {
     case Expr::Kind::kString: return QuoteString(e.text);
     case Expr::Kind::kName: return JoinPath(e.path);
     case Expr::Kind::kUnary:
-      return e.op + Wrap(e.operands[0], Precedence(e.operands[0]) < kUnaryPrecedence);
+      // `-(-x)`, not `--x`: a sign after the same sign would read as a decrement.
+      return e.op + Wrap(e.operands[0], Precedence(e.operands[0]) < kUnaryPrecedence ||
+                                            (e.operands[0].kind == Expr::Kind::kUnary && e.op != "!"));
     case Expr::Kind::kBinary: {
       // Left-associative: the right operand needs parentheses at equal precedence too.
       const int p = BinaryPrecedence(e.op);

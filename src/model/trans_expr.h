@@ -72,6 +72,35 @@ struct TransExpr {
   bool empty() const { return !event && !guard && actions.empty(); }
 };
 
+/// The value of a constant numeric expression: kse's `int` (32-bit) or `double`.
+struct ConstantValue {
+  bool is_int = true;
+  std::int64_t i = 0;  // is_int: within INT32_MIN..INT32_MAX
+  double d = 0;        // !is_int: finite
+  double AsDouble() const { return is_int ? static_cast<double>(i) : d; }
+};
+
+/// One step of constant folding. kNotConstant: not a literal, or an operator kse does not fold
+/// (comparisons and logic); the others say why a constant expression has no value of its type.
+struct Folded {
+  enum class Status { kValue, kNotConstant, kOverflow, kDivisionByZero };
+  Status status = Status::kNotConstant;
+  ConstantValue value;
+};
+
+/// A numeric literal's value: an `int` literal above INT32_MAX, or a `double` one beyond the
+/// range of double, is kOverflow (`negated`: the literal is the operand of unary minus, which
+/// makes 2147483648 the value INT32_MIN).
+Folded FoldLiteral(const Expr& literal, bool negated = false);
+/// Unary `-`/`+` of a folded operand.
+Folded FoldUnary(const std::string& op, const ConstantValue& operand);
+/// `+ - * / %` of folded operands, as kse's int and double arithmetic computes them: an int result
+/// outside INT32_MIN..INT32_MAX (INT32_MIN / -1 too) or a non-finite double is kOverflow, a zero
+/// divisor is kDivisionByZero.
+Folded FoldBinary(const std::string& op, const ConstantValue& left, const ConstantValue& right);
+/// The value of `e` when it is a well-defined constant numeric expression, else nullopt.
+std::optional<ConstantValue> FoldConstant(const Expr& e);
+
 /// Binding strength of a binary operator, C's order: 1 for `||` up to 10 for `* / %`; 0 if unknown.
 int BinaryPrecedence(const std::string& op);
 

@@ -2,12 +2,14 @@
 #include "transform/check_types.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "model/cpp_names.h"
 #include "model/suggest.h"
+#include "model/trans_expr.h"
 
 namespace kse {
 namespace {
@@ -294,8 +296,8 @@ class TypeChecker {
   std::string TypeOf(const Expr& e) {
     switch (e.kind) {
       case Expr::Kind::kBool: return "bool";
-      case Expr::Kind::kInt: return "int";
-      case Expr::Kind::kDouble: return "double";
+      case Expr::Kind::kInt:
+      case Expr::Kind::kDouble: return LiteralType(e, false);
       case Expr::Kind::kString: return "string";
       case Expr::Kind::kName: return Resolve(e).type;
       case Expr::Kind::kCall: return CallType(e, false);
@@ -305,7 +307,43 @@ class TypeChecker {
     return kUnknown;
   }
 
+  /// A numeric literal's type; one too large for it is an error. `negated`: the operand of unary
+  /// minus, where 2147483648 is the int -2147483648.
+  std::string LiteralType(const Expr& e, bool negated) {
+    const std::string type = e.kind == Expr::Kind::kInt ? "int" : "double";
+    const Folded f = FoldLiteral(e, negated);
+    if (f.status == Folded::Status::kValue) {
+      constants_[&e] = f.value;
+    } else if (e.kind == Expr::Kind::kInt) {
+      sink_.Error(e.range, "integer constant " + e.text + " is too large for int (at most 2147483647)");
+    } else {
+      sink_.Error(e.range, "floating constant " + e.text + " is out of the range of double");
+    }
+    return type;
+  }
+
+  /// Records the value of constant expression `e`, or reports why it has none (kse's int is 32-bit:
+  /// C++ would wrap or trap where the model says something else).
+  void Fold(const Expr& e, const std::string& type, const Folded& f) {
+    if (f.status == Folded::Status::kValue) {
+      constants_[&e] = f.value;
+    } else if (f.status == Folded::Status::kOverflow) {
+      sink_.Error(e.range, "constant expression " + FormatExpr(e) + " overflows " + type +
+                               (type == "int" ? " (-2147483648..2147483647)" : ""));
+    }
+  }
+
+  const ConstantValue* ConstantOf(const Expr& e) const {
+    const auto it = constants_.find(&e);
+    return it == constants_.end() ? nullptr : &it->second;
+  }
+
   std::string UnaryType(const Expr& e) {
+    if (e.op == "-" && (e.operands[0].kind == Expr::Kind::kInt || e.operands[0].kind == Expr::Kind::kDouble)) {
+      const std::string t = LiteralType(e.operands[0], true);
+      if (const ConstantValue* v = ConstantOf(e.operands[0])) constants_[&e] = *v;
+      return t;
+    }
     const std::string t = TypeOf(e.operands[0]);
     if (t == kUnknown) return kUnknown;
     if (e.op == "!" && t != "bool") {
@@ -316,7 +354,23 @@ class TypeChecker {
       sink_.Error(e.operands[0].range, "operand of unary '" + e.op + "' must be a number, found " + t);
       return kUnknown;
     }
+    if (const ConstantValue* v = ConstantOf(e.operands[0])) Fold(e, t, FoldUnary(e.op, *v));
     return t;
+  }
+
+  /// Arithmetic on numbers: a constant zero divisor is an error, constant operands are folded.
+  std::string Arithmetic(const Expr& e, const std::string& type) {
+    const ConstantValue* l = ConstantOf(e.operands[0]);
+    const ConstantValue* r = ConstantOf(e.operands[1]);
+    if ((e.op == "/" || e.op == "%") && r != nullptr && (r->is_int ? r->i == 0 : r->d == 0)) {
+      const Expr& divisor = e.operands[1];
+      const bool literal = divisor.kind == Expr::Kind::kInt || divisor.kind == Expr::Kind::kDouble;
+      sink_.Error(divisor.range, std::string(e.op == "/" ? "division" : "remainder") + " by zero" +
+                                     (literal ? "" : ": the divisor " + FormatExpr(divisor) + " is 0"));
+      return type;
+    }
+    if (l != nullptr && r != nullptr) Fold(e, type, FoldBinary(e.op, *l, *r));
+    return type;
   }
 
   std::string BinaryType(const Expr& e) {
@@ -347,10 +401,10 @@ class TypeChecker {
       return Mismatch(e, "type mismatch: " + l + " " + op + " " + r);
     }
     if (op == "%") {
-      if (l == "int" && r == "int") return "int";
+      if (l == "int" && r == "int") return Arithmetic(e, "int");
       return Mismatch(e, "operands of '%' must be int, found " + l + " and " + r);
     }
-    if (IsNumeric(l) && IsNumeric(r)) return l == "int" && r == "int" ? "int" : "double";
+    if (IsNumeric(l) && IsNumeric(r)) return Arithmetic(e, l == "int" && r == "int" ? "int" : "double");
     return Mismatch(e, "operands of '" + op + "' must be numbers, found " + l + " and " + r);
   }
 
@@ -530,6 +584,7 @@ class TypeChecker {
   const Profile* profile_;
   DiagnosticSink& sink_;
   std::set<std::string> armed_;
+  std::map<const Expr*, ConstantValue> constants_;  // the constant subexpressions checked so far
   std::set<std::string> checked_names_;  // "variable x", "event e": the names CheckName reported on
   std::vector<std::string> events_;
   bool in_guard_ = false;  // checking a condition: only const methods

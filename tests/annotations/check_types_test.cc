@@ -195,5 +195,72 @@ TEST(CheckTypes, ProfileActivityBindingsMustExist) {
             "error: activity 'a' is bound to 'Grb', which profile 'wumpus' does not provide; did you mean 'Grab'?\n");
 }
 
+// The one naming rule (model/cpp_names.h) in the pass `kse check` and `kse build` both run.
+std::string CheckNames(const std::vector<Variable>& variables, const std::string& live = "") {
+  Statechart chart = BuildChart(live.empty() ? Chart("") : live);
+  chart.variables = variables;
+  DiagnosticSink sink;
+  CheckTypes(chart, nullptr, sink);
+  return RenderDiagnostics(sink, SourceFiles());
+}
+
+TEST(CheckTypes, NamesThatAreMacrosOfTheCompilerOrLibraryAreErrors) {
+  EXPECT_EQ(CheckNames({Var("unix", "int"), Var("linux", "int"), Var("SIZE_MAX", "int"), Var("RAND_MAX", "int"),
+                        Var("errno", "int"), Var("NULL", "int"), Var("assert", "bool")}),
+            "error: variable 'unix' is a macro of the C++ compiler or standard library\n"
+            "error: variable 'linux' is a macro of the C++ compiler or standard library\n"
+            "error: variable 'SIZE_MAX' is a macro of the C++ compiler or standard library\n"
+            "error: variable 'RAND_MAX' is a macro of the C++ compiler or standard library\n"
+            "error: variable 'errno' is a macro of the C++ compiler or standard library\n"
+            "error: variable 'NULL' is a macro of the C++ compiler or standard library\n"
+            "error: variable 'assert' is a macro of the C++ compiler or standard library\n");
+  EXPECT_EQ(CheckNames({Var("Unix", "int"), Var("size_max", "int"), Var("value", "int")}), "");
+}
+
+TEST(CheckTypes, KeywordsReservedAndGeneratedNamesAreErrors) {
+  EXPECT_EQ(CheckNames({Var("class", "int"), Var("std", "int"), Var("main", "int"), Var("_x", "int"),
+                        Var("a__b", "int"), Var("Blackboard", "int")}),
+            "error: variable 'class' is a C++ keyword\n"
+            "error: variable 'std' is a reserved name in generated C++\n"
+            "error: variable 'main' is a reserved name in generated C++\n"
+            "error: variable '_x' is a reserved name in generated C++\n"
+            "error: variable 'a__b' is a reserved name in generated C++\n"
+            "error: variable 'Blackboard' is a reserved name in generated C++\n");
+  // Activities and timers too, not only in `kse build`.
+  EXPECT_EQ(CheckNames({}, "or m\n  start start\n  basic int\n--\nstart -> int : /TimeoutAction.bool.5\n"),
+            "m.kse.yaml:5:2: error: timer 'bool' is a C++ keyword\nm.live:1:1: error: activity 'int' is a C++ keyword\n");
+}
+
+TEST(CheckTypes, AVariableMustNotTakeTheNameOfAGeneratedAccessor) {
+  EXPECT_EQ(CheckNames({Var("y", "int"), Var("getVar_y", "int"), Var("setVar_y", "bool")}),
+            "error: variable 'getVar_y' has the name of the accessor kse generates for variable 'y'\n"
+            "error: variable 'setVar_y' has the name of the accessor kse generates for variable 'y'\n");
+  EXPECT_EQ(CheckNames({Var("getVar_y", "int"), Var("setVar_z", "bool")}), "");
+}
+
+TEST(CheckTypes, ConstantsThatOverflowIntAreErrors) {
+  EXPECT_EQ(Check(Chart("/posX = 4294967296")), "m.kse.yaml:6:9: error: integer constant 4294967296 is too large for int (at most 2147483647)\n");
+  EXPECT_EQ(Check(Chart("[2147483647 + 1 > 0]")),
+            "m.kse.yaml:6:2: error: constant expression 2147483647 + 1 overflows int (-2147483648..2147483647)\n");
+  EXPECT_EQ(Check(Chart("[46341 * 46341 > posX]")),
+            "m.kse.yaml:6:2: error: constant expression 46341 * 46341 overflows int (-2147483648..2147483647)\n");
+  EXPECT_EQ(Check(Chart("[(-2147483647 - 1) / -1 > posX]")),
+            "m.kse.yaml:6:2: error: constant expression (-2147483647 - 1) / -1 overflows int (-2147483648..2147483647)\n");
+  EXPECT_EQ(Check(Chart("[-(-2147483648) > posX]")),
+            "m.kse.yaml:6:2: error: constant expression -(-2147483648) overflows int (-2147483648..2147483647)\n");
+  EXPECT_EQ(Check(Chart("[speed < 1e308 * 10]")), "m.kse.yaml:6:10: error: constant expression 1e308 * 10 overflows double\n");
+  // The extremes themselves, and arithmetic that stays in range, are fine.
+  EXPECT_EQ(Check(Chart("/posX = -2147483648; posX = 2147483647; posX = -2147483647 - 1; posX = 46340 * 46340",
+                        "[2147483647 - 1 + 1 > posX && 1e308 * 1.5 > speed && posX + 2147483647 > 0]")),
+            "");
+}
+
+TEST(CheckTypes, ConstantZeroDivisorsAreErrors) {
+  EXPECT_EQ(Check(Chart("[posX / 0 == 1]")), "m.kse.yaml:6:9: error: division by zero\n");
+  EXPECT_EQ(Check(Chart("[posX % (3 - 3) == 1]")), "m.kse.yaml:6:10: error: remainder by zero: the divisor 3 - 3 is 0\n");
+  EXPECT_EQ(Check(Chart("[speed / 0.0 > 1]")), "m.kse.yaml:6:10: error: division by zero\n");
+  EXPECT_EQ(Check(Chart("[posX / posX == 1 && posX % 2 == 0 && speed / 2 > 0]")), "");
+}
+
 }  // namespace
 }  // namespace kse

@@ -134,6 +134,11 @@ void Engine::Report(ErrorId id, const char* what) const {
   }
 }
 
+void ReportArithmeticError(const Engine& engine, ErrorId id) {
+  engine.Report(id, id == ErrorId::kDivisionByZero ? "integer division by zero in a guard or action"
+                                                   : "the lowest integer divided by -1 in a guard or action");
+}
+
 void Engine::SampleClock() {
   const std::int64_t t = clock_->NowMs();
   if (t < now_) {

@@ -29,6 +29,8 @@ const char* ErrorName(ErrorId id) {
     case ErrorId::kBadEventId: return "bad event id";
     case ErrorId::kNoHub: return "no message hub";
     case ErrorId::kHubFull: return "message hub full";
+    case ErrorId::kDivisionByZero: return "division by zero";
+    case ErrorId::kDivisionOverflow: return "division overflow";
   }
   return "unknown error";
 }
@@ -40,6 +42,7 @@ const char* ErrorModule(ErrorId id) {
     case 3: return "time";
     case 4: return "event";
     case 5: return "hub";
+    case 6: return "arithmetic";
     default: return "?";
   }
 }

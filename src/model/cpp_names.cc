@@ -34,6 +34,11 @@ constexpr std::string_view kHeaderMacros[] = {
 #include "model/cpp_macro_names.inc"
 };
 
+// Names the same headers declare in the global namespace (tools/list-cpp-names).
+constexpr std::string_view kGlobalNames[] = {
+#include "model/cpp_global_names.inc"
+};
+
 // Macros g++ and clang++ predefine on other targets under -std=gnu++17 (found with
 // `clang++ --target=T -std=gnu++17 -dM -E -x c++ /dev/null` for i386, mips, sparc, m68k, Solaris,
 // MinGW and others; names with a leading '_' are rejected as reserved anyway). `unix` and `linux`
@@ -81,6 +86,18 @@ std::string CppIdentifierProblem(std::string_view name) {
   if (IsCppMacroName(name)) return quoted + " is a macro of the C++ compiler or standard library";
   if (IsReservedCppName(name)) return quoted + " is a reserved name in generated C++";
   return "";
+}
+
+bool IsCppGlobalName(std::string_view name) {
+  return std::binary_search(std::begin(kGlobalNames), std::end(kGlobalNames), name);
+}
+
+std::string CppNamespaceProblem(std::string_view name) {
+  std::string problem = CppIdentifierProblem(name);
+  if (problem.empty() && IsCppGlobalName(name)) {
+    problem = "'" + std::string(name) + "' is declared in the global namespace by the C++ standard library";
+  }
+  return problem;
 }
 
 int EditDistance(std::string_view a, std::string_view b) {

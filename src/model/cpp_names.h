@@ -27,6 +27,14 @@ bool IsReservedCppName(std::string_view name);
 /// activities, its types' members): `kse check` and the C++ emitter both apply it.
 std::string CppIdentifierProblem(std::string_view name);
 
+/// True for a name the headers of generated code declare in the global namespace (`snprintf`,
+/// `tm`, `size_t`, ...; tools/list-cpp-names made the list): a namespace cannot take it.
+bool IsCppGlobalName(std::string_view name);
+
+/// CppIdentifierProblem, then IsCppGlobalName: the problem of a behavior name, which names the
+/// generated code's namespace in the global one ("" when it can).
+std::string CppNamespaceProblem(std::string_view name);
+
 /// The accessors the C++ emitter generates for a model variable `x`: getVar_x() and setVar_x().
 inline constexpr std::string_view kGetterPrefix = "getVar_";
 inline constexpr std::string_view kSetterPrefix = "setVar_";

@@ -98,7 +98,7 @@ class TypeChecker {
   /// names would break the generated C++. Each name is reported once, at its first occurrence.
   void CheckNames() {
     const SourceRange root = chart_.states.empty() ? SourceRange{} : chart_.states[0].origin;
-    CheckName(chart_.name, "behavior name", root);
+    CheckName(chart_.name, "behavior name", root, CppNamespaceProblem(chart_.name));
     for (const Variable& v : chart_.variables) CheckName(v.name, "variable", v.origin);
     for (const EventDecl& e : chart_.events) CheckName(e.name, "event", e.origin);
     for (const RoleDecl& r : chart_.roles) CheckName(r.name, "role", r.origin);
@@ -135,8 +135,12 @@ class TypeChecker {
   }
 
   void CheckName(const std::string& name, const std::string& what, const SourceRange& where) {
+    CheckName(name, what, where, CppIdentifierProblem(name));
+  }
+
+  /// `problem`: what the naming rule says of `name` ("" = fine); the profile's reserved words too.
+  void CheckName(const std::string& name, const std::string& what, const SourceRange& where, std::string problem) {
     if (!checked_names_.insert(what + " " + name).second) return;
-    std::string problem = CppIdentifierProblem(name);
     if (problem.empty() && profile_ != nullptr) {
       const std::vector<std::string>& reserved = profile_->naming.reserved;
       if (std::find(reserved.begin(), reserved.end(), name) != reserved.end()) {

@@ -29,7 +29,7 @@ TEST(CppEmitter, WritesTheBehaviorFilesGlueAndCMakeLists) {
   EXPECT_TRUE(Contains(header, "kEvent_go,"));
   const std::string& source = out.files().at("demo_behavior.cc");
   EXPECT_TRUE(Contains(source, "// demo.kse.yaml:7  0.3TO0.3  Work -> Work  go[count < 3]/count += 1"));
-  EXPECT_TRUE(Contains(source, "bool Guard_0_3_to_0_3(Blackboard& bb, const Engine& /*k*/) {\n  return (bb.count < 3);\n}"));
+  EXPECT_TRUE(Contains(source, "bool Guard_0_3_to_0_3(Blackboard& bb, const Engine& /*k*/) {\n  return bb.count < 3;\n}"));
   EXPECT_TRUE(Contains(source, "void Action_0_3_to_0_3(Blackboard& bb, Engine& /*k*/) {\n  bb.count += 1;\n}"));
   EXPECT_TRUE(Contains(source, "bb.log = 1;"));  // the profile activity's statement
   EXPECT_TRUE(Contains(source, "\"demo/Work/step\"},"));

@@ -68,7 +68,7 @@ TEST(CppModelTypes, MethodCallsBecomeMemberCallsOnTheBlackboard) {
   ASSERT_TRUE(NewCppEmitter()->Generate(WithKnowledge(), testing_chart::DemoProfile(), out, sink))
       << RenderDiagnostics(sink, SourceFiles());
   const std::string& source = out.files().at("demo_behavior.cc");
-  EXPECT_TRUE(Contains(source, "  return (bb.knowledge.Safe() && (bb.count >= 3));\n"));
+  EXPECT_TRUE(Contains(source, "  return bb.knowledge.Safe() && bb.count >= 3;\n"));
   EXPECT_TRUE(Contains(source, "  bb.count += 1;\n  static_cast<void>(bb.knowledge.Update(bb.count));\n"));
 }
 
@@ -108,7 +108,7 @@ TEST(CppMessages, RolesJoinHubAndPayloadTestsAreGenerated) {
   EXPECT_TRUE(Contains(source, "  k.Send(kRole_striker, kEvent_inform, kse::rt::Payload::Text(\"go\"));\n"));
   EXPECT_TRUE(Contains(source, "  k.Send(kse::rt::kAnyRole, kEvent_inform, kse::rt::Payload::Text(\"all \\\"in\\\"\"));\n"));
   // All wildcards: the event alone decides, the guard is the model's.
-  EXPECT_TRUE(Contains(source, "  return (bb.count >= 3);\n"));
+  EXPECT_TRUE(Contains(source, "  return bb.count >= 3;\n"));
   EXPECT_TRUE(Contains(source, "bool ContentIs(const kse::rt::Payload& p, std::string_view text) {"));
 }
 

@@ -5,6 +5,7 @@ add_executable(kse_runtime_tests
   test_chart.cc
   thesis_charts.cc
   and_states_test.cc
+  arithmetic_test.cc
   chart_validation_test.cc
   choice_test.cc
   completion_test.cc

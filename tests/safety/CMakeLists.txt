@@ -28,3 +28,14 @@ target_compile_definitions(kse_names_fuzz_test PRIVATE
   KSE_RUNTIME_INCLUDE="${PROJECT_SOURCE_DIR}/runtime/include" KSE_FUZZ_WORK="${CMAKE_CURRENT_BINARY_DIR}/names_fuzz")
 add_dependencies(kse_names_fuzz_test kse)
 gtest_discover_tests(kse_names_fuzz_test TEST_PREFIX "safety." PROPERTIES TIMEOUT 300)
+
+# Expressions at the parser's limits compile with g++ and clang++ (bracket depth), and a run-time
+# zero divisor is a reported error in a generated host, not SIGFPE (tests/safety/expression_limits_test.cc).
+add_executable(kse_expression_limits_test expression_limits_test.cc)
+target_link_libraries(kse_expression_limits_test PRIVATE GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
+target_compile_definitions(kse_expression_limits_test PRIVATE
+  KSE_BIN="$<TARGET_FILE:kse>" KSE_CXX="${CMAKE_CXX_COMPILER}" KSE_CLANGXX="${KSE_SAFETY_CLANGXX}"
+  KSE_RUNTIME_INCLUDE="${PROJECT_SOURCE_DIR}/runtime/include" KSE_RUNTIME_LIB="$<TARGET_FILE:kse_runtime>"
+  KSE_TEST_WORK="${CMAKE_CURRENT_BINARY_DIR}/expression_limits")
+add_dependencies(kse_expression_limits_test kse kse_runtime)
+gtest_discover_tests(kse_expression_limits_test TEST_PREFIX "safety." PROPERTIES TIMEOUT 300)

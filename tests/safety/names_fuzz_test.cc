@@ -7,9 +7,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <regex>
 #include <set>
@@ -17,9 +15,14 @@
 #include <string>
 #include <vector>
 
+#include "shell.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using kse::testing::ReadFile;
+using kse::testing::Shell;
+using kse::testing::WriteFile;
 
 /// splitmix64: the same draws on every platform and standard library (std::*_distribution is not).
 class Rng {
@@ -38,24 +41,6 @@ class Rng {
  private:
   std::uint64_t state_;
 };
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void WriteFile(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-}
-
-/// Runs `command` with stdout and stderr in `log`; its exit status.
-int Shell(const std::string& command, const fs::path& log) {
-  const int status = std::system((command + " >" + log.string() + " 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-}
 
 bool IsIdentifier(const std::string& s) {
   static const std::regex kIdentifier("[A-Za-z_][A-Za-z0-9_]*");

@@ -390,6 +390,10 @@ std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile,
     const std::string comment = TransitionComment(chart, plan, i);
     const int line = profile.line_directives ? plan.transition_line[i] : 0;
     const std::string source = plan.transition_source[i].substr(0, plan.transition_source[i].find(':'));
+    for (const FunctionPlan& part : plan.parts[i]) {
+      PrintFunction(p, part, "auto", "const Engine", "// Part of an expression nested too deeply for one C++ expression.\n",
+                    0, source, plan.behavior_source);
+    }
     if (!plan.guards[i].name.empty()) {
       PrintFunction(p, plan.guards[i], "bool", "const Engine", comment, line, source, plan.behavior_source);
     }

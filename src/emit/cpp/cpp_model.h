@@ -42,6 +42,7 @@ struct Plan {
   std::vector<int> transition_order;             // transition indices grouped by source, model order inside
   std::vector<FunctionPlan> guards;              // per transition (empty name = unguarded)
   std::vector<FunctionPlan> actions;             // per transition (empty name = no action)
+  std::vector<std::vector<FunctionPlan>> parts;  // per transition: subexpressions nested too deeply, callees first
   std::vector<int> transition_event;             // per transition: event index or -1
   std::vector<std::string> transition_source;    // per transition: "wumpie.kse.yaml:14" or "wumpie.live:3"
   std::vector<int> transition_line;              // per transition: the line for #line, 0 = none

@@ -1,6 +1,7 @@
 // The C++ emitter's plan: validated names, event/timer tables, activities, guards and actions as C++.
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -14,23 +15,28 @@ namespace {
 /// Translates parsed expressions into C++ over `bb` (the blackboard) and `k` (the engine).
 class ExprWriter {
  public:
-  ExprWriter(const Statechart& chart, const Profile& profile, const Plan& plan, DiagnosticSink& sink)
-      : chart_(chart), profile_(profile), plan_(plan), sink_(sink) {}
+  /// `function`: the guard or action being written; its parts are named after it.
+  ExprWriter(const Statechart& chart, const Profile& profile, const Plan& plan, DiagnosticSink& sink,
+             std::string function = "")
+      : chart_(chart), profile_(profile), plan_(plan), sink_(sink), function_(std::move(function)) {}
 
   bool ok() const { return ok_; }
   bool uses_bb = false;
   bool uses_k = false;
+  /// Functions holding subexpressions nested too deeply for one C++ expression, callees first.
+  std::vector<FunctionPlan> parts;
 
   std::string Expr(const kse::Expr& e) {
+    const bool compound = e.kind == kse::Expr::Kind::kUnary || e.kind == kse::Expr::Kind::kBinary ||
+                          e.kind == kse::Expr::Kind::kCall;
+    if (compound && depth_ >= kMaxBrackets) return Part(e);
     switch (e.kind) {
       case kse::Expr::Kind::kBool: return e.text == "true" ? "true" : "false";
       case kse::Expr::Kind::kInt: return Number(e, false);
       case kse::Expr::Kind::kDouble: return Number(e, true);
       case kse::Expr::Kind::kString: return Namer::StringLiteral(e.text);
       case kse::Expr::Kind::kName: return Name(e);
-      case kse::Expr::Kind::kUnary:
-        if (e.operands.size() != 1 || (e.op != "!" && e.op != "-" && e.op != "+")) return Fail(e, "bad unary expression");
-        return "(" + e.op + Expr(e.operands[0]) + ")";
+      case kse::Expr::Kind::kUnary: return Unary(e);
       case kse::Expr::Kind::kBinary: return Binary(e);
       case kse::Expr::Kind::kCall: return Call(e);
     }
@@ -43,7 +49,7 @@ class ExprWriter {
         if (a.op != "=" && a.op != "+=" && a.op != "-=") return Fail(a.target, "bad assignment operator");
         if (a.target.kind != kse::Expr::Kind::kName) return Fail(a.target, "an assignment needs a variable on the left");
         return Name(a.target) + " " + a.op + " " + Expr(a.value) + ";";
-      case kse::Action::Kind::kCall: return "static_cast<void>(" + Expr(a.value) + ");";
+      case kse::Action::Kind::kCall: return "static_cast<void>(" + Inside(a.value, 1) + ");";
       case kse::Action::Kind::kTimeout:
         uses_k = true;
         return "k.TimeoutAction(" + Timer(a.timer, a.range) + ", " + std::to_string(a.milliseconds) + ");";
@@ -106,14 +112,102 @@ class ExprWriter {
 
   static bool CppIdentifierProblemFree(const std::string& n) { return CppIdentifierProblem(n).empty(); }
 
+  // C++ parentheses only where precedence or -Wparentheses needs them, so a long chain prints flat:
+  // clang++ refuses more than 256 nested brackets, and `a || b || ... ` may have thousands of terms.
+  static constexpr int kUnaryLevel = 11;
+  static constexpr int kAtomLevel = 12;
+
+  /// The C++ operator a kse binary operator prints as: the thesis grammar's `&` and `|` are logical.
+  static std::string CppOperator(const std::string& op) {
+    if (op == "&") return "&&";
+    if (op == "|") return "||";
+    return op;
+  }
+  /// C++'s binding strength of the operator at the top of `e` (BinaryPrecedence of its C++ operator).
+  static int Level(const kse::Expr& e) {
+    if (e.kind == kse::Expr::Kind::kBinary) return BinaryPrecedence(CppOperator(e.op));
+    if (e.kind == kse::Expr::Kind::kUnary) return kUnaryLevel;
+    return kAtomLevel;
+  }
+  static bool IsComparison(int level) { return level == 6 || level == 7; }
+
+  /// Whether operand `child` of a binary `parent` needs parentheses: lower precedence; equal
+  /// precedence on the right unless the operator is associative in C++ too (`&&`, `||`; not `+`
+  /// and `*`, which overflow or round by grouping); and what g++/clang++ -Wparentheses ask for
+  /// (`&&` inside `||`, a comparison or a `!` inside a comparison).
+  static bool NeedsParentheses(const kse::Expr& parent, const kse::Expr& child, bool right) {
+    const int p = Level(parent);
+    const int c = Level(child);
+    const std::string op = CppOperator(parent.op);
+    if (c < p) return true;
+    if (c == p) return right ? !(op == "&&" || op == "||") || CppOperator(child.op) != op : IsComparison(p);
+    if (p == 1 && c == 2) return true;
+    if (IsComparison(p) && (IsComparison(c) || (child.kind == kse::Expr::Kind::kUnary && child.op == "!"))) return true;
+    return false;
+  }
+
+  std::string Operand(const kse::Expr& parent, const kse::Expr& child, bool right) {
+    if (!NeedsParentheses(parent, child, right)) return Expr(child);
+    return "(" + Inside(child, 1) + ")";
+  }
+
+  // clang++ accepts at most 256 nested brackets, g++ any number. An expression nested deeper than
+  // kMaxBrackets (a chain of comparisons, `a == b == c == ...`, nests one level per term) goes on
+  // in a function of its own, called where it stood: same order of evaluation, same laziness.
+  static constexpr int kMaxBrackets = 100;
+
+  /// `e` printed inside `brackets` more brackets than the text around it.
+  std::string Inside(const kse::Expr& e, int brackets) {
+    depth_ += brackets;
+    std::string text = Expr(e);
+    depth_ -= brackets;
+    return text;
+  }
+
+  std::string Part(const kse::Expr& e) {
+    const int depth = depth_;
+    FunctionPlan part;
+    part.name = function_ + "_part" + std::to_string(++part_count_);
+    depth_ = 0;
+    uses_bb = false;
+    uses_k = false;
+    part.body = "return " + Expr(e) + ";";
+    part.uses_bb = uses_bb;
+    part.uses_k = uses_k;
+    parts.push_back(part);  // after the parts it calls
+    depth_ = depth;
+    uses_bb = true;  // the call passes both
+    uses_k = true;
+    return part.name + "(bb, k)";
+  }
+
+  std::string Unary(const kse::Expr& e) {
+    if (e.operands.size() != 1 || (e.op != "!" && e.op != "-" && e.op != "+")) return Fail(e, "bad unary expression");
+    const kse::Expr& operand = e.operands[0];
+    if (Level(operand) < kUnaryLevel) return e.op + "(" + Inside(operand, 1) + ")";
+    const std::string text = Expr(operand);
+    // `- -x`, not `--x` (a decrement): a sign before the same sign gets a space.
+    if (!text.empty() && text[0] == e.op[0] && e.op != "!") return e.op + " " + text;
+    return e.op + text;
+  }
+
   std::string Binary(const kse::Expr& e) {
     static const std::set<std::string> kOps = {"||", "&&", "==", "!=", "<", "<=", ">", ">=", "+", "-", "*", "/", "%"};
     if (e.operands.size() != 2) return Fail(e, "bad binary expression");
-    std::string op = e.op;
-    if (op == "&") op = "&&";  // the thesis grammar's `&` and `|` are the logical operators
-    if (op == "|") op = "||";
+    const std::string op = CppOperator(e.op);
     if (kOps.count(op) == 0) return Fail(e, "unknown operator '" + e.op + "'");
-    return "(" + Expr(e.operands[0]) + " " + op + " " + Expr(e.operands[1]) + ")";
+    const std::string left = Operand(e, e.operands[0], false);
+    if (op == "/" || op == "%") {
+      // A divisor that is not a non-zero constant (other than -1) divides through the engine:
+      // an integer division by zero or INT_MIN / -1 is reported (E600, E601), never SIGFPE.
+      const std::optional<ConstantValue> divisor = FoldConstant(e.operands[1]);
+      const bool safe = divisor && (divisor->is_int ? divisor->i != 0 && divisor->i != -1 : divisor->d != 0);
+      if (!safe) {
+        uses_k = true;
+        return left + " " + op + " k.Divisor(" + Inside(e.operands[1], 1) + ")";
+      }
+    }
+    return left + " " + op + " " + Operand(e, e.operands[1], true);
   }
 
   std::string Call(const kse::Expr& e) {
@@ -130,7 +224,8 @@ class ExprWriter {
     if (f == nullptr) return Fail(e, "unknown function '" + name + "'");
     if (f->parameter_types.size() != e.operands.size()) return Fail(e, "wrong number of arguments to '" + name + "'");
     std::vector<std::string> args;
-    for (const kse::Expr& a : e.operands) args.push_back(Expr(a));
+    // Each argument sits in the function's parentheses, its own and those around the whole call.
+    for (const kse::Expr& a : e.operands) args.push_back(Inside(a, 3));
     // $0..$9 are the arguments, `bb` the blackboard (docs/profiles.md).
     std::string out;
     for (size_t i = 0; i < f->cpp.size(); ++i) {
@@ -155,7 +250,7 @@ class ExprWriter {
     object.operands.clear();
     if (!CppIdentifierProblemFree(e.path.back())) return Fail(e, "method '" + e.path.back() + "' is not a C++ identifier");
     std::string args;
-    for (const kse::Expr& a : e.operands) args += (args.empty() ? "" : ", ") + Expr(a);
+    for (const kse::Expr& a : e.operands) args += (args.empty() ? "" : ", ") + Inside(a, 1);
     return Name(object) + "." + e.path.back() + "(" + args + ")";
   }
 
@@ -198,6 +293,9 @@ class ExprWriter {
   const Profile& profile_;
   const Plan& plan_;
   DiagnosticSink& sink_;
+  std::string function_;
+  int depth_ = 0;       // brackets open around the expression being printed
+  int part_count_ = 0;  // parts made so far: _part1, _part2, ...
   bool ok_ = true;
 };
 
@@ -238,6 +336,11 @@ bool BuildPlan(const Statechart& chart, const Profile& profile, const Namer& nam
   plan.live_file = BaseName(chart.live_file);
   plan.annotations_file = BaseName(chart.annotations_file);
   if (!namer.Check(chart.name, root_origin, "behavior name", sink)) return false;
+  // The behavior's namespace sits in the global one (model/cpp_names.h).
+  if (const std::string problem = CppNamespaceProblem(chart.name); !problem.empty()) {
+    sink.Error(root_origin, "behavior name " + problem);
+    return false;
+  }
   // The runtime refuses, at start, a state with kse::rt::kMaxDepth (16) ancestors: say so here instead.
   constexpr int kRuntimeMaxDepth = 16;
   for (const State& s : chart.states) {
@@ -338,6 +441,7 @@ bool BuildPlan(const Statechart& chart, const Profile& profile, const Namer& nam
   std::set<std::string> used_names;
   plan.guards.resize(n);
   plan.actions.resize(n);
+  plan.parts.resize(n);
   plan.transition_event.assign(n, -1);
   plan.transition_source.resize(n);
   plan.transition_line.assign(n, 0);
@@ -365,23 +469,25 @@ bool BuildPlan(const Statechart& chart, const Profile& profile, const Namer& nam
       plan.uses_messages |= !message_test.empty();
     }
     if (t.expr->guard || !message_test.empty()) {
-      ExprWriter w(chart, profile, plan, sink);
+      ExprWriter w(chart, profile, plan, sink, "Guard_" + base);
       FunctionPlan& g = plan.guards[i];
       g.name = "Guard_" + base;
       std::string test = message_test;
-      if (t.expr->guard) test += (test.empty() ? "" : " && ") + w.Expr(*t.expr->guard);
+      if (t.expr->guard) test += test.empty() ? w.Expr(*t.expr->guard) : " && (" + w.Expr(*t.expr->guard) + ")";
       w.uses_k |= !message_test.empty();
       g.body = "return " + test + ";";
       g.uses_bb = w.uses_bb;
       g.uses_k = w.uses_k;
+      plan.parts[i] = std::move(w.parts);
     }
     if (!t.expr->actions.empty()) {
-      ExprWriter w(chart, profile, plan, sink);
+      ExprWriter w(chart, profile, plan, sink, "Action_" + base);
       FunctionPlan& a = plan.actions[i];
       a.name = "Action_" + base;
       for (const kse::Action& action : t.expr->actions) a.body += (a.body.empty() ? "" : "\n") + w.Statement(action);
       a.uses_bb = w.uses_bb;
       a.uses_k = w.uses_k;
+      for (FunctionPlan& part : w.parts) plan.parts[i].push_back(std::move(part));
     }
   }
   return sink.error_count() == errors_before;

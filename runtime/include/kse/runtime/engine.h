@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "kse/runtime/arithmetic.h"
 #include "kse/runtime/chart.h"
 #include "kse/runtime/clock.h"
 #include "kse/runtime/error.h"
@@ -81,6 +82,15 @@ class Engine {
   /// The time of the current (or last) step.
   std::int64_t NowMs() const { return now_; }
 
+  // ---- arithmetic (generated code) ----
+  /// A divisor that is not a constant: `a / k.Divisor(b)` and `a % k.Divisor(b)` divide as C++
+  /// does, but an integer division by zero (E600) or of the lowest value by -1 (E601) is reported
+  /// and has a defined result instead of raising SIGFPE (arithmetic.h, docs/semantics.md).
+  template <typename T>
+  CheckedDivisor<T> Divisor(T value) const {
+    return CheckedDivisor<T>{value, this};
+  }
+
   // ---- messages ----
   /// Sends P(self role, receiver, content) through the hub this engine joined (delivered by
   /// MessageHub::Deliver, as event `event` with the payload's sender/receiver set).
@@ -119,6 +129,7 @@ class Engine {
   enum class EventState : std::uint8_t { kNone, kCurrent, kSpent, kDeferred };
 
   void Report(ErrorId id, const char* what) const;
+  friend void ReportArithmeticError(const Engine& engine, ErrorId id);
   /// Reads the clock (reporting time going backwards), takes the next event, notifies timers.
   /// `sample_clock` false (a compiled chart without timers, where nothing reads the time) keeps
   /// NowMs() at the time of Start(). Inline: it runs once per step of every machine.

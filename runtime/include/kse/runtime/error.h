@@ -18,11 +18,13 @@ enum class ErrorId : std::uint16_t {
   kBadEventId = 401,          // event: an event id outside 0..event_count-1; dropped
   kNoHub = 500,               // hub: Send on an engine that joined no MessageHub; dropped
   kHubFull = 501,             // hub: too many members or a full outbox; refused
+  kDivisionByZero = 600,      // arithmetic: integer `/` or `%` by zero in a guard or action; a / 0 is 0, a % 0 is a
+  kDivisionOverflow = 601,    // arithmetic: the lowest integer / -1; the result is the lowest integer
 };
 
 /// What went wrong, where. The strings are static or owned by the engine; copy them to keep them.
 struct Error {
-  const char* module;   // "chart", "step", "time", "event", "hub"
+  const char* module;   // "chart", "step", "time", "event", "hub", "arithmetic"
   ErrorId id;
   const char* machine;  // the chart name, or "" outside a machine
   const char* what;     // one line of detail
@@ -32,7 +34,7 @@ using ErrorHandler = void (*)(const Error& error, void* user);
 
 /// "livelock", "clock went backwards", ...
 const char* ErrorName(ErrorId id);
-/// The module of a contract: "chart", "step", "time", "event" or "hub".
+/// The module of a contract: "chart", "step", "time", "event", "hub" or "arithmetic".
 const char* ErrorModule(ErrorId id);
 
 /// Replaces the process-wide handler used by engines without their own (nullptr restores the

@@ -78,7 +78,7 @@ void Act_SpecialAction([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine&
 
 // Goalie.kse.yaml:23  0.2.2TO0.2.3  choice -> NonPlaying  [!playing]
 bool Guard_0_2_2_to_0_2_3(Blackboard& bb, const Engine& /*k*/) {
-  return (!bb.playing);
+  return !bb.playing;
 }
 
 // Goalie.kse.yaml:30  0.2.3.3.3.1TO0.2.3.3.3.2  start -> GoToPosition  /TimeoutAction.walk.100
@@ -88,7 +88,7 @@ void Action_0_2_3_3_3_1_to_0_2_3_3_3_2(Blackboard& /*bb*/, Engine& k) {
 
 // Goalie.kse.yaml:31  0.2.3.3.3.2TO0.2.3.3.3.2  GoToPosition -> GoToPosition  [TimeoutCheck(walk) && !atPosition]/TimeoutAction.walk.100
 bool Guard_0_2_3_3_3_2_to_0_2_3_3_3_2(Blackboard& bb, const Engine& k) {
-  return (k.TimeoutCheck(kTimer_walk) && (!bb.atPosition));
+  return k.TimeoutCheck(kTimer_walk) && !bb.atPosition;
 }
 
 // Goalie.kse.yaml:31  0.2.3.3.3.2TO0.2.3.3.3.2  GoToPosition -> GoToPosition  [TimeoutCheck(walk) && !atPosition]/TimeoutAction.walk.100
@@ -103,7 +103,7 @@ bool Guard_0_2_3_3_3_2_to_0_2_3_3_3_3(Blackboard& bb, const Engine& /*k*/) {
 
 // Goalie.kse.yaml:35  0.2.3.3.2TO0.2.3.3.3  choice -> GoToPosition+  [ready && !atPosition]
 bool Guard_0_2_3_3_2_to_0_2_3_3_3(Blackboard& bb, const Engine& /*k*/) {
-  return (bb.ready && (!bb.atPosition));
+  return bb.ready && !bb.atPosition;
 }
 
 // Goalie.kse.yaml:42  0.2.4.2.3.1TO0.2.4.2.3.2  start -> Localize  /TimeoutAction.localize.200
@@ -113,7 +113,7 @@ void Action_0_2_4_2_3_1_to_0_2_4_2_3_2(Blackboard& /*bb*/, Engine& k) {
 
 // Goalie.kse.yaml:43  0.2.4.2.3.2TO0.2.4.2.3.2  Localize -> Localize  [TimeoutCheck(localize) && !localized]/TimeoutAction.localize.200
 bool Guard_0_2_4_2_3_2_to_0_2_4_2_3_2(Blackboard& bb, const Engine& k) {
-  return (k.TimeoutCheck(kTimer_localize) && (!bb.localized));
+  return k.TimeoutCheck(kTimer_localize) && !bb.localized;
 }
 
 // Goalie.kse.yaml:43  0.2.4.2.3.2TO0.2.4.2.3.2  Localize -> Localize  [TimeoutCheck(localize) && !localized]/TimeoutAction.localize.200
@@ -128,7 +128,7 @@ bool Guard_0_2_4_2_3_2_to_0_2_4_2_3_3(Blackboard& bb, const Engine& /*k*/) {
 
 // Goalie.kse.yaml:46  0.2.4.2.2TO0.2.4.2.3  choice -> Localize+  [!localized]
 bool Guard_0_2_4_2_2_to_0_2_4_2_3(Blackboard& bb, const Engine& /*k*/) {
-  return (!bb.localized);
+  return !bb.localized;
 }
 
 // Goalie.kse.yaml:49  0.2.4.3.3.1TO0.2.4.3.3.2  start -> GoToPosition  /TimeoutAction.walk.100
@@ -138,7 +138,7 @@ void Action_0_2_4_3_3_1_to_0_2_4_3_3_2(Blackboard& /*bb*/, Engine& k) {
 
 // Goalie.kse.yaml:50  0.2.4.3.3.2TO0.2.4.3.3.2  GoToPosition -> GoToPosition  [TimeoutCheck(walk) && !atPosition]/TimeoutAction.walk.100
 bool Guard_0_2_4_3_3_2_to_0_2_4_3_3_2(Blackboard& bb, const Engine& k) {
-  return (k.TimeoutCheck(kTimer_walk) && (!bb.atPosition));
+  return k.TimeoutCheck(kTimer_walk) && !bb.atPosition;
 }
 
 // Goalie.kse.yaml:50  0.2.4.3.3.2TO0.2.4.3.3.2  GoToPosition -> GoToPosition  [TimeoutCheck(walk) && !atPosition]/TimeoutAction.walk.100
@@ -153,22 +153,22 @@ bool Guard_0_2_4_3_3_2_to_0_2_4_3_3_3(Blackboard& bb, const Engine& /*k*/) {
 
 // Goalie.kse.yaml:53  0.2.4.3.2TO0.2.4.3.3  choice -> GoToPosition+  [!atPosition]
 bool Guard_0_2_4_3_2_to_0_2_4_3_3(Blackboard& bb, const Engine& /*k*/) {
-  return (!bb.atPosition);
+  return !bb.atPosition;
 }
 
 // Goalie.kse.yaml:58  0.2.4.4.2TO0.2.4.4.3  choice -> Scan+  [!ballSeen]
 bool Guard_0_2_4_4_2_to_0_2_4_4_3(Blackboard& bb, const Engine& /*k*/) {
-  return (!bb.ballSeen);
+  return !bb.ballSeen;
 }
 
 // Goalie.kse.yaml:59  0.2.4.4.2TO0.2.4.4.4  choice -> ApproachBall+  [ballSeen && ballDistance < 1.0 && ballDistance >= 0.25]
 bool Guard_0_2_4_4_2_to_0_2_4_4_4(Blackboard& bb, const Engine& /*k*/) {
-  return ((bb.ballSeen && (bb.ballDistance < 1.0)) && (bb.ballDistance >= 0.25));
+  return bb.ballSeen && bb.ballDistance < 1.0 && bb.ballDistance >= 0.25;
 }
 
 // Goalie.kse.yaml:60  0.2.4.4.2TO0.2.4.4.5  choice -> Kick+  [ballSeen && ballDistance < 0.25]/kicks = 0
 bool Guard_0_2_4_4_2_to_0_2_4_4_5(Blackboard& bb, const Engine& /*k*/) {
-  return (bb.ballSeen && (bb.ballDistance < 0.25));
+  return bb.ballSeen && bb.ballDistance < 0.25;
 }
 
 // Goalie.kse.yaml:60  0.2.4.4.2TO0.2.4.4.5  choice -> Kick+  [ballSeen && ballDistance < 0.25]/kicks = 0
@@ -183,7 +183,7 @@ void Action_0_2_4_4_3_1_to_0_2_4_4_3_2(Blackboard& /*bb*/, Engine& k) {
 
 // Goalie.kse.yaml:67  0.2.4.4.3.2TO0.2.4.4.3.2  Scan -> Scan  [TimeoutCheck(scan) && !ballSeen]/TimeoutAction.scan.250
 bool Guard_0_2_4_4_3_2_to_0_2_4_4_3_2(Blackboard& bb, const Engine& k) {
-  return (k.TimeoutCheck(kTimer_scan) && (!bb.ballSeen));
+  return k.TimeoutCheck(kTimer_scan) && !bb.ballSeen;
 }
 
 // Goalie.kse.yaml:67  0.2.4.4.3.2TO0.2.4.4.3.2  Scan -> Scan  [TimeoutCheck(scan) && !ballSeen]/TimeoutAction.scan.250
@@ -203,7 +203,7 @@ void Action_0_2_4_4_4_1_to_0_2_4_4_4_2(Blackboard& /*bb*/, Engine& k) {
 
 // Goalie.kse.yaml:70  0.2.4.4.4.2TO0.2.4.4.4.2  ApproachBall -> ApproachBall  [TimeoutCheck(approach) && ballSeen && ballDistance >= 0.25]/TimeoutAction.approach.100
 bool Guard_0_2_4_4_4_2_to_0_2_4_4_4_2(Blackboard& bb, const Engine& k) {
-  return ((k.TimeoutCheck(kTimer_approach) && bb.ballSeen) && (bb.ballDistance >= 0.25));
+  return k.TimeoutCheck(kTimer_approach) && bb.ballSeen && bb.ballDistance >= 0.25;
 }
 
 // Goalie.kse.yaml:70  0.2.4.4.4.2TO0.2.4.4.4.2  ApproachBall -> ApproachBall  [TimeoutCheck(approach) && ballSeen && ballDistance >= 0.25]/TimeoutAction.approach.100
@@ -213,7 +213,7 @@ void Action_0_2_4_4_4_2_to_0_2_4_4_4_2(Blackboard& /*bb*/, Engine& k) {
 
 // Goalie.kse.yaml:71  0.2.4.4.4.2TO0.2.4.4.4.3  ApproachBall -> end  [!ballSeen || ballDistance < 0.25]
 bool Guard_0_2_4_4_4_2_to_0_2_4_4_4_3(Blackboard& bb, const Engine& /*k*/) {
-  return ((!bb.ballSeen) || (bb.ballDistance < 0.25));
+  return !bb.ballSeen || bb.ballDistance < 0.25;
 }
 
 // Goalie.kse.yaml:72  0.2.4.4.5.1TO0.2.4.4.5.2  start -> Kick  /kicks += 1
@@ -223,7 +223,7 @@ void Action_0_2_4_4_5_1_to_0_2_4_4_5_2(Blackboard& bb, Engine& /*k*/) {
 
 // Goalie.kse.yaml:73  0.2.4.4.5.2TO0.2.4.4.5.2  Kick -> Kick  [ballSeen && ballDistance < 0.25 && kicks < 3]/kicks += 1
 bool Guard_0_2_4_4_5_2_to_0_2_4_4_5_2(Blackboard& bb, const Engine& /*k*/) {
-  return ((bb.ballSeen && (bb.ballDistance < 0.25)) && (bb.kicks < 3));
+  return bb.ballSeen && bb.ballDistance < 0.25 && bb.kicks < 3;
 }
 
 // Goalie.kse.yaml:73  0.2.4.4.5.2TO0.2.4.4.5.2  Kick -> Kick  [ballSeen && ballDistance < 0.25 && kicks < 3]/kicks += 1
@@ -233,7 +233,7 @@ void Action_0_2_4_4_5_2_to_0_2_4_4_5_2(Blackboard& bb, Engine& /*k*/) {
 
 // Goalie.kse.yaml:74  0.2.4.4.5.2TO0.2.4.4.5.3  Kick -> end  [!ballSeen || ballDistance >= 0.25 || kicks >= 3]
 bool Guard_0_2_4_4_5_2_to_0_2_4_4_5_3(Blackboard& bb, const Engine& /*k*/) {
-  return (((!bb.ballSeen) || (bb.ballDistance >= 0.25)) || (bb.kicks >= 3));
+  return !bb.ballSeen || bb.ballDistance >= 0.25 || bb.kicks >= 3;
 }
 
 // Goalie.kse.yaml:78  0.2.4.4.6.2.1TO0.2.4.4.6.2.2  start -> Stare  /TimeoutAction.stare.100
@@ -243,7 +243,7 @@ void Action_0_2_4_4_6_2_1_to_0_2_4_4_6_2_2(Blackboard& /*bb*/, Engine& k) {
 
 // Goalie.kse.yaml:79  0.2.4.4.6.2.2TO0.2.4.4.6.2.2  Stare -> Stare  [TimeoutCheck(stare) && ballSeen && !ballApproaching]/TimeoutAction.stare.100
 bool Guard_0_2_4_4_6_2_2_to_0_2_4_4_6_2_2(Blackboard& bb, const Engine& k) {
-  return ((k.TimeoutCheck(kTimer_stare) && bb.ballSeen) && (!bb.ballApproaching));
+  return k.TimeoutCheck(kTimer_stare) && bb.ballSeen && !bb.ballApproaching;
 }
 
 // Goalie.kse.yaml:79  0.2.4.4.6.2.2TO0.2.4.4.6.2.2  Stare -> Stare  [TimeoutCheck(stare) && ballSeen && !ballApproaching]/TimeoutAction.stare.100
@@ -253,7 +253,7 @@ void Action_0_2_4_4_6_2_2_to_0_2_4_4_6_2_2(Blackboard& /*bb*/, Engine& k) {
 
 // Goalie.kse.yaml:80  0.2.4.4.6.2.2TO0.2.4.4.6.2.3  Stare -> end  [!ballSeen || ballApproaching]
 bool Guard_0_2_4_4_6_2_2_to_0_2_4_4_6_2_3(Blackboard& bb, const Engine& /*k*/) {
-  return ((!bb.ballSeen) || bb.ballApproaching);
+  return !bb.ballSeen || bb.ballApproaching;
 }
 
 // Goalie.kse.yaml:83  0.2.4.4.6.3.2TO0.2.4.4.6.3.3  choice -> SpecialAction  [ballApproaching]
@@ -263,7 +263,7 @@ bool Guard_0_2_4_4_6_3_2_to_0_2_4_4_6_3_3(Blackboard& bb, const Engine& /*k*/) {
 
 // Goalie.kse.yaml:87  0.2TO0.2  (NonPlaying|Playing) -> (NonPlaying|Playing)  [!gameOver]
 bool Guard_0_2_to_0_2(Blackboard& bb, const Engine& /*k*/) {
-  return (!bb.gameOver);
+  return !bb.gameOver;
 }
 
 // clang-format off

@@ -87,12 +87,12 @@ void Action_0_3_2_3_3_2_to_0_3_2_3_3_4(Blackboard& /*bb*/, Engine& k) {
 
 // LogicalAgent.kse.yaml:46  0.3.2.3.3.3.2TO0.3.2.3.3.3.4  choice -> Walk  [ballFound == true && horizontalAngle < 0.1 && horizontalAngle > -0.1]
 bool Guard_0_3_2_3_3_3_2_to_0_3_2_3_3_3_4(Blackboard& bb, const Engine& /*k*/) {
-  return (((bb.ballFound == true) && (bb.horizontalAngle < 0.1)) && (bb.horizontalAngle > (-0.1)));
+  return bb.ballFound == true && bb.horizontalAngle < 0.1 && bb.horizontalAngle > -0.1;
 }
 
 // LogicalAgent.kse.yaml:50  0.3.2TO0.3.2  (Play|NoPlay) -> (Play|NoPlay)  [!gameOver]
 bool Guard_0_3_2_to_0_3_2(Blackboard& bb, const Engine& /*k*/) {
-  return (!bb.gameOver);
+  return !bb.gameOver;
 }
 
 // clang-format off

@@ -48,7 +48,7 @@ bool Guard_0_2_2_to_0_2_3(Blackboard& bb, const Engine& /*k*/) {
 
 // behavior.kse.yaml:21  0.2.3.2TO0.2.3.3  choice -> SitDown  [!ballSeen]
 bool Guard_0_2_3_2_to_0_2_3_3(Blackboard& bb, const Engine& /*k*/) {
-  return (!bb.ballSeen);
+  return !bb.ballSeen;
 }
 
 // behavior.kse.yaml:26  0.1TO0.2  start -> (play|NoPlay)  /TimeoutAction.behavior.250
@@ -58,7 +58,7 @@ void Action_0_1_to_0_2(Blackboard& /*bb*/, Engine& k) {
 
 // behavior.kse.yaml:27  0.2TO0.2  (play|NoPlay) -> (play|NoPlay)  [TimeoutCheck(behavior) && !done]/TimeoutAction.behavior.250
 bool Guard_0_2_to_0_2(Blackboard& bb, const Engine& k) {
-  return (k.TimeoutCheck(kTimer_behavior) && (!bb.done));
+  return k.TimeoutCheck(kTimer_behavior) && !bb.done;
 }
 
 // behavior.kse.yaml:27  0.2TO0.2  (play|NoPlay) -> (play|NoPlay)  [TimeoutCheck(behavior) && !done]/TimeoutAction.behavior.250

@@ -77,12 +77,12 @@ void Act_skipSupply([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k)
 
 // macro_bot.kse.yaml:24  0.2.1.2.2TO0.2.1.2.2  gatherIdleWorkers -> gatherIdleWorkers  [idleWorkers() > 0]
 bool Guard_0_2_1_2_2_to_0_2_1_2_2(Blackboard& bb, const Engine& /*k*/) {
-  return ((bb.stubs.idleWorkers) > 0);
+  return (bb.stubs.idleWorkers) > 0;
 }
 
 // macro_bot.kse.yaml:26  0.2.2.2.2.2TO0.2.2.2.2.3  choice -> trainWorker  [workers() + workersInTraining() < targetWorkers && !(supplyLeft() + pendingSupply() <= supplyMargin && pendingSupply() == 0 && minerals() < 150)]
 bool Guard_0_2_2_2_2_2_to_0_2_2_2_2_3(Blackboard& bb, const Engine& /*k*/) {
-  return ((((bb.stubs.workers) + (bb.stubs.workersInTraining)) < bb.targetWorkers) && (!(((((bb.stubs.supplyLeft) + (bb.stubs.pendingSupply)) <= bb.supplyMargin) && ((bb.stubs.pendingSupply) == 0)) && ((bb.stubs.minerals) < 150))));
+  return (bb.stubs.workers) + (bb.stubs.workersInTraining) < bb.targetWorkers && !((bb.stubs.supplyLeft) + (bb.stubs.pendingSupply) <= bb.supplyMargin && (bb.stubs.pendingSupply) == 0 && (bb.stubs.minerals) < 150);
 }
 
 // macro_bot.kse.yaml:30  0.2.2.2.1TO0.2.2.2.2  start -> Produce  /TimeoutAction.produce.336
@@ -102,7 +102,7 @@ void Action_0_2_2_2_2_to_0_2_2_2_2(Blackboard& /*bb*/, Engine& k) {
 
 // macro_bot.kse.yaml:33  0.2.3.2.2.2TO0.2.3.2.2.3  choice -> buildSupply  [supplyTotal() < 200 && supplyLeft() + pendingSupply() <= supplyMargin && minerals() >= 100]
 bool Guard_0_2_3_2_2_2_to_0_2_3_2_2_3(Blackboard& bb, const Engine& /*k*/) {
-  return ((((bb.stubs.supplyTotal) < 200) && (((bb.stubs.supplyLeft) + (bb.stubs.pendingSupply)) <= bb.supplyMargin)) && ((bb.stubs.minerals) >= 100));
+  return (bb.stubs.supplyTotal) < 200 && (bb.stubs.supplyLeft) + (bb.stubs.pendingSupply) <= bb.supplyMargin && (bb.stubs.minerals) >= 100;
 }
 
 // macro_bot.kse.yaml:37  0.2.3.2.1TO0.2.3.2.2  start -> Supply  /TimeoutAction.supply.336

@@ -58,12 +58,12 @@ void Act_idle([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
 
 // starcraft_bot.kse.yaml:17  0.2.2TO0.2.3  choice -> Play  [game.workers > 0]
 bool Guard_0_2_2_to_0_2_3(Blackboard& bb, const Engine& /*k*/) {
-  return (bb.game.workers > 0);
+  return bb.game.workers > 0;
 }
 
 // starcraft_bot.kse.yaml:23  0.2.3.2TO0.2.3.3  choice -> doStuff  [idleWorkers() > 0]/ordersGiven += idleWorkers()
 bool Guard_0_2_3_2_to_0_2_3_3(Blackboard& bb, const Engine& /*k*/) {
-  return ((bb.stubs.idleWorkers) > 0);
+  return (bb.stubs.idleWorkers) > 0;
 }
 
 // starcraft_bot.kse.yaml:23  0.2.3.2TO0.2.3.3  choice -> doStuff  [idleWorkers() > 0]/ordersGiven += idleWorkers()

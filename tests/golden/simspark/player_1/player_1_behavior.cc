@@ -104,12 +104,12 @@ bool Guard_0_3_2_1_2_2_3_2_2_to_0_3_2_1_2_2_3_2_3(Blackboard& bb, const Engine& 
 
 // player_1.kse.yaml:26  0.3.2.1.2.2.3.2.3TO0.3.2.1.2.2.3.2.4  StandUp -> end  [!theInertialSensor.fallen]
 bool Guard_0_3_2_1_2_2_3_2_3_to_0_3_2_1_2_2_3_2_4(Blackboard& bb, const Engine& /*k*/) {
-  return (!bb.theInertialSensor.fallen);
+  return !bb.theInertialSensor.fallen;
 }
 
 // player_1.kse.yaml:28  0.3.2.1.2.2.3.3.2TO0.3.2.1.2.2.3.3.3  choice -> Attack  [theBallPercept.ballFound && theBallPercept.distance < 2.5 && (!strikerOnBall || TimeoutCheck(strikerClaim))]/send inform(_, mine); TimeoutAction.renew.500
 bool Guard_0_3_2_1_2_2_3_3_2_to_0_3_2_1_2_2_3_3_3(Blackboard& bb, const Engine& k) {
-  return ((bb.theBallPercept.ballFound && (bb.theBallPercept.distance < 2.5)) && ((!bb.strikerOnBall) || k.TimeoutCheck(kTimer_strikerClaim)));
+  return bb.theBallPercept.ballFound && bb.theBallPercept.distance < 2.5 && (!bb.strikerOnBall || k.TimeoutCheck(kTimer_strikerClaim));
 }
 
 // player_1.kse.yaml:28  0.3.2.1.2.2.3.3.2TO0.3.2.1.2.2.3.3.3  choice -> Attack  [theBallPercept.ballFound && theBallPercept.distance < 2.5 && (!strikerOnBall || TimeoutCheck(strikerClaim))]/send inform(_, mine); TimeoutAction.renew.500
@@ -135,22 +135,22 @@ void Action_0_3_2_1_2_2_3_3_2_to_0_3_2_1_2_2_3_3_5(Blackboard& /*bb*/, Engine& k
 
 // player_1.kse.yaml:31  0.3.2.1.2.2.3.3.5TO0.3.2.1.2.2.3.3.6  Search -> end  [theBallPercept.ballFound || theInertialSensor.fallen || !gameState.playing]
 bool Guard_0_3_2_1_2_2_3_3_5_to_0_3_2_1_2_2_3_3_6(Blackboard& bb, const Engine& /*k*/) {
-  return ((bb.theBallPercept.ballFound || bb.theInertialSensor.fallen) || (!bb.gameState.playing));
+  return bb.theBallPercept.ballFound || bb.theInertialSensor.fallen || !bb.gameState.playing;
 }
 
 // player_1.kse.yaml:32  0.3.2.1.2.2.3.3.4TO0.3.2.1.2.2.3.3.6  Support -> end  [!theBallPercept.ballFound || theInertialSensor.fallen || !gameState.playing || theBallPercept.distance < 2.5 && (!strikerOnBall || TimeoutCheck(strikerClaim))]
 bool Guard_0_3_2_1_2_2_3_3_4_to_0_3_2_1_2_2_3_3_6(Blackboard& bb, const Engine& k) {
-  return ((((!bb.theBallPercept.ballFound) || bb.theInertialSensor.fallen) || (!bb.gameState.playing)) || ((bb.theBallPercept.distance < 2.5) && ((!bb.strikerOnBall) || k.TimeoutCheck(kTimer_strikerClaim))));
+  return !bb.theBallPercept.ballFound || bb.theInertialSensor.fallen || !bb.gameState.playing || (bb.theBallPercept.distance < 2.5 && (!bb.strikerOnBall || k.TimeoutCheck(kTimer_strikerClaim)));
 }
 
 // player_1.kse.yaml:34  0.3.2.1.2.2.3.3.3TO0.3.2.1.2.2.3.3.6  Attack -> end  [TimeoutCheck(renew) || strikerOnBall && !TimeoutCheck(strikerClaim) || !theBallPercept.ballFound || theInertialSensor.fallen || !gameState.playing]
 bool Guard_0_3_2_1_2_2_3_3_3_to_0_3_2_1_2_2_3_3_6(Blackboard& bb, const Engine& k) {
-  return ((((k.TimeoutCheck(kTimer_renew) || (bb.strikerOnBall && (!k.TimeoutCheck(kTimer_strikerClaim)))) || (!bb.theBallPercept.ballFound)) || bb.theInertialSensor.fallen) || (!bb.gameState.playing));
+  return k.TimeoutCheck(kTimer_renew) || (bb.strikerOnBall && !k.TimeoutCheck(kTimer_strikerClaim)) || !bb.theBallPercept.ballFound || bb.theInertialSensor.fallen || !bb.gameState.playing;
 }
 
 // player_1.kse.yaml:35  0.3.2.1.2.2TO0.3.2.1.2.2  (Play|NoPlay) -> (Play|NoPlay)  [!gameState.gameOver]
 bool Guard_0_3_2_1_2_2_to_0_3_2_1_2_2(Blackboard& bb, const Engine& /*k*/) {
-  return (!bb.gameState.gameOver);
+  return !bb.gameState.gameOver;
 }
 
 // player_1.kse.yaml:37  0.3.2.2.2.2.2TO0.3.2.2.2.2.3  choice -> StrikerClaims  inform(striker, _, mine)/strikerOnBall = true; TimeoutAction.strikerClaim.1000
@@ -181,7 +181,7 @@ bool Guard_0_3_2_2_2_2_2_to_0_3_2_2_2_2_5(Blackboard& bb, const Engine& /*k*/) {
 
 // player_1.kse.yaml:40  0.3.2.2.2.2TO0.3.2.2.2.2  Hear -> Hear  [!gameState.gameOver]
 bool Guard_0_3_2_2_2_2_to_0_3_2_2_2_2(Blackboard& bb, const Engine& /*k*/) {
-  return (!bb.gameState.gameOver);
+  return !bb.gameState.gameOver;
 }
 
 // clang-format off

@@ -109,12 +109,12 @@ bool Guard_0_3_2_1_2_2_3_2_2_to_0_3_2_1_2_2_3_2_3(Blackboard& bb, const Engine& 
 
 // player_2.kse.yaml:26  0.3.2.1.2.2.3.2.3TO0.3.2.1.2.2.3.2.4  StandUp -> end  [!theInertialSensor.fallen]
 bool Guard_0_3_2_1_2_2_3_2_3_to_0_3_2_1_2_2_3_2_4(Blackboard& bb, const Engine& /*k*/) {
-  return (!bb.theInertialSensor.fallen);
+  return !bb.theInertialSensor.fallen;
 }
 
 // player_2.kse.yaml:28  0.3.2.1.2.2.3.3.2TO0.3.2.1.2.2.3.3.3  choice -> Clear  [theBallPercept.ballFound && theBallPercept.selfLocalized && theBallPercept.fieldX < -9 && (!strikerOnBall || TimeoutCheck(strikerClaim)) && (!supporterOnBall || TimeoutCheck(supporterClaim))]/send inform(_, mine); TimeoutAction.renew.500
 bool Guard_0_3_2_1_2_2_3_3_2_to_0_3_2_1_2_2_3_3_3(Blackboard& bb, const Engine& k) {
-  return ((((bb.theBallPercept.ballFound && bb.theBallPercept.selfLocalized) && (bb.theBallPercept.fieldX < (-9))) && ((!bb.strikerOnBall) || k.TimeoutCheck(kTimer_strikerClaim))) && ((!bb.supporterOnBall) || k.TimeoutCheck(kTimer_supporterClaim)));
+  return bb.theBallPercept.ballFound && bb.theBallPercept.selfLocalized && bb.theBallPercept.fieldX < -9 && (!bb.strikerOnBall || k.TimeoutCheck(kTimer_strikerClaim)) && (!bb.supporterOnBall || k.TimeoutCheck(kTimer_supporterClaim));
 }
 
 // player_2.kse.yaml:28  0.3.2.1.2.2.3.3.2TO0.3.2.1.2.2.3.3.3  choice -> Clear  [theBallPercept.ballFound && theBallPercept.selfLocalized && theBallPercept.fieldX < -9 && (!strikerOnBall || TimeoutCheck(strikerClaim)) && (!supporterOnBall || TimeoutCheck(supporterClaim))]/send inform(_, mine); TimeoutAction.renew.500
@@ -130,17 +130,17 @@ void Action_0_3_2_1_2_2_3_3_2_to_0_3_2_1_2_2_3_3_4(Blackboard& /*bb*/, Engine& k
 
 // player_2.kse.yaml:30  0.3.2.1.2.2.3.3.4TO0.3.2.1.2.2.3.3.5  Guard -> end  [theInertialSensor.fallen || !gameState.playing || theBallPercept.ballFound && theBallPercept.selfLocalized && theBallPercept.fieldX < -9 && (!strikerOnBall || TimeoutCheck(strikerClaim)) && (!supporterOnBall || TimeoutCheck(supporterClaim))]
 bool Guard_0_3_2_1_2_2_3_3_4_to_0_3_2_1_2_2_3_3_5(Blackboard& bb, const Engine& k) {
-  return ((bb.theInertialSensor.fallen || (!bb.gameState.playing)) || ((((bb.theBallPercept.ballFound && bb.theBallPercept.selfLocalized) && (bb.theBallPercept.fieldX < (-9))) && ((!bb.strikerOnBall) || k.TimeoutCheck(kTimer_strikerClaim))) && ((!bb.supporterOnBall) || k.TimeoutCheck(kTimer_supporterClaim))));
+  return bb.theInertialSensor.fallen || !bb.gameState.playing || (bb.theBallPercept.ballFound && bb.theBallPercept.selfLocalized && bb.theBallPercept.fieldX < -9 && (!bb.strikerOnBall || k.TimeoutCheck(kTimer_strikerClaim)) && (!bb.supporterOnBall || k.TimeoutCheck(kTimer_supporterClaim)));
 }
 
 // player_2.kse.yaml:32  0.3.2.1.2.2.3.3.3TO0.3.2.1.2.2.3.3.5  Clear -> end  [TimeoutCheck(renew) || strikerOnBall && !TimeoutCheck(strikerClaim) || supporterOnBall && !TimeoutCheck(supporterClaim) || !theBallPercept.ballFound || theBallPercept.fieldX > -7 || theInertialSensor.fallen || !gameState.playing]
 bool Guard_0_3_2_1_2_2_3_3_3_to_0_3_2_1_2_2_3_3_5(Blackboard& bb, const Engine& k) {
-  return ((((((k.TimeoutCheck(kTimer_renew) || (bb.strikerOnBall && (!k.TimeoutCheck(kTimer_strikerClaim)))) || (bb.supporterOnBall && (!k.TimeoutCheck(kTimer_supporterClaim)))) || (!bb.theBallPercept.ballFound)) || (bb.theBallPercept.fieldX > (-7))) || bb.theInertialSensor.fallen) || (!bb.gameState.playing));
+  return k.TimeoutCheck(kTimer_renew) || (bb.strikerOnBall && !k.TimeoutCheck(kTimer_strikerClaim)) || (bb.supporterOnBall && !k.TimeoutCheck(kTimer_supporterClaim)) || !bb.theBallPercept.ballFound || bb.theBallPercept.fieldX > -7 || bb.theInertialSensor.fallen || !bb.gameState.playing;
 }
 
 // player_2.kse.yaml:33  0.3.2.1.2.2TO0.3.2.1.2.2  (Play|NoPlay) -> (Play|NoPlay)  [!gameState.gameOver]
 bool Guard_0_3_2_1_2_2_to_0_3_2_1_2_2(Blackboard& bb, const Engine& /*k*/) {
-  return (!bb.gameState.gameOver);
+  return !bb.gameState.gameOver;
 }
 
 // player_2.kse.yaml:35  0.3.2.2.2.2.2TO0.3.2.2.2.2.3  choice -> StrikerClaims  inform(striker, _, mine)/strikerOnBall = true; TimeoutAction.strikerClaim.1000
@@ -192,7 +192,7 @@ bool Guard_0_3_2_2_2_2_2_to_0_3_2_2_2_2_7(Blackboard& bb, const Engine& /*k*/) {
 
 // player_2.kse.yaml:40  0.3.2.2.2.2TO0.3.2.2.2.2  Hear -> Hear  [!gameState.gameOver]
 bool Guard_0_3_2_2_2_2_to_0_3_2_2_2_2(Blackboard& bb, const Engine& /*k*/) {
-  return (!bb.gameState.gameOver);
+  return !bb.gameState.gameOver;
 }
 
 // clang-format off

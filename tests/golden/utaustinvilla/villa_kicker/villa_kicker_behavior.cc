@@ -48,14 +48,14 @@ void Act_Shoot([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
 
 // villa_kicker.kse.yaml:15  0.3.2.2TO0.3.2.3  choice -> Play  [gameState.playing && getPlayMode() != PM_GAME_OVER]/mateTwoX = getX(getTeammate(2)); mateTwoHeard = getTime() - getTeammateLastHeardTime(2) < 1.0; ballAhead = getX(g2l(ball)) > 0.0
 bool Guard_0_3_2_2_to_0_3_2_3(Blackboard& bb, const Engine& /*k*/) {
-  return (bb.gameState.playing && ((bb.worldModel.getPlayMode()) != PM_GAME_OVER));
+  return bb.gameState.playing && (bb.worldModel.getPlayMode()) != PM_GAME_OVER;
 }
 
 // villa_kicker.kse.yaml:15  0.3.2.2TO0.3.2.3  choice -> Play  [gameState.playing && getPlayMode() != PM_GAME_OVER]/mateTwoX = getX(getTeammate(2)); mateTwoHeard = getTime() - getTeammateLastHeardTime(2) < 1.0; ballAhead = getX(g2l(ball)) > 0.0
 void Action_0_3_2_2_to_0_3_2_3(Blackboard& bb, Engine& /*k*/) {
   bb.mateTwoX = (VecPosition(((bb.worldModel.getTeammate(WO_TEAMMATE1 + ((2)) - 1)))).getX());
-  bb.mateTwoHeard = (((bb.worldModel.getTime()) - (bb.worldModel.getTeammateLastHeardTime(((2)) - 1))) < 1.0);
-  bb.ballAhead = ((VecPosition(((bb.worldModel.g2l((bb.ball))))).getX()) > 0.0);
+  bb.mateTwoHeard = (bb.worldModel.getTime()) - (bb.worldModel.getTeammateLastHeardTime(((2)) - 1)) < 1.0;
+  bb.ballAhead = (VecPosition(((bb.worldModel.g2l((bb.ball))))).getX()) > 0.0;
 }
 
 // villa_kicker.kse.yaml:17  0.3.2.4TO0.3.2.5  Wait -> end  [gameState.playing]
@@ -65,12 +65,12 @@ bool Guard_0_3_2_4_to_0_3_2_5(Blackboard& bb, const Engine& /*k*/) {
 
 // villa_kicker.kse.yaml:19  0.3.2.3.2TO0.3.2.3.4  choice -> Go  [theBallPercept.ballFound && getDistanceTo(me, ball) >= 1.5]
 bool Guard_0_3_2_3_2_to_0_3_2_3_4(Blackboard& bb, const Engine& /*k*/) {
-  return (bb.theBallPercept.ballFound && ((VecPosition((bb.me)).getDistanceTo((bb.ball))) >= 1.5));
+  return bb.theBallPercept.ballFound && (VecPosition((bb.me)).getDistanceTo((bb.ball))) >= 1.5;
 }
 
 // villa_kicker.kse.yaml:20  0.3.2.3.2TO0.3.2.3.5  choice -> Shoot  [theBallPercept.ballFound && getDistanceTo(me, ball) < 1.5]/kickBall(KICK_IK, VecPosition(HALF_FIELD_X, 0.0)); kicks += 1
 bool Guard_0_3_2_3_2_to_0_3_2_3_5(Blackboard& bb, const Engine& /*k*/) {
-  return (bb.theBallPercept.ballFound && ((VecPosition((bb.me)).getDistanceTo((bb.ball))) < 1.5));
+  return bb.theBallPercept.ballFound && (VecPosition((bb.me)).getDistanceTo((bb.ball))) < 1.5;
 }
 
 // villa_kicker.kse.yaml:20  0.3.2.3.2TO0.3.2.3.5  choice -> Shoot  [theBallPercept.ballFound && getDistanceTo(me, ball) < 1.5]/kickBall(KICK_IK, VecPosition(HALF_FIELD_X, 0.0)); kicks += 1
@@ -81,22 +81,22 @@ void Action_0_3_2_3_2_to_0_3_2_3_5(Blackboard& bb, Engine& /*k*/) {
 
 // villa_kicker.kse.yaml:21  0.3.2.3.5TO0.3.2.3.6  Shoot -> end  [!theBallPercept.ballFound || getDistanceTo(me, ball) > 2.0 || !gameState.playing || getX(ball) > HALF_FIELD_X]
 bool Guard_0_3_2_3_5_to_0_3_2_3_6(Blackboard& bb, const Engine& /*k*/) {
-  return ((((!bb.theBallPercept.ballFound) || ((VecPosition((bb.me)).getDistanceTo((bb.ball))) > 2.0)) || (!bb.gameState.playing)) || ((VecPosition((bb.ball)).getX()) > HALF_FIELD_X));
+  return !bb.theBallPercept.ballFound || (VecPosition((bb.me)).getDistanceTo((bb.ball))) > 2.0 || !bb.gameState.playing || (VecPosition((bb.ball)).getX()) > HALF_FIELD_X;
 }
 
 // villa_kicker.kse.yaml:22  0.3.2.3.4TO0.3.2.3.6  Go -> end  [!theBallPercept.ballFound || getDistanceTo(getMyPosition(), getBall()) < 1.5 || !gameState.playing]
 bool Guard_0_3_2_3_4_to_0_3_2_3_6(Blackboard& bb, const Engine& /*k*/) {
-  return (((!bb.theBallPercept.ballFound) || ((VecPosition(((bb.worldModel.getMyPosition()))).getDistanceTo(((bb.worldModel.getBall())))) < 1.5)) || (!bb.gameState.playing));
+  return !bb.theBallPercept.ballFound || (VecPosition(((bb.worldModel.getMyPosition()))).getDistanceTo(((bb.worldModel.getBall())))) < 1.5 || !bb.gameState.playing;
 }
 
 // villa_kicker.kse.yaml:23  0.3.2.3.3TO0.3.2.3.6  Look -> end  [theBallPercept.ballFound || !gameState.playing]
 bool Guard_0_3_2_3_3_to_0_3_2_3_6(Blackboard& bb, const Engine& /*k*/) {
-  return (bb.theBallPercept.ballFound || (!bb.gameState.playing));
+  return bb.theBallPercept.ballFound || !bb.gameState.playing;
 }
 
 // villa_kicker.kse.yaml:24  0.3.2TO0.3.2  (Play|Wait) -> (Play|Wait)  [getPlayMode() != PM_GAME_OVER]
 bool Guard_0_3_2_to_0_3_2(Blackboard& bb, const Engine& /*k*/) {
-  return ((bb.worldModel.getPlayMode()) != PM_GAME_OVER);
+  return (bb.worldModel.getPlayMode()) != PM_GAME_OVER;
 }
 
 // clang-format off

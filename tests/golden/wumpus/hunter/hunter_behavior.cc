@@ -73,12 +73,12 @@ void Action_0_2_to_0_3(Blackboard& bb, Engine& /*k*/) {
 
 // hunter.kse.yaml:45  0.3.2.3.2TO0.3.2.3.3  choice -> grab  [knowledge.GlitterHere() && !knowledge.HasGold()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_3(Blackboard& bb, const Engine& /*k*/) {
-  return (bb.knowledge.GlitterHere() && (!bb.knowledge.HasGold()));
+  return bb.knowledge.GlitterHere() && !bb.knowledge.HasGold();
 }
 
 // hunter.kse.yaml:46  0.3.2.3.2TO0.3.2.3.4  choice -> climb  [knowledge.HasGold() && knowledge.AtHome()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_4(Blackboard& bb, const Engine& /*k*/) {
-  return (bb.knowledge.HasGold() && bb.knowledge.AtHome());
+  return bb.knowledge.HasGold() && bb.knowledge.AtHome();
 }
 
 // hunter.kse.yaml:47  0.3.2.3.2TO0.3.2.3.5  choice -> goHome  [knowledge.HasGold()]
@@ -103,7 +103,7 @@ bool Guard_0_3_2_3_2_to_0_3_2_3_8(Blackboard& bb, const Engine& /*k*/) {
 
 // hunter.kse.yaml:62  0.3.2TO0.3.2  Hunt -> Hunt  [!climbed]
 bool Guard_0_3_2_to_0_3_2(Blackboard& bb, const Engine& /*k*/) {
-  return (!bb.climbed);
+  return !bb.climbed;
 }
 
 // clang-format off

@@ -79,25 +79,25 @@ void Action_0_2_to_0_3(Blackboard& bb, Engine& /*k*/) {
 
 // wumpie.kse.yaml:28  0.3.2.2TO0.3.2.3  choice -> Play  [!climbed]
 bool Guard_0_3_2_2_to_0_3_2_3(Blackboard& bb, const Engine& /*k*/) {
-  return (!bb.climbed);
+  return !bb.climbed;
 }
 
 // wumpie.kse.yaml:38  0.3.2.3.3.2TO0.3.2.3.3.3  choice -> forward  /posX += (dir + 1) % 2 * (1 - dir); posY += dir % 2 * (2 - dir); turnedLeft = false; turnedRight = false
 void Action_0_3_2_3_3_2_to_0_3_2_3_3_3(Blackboard& bb, Engine& /*k*/) {
-  bb.posX += (((bb.dir + 1) % 2) * (1 - bb.dir));
-  bb.posY += ((bb.dir % 2) * (2 - bb.dir));
+  bb.posX += (bb.dir + 1) % 2 * (1 - bb.dir);
+  bb.posY += bb.dir % 2 * (2 - bb.dir);
   bb.turnedLeft = false;
   bb.turnedRight = false;
 }
 
 // wumpie.kse.yaml:41  0.3.2.3.3.2TO0.3.2.3.3.4  choice -> turnLeft  [!percept.Bump && (gold && !(posX == 1 && posY == 1) && !(posY > 1 && dir == 3) && !(posY == 1 && dir == 2) || !gold && !percept.Glitter && percept.Breeze && !turnedLeft && !turnedRight)]/dir = (dir + 1) % 4; turnedLeft = true
 bool Guard_0_3_2_3_3_2_to_0_3_2_3_3_4(Blackboard& bb, const Engine& /*k*/) {
-  return ((!bb.percept.Bump) && ((((bb.gold && (!((bb.posX == 1) && (bb.posY == 1)))) && (!((bb.posY > 1) && (bb.dir == 3)))) && (!((bb.posY == 1) && (bb.dir == 2)))) || (((((!bb.gold) && (!bb.percept.Glitter)) && bb.percept.Breeze) && (!bb.turnedLeft)) && (!bb.turnedRight))));
+  return !bb.percept.Bump && ((bb.gold && !(bb.posX == 1 && bb.posY == 1) && !(bb.posY > 1 && bb.dir == 3) && !(bb.posY == 1 && bb.dir == 2)) || (!bb.gold && !bb.percept.Glitter && bb.percept.Breeze && !bb.turnedLeft && !bb.turnedRight));
 }
 
 // wumpie.kse.yaml:41  0.3.2.3.3.2TO0.3.2.3.3.4  choice -> turnLeft  [!percept.Bump && (gold && !(posX == 1 && posY == 1) && !(posY > 1 && dir == 3) && !(posY == 1 && dir == 2) || !gold && !percept.Glitter && percept.Breeze && !turnedLeft && !turnedRight)]/dir = (dir + 1) % 4; turnedLeft = true
 void Action_0_3_2_3_3_2_to_0_3_2_3_3_4(Blackboard& bb, Engine& /*k*/) {
-  bb.dir = ((bb.dir + 1) % 4);
+  bb.dir = (bb.dir + 1) % 4;
   bb.turnedLeft = true;
 }
 
@@ -108,15 +108,15 @@ bool Guard_0_3_2_3_3_2_to_0_3_2_3_3_5(Blackboard& bb, const Engine& /*k*/) {
 
 // wumpie.kse.yaml:43  0.3.2.3.3.2TO0.3.2.3.3.5  choice -> turnRight  [percept.Bump]/posX -= (dir + 1) % 2 * (1 - dir); posY -= dir % 2 * (2 - dir); dir = (dir + 3) % 4; turnedRight = true
 void Action_0_3_2_3_3_2_to_0_3_2_3_3_5(Blackboard& bb, Engine& /*k*/) {
-  bb.posX -= (((bb.dir + 1) % 2) * (1 - bb.dir));
-  bb.posY -= ((bb.dir % 2) * (2 - bb.dir));
-  bb.dir = ((bb.dir + 3) % 4);
+  bb.posX -= (bb.dir + 1) % 2 * (1 - bb.dir);
+  bb.posY -= bb.dir % 2 * (2 - bb.dir);
+  bb.dir = (bb.dir + 3) % 4;
   bb.turnedRight = true;
 }
 
 // wumpie.kse.yaml:44  0.3.2.3.3.2TO0.3.2.3.3.6  choice -> grab  [percept.Glitter && !gold && !percept.Bump]/gold = true
 bool Guard_0_3_2_3_3_2_to_0_3_2_3_3_6(Blackboard& bb, const Engine& /*k*/) {
-  return ((bb.percept.Glitter && (!bb.gold)) && (!bb.percept.Bump));
+  return bb.percept.Glitter && !bb.gold && !bb.percept.Bump;
 }
 
 // wumpie.kse.yaml:44  0.3.2.3.3.2TO0.3.2.3.3.6  choice -> grab  [percept.Glitter && !gold && !percept.Bump]/gold = true
@@ -126,7 +126,7 @@ void Action_0_3_2_3_3_2_to_0_3_2_3_3_6(Blackboard& bb, Engine& /*k*/) {
 
 // wumpie.kse.yaml:46  0.3.2.3.3.2TO0.3.2.3.3.7  choice -> shoot  [percept.Stench && arrow && !gold && !percept.Glitter && !percept.Bump && !(percept.Breeze && !turnedLeft && !turnedRight)]/arrow = false
 bool Guard_0_3_2_3_3_2_to_0_3_2_3_3_7(Blackboard& bb, const Engine& /*k*/) {
-  return (((((bb.percept.Stench && bb.arrow) && (!bb.gold)) && (!bb.percept.Glitter)) && (!bb.percept.Bump)) && (!((bb.percept.Breeze && (!bb.turnedLeft)) && (!bb.turnedRight))));
+  return bb.percept.Stench && bb.arrow && !bb.gold && !bb.percept.Glitter && !bb.percept.Bump && !(bb.percept.Breeze && !bb.turnedLeft && !bb.turnedRight);
 }
 
 // wumpie.kse.yaml:46  0.3.2.3.3.2TO0.3.2.3.3.7  choice -> shoot  [percept.Stench && arrow && !gold && !percept.Glitter && !percept.Bump && !(percept.Breeze && !turnedLeft && !turnedRight)]/arrow = false
@@ -136,7 +136,7 @@ void Action_0_3_2_3_3_2_to_0_3_2_3_3_7(Blackboard& bb, Engine& /*k*/) {
 
 // wumpie.kse.yaml:48  0.3.2.3.3.2TO0.3.2.3.3.8  choice -> climb  [gold && posX == 1 && posY == 1 && !percept.Bump]/climbed = true
 bool Guard_0_3_2_3_3_2_to_0_3_2_3_3_8(Blackboard& bb, const Engine& /*k*/) {
-  return (((bb.gold && (bb.posX == 1)) && (bb.posY == 1)) && (!bb.percept.Bump));
+  return bb.gold && bb.posX == 1 && bb.posY == 1 && !bb.percept.Bump;
 }
 
 // wumpie.kse.yaml:48  0.3.2.3.3.2TO0.3.2.3.3.8  choice -> climb  [gold && posX == 1 && posY == 1 && !percept.Bump]/climbed = true
@@ -146,7 +146,7 @@ void Action_0_3_2_3_3_2_to_0_3_2_3_3_8(Blackboard& bb, Engine& /*k*/) {
 
 // wumpie.kse.yaml:57  0.3.2TO0.3.2  (Play|NoPlay) -> (Play|NoPlay)  [!climbed]
 bool Guard_0_3_2_to_0_3_2(Blackboard& bb, const Engine& /*k*/) {
-  return (!bb.climbed);
+  return !bb.climbed;
 }
 
 // clang-format off

@@ -57,14 +57,20 @@ std::set<std::string> Identifiers(const std::string& text) {
   return out;
 }
 
-/// Every macro `compiler` defines in a translation unit like a generated one (and a framework's).
-std::set<std::string> CompilerMacros(const std::string& compiler, const fs::path& work) {
-  const fs::path tu = work / "macros.cc";
+/// A translation unit including what generated code and a framework's headers typically include.
+fs::path HeadersUnit(const fs::path& work) {
+  const fs::path tu = work / "headers.cc";
   WriteFile(tu, "#include <cassert>\n#include <cerrno>\n#include <climits>\n#include <cmath>\n#include <csignal>\n"
                 "#include <cstdint>\n#include <cstdio>\n#include <cstdlib>\n#include <cstring>\n#include <ctime>\n"
                 "#include <iostream>\n#include <iterator>\n#include <string>\n#include <string_view>\n"
                 "#include <thread>\n#include <vector>\n#include \"kse/runtime/runtime.h\"\n"
                 "#include \"kse/runtime/message_hub.h\"\n#include \"kse/runtime/threaded_runner.h\"\n");
+  return tu;
+}
+
+/// Every macro `compiler` defines in HeadersUnit (predefined ones too).
+std::set<std::string> CompilerMacros(const std::string& compiler, const fs::path& work) {
+  const fs::path tu = HeadersUnit(work);
   const fs::path out = work / "macros.txt";
   const std::string command = compiler + " -std=gnu++17 -dM -E -I " + KSE_RUNTIME_INCLUDE + " " + tu.string();
   EXPECT_EQ(Shell(command, out), 0) << ReadFile(out);
@@ -79,10 +85,23 @@ std::set<std::string> CompilerMacros(const std::string& compiler, const fs::path
 }
 
 /// The pools a draw takes names from: each a class of names that could break generated C++.
+/// Every identifier of HeadersUnit after preprocessing: the names the headers declare (global
+/// functions and types such as snprintf or tm among them), their members and parameters.
+std::set<std::string> LibraryIdentifiers(const std::string& compiler, const fs::path& work) {
+  const fs::path out = work / "preprocessed.txt";
+  EXPECT_EQ(Shell(compiler + " -std=gnu++17 -E -P -I " + KSE_RUNTIME_INCLUDE + " " + HeadersUnit(work).string(), out), 0);
+  std::set<std::string> names;
+  for (const std::string& n : Identifiers(ReadFile(out))) {
+    if (n[0] != '_' && n.find("__") == std::string::npos) names.insert(n);
+  }
+  return names;
+}
+
 struct Pools {
   std::vector<std::string> keywords;   // keywords and alternative tokens
   std::vector<std::string> macros;     // macros g++ and clang++ define (predefined and from headers)
   std::vector<std::string> generated;  // identifiers of generated code and of the runtime's headers
+  std::vector<std::string> library;    // identifiers of the standard headers (see LibraryIdentifiers)
   std::vector<std::string> plain;      // ordinary words a user would write
 };
 
@@ -99,8 +118,8 @@ std::string RandomIdentifier(Rng& rng) {
 std::string Draw(Rng& rng, const Pools& pools, const std::vector<std::string>& earlier) {
   switch (rng.Below(10)) {
     case 0: return rng.Pick(pools.keywords);
-    case 1:
-    case 2: return rng.Pick(pools.macros);
+    case 1: return rng.Pick(pools.macros);
+    case 2: return rng.Pick(pools.library);
     case 3:
     case 4: return rng.Pick(pools.generated);
     case 5: {  // a name the generator derives from another one
@@ -205,6 +224,8 @@ class NamesFuzz : public ::testing::Test {
     for (const std::string& m : macros) {
       if (m[0] != '_' && m.find("__") == std::string::npos) pools_.macros.push_back(m);
     }
+    const std::set<std::string> library = LibraryIdentifiers(KSE_CXX, work_);
+    pools_.library.assign(library.begin(), library.end());
     pools_.keywords = {"alignas", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case",
                        "catch", "char", "char8_t", "class", "compl", "concept", "const", "constexpr",
                        "continue", "co_await", "decltype", "default", "delete", "do", "double", "else", "enum",
@@ -347,6 +368,51 @@ TEST_F(NamesFuzz, EveryNameCheckAcceptsCompilesWithGccAndClang) {
   // The draw is risky by design: check must have had work to do, and must have left work for the compilers.
   EXPECT_GT(rejected_all.size(), 50u);
   EXPECT_GT(accepted, 100);
+}
+
+// The behavior name is a namespace in the global one: many draws through one `kse check`, then every
+// accepted name opened as a namespace after the headers generated code includes, with both compilers.
+TEST_F(NamesFuzz, EveryBehaviorNameCheckAcceptsIsANamespaceThatCompiles) {
+  Rng rng(0x6e616d65u);  // "name"
+  std::set<std::string> candidates;
+  while (candidates.size() < 400) {
+    const std::string n = rng.Below(2) == 0 ? rng.Pick(pools_.library) : Draw(rng, pools_, {});
+    if (IsIdentifier(n)) candidates.insert(n);
+  }
+  const fs::path dir = work_ / "behavior_names";
+  fs::remove_all(dir);
+  std::string models;
+  int index = 0;
+  for (const std::string& n : candidates) {
+    const fs::path model = dir / std::to_string(index++);
+    fs::create_directories(model);
+    WriteFile(model / (n + ".live"), n + " = a . b\n");
+    models += " " + model.string();
+  }
+  const fs::path log = work_ / "behavior_names.check.log";
+  Shell(std::string(KSE_BIN) + " check" + models, log);
+  const std::set<std::string> rejected = RejectedNames(ReadFile(log));
+  std::string unit = "#include <cstdio>\n#include <cstdlib>\n#include <iterator>\n#include <string>\n#include <string_view>\n"
+                     "#include <vector>\n#include <cstring>\n#include <fstream>\n#include <iostream>\n#include <sstream>\n"
+                     "#include \"kse/runtime/runtime.h\"\n\n";
+  int accepted = 0;
+  for (const std::string& n : candidates) {
+    if (rejected.count(n) != 0) continue;
+    ++accepted;
+    unit += "namespace " + n + " {\nstruct Blackboard {};\n}  // namespace " + n + "\nnamespace " + n +
+            "::activities {}\n";
+  }
+  WriteFile(dir / "namespaces.cc", unit);
+  for (const std::string& compiler : {std::string(KSE_CXX), std::string(KSE_CLANGXX)}) {
+    if (compiler.empty()) continue;
+    const fs::path compile_log = work_ / "behavior_names.compile.log";
+    EXPECT_EQ(Shell(compiler + " -std=gnu++17 -fsyntax-only -Wall -Wextra -Wpedantic -Werror -I " + KSE_RUNTIME_INCLUDE +
+                        " " + (dir / "namespaces.cc").string(), compile_log), 0)
+        << compiler << " rejects behavior names check accepted:\n" << ReadFile(compile_log).substr(0, 4000);
+  }
+  std::printf("behavior names drawn %zu, accepted %d\n", candidates.size(), accepted);
+  EXPECT_GT(accepted, 50);
+  EXPECT_GT(rejected.size(), 50u);
 }
 
 }  // namespace

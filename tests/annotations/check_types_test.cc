@@ -238,6 +238,19 @@ TEST(CheckTypes, AVariableMustNotTakeTheNameOfAGeneratedAccessor) {
   EXPECT_EQ(CheckNames({Var("getVar_y", "int"), Var("setVar_z", "bool")}), "");
 }
 
+TEST(CheckTypes, ProfileReservedWordsAndBlackboardTypeNamesAreErrors) {
+  Profile wumpus = WumpusLike();
+  wumpus.naming.reserved = {"Agent"};
+  wumpus.types[0].cpp = "Percept";
+  Statechart chart = BuildChart(Chart(""));
+  chart.variables = {Var("Agent", "int"), Var("Percept", "bool"), Var("agent", "int")};
+  DiagnosticSink sink;
+  CheckTypes(chart, &wumpus, sink);
+  EXPECT_EQ(RenderDiagnostics(sink, SourceFiles()),
+            "error: variable 'Agent' is reserved by the framework profile\n"
+            "error: variable 'Percept' has the name of a C++ type the generated blackboard uses\n");
+}
+
 TEST(CheckTypes, ConstantsThatOverflowIntAreErrors) {
   EXPECT_EQ(Check(Chart("/posX = 4294967296")), "m.kse.yaml:6:9: error: integer constant 4294967296 is too large for int (at most 2147483647)\n");
   EXPECT_EQ(Check(Chart("[2147483647 + 1 > 0]")),

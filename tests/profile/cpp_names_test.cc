@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 namespace kse {
 namespace {
 
@@ -22,7 +24,27 @@ TEST(CppNames, RejectsReservedNames) {
   EXPECT_TRUE(IsReservedCppName("_Upper"));
   EXPECT_TRUE(IsReservedCppName("a__b"));
   EXPECT_TRUE(IsReservedCppName("main"));
-  EXPECT_FALSE(IsReservedCppName("_lower"));
+  // Reserved at global scope, and compilers define macros of this form (`_mips`, `_cdecl`).
+  EXPECT_TRUE(IsReservedCppName("_lower"));
+  EXPECT_FALSE(IsReservedCppName("lower_"));
+}
+
+TEST(CppNames, RejectsMacrosOfTheCompilersAndTheStandardHeaders) {
+  for (const char* name : {"unix", "linux", "i386", "mips", "SIZE_MAX", "RAND_MAX", "EOF", "NULL", "errno", "assert",
+                           "stdout", "INT_MAX", "M_PI", "alloca", "KSE_RT_STEP_INLINE"}) {
+    EXPECT_TRUE(IsCppMacroName(name)) << name;
+    EXPECT_EQ(CppIdentifierProblem(name), "'" + std::string(name) + "' is a macro of the C++ compiler or standard library");
+  }
+  for (const char* name : {"Unix", "size_max", "eof", "value", "printf"}) EXPECT_FALSE(IsCppMacroName(name)) << name;
+}
+
+TEST(CppNames, ABehaviorNameMustNotBeAGlobalNameOfTheStandardHeaders) {
+  EXPECT_EQ(CppNamespaceProblem("snprintf"), "'snprintf' is declared in the global namespace by the C++ standard library");
+  EXPECT_TRUE(IsCppGlobalName("tm"));
+  EXPECT_TRUE(IsCppGlobalName("size_t"));
+  EXPECT_EQ(CppNamespaceProblem("class"), "'class' is a C++ keyword");
+  EXPECT_EQ(CppNamespaceProblem("wumpie"), "");
+  EXPECT_EQ(CppIdentifierProblem("snprintf"), "");  // a variable or activity may: it is not global
 }
 
 TEST(CppNames, RejectsInjectionAndNonAscii) {

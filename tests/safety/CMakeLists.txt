@@ -31,11 +31,17 @@ gtest_discover_tests(kse_names_fuzz_test TEST_PREFIX "safety." PROPERTIES TIMEOU
 
 # Expressions at the parser's limits compile with g++ and clang++ (bracket depth), and a run-time
 # zero divisor is a reported error in a generated host, not SIGFPE (tests/safety/expression_limits_test.cc).
+# The host links the runtime as built here: under KSE_SANITIZE it is instrumented, and so is the host.
+set(KSE_SAFETY_HOST_FLAGS "")
+if(KSE_SANITIZE)
+  set(KSE_SAFETY_HOST_FLAGS "-fsanitize=${KSE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all")
+endif()
 add_executable(kse_expression_limits_test expression_limits_test.cc)
 target_link_libraries(kse_expression_limits_test PRIVATE GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
 target_compile_definitions(kse_expression_limits_test PRIVATE
   KSE_BIN="$<TARGET_FILE:kse>" KSE_CXX="${CMAKE_CXX_COMPILER}" KSE_CLANGXX="${KSE_SAFETY_CLANGXX}"
   KSE_RUNTIME_INCLUDE="${PROJECT_SOURCE_DIR}/runtime/include" KSE_RUNTIME_LIB="$<TARGET_FILE:kse_runtime>"
+  KSE_HOST_FLAGS="${KSE_SAFETY_HOST_FLAGS}"
   KSE_TEST_WORK="${CMAKE_CURRENT_BINARY_DIR}/expression_limits")
 add_dependencies(kse_expression_limits_test kse kse_runtime)
 gtest_discover_tests(kse_expression_limits_test TEST_PREFIX "safety." PROPERTIES TIMEOUT 300)

@@ -104,7 +104,7 @@ TEST(ExpressionLimits, RunTimeZeroDivisorIsAReportedErrorWithADefinedResult) {
   for (const auto& entry : fs::directory_iterator(out / "activities")) sources += " " + entry.path().string();
   const fs::path host = dir / "host";
   const fs::path log = dir / "compile.log";
-  ASSERT_EQ(Shell(std::string(KSE_CXX) + " -std=gnu++17 -Wall -Wextra -Werror -I " + out.string() + " -I " +
+  ASSERT_EQ(Shell(std::string(KSE_CXX) + " -std=gnu++17 -Wall -Wextra -Werror " + KSE_HOST_FLAGS + " -I " + out.string() + " -I " +
                       KSE_RUNTIME_INCLUDE + " " + sources + " " + KSE_RUNTIME_LIB + " -pthread -o " + host.string(),
                   log),
             0)

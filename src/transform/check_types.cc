@@ -2,11 +2,14 @@
 #include "transform/check_types.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "model/cpp_names.h"
 #include "model/suggest.h"
+#include "model/trans_expr.h"
 
 namespace kse {
 namespace {
@@ -47,6 +50,7 @@ class TypeChecker {
   }
 
   void Run() {
+    CheckNames();
     CheckModelTypes();
     for (const Variable& v : chart_.variables) {
       CheckTypeName(v.type, "variable '" + v.name + "'", v.origin);
@@ -87,6 +91,94 @@ class TypeChecker {
                            " (expected bool, int, double, string" +
                            (profile_ != nullptr ? " or a type of profile '" + profile_->name + "'" : "") +
                            (chart_.types.empty() ? "" : " or under 'types'") + ")");
+  }
+
+  /// The one naming rule (model/cpp_names.h), as the C++ emitter applies it, to every name of the
+  /// model that becomes a C++ identifier, where it is written: `kse check` accepts no model whose
+  /// names would break the generated C++. Each name is reported once, at its first occurrence.
+  void CheckNames() {
+    const SourceRange root = chart_.states.empty() ? SourceRange{} : chart_.states[0].origin;
+    CheckName(chart_.name, "behavior name", root, CppNamespaceProblem(chart_.name));
+    for (const Variable& v : chart_.variables) CheckName(v.name, "variable", v.origin);
+    for (const EventDecl& e : chart_.events) CheckName(e.name, "event", e.origin);
+    for (const RoleDecl& r : chart_.roles) CheckName(r.name, "role", r.origin);
+    for (const Transition& t : chart_.transitions) {
+      if (!t.expr) continue;
+      for (const Action& a : t.expr->actions) {
+        if (a.kind == Action::Kind::kTimeout) CheckName(a.timer, "timer", a.range);
+      }
+    }
+    for (const State& s : chart_.states) {
+      if (s.kind == StateKind::kBasic) CheckName(s.name.substr(0, s.name.find('#')), "activity", s.origin);
+    }
+    for (const ProfileType& t : chart_.types) {
+      for (const auto& member : t.members) CheckName(member.first, "member of type '" + t.name + "'", t.origin);
+      for (const ProfileMethod& m : t.methods) CheckName(m.name, "method of type '" + t.name + "'", m.origin);
+    }
+    CheckBlackboardNames();
+    CheckDepth();
+  }
+
+  /// The runtime refuses, at start, a state with kse::rt::kMaxDepth (16) ancestors; the C++ emitter
+  /// reports it too, and `kse check` must not accept what `kse build` rejects.
+  void CheckDepth() {
+    constexpr int kRuntimeMaxDepth = 16;
+    for (const State& s : chart_.states) {
+      int ancestors = 0;
+      for (StateId p = s.parent; p != kNoState; p = chart_.states[static_cast<size_t>(p)].parent) ++ancestors;
+      if (ancestors >= kRuntimeMaxDepth) {
+        sink_.Error(s.origin, "state '" + s.name + "' is nested " + std::to_string(ancestors) +
+                                  " levels deep; the kse runtime supports at most " + std::to_string(kRuntimeMaxDepth - 1));
+        return;
+      }
+    }
+  }
+
+  void CheckName(const std::string& name, const std::string& what, const SourceRange& where) {
+    CheckName(name, what, where, CppIdentifierProblem(name));
+  }
+
+  /// `problem`: what the naming rule says of `name` ("" = fine); the profile's reserved words too.
+  void CheckName(const std::string& name, const std::string& what, const SourceRange& where, std::string problem) {
+    if (!checked_names_.insert(what + " " + name).second) return;
+    if (problem.empty() && profile_ != nullptr) {
+      const std::vector<std::string>& reserved = profile_->naming.reserved;
+      if (std::find(reserved.begin(), reserved.end(), name) != reserved.end()) {
+        problem = "'" + name + "' is reserved by the framework profile";
+      }
+    }
+    if (!problem.empty()) sink_.Error(where, what + " " + problem);
+  }
+
+  /// The generated Blackboard declares each variable beside the framework's instances, the
+  /// accessors getVar_x()/setVar_x() of each variable and members of the profile's and the
+  /// model's C++ types: a variable must not take any of those names.
+  void CheckBlackboardNames() {
+    std::set<std::string> types;  // the first name of each C++ type spelling: `Pose`, `wumpus`
+    auto add_type = [&](const ProfileType& t) {
+      const std::string cpp = t.cpp.empty() ? t.name : t.cpp;
+      const size_t end = cpp.find_first_of(":<");
+      if (end != 0) types.insert(cpp.substr(0, end));
+    };
+    if (profile_ != nullptr) {
+      for (const ProfileType& t : profile_->types) add_type(t);
+    }
+    for (const ProfileType& t : chart_.types) add_type(t);
+    for (const Variable& v : chart_.variables) {
+      if (types.count(v.name) != 0) {
+        sink_.Error(v.origin, "variable '" + v.name + "' has the name of a C++ type the generated blackboard uses");
+      }
+      for (const std::string_view prefix : {kGetterPrefix, kSetterPrefix}) {
+        if (v.name.compare(0, prefix.size(), prefix) != 0) continue;
+        const std::string accessed = v.name.substr(prefix.size());
+        for (const Variable& other : chart_.variables) {
+          if (other.name == accessed) {
+            sink_.Error(v.origin, "variable '" + v.name + "' has the name of the accessor kse generates for variable '" +
+                                      accessed + "'");
+          }
+        }
+      }
+    }
   }
 
   /// The model's own types: no clash with the profile's; their members and methods use known types.
@@ -208,8 +300,8 @@ class TypeChecker {
   std::string TypeOf(const Expr& e) {
     switch (e.kind) {
       case Expr::Kind::kBool: return "bool";
-      case Expr::Kind::kInt: return "int";
-      case Expr::Kind::kDouble: return "double";
+      case Expr::Kind::kInt:
+      case Expr::Kind::kDouble: return LiteralType(e, false);
       case Expr::Kind::kString: return "string";
       case Expr::Kind::kName: return Resolve(e).type;
       case Expr::Kind::kCall: return CallType(e, false);
@@ -219,7 +311,43 @@ class TypeChecker {
     return kUnknown;
   }
 
+  /// A numeric literal's type; one too large for it is an error. `negated`: the operand of unary
+  /// minus, where 2147483648 is the int -2147483648.
+  std::string LiteralType(const Expr& e, bool negated) {
+    const std::string type = e.kind == Expr::Kind::kInt ? "int" : "double";
+    const Folded f = FoldLiteral(e, negated);
+    if (f.status == Folded::Status::kValue) {
+      constants_[&e] = f.value;
+    } else if (e.kind == Expr::Kind::kInt) {
+      sink_.Error(e.range, "integer constant " + e.text + " is too large for int (at most 2147483647)");
+    } else {
+      sink_.Error(e.range, "floating constant " + e.text + " is out of the range of double");
+    }
+    return type;
+  }
+
+  /// Records the value of constant expression `e`, or reports why it has none (kse's int is 32-bit:
+  /// C++ would wrap or trap where the model says something else).
+  void Fold(const Expr& e, const std::string& type, const Folded& f) {
+    if (f.status == Folded::Status::kValue) {
+      constants_[&e] = f.value;
+    } else if (f.status == Folded::Status::kOverflow) {
+      sink_.Error(e.range, "constant expression " + FormatExpr(e) + " overflows " + type +
+                               (type == "int" ? " (-2147483648..2147483647)" : ""));
+    }
+  }
+
+  const ConstantValue* ConstantOf(const Expr& e) const {
+    const auto it = constants_.find(&e);
+    return it == constants_.end() ? nullptr : &it->second;
+  }
+
   std::string UnaryType(const Expr& e) {
+    if (e.op == "-" && (e.operands[0].kind == Expr::Kind::kInt || e.operands[0].kind == Expr::Kind::kDouble)) {
+      const std::string t = LiteralType(e.operands[0], true);
+      if (const ConstantValue* v = ConstantOf(e.operands[0])) constants_[&e] = *v;
+      return t;
+    }
     const std::string t = TypeOf(e.operands[0]);
     if (t == kUnknown) return kUnknown;
     if (e.op == "!" && t != "bool") {
@@ -230,7 +358,23 @@ class TypeChecker {
       sink_.Error(e.operands[0].range, "operand of unary '" + e.op + "' must be a number, found " + t);
       return kUnknown;
     }
+    if (const ConstantValue* v = ConstantOf(e.operands[0])) Fold(e, t, FoldUnary(e.op, *v));
     return t;
+  }
+
+  /// Arithmetic on numbers: a constant zero divisor is an error, constant operands are folded.
+  std::string Arithmetic(const Expr& e, const std::string& type) {
+    const ConstantValue* l = ConstantOf(e.operands[0]);
+    const ConstantValue* r = ConstantOf(e.operands[1]);
+    if ((e.op == "/" || e.op == "%") && r != nullptr && (r->is_int ? r->i == 0 : r->d == 0)) {
+      const Expr& divisor = e.operands[1];
+      const bool literal = divisor.kind == Expr::Kind::kInt || divisor.kind == Expr::Kind::kDouble;
+      sink_.Error(divisor.range, std::string(e.op == "/" ? "division" : "remainder") + " by zero" +
+                                     (literal ? "" : ": the divisor " + FormatExpr(divisor) + " is 0"));
+      return type;
+    }
+    if (l != nullptr && r != nullptr) Fold(e, type, FoldBinary(e.op, *l, *r));
+    return type;
   }
 
   std::string BinaryType(const Expr& e) {
@@ -261,10 +405,10 @@ class TypeChecker {
       return Mismatch(e, "type mismatch: " + l + " " + op + " " + r);
     }
     if (op == "%") {
-      if (l == "int" && r == "int") return "int";
+      if (l == "int" && r == "int") return Arithmetic(e, "int");
       return Mismatch(e, "operands of '%' must be int, found " + l + " and " + r);
     }
-    if (IsNumeric(l) && IsNumeric(r)) return l == "int" && r == "int" ? "int" : "double";
+    if (IsNumeric(l) && IsNumeric(r)) return Arithmetic(e, l == "int" && r == "int" ? "int" : "double");
     return Mismatch(e, "operands of '" + op + "' must be numbers, found " + l + " and " + r);
   }
 
@@ -444,6 +588,8 @@ class TypeChecker {
   const Profile* profile_;
   DiagnosticSink& sink_;
   std::set<std::string> armed_;
+  std::map<const Expr*, ConstantValue> constants_;  // the constant subexpressions checked so far
+  std::set<std::string> checked_names_;  // "variable x", "event e": the names CheckName reported on
   std::vector<std::string> events_;
   bool in_guard_ = false;  // checking a condition: only const methods
 };

@@ -1,8 +1,9 @@
 # tests/safety: no code injection into generated C++, and `kse build` output safety (writes only
 # inside OUT, leaves OUT as it was on failure, never clobbers files kse did not write).
+find_program(KSE_SAFETY_CLANGXX clang++)
 add_test(NAME safety.HostileNamesAreRejectedAndHostileStringsCompileEscaped
          COMMAND ${CMAKE_COMMAND} -DKSE=$<TARGET_FILE:kse> -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/injection
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/injection -DCXX=${CMAKE_CXX_COMPILER}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/injection -DCXX=${CMAKE_CXX_COMPILER} -DCLANGXX=${KSE_SAFETY_CLANGXX}
                  -DRUNTIME_INCLUDE=${PROJECT_SOURCE_DIR}/runtime/include
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/injection_test.cmake)
 set_tests_properties(safety.HostileNamesAreRejectedAndHostileStringsCompileEscaped PROPERTIES TIMEOUT 300)
@@ -35,3 +36,30 @@ else()
 endif()
 gtest_discover_tests(kse_output_crash_tests TEST_PREFIX "safety."
                      PROPERTIES TIMEOUT 240 ENVIRONMENT "KSE_RACE_ROUNDS=${_kse_race_rounds}")
+
+# The naming rule, fuzzed: seeded random identifiers through `kse check`; what it accepts must build
+# and compile with g++ and clang++ (tests/safety/names_fuzz_test.cc). About 40 s of compilers.
+add_executable(kse_names_fuzz_test names_fuzz_test.cc)
+target_link_libraries(kse_names_fuzz_test PRIVATE GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
+target_compile_definitions(kse_names_fuzz_test PRIVATE
+  KSE_BIN="$<TARGET_FILE:kse>" KSE_CXX="${CMAKE_CXX_COMPILER}" KSE_CLANGXX="${KSE_SAFETY_CLANGXX}"
+  KSE_RUNTIME_INCLUDE="${PROJECT_SOURCE_DIR}/runtime/include" KSE_FUZZ_WORK="${CMAKE_CURRENT_BINARY_DIR}/names_fuzz")
+add_dependencies(kse_names_fuzz_test kse)
+gtest_discover_tests(kse_names_fuzz_test TEST_PREFIX "safety." PROPERTIES TIMEOUT 300)
+
+# Expressions at the parser's limits compile with g++ and clang++ (bracket depth), and a run-time
+# zero divisor is a reported error in a generated host, not SIGFPE (tests/safety/expression_limits_test.cc).
+# The host links the runtime as built here: under KSE_SANITIZE it is instrumented, and so is the host.
+set(KSE_SAFETY_HOST_FLAGS "")
+if(KSE_SANITIZE)
+  set(KSE_SAFETY_HOST_FLAGS "-fsanitize=${KSE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all")
+endif()
+add_executable(kse_expression_limits_test expression_limits_test.cc)
+target_link_libraries(kse_expression_limits_test PRIVATE GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
+target_compile_definitions(kse_expression_limits_test PRIVATE
+  KSE_BIN="$<TARGET_FILE:kse>" KSE_CXX="${CMAKE_CXX_COMPILER}" KSE_CLANGXX="${KSE_SAFETY_CLANGXX}"
+  KSE_RUNTIME_INCLUDE="${PROJECT_SOURCE_DIR}/runtime/include" KSE_RUNTIME_LIB="$<TARGET_FILE:kse_runtime>"
+  KSE_HOST_FLAGS="${KSE_SAFETY_HOST_FLAGS}"
+  KSE_TEST_WORK="${CMAKE_CURRENT_BINARY_DIR}/expression_limits")
+add_dependencies(kse_expression_limits_test kse kse_runtime)
+gtest_discover_tests(kse_expression_limits_test TEST_PREFIX "safety." PROPERTIES TIMEOUT 300)

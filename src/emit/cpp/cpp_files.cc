@@ -6,6 +6,7 @@
 
 #include "emit/cpp/cpp_model.h"
 #include "emit/printer.h"
+#include "model/cpp_names.h"
 
 namespace kse::cpp {
 namespace {
@@ -200,12 +201,16 @@ std::string PrintBehaviorHeader(const Statechart& chart, const Profile& profile,
     for (const Variable& var : chart.variables) {
       const std::string type = CppType(profile, var.type);
       const bool builtin = var.type == "bool" || var.type == "int" || var.type == "double";
-      Printer::Vars v = {{"type", type}, {"name", var.name}, {"cref", builtin ? type : "const " + type + "&"}};
+      // The accessor names come from model/cpp_names.h, whose naming rule keeps them unique.
+      Printer::Vars v = {{"type", type}, {"name", var.name}, {"cref", builtin ? type : "const " + type + "&"},
+                         {"get", std::string(kGetterPrefix)}, {"set", std::string(kSetterPrefix)},
+                         // The setter's parameter is `value`: a variable of that name is this->value.
+                         {"member", var.name == "value" ? "this->value" : var.name}};
       // A model type may not be copyable: it gets the getter only.
       const bool model_type = std::any_of(chart.types.begin(), chart.types.end(),
                                           [&](const ProfileType& t) { return t.name == var.type; });
-      p.Print(v, model_type ? "$cref$ getVar_$name$() const { return $name$; }\n"
-                            : "$cref$ getVar_$name$() const { return $name$; }\nvoid setVar_$name$($cref$ value) { $name$ = value; }\n");
+      p.Print(v, model_type ? "$cref$ $get$$name$() const { return $name$; }\n"
+                            : "$cref$ $get$$name$() const { return $name$; }\nvoid $set$$name$($cref$ value) { $member$ = value; }\n");
     }
   }, "};\n\n");
   if (!chart.roles.empty()) {
@@ -385,6 +390,10 @@ std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile,
     const std::string comment = TransitionComment(chart, plan, i);
     const int line = profile.line_directives ? plan.transition_line[i] : 0;
     const std::string source = plan.transition_source[i].substr(0, plan.transition_source[i].find(':'));
+    for (const FunctionPlan& part : plan.parts[i]) {
+      PrintFunction(p, part, "auto", "const Engine", "// Part of an expression nested too deeply for one C++ expression.\n",
+                    0, source, plan.behavior_source);
+    }
     if (!plan.guards[i].name.empty()) {
       PrintFunction(p, plan.guards[i], "bool", "const Engine", comment, line, source, plan.behavior_source);
     }

@@ -40,3 +40,28 @@ endforeach()
 add_executable(kse_bench bench_main.cc alloc_counter.cc ${bench_references})
 target_include_directories(kse_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/ref)
 target_link_libraries(kse_bench PRIVATE kse_bench_behaviors benchmark::benchmark $<BUILD_INTERFACE:kse_warnings>)
+
+# ---- peers: W1-W3 in Boost.MSM and Boost.Statechart (bench/peers/), the libraries users would pick
+# instead, beside the same switch references in a binary of their own (kse_bench_peers), so that a
+# machine without Boost still builds kse_bench. Header-only: Debian's libboost-dev. bench/run merges
+# its ROW lines into the table. The MSM files are heavy (msm_w2.cc: ~35 CPU s, ~2.6 GB).
+find_package(Boost 1.74 CONFIG QUIET)
+if(Boost_FOUND)
+  set(peer_sources
+    peers/peers_main.cc peers/peer_registry.cc
+    peers/msm_w1.cc peers/msm_w2.cc peers/msm_w3.cc
+    peers/statechart_w1.cc peers/statechart_w2.cc peers/statechart_w3.cc)
+  add_executable(kse_bench_peers ${peer_sources} alloc_counter.cc ${bench_references})
+  target_include_directories(kse_bench_peers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/peers
+    ${CMAKE_CURRENT_SOURCE_DIR}/models/w1 ${CMAKE_CURRENT_BINARY_DIR}/ref)
+  # Boost 1.74's MSM includes headers it deprecates itself; the notes they print are not ours.
+  target_compile_definitions(kse_bench_peers PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS BOOST_BIND_GLOBAL_PLACEHOLDERS)
+  target_link_libraries(kse_bench_peers PRIVATE Boost::headers benchmark::benchmark $<BUILD_INTERFACE:kse_warnings>)
+  # g++ 12's -Wuse-after-free misfires on Statechart's intrusive_ptr release, inlined from
+  # boost/statechart/detail/counted_base.hpp (a known false positive: boostorg/statechart issue 22).
+  set_source_files_properties(peers/statechart_w1.cc peers/statechart_w2.cc peers/statechart_w3.cc
+    PROPERTIES COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-use-after-free>)
+else()
+  message(STATUS "Boost headers not found: kse_bench_peers (Boost.MSM, Boost.Statechart) is not built; "
+                 "install them with: apt-get install libboost-dev")
+endif()

@@ -1,4 +1,4 @@
-// msm_w1.cc: W1 (BENCH.md) in Boost.MSM's functor front-end, hierarchical (Play and Move submachines) and flattened.
+// msm_w1.cc: W1 (BENCH.md) in Boost.MSM, hierarchical (Play and Move submachines) and flattened.
 //
 // One `Tick` event is one percept -> action cycle: it leaves the last move (or Init), enters Percept
 // (which reads the next percept byte on entry), and the completion transitions (`none` rows) of

@@ -2,8 +2,9 @@
 //
 // The transition table has one row per state, written out by the preprocessor (BOOST_PP_ENUM). MPL
 // ships sequences of at most 50 elements; the 100-row table needs mpl::vector51 ... vector100, which
-// MSM's documentation has one generate from MPL's own numbered.hpp with the preprocessed headers
-// off. (N = 1000 is beyond what g++ compiles in minutes: BENCH.md, W4.)
+// this file generates from MPL's own numbered.hpp (possible only with the preprocessed headers off).
+// N = 1000 is not built: BOOST_PP_ENUM and BOOST_PP_ITERATE stop at 256, so its table would need
+// another construction, and this file alone already takes ~35 CPU s and ~2.6 GB at N = 100.
 #define BOOST_MPL_CFG_NO_PREPROCESSED_HEADERS
 #define BOOST_MPL_LIMIT_VECTOR_SIZE 50
 #include <boost/mpl/vector/vector50.hpp>

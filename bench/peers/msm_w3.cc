@@ -1,4 +1,4 @@
-// msm_w3.cc: W3 (BENCH.md), four orthogonal regions of A --tick--> B --tick--> C --tick--> A, in Boost.MSM.
+// msm_w3.cc: W3 (BENCH.md), four orthogonal regions of A -> B -> C -> A on `tick`, in Boost.MSM.
 //
 // MSM's regions are the initial states listed in `initial_state`; process_event offers the event to
 // every region, so one `Tick` moves all four.
@@ -29,12 +29,13 @@ struct C : msmf::state<> {};
 
 struct RegionsDef : msmf::state_machine_def<RegionsDef> {
   using initial_state = mpl::vector<A<0>, A<1>, A<2>, A<3>>;
-  struct transition_table : mpl::vector<
-                                //        source event target
-                                msmf::Row<A<0>, Tick, B<0>>, msmf::Row<B<0>, Tick, C<0>>, msmf::Row<C<0>, Tick, A<0>>,
-                                msmf::Row<A<1>, Tick, B<1>>, msmf::Row<B<1>, Tick, C<1>>, msmf::Row<C<1>, Tick, A<1>>,
-                                msmf::Row<A<2>, Tick, B<2>>, msmf::Row<B<2>, Tick, C<2>>, msmf::Row<C<2>, Tick, A<2>>,
-                                msmf::Row<A<3>, Tick, B<3>>, msmf::Row<B<3>, Tick, C<3>>, msmf::Row<C<3>, Tick, A<3>>> {};
+  struct transition_table
+      : mpl::vector<
+            //        source event target
+            msmf::Row<A<0>, Tick, B<0>>, msmf::Row<B<0>, Tick, C<0>>, msmf::Row<C<0>, Tick, A<0>>,  //
+            msmf::Row<A<1>, Tick, B<1>>, msmf::Row<B<1>, Tick, C<1>>, msmf::Row<C<1>, Tick, A<1>>,  //
+            msmf::Row<A<2>, Tick, B<2>>, msmf::Row<B<2>, Tick, C<2>>, msmf::Row<C<2>, Tick, A<2>>,  //
+            msmf::Row<A<3>, Tick, B<3>>, msmf::Row<B<3>, Tick, C<3>>, msmf::Row<C<3>, Tick, A<3>>> {};
 };
 using Regions = msm::back::state_machine<RegionsDef>;
 

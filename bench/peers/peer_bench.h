@@ -1,4 +1,4 @@
-// peer_bench.h: what every peer benchmark file uses: the registry, and the allocation counter of the timed loop.
+// peer_bench.h: what each peer benchmark file uses: the registry and the timed loop's allocation count.
 #pragma once
 
 #include <benchmark/benchmark.h>

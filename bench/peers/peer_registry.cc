@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "reference.h"
-#include "w2_1000_reference.h"
 #include "w2_100_reference.h"
 #include "w2_10_reference.h"
 
@@ -46,7 +45,6 @@ uint64_t W1SwitchTrace() {
 
 uint64_t W2SwitchTrace10() { return RingTrace<ref_w2_10::Ring>(10, ref_w2_10::kNext); }
 uint64_t W2SwitchTrace100() { return RingTrace<ref_w2_100::Ring>(100, ref_w2_100::kNext); }
-uint64_t W2SwitchTrace1000() { return RingTrace<ref_w2_1000::Ring>(1000, ref_w2_1000::kNext); }
 
 uint64_t W3SwitchTrace() {
   ref::W3 r;

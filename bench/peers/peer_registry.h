@@ -1,4 +1,4 @@
-// peer_registry.h: how each peer file (Boost.MSM, Boost.Statechart) hands its machines of W1-W3 to kse_bench_peers.
+// peer_registry.h: how each peer file (Boost.MSM, Boost.Statechart) hands its W1-W3 machines to kse_bench_peers.
 #pragma once
 
 #include <cstdint>
@@ -39,7 +39,6 @@ inline constexpr int kW3CheckTicks = 100;
 uint64_t W1SwitchTrace();
 uint64_t W2SwitchTrace10();
 uint64_t W2SwitchTrace100();
-uint64_t W2SwitchTrace1000();
 uint64_t W3SwitchTrace();
 
 }  // namespace bench

@@ -13,7 +13,6 @@
 #include "peer_bench.h"
 #include "peer_registry.h"
 #include "reference.h"
-#include "w2_1000_reference.h"
 #include "w2_100_reference.h"
 #include "w2_10_reference.h"
 
@@ -39,7 +38,6 @@ void RingSwitch(benchmark::State& state, Event next) {
 }
 void BM_W2_switch_10(benchmark::State& state) { RingSwitch<ref_w2_10::Ring>(state, ref_w2_10::kNext); }
 void BM_W2_switch_100(benchmark::State& state) { RingSwitch<ref_w2_100::Ring>(state, ref_w2_100::kNext); }
-void BM_W2_switch_1000(benchmark::State& state) { RingSwitch<ref_w2_1000::Ring>(state, ref_w2_1000::kNext); }
 
 void BM_W3_switch(benchmark::State& state) {
   ref::W3 r;
@@ -53,7 +51,6 @@ void BM_W3_switch(benchmark::State& state) {
 BENCHMARK(BM_W1_switch);
 BENCHMARK(BM_W2_switch_10);
 BENCHMARK(BM_W2_switch_100);
-BENCHMARK(BM_W2_switch_1000);
 BENCHMARK(BM_W3_switch);
 
 // Keeps the median CPU time and the allocation counter of each benchmark (as kse_bench's reporter).

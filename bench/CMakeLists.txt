@@ -54,7 +54,8 @@ if(Boost_FOUND)
   add_executable(kse_bench_peers ${peer_sources} alloc_counter.cc ${bench_references})
   target_include_directories(kse_bench_peers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/peers
     ${CMAKE_CURRENT_SOURCE_DIR}/models/w1 ${CMAKE_CURRENT_BINARY_DIR}/ref)
-  # Boost 1.74's MSM includes headers it deprecates itself; the notes they print are not ours.
+  # MSM includes headers Boost 1.74 deprecates (boost/detail/no_exceptions_support.hpp, boost/bind.hpp's
+  # global placeholders); the notes they print are not about our code.
   target_compile_definitions(kse_bench_peers PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS BOOST_BIND_GLOBAL_PLACEHOLDERS)
   target_link_libraries(kse_bench_peers PRIVATE Boost::headers benchmark::benchmark $<BUILD_INTERFACE:kse_warnings>)
   # g++ 12's -Wuse-after-free misfires on Statechart's intrusive_ptr release, inlined from

@@ -121,11 +121,10 @@ std::set<std::string> ReadManifest(const fs::path& dir) {
 }
 
 bool IsOurs(const std::string& rel, const std::set<std::string>& manifest) {
-  if (rel == kOutputManifest || rel == ".kse-lock" || manifest.count(rel) != 0) return true;
-  const std::string suffix = kOutputTempSuffix;
-  if (!EndsWith(rel, suffix)) return false;
-  const std::string base = rel.substr(0, rel.size() - suffix.size());
-  return base == kOutputManifest || manifest.count(base) != 0;
+  // The in-place temporaries of generated files are listed in the manifest before they are
+  // written: a NAME.kse-new it does not list is somebody's file, whatever its name.
+  return rel == kOutputManifest || rel == ".kse-lock" || manifest.count(rel) != 0 ||
+         rel == std::string(kOutputManifest) + kOutputTempSuffix;
 }
 
 bool DrainLeftover(const fs::path& leftover, const fs::path& out, std::vector<std::string>* notes,

@@ -17,8 +17,9 @@ inline constexpr const char kOutputTempSuffix[] = ".kse-new";
 /// The safe relative paths `dir`/.kse-manifest lists (none when it is missing).
 std::set<std::string> ReadManifest(const std::filesystem::path& dir);
 
-/// True when kse wrote the entry at `rel` of a folder whose manifest is `manifest`: a listed file,
-/// the manifest or the lock file itself, or the temporary `NAME.kse-new` of one of them.
+/// True when kse wrote the entry at `rel` of a folder whose manifest is `manifest`: a listed file
+/// (an in-place build lists its temporaries `NAME.kse-new` too), the manifest, its temporary, or the
+/// lock file.
 bool IsOurs(const std::string& rel, const std::set<std::string>& manifest);
 
 /// Empties `leftover` (a temporary or old folder of an interrupted build) into `out` and removes

@@ -301,7 +301,8 @@ std::string ManifestText(const std::set<std::string>& paths) {
 }
 
 /// In place, for an OUT that cannot be renamed: the manifest first lists old and new generated
-/// files (so whatever a crash leaves is known as kse's), then each file is replaced atomically,
+/// files and the temporaries (so whatever a crash leaves is known as kse's; a listed temporary is
+/// a stale generated file to the next build), then each file is replaced atomically,
 /// stale generated files go, and the manifest is cut down to this build's. Nothing of the user's
 /// is moved at all.
 bool WriteInPlace(const Plan& plan, const OutputPaths& paths, WriteReport* report, std::string* error) {
@@ -310,17 +311,27 @@ bool WriteInPlace(const Plan& plan, const OutputPaths& paths, WriteReport* repor
     *error = "cannot create '" + paths.out.string() + "'";
     return false;
   }
-  // Temporaries an interrupted in-place build left.
-  std::set<std::string> known = plan.old_generated;
-  known.insert(plan.generated.begin(), plan.generated.end());
-  for (const auto& [path, text] : plan.creates) known.insert(path);
-  known.insert(kOutputManifest);
-  for (const std::string& path : known) {
-    const fs::path temp = paths.out / (path + kOutputTempSuffix);
-    if (fs::is_regular_file(fs::symlink_status(temp, ec))) output_fs::Remove(temp, ec);
+  // The temporaries this build writes through: one an interrupted in-place build left is listed
+  // in the manifest (below, before it is written) and goes; any other file of that name is
+  // somebody's, and is neither truncated nor renamed over a generated file.
+  std::set<std::string> temps;
+  for (const auto& [path, text] : plan.writes) temps.insert(path + kOutputTempSuffix);
+  for (const auto& [path, text] : plan.creates) temps.insert(path + kOutputTempSuffix);
+  for (const std::string& temp : temps) {
+    if (!Exists(paths.out / temp)) continue;
+    if (plan.old_generated.count(temp) == 0 || !fs::is_regular_file(fs::symlink_status(paths.out / temp, ec))) {
+      *error = "refusing to replace '" + (paths.out / temp).string() + "': kse did not write it (it writes '" +
+               temp.substr(0, temp.size() - std::string(kOutputTempSuffix).size()) +
+               "' through that name); move it away or delete it";
+      return false;
+    }
+    output_fs::Remove(paths.out / temp, ec);
   }
+  const fs::path manifest_temp = paths.out / (std::string(kOutputManifest) + kOutputTempSuffix);
+  if (fs::is_regular_file(fs::symlink_status(manifest_temp, ec))) output_fs::Remove(manifest_temp, ec);
   std::set<std::string> both = plan.old_generated;
   both.insert(plan.generated.begin(), plan.generated.end());
+  both.insert(temps.begin(), temps.end());
   const std::string current = ReadFileBytes(paths.out / kOutputManifest);
   if (ManifestText(both) != current && !ReplaceFile(paths.out, kOutputManifest, ManifestText(both), false, error)) {
     return false;

@@ -258,7 +258,9 @@ TEST_F(OutputWriter, InPlaceKeepsUserFilesReplacesGeneratedOnesAndDropsStaleOnes
   Write(out / "activities" / "a_step.cc", "mine");
   Write(out / "NOTES.md", "notes");
   Write(out / "build" / "CMakeCache.txt", "cache");
-  Write(out / "a_behavior.cc.kse-new", "half");  // what an interrupted in-place build left
+  // What an interrupted in-place build left: a temporary its manifest lists.
+  Write(out / "a_behavior.cc.kse-new", "half");
+  Write(out / ".kse-manifest", Read(out / ".kse-manifest") + "a_behavior.cc.kse-new\n");
   const fs::file_time_type past = fs::last_write_time(out / "same.h") - std::chrono::hours(24);
   fs::last_write_time(out / "same.h", past);
   const ino_t before = Inode(out);
@@ -430,6 +432,25 @@ TEST_F(OutputWriter, ALeftoverOldFolderKeepsWhatKseDidNotWrite) {
   EXPECT_NE(Read(out / "activities" / "a_step.cc").find(kSkeletonMarker), std::string::npos);
   EXPECT_EQ(Read(out / "a_behavior.cc"), "v1");
   EXPECT_FALSE(fs::exists(old));
+}
+
+// A file of the user's that happens to have the name of kse's in-place temporary of a generated
+// file. Before: a swap deleted it with the old folder, an in-place build truncated it and renamed
+// it over the generated file, and both reported success.
+TEST_F(OutputWriter, AFileNamedLikeAKseTemporaryIsKeptBySwapsAndRefusedInPlace) {
+  WriteReport report;
+  std::string error;
+  ASSERT_TRUE(WriteOutputFolder(Output("v1"), out_dir_, {}, &report, &error)) << error;
+  const fs::path out = out_dir_;
+  Write(out / "a_behavior.cc.kse-new", "the user's file");
+  ASSERT_TRUE(WriteOutputFolder(Output("v2"), out_dir_, {}, &report, &error)) << error;
+  EXPECT_EQ(Read(out / "a_behavior.cc.kse-new"), "the user's file");
+  WriteOptions in_place;
+  in_place.in_place = true;
+  EXPECT_FALSE(WriteOutputFolder(Output("v3"), out_dir_, {}, &report, &error, in_place));
+  EXPECT_NE(error.find("kse did not write it"), std::string::npos) << error;
+  EXPECT_EQ(Read(out / "a_behavior.cc.kse-new"), "the user's file");
+  EXPECT_EQ(Read(out / "a_behavior.cc"), "v2");
 }
 
 TEST_F(OutputWriter, AFileInTheWayOfTheLockFileIsKeptAndRefused) {

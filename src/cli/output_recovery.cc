@@ -122,8 +122,9 @@ std::set<std::string> ReadManifest(const fs::path& dir) {
 
 bool IsOurs(const std::string& rel, const std::set<std::string>& manifest) {
   // The in-place temporaries of generated files are listed in the manifest before they are
-  // written: a NAME.kse-new it does not list is somebody's file, whatever its name.
-  return rel == kOutputManifest || rel == ".kse-lock" || manifest.count(rel) != 0 ||
+  // written: a NAME.kse-new it does not list is somebody's file, whatever its name. So is a
+  // .kse-lock found in a folder that is swapped: kse locks inside OUT only when it writes in place.
+  return rel == kOutputManifest || manifest.count(rel) != 0 ||
          rel == std::string(kOutputManifest) + kOutputTempSuffix;
 }
 

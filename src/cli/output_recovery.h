@@ -18,8 +18,7 @@ inline constexpr const char kOutputTempSuffix[] = ".kse-new";
 std::set<std::string> ReadManifest(const std::filesystem::path& dir);
 
 /// True when kse wrote the entry at `rel` of a folder whose manifest is `manifest`: a listed file
-/// (an in-place build lists its temporaries `NAME.kse-new` too), the manifest, its temporary, or the
-/// lock file.
+/// (an in-place build lists its temporaries `NAME.kse-new` too), the manifest or its temporary.
 bool IsOurs(const std::string& rel, const std::set<std::string>& manifest);
 
 /// Empties `leftover` (a temporary or old folder of an interrupted build) into `out` and removes

@@ -453,6 +453,18 @@ TEST_F(OutputWriter, AFileNamedLikeAKseTemporaryIsKeptBySwapsAndRefusedInPlace) 
   EXPECT_EQ(Read(out / "a_behavior.cc"), "v2");
 }
 
+// A file named like the lock kse takes inside OUT when OUT's parent is read-only. Before: a swap
+// dropped it with OUT.kse-old and reported success.
+TEST_F(OutputWriter, AFileNamedLikeTheInsideLockIsKeptByASwap) {
+  WriteReport report;
+  std::string error;
+  ASSERT_TRUE(WriteOutputFolder(Output("v1"), out_dir_, {}, &report, &error)) << error;
+  Write(fs::path(out_dir_) / ".kse-lock", "the user's file");
+  ASSERT_TRUE(WriteOutputFolder(Output("v2"), out_dir_, {}, &report, &error)) << error;
+  EXPECT_TRUE(report.swapped);
+  EXPECT_EQ(Read(fs::path(out_dir_) / ".kse-lock"), "the user's file");
+}
+
 TEST_F(OutputWriter, AFileInTheWayOfTheLockFileIsKeptAndRefused) {
   Write(root_ / "out.kse-lock", "the user's file");
   WriteReport report;

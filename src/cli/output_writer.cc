@@ -60,6 +60,17 @@ bool ResolveOutputPaths(const std::string& dir, OutputPaths* paths, std::string*
   }
   paths->out = p;
   const std::string name = p.filename().string();
+  // A shell in OUT (or in a folder of the user's in OUT) is moved along by a swap: while another
+  // build runs, `.` or `..` may name that build's OUT.kse-old or OUT.kse-tmp, whose lock is not
+  // OUT's. Building there would race that build's drain and strand the user's files beside OUT.
+  for (const char* suffix : {".kse-tmp", ".kse-old"}) {
+    if (EndsWith(name, suffix) && name.size() > std::string(suffix).size()) {
+      *error = "'" + dir + "' is '" + p.string() + "', the temporary folder of a kse build of '" +
+               name.substr(0, name.size() - std::string(suffix).size()) +
+               "' (another build moved your working folder; cd into it again); nothing was written";
+      return false;
+    }
+  }
   paths->tmp = p.parent_path() / (name + ".kse-tmp");
   paths->old = p.parent_path() / (name + ".kse-old");
   paths->lock = p.parent_path() / (name + ".kse-lock");

@@ -465,6 +465,34 @@ TEST_F(OutputWriter, AFileNamedLikeTheInsideLockIsKeptByASwap) {
   EXPECT_EQ(Read(fs::path(out_dir_) / ".kse-lock"), "the user's file");
 }
 
+// A shell in OUT, or in a folder of the user's in OUT, while another build swaps OUT: its working
+// folder moves to OUT.kse-old (or, for the user's folder, into OUT.kse-tmp), so `.` and `..` name
+// that build's leftover, whose lock is not OUT's. Before: the build wrote into it beside the other
+// build's drain (found racing `-o .`, `-o ..` and `-o out` builds: the other build failed with
+// "Directory not empty" and the user's files were left in OUT.kse-old.kse-tmp and as *.kse-recovered).
+TEST_F(OutputWriter, AWorkingFolderMovedByAnotherBuildsSwapIsNotWrittenInto) {
+  WriteReport report;
+  std::string error;
+  ASSERT_TRUE(WriteOutputFolder(Output("v1"), out_dir_, {}, &report, &error)) << error;
+  const fs::path old = root_ / "out.kse-old";
+  const fs::path tmp = root_ / "out.kse-tmp";
+  fs::rename(out_dir_, old);  // the other build's OUT -> OUT.kse-old
+  Write(tmp / "mine" / "data.txt", "data");  // a folder of the user's on its way into the new OUT
+  {
+    InFolder here(old);
+    EXPECT_FALSE(WriteOutputFolder(Output("v2"), ".", {}, &report, &error));
+    EXPECT_NE(error.find("the temporary folder of a kse build of 'out'"), std::string::npos) << error;
+  }
+  {
+    InFolder here(tmp / "mine");
+    EXPECT_FALSE(WriteOutputFolder(Output("v2"), "..", {}, &report, &error));
+  }
+  EXPECT_EQ(Read(old / "a_behavior.cc"), "v1");
+  EXPECT_FALSE(fs::exists(tmp / "a_behavior.cc"));
+  EXPECT_FALSE(fs::exists(root_ / "out.kse-old.kse-lock"));
+  EXPECT_FALSE(fs::exists(root_ / "out.kse-tmp.kse-lock"));
+}
+
 TEST_F(OutputWriter, AFileInTheWayOfTheLockFileIsKeptAndRefused) {
   Write(root_ / "out.kse-lock", "the user's file");
   WriteReport report;

@@ -256,6 +256,9 @@ bool Swap(const Plan& plan, const OutputPaths& paths, WriteReport* report, bool*
       output_fs::Rename(paths.out / path, paths.tmp / path, ec);
       if (ec) return undo("cannot keep '" + (paths.out / path).string() + "': " + ec.message());
     }
+    // The new folder takes OUT's mode: a `chmod 700 OUT` (or 775 for a group) outlives the swap.
+    const fs::file_status out_status = fs::symlink_status(paths.out, ec);
+    if (!ec) fs::permissions(paths.tmp, out_status.permissions(), ec);
     output_fs::Rename(paths.out, paths.old, ec);
     if (ec) {
       *cannot_rename = ec == std::errc::device_or_resource_busy || ec == std::errc::cross_device_link ||

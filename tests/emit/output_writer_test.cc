@@ -493,6 +493,23 @@ TEST_F(OutputWriter, AWorkingFolderMovedByAnotherBuildsSwapIsNotWrittenInto) {
   EXPECT_FALSE(fs::exists(root_ / "out.kse-tmp.kse-lock"));
 }
 
+// Before: the swap replaced OUT by a new folder made with the default mode, so a private
+// `chmod 700 out` became world-readable (0777 & ~umask) after the next build.
+TEST_F(OutputWriter, ASwapKeepsTheFoldersMode) {
+  WriteReport report;
+  std::string error;
+  ASSERT_TRUE(WriteOutputFolder(Output("v1"), out_dir_, {}, &report, &error)) << error;
+  for (const fs::perms mode : {fs::perms::owner_all, fs::perms::owner_all | fs::perms::group_all}) {
+    fs::permissions(out_dir_, mode);
+    const mode_t saved = umask(022);
+    const bool ok = WriteOutputFolder(Output(mode == fs::perms::owner_all ? "v2" : "v3"), out_dir_, {}, &report, &error);
+    umask(saved);
+    ASSERT_TRUE(ok) << error;
+    EXPECT_TRUE(report.swapped);
+    EXPECT_EQ(fs::status(out_dir_).permissions(), mode);
+  }
+}
+
 TEST_F(OutputWriter, AFileInTheWayOfTheLockFileIsKeptAndRefused) {
   Write(root_ / "out.kse-lock", "the user's file");
   WriteReport report;

@@ -258,7 +258,9 @@ TEST_F(OutputWriter, InPlaceKeepsUserFilesReplacesGeneratedOnesAndDropsStaleOnes
   Write(out / "activities" / "a_step.cc", "mine");
   Write(out / "NOTES.md", "notes");
   Write(out / "build" / "CMakeCache.txt", "cache");
-  Write(out / "a_behavior.cc.kse-new", "half");  // what an interrupted in-place build left
+  // What an interrupted in-place build left: a temporary its manifest lists.
+  Write(out / "a_behavior.cc.kse-new", "half");
+  Write(out / ".kse-manifest", Read(out / ".kse-manifest") + "a_behavior.cc.kse-new\n");
   const fs::file_time_type past = fs::last_write_time(out / "same.h") - std::chrono::hours(24);
   fs::last_write_time(out / "same.h", past);
   const ino_t before = Inode(out);
@@ -430,6 +432,82 @@ TEST_F(OutputWriter, ALeftoverOldFolderKeepsWhatKseDidNotWrite) {
   EXPECT_NE(Read(out / "activities" / "a_step.cc").find(kSkeletonMarker), std::string::npos);
   EXPECT_EQ(Read(out / "a_behavior.cc"), "v1");
   EXPECT_FALSE(fs::exists(old));
+}
+
+// A file of the user's that happens to have the name of kse's in-place temporary of a generated
+// file. Before: a swap deleted it with the old folder, an in-place build truncated it and renamed
+// it over the generated file, and both reported success.
+TEST_F(OutputWriter, AFileNamedLikeAKseTemporaryIsKeptBySwapsAndRefusedInPlace) {
+  WriteReport report;
+  std::string error;
+  ASSERT_TRUE(WriteOutputFolder(Output("v1"), out_dir_, {}, &report, &error)) << error;
+  const fs::path out = out_dir_;
+  Write(out / "a_behavior.cc.kse-new", "the user's file");
+  ASSERT_TRUE(WriteOutputFolder(Output("v2"), out_dir_, {}, &report, &error)) << error;
+  EXPECT_EQ(Read(out / "a_behavior.cc.kse-new"), "the user's file");
+  WriteOptions in_place;
+  in_place.in_place = true;
+  EXPECT_FALSE(WriteOutputFolder(Output("v3"), out_dir_, {}, &report, &error, in_place));
+  EXPECT_NE(error.find("kse did not write it"), std::string::npos) << error;
+  EXPECT_EQ(Read(out / "a_behavior.cc.kse-new"), "the user's file");
+  EXPECT_EQ(Read(out / "a_behavior.cc"), "v2");
+}
+
+// A file named like the lock kse takes inside OUT when OUT's parent is read-only. Before: a swap
+// dropped it with OUT.kse-old and reported success.
+TEST_F(OutputWriter, AFileNamedLikeTheInsideLockIsKeptByASwap) {
+  WriteReport report;
+  std::string error;
+  ASSERT_TRUE(WriteOutputFolder(Output("v1"), out_dir_, {}, &report, &error)) << error;
+  Write(fs::path(out_dir_) / ".kse-lock", "the user's file");
+  ASSERT_TRUE(WriteOutputFolder(Output("v2"), out_dir_, {}, &report, &error)) << error;
+  EXPECT_TRUE(report.swapped);
+  EXPECT_EQ(Read(fs::path(out_dir_) / ".kse-lock"), "the user's file");
+}
+
+// A shell in OUT, or in a folder of the user's in OUT, while another build swaps OUT: its working
+// folder moves to OUT.kse-old (or, for the user's folder, into OUT.kse-tmp), so `.` and `..` name
+// that build's leftover, whose lock is not OUT's. Before: the build wrote into it beside the other
+// build's drain (found racing `-o .`, `-o ..` and `-o out` builds: the other build failed with
+// "Directory not empty" and the user's files were left in OUT.kse-old.kse-tmp and as *.kse-recovered).
+TEST_F(OutputWriter, AWorkingFolderMovedByAnotherBuildsSwapIsNotWrittenInto) {
+  WriteReport report;
+  std::string error;
+  ASSERT_TRUE(WriteOutputFolder(Output("v1"), out_dir_, {}, &report, &error)) << error;
+  const fs::path old = root_ / "out.kse-old";
+  const fs::path tmp = root_ / "out.kse-tmp";
+  fs::rename(out_dir_, old);  // the other build's OUT -> OUT.kse-old
+  Write(tmp / "mine" / "data.txt", "data");  // a folder of the user's on its way into the new OUT
+  {
+    InFolder here(old);
+    EXPECT_FALSE(WriteOutputFolder(Output("v2"), ".", {}, &report, &error));
+    EXPECT_NE(error.find("the temporary folder of a kse build of 'out'"), std::string::npos) << error;
+  }
+  {
+    InFolder here(tmp / "mine");
+    EXPECT_FALSE(WriteOutputFolder(Output("v2"), "..", {}, &report, &error));
+  }
+  EXPECT_EQ(Read(old / "a_behavior.cc"), "v1");
+  EXPECT_FALSE(fs::exists(tmp / "a_behavior.cc"));
+  EXPECT_FALSE(fs::exists(root_ / "out.kse-old.kse-lock"));
+  EXPECT_FALSE(fs::exists(root_ / "out.kse-tmp.kse-lock"));
+}
+
+// Before: the swap replaced OUT by a new folder made with the default mode, so a private
+// `chmod 700 out` became world-readable (0777 & ~umask) after the next build.
+TEST_F(OutputWriter, ASwapKeepsTheFoldersMode) {
+  WriteReport report;
+  std::string error;
+  ASSERT_TRUE(WriteOutputFolder(Output("v1"), out_dir_, {}, &report, &error)) << error;
+  for (const fs::perms mode : {fs::perms::owner_all, fs::perms::owner_all | fs::perms::group_all}) {
+    fs::permissions(out_dir_, mode);
+    const mode_t saved = umask(022);
+    const bool ok = WriteOutputFolder(Output(mode == fs::perms::owner_all ? "v2" : "v3"), out_dir_, {}, &report, &error);
+    umask(saved);
+    ASSERT_TRUE(ok) << error;
+    EXPECT_TRUE(report.swapped);
+    EXPECT_EQ(fs::status(out_dir_).permissions(), mode);
+  }
 }
 
 TEST_F(OutputWriter, AFileInTheWayOfTheLockFileIsKeptAndRefused) {

@@ -3,10 +3,16 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
+#include <initializer_list>
+#include <set>
 #include <string>
 #include <system_error>
+#include <vector>
 
+#include "cli/file_text.h"
 #include "model/suggest.h"
 #include "parse/annotations_loader.h"
 #include "parse/file_reader.h"
@@ -62,6 +68,55 @@ std::optional<Profile> LoadFrameworkProfile(const std::string& name, const Sourc
   return ParseProfile(*text, file, fs::path(file).parent_path().string(), sink);
 }
 
+namespace {
+
+std::string Lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+/// The stem of `file` when it ends with one of `suffixes` (compared without case), else nullopt.
+std::optional<std::string> StemOf(const std::string& file, std::initializer_list<const char*> suffixes) {
+  const std::string lower = Lower(file);
+  for (const std::string suffix : suffixes) {
+    if (lower.size() > suffix.size() && EndsWith(lower, suffix)) return file.substr(0, file.size() - suffix.size());
+  }
+  return std::nullopt;
+}
+
+/// Without NAME.kse.yaml the model is checked and built unguarded, which is silent: warn about the
+/// files in the model's folder that look meant as its annotations. Those are any `*.kse.yaml` /
+/// `*.kse.yml` not belonging to another `.live` there (`Guard.kse.yaml` for `guard.live`, the root
+/// formula's `ROOT.kse.yaml`), and `NAME.yaml` / `ROOT.yaml` in any case.
+void WarnMisnamedAnnotations(const ModelFiles& files, const std::string& root, DiagnosticSink& sink) {
+  const fs::path folder = files.folder.empty() ? fs::path(".") : fs::path(files.folder);
+  std::error_code ec;
+  std::vector<std::string> names;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->is_regular_file(ec)) names.push_back(it->path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  const std::set<std::string> present(names.begin(), names.end());
+  const std::string expected = fs::path(files.annotations_path).filename().string();
+  for (const std::string& name : names) {
+    if (name == expected) continue;
+    bool meant = false;
+    if (std::optional<std::string> stem = StemOf(name, {".kse.yaml", ".kse.yml"})) {
+      meant = *stem == files.name || present.count(*stem + ".live") == 0;
+    } else if (std::optional<std::string> plain = StemOf(name, {".yaml", ".yml"})) {
+      meant = Lower(*plain) == Lower(files.name) || Lower(*plain) == Lower(root);
+    }
+    if (!meant) continue;
+    const std::string shown = files.folder.empty() || files.folder == "." ? name : files.folder + "/" + name;
+    sink.Warning(SourceRange{shown, {}, {}},
+                 "this file is not read: the annotations of '" + fs::path(files.live_path).filename().string() +
+                     "' must be in '" + files.annotations_display + "' (the .live file's name with .kse.yaml), so '" +
+                     files.name + "' is checked and built without annotations; rename the file");
+  }
+}
+
+}  // namespace
+
 Statechart RunAnnotationStage(const ModelFiles& files, const Statechart& chart, const std::string& framework,
                               SourceFiles& sources, DiagnosticSink& sink,
                               const std::vector<std::string>& profile_dirs) {
@@ -73,6 +128,8 @@ Statechart RunAnnotationStage(const ModelFiles& files, const Statechart& chart, 
         ReadAnnotations(files.annotations_path, files.annotations_display, sources, sink);
     if (!loaded) return chart;
     annotations = std::move(*loaded);
+  } else {
+    WarnMisnamedAnnotations(files, chart.name, sink);
   }
   std::optional<Statechart> bound = BindAnnotations(chart, annotations, sink);
   if (!bound) return chart;

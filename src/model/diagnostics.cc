@@ -1,12 +1,15 @@
 // DiagnosticSink: an ordered list of diagnostics with counts.
 #include "model/diagnostics.h"
 
-#include <algorithm>
 #include <utility>
 
 namespace kse {
 
-void DiagnosticSink::Report(Diagnostic diagnostic) { diagnostics_.push_back(std::move(diagnostic)); }
+void DiagnosticSink::Report(Diagnostic diagnostic) {
+  if (diagnostic.severity == Severity::kError) ++errors_;
+  if (diagnostic.severity == Severity::kWarning) ++warnings_;
+  diagnostics_.push_back(std::move(diagnostic));
+}
 
 void DiagnosticSink::Error(const SourceRange& range, std::string message) {
   Report(Diagnostic{Severity::kError, range, std::move(message), {}});
@@ -16,20 +19,12 @@ void DiagnosticSink::Warning(const SourceRange& range, std::string message) {
   Report(Diagnostic{Severity::kWarning, range, std::move(message), {}});
 }
 
-int DiagnosticSink::error_count() const {
-  return static_cast<int>(std::count_if(diagnostics_.begin(), diagnostics_.end(),
-                                        [](const Diagnostic& d) { return d.severity == Severity::kError; }));
-}
-
-int DiagnosticSink::warning_count() const {
-  return static_cast<int>(std::count_if(diagnostics_.begin(), diagnostics_.end(),
-                                        [](const Diagnostic& d) { return d.severity == Severity::kWarning; }));
-}
-
 void DiagnosticSink::PromoteWarnings() {
   for (Diagnostic& d : diagnostics_) {
     if (d.severity == Severity::kWarning) d.severity = Severity::kError;
   }
+  errors_ += warnings_;
+  warnings_ = 0;
 }
 
 }  // namespace kse

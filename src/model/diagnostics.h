@@ -18,7 +18,8 @@ struct Diagnostic {
   std::vector<Diagnostic> notes;
 };
 
-/// Collects diagnostics in the order they are reported.
+/// Collects diagnostics in the order they are reported. The counts are kept as they are reported:
+/// stages ask for them after each step, so they must not cost a pass over 100 000 diagnostics.
 class DiagnosticSink {
  public:
   void Report(Diagnostic diagnostic);
@@ -26,14 +27,16 @@ class DiagnosticSink {
   void Warning(const SourceRange& range, std::string message);
 
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
-  int error_count() const;
-  int warning_count() const;
+  int error_count() const { return errors_; }
+  int warning_count() const { return warnings_; }
   bool has_errors() const { return error_count() > 0; }
   /// Turns every warning into an error (`--werror`).
   void PromoteWarnings();
 
  private:
   std::vector<Diagnostic> diagnostics_;
+  int errors_ = 0;
+  int warnings_ = 0;
 };
 
 }  // namespace kse

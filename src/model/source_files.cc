@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
 
 namespace kse {
 namespace {
@@ -63,22 +64,29 @@ void RenderOne(const Diagnostic& d, const SourceFiles& sources, std::string& out
 
 }  // namespace
 
+void SourceFiles::Add(const std::string& name, std::string contents) {
+  File& file = files_[name];
+  file.text = std::move(contents);
+  file.line_starts.assign(1, 0);
+  for (size_t at = file.text.find('\n'); at != std::string::npos; at = file.text.find('\n', at + 1)) {
+    file.line_starts.push_back(at + 1);
+  }
+}
+
 const std::string* SourceFiles::Find(const std::string& name) const {
   auto it = files_.find(name);
-  return it == files_.end() ? nullptr : &it->second;
+  return it == files_.end() ? nullptr : &it->second.text;
 }
 
 std::string SourceFiles::Line(const std::string& name, int line) const {
-  const std::string* text = Find(name);
-  if (text == nullptr || line < 1) return "";
-  size_t start = 0;
-  for (int i = 1; i < line; ++i) {
-    start = text->find('\n', start);
-    if (start == std::string::npos) return "";
-    ++start;
-  }
-  size_t end = text->find('\n', start);
-  std::string result = text->substr(start, end == std::string::npos ? std::string::npos : end - start);
+  auto it = files_.find(name);
+  if (it == files_.end() || line < 1) return "";
+  const File& file = it->second;
+  const size_t index = static_cast<size_t>(line) - 1;
+  if (index >= file.line_starts.size()) return "";
+  const size_t start = file.line_starts[index];
+  const size_t end = index + 1 < file.line_starts.size() ? file.line_starts[index + 1] - 1 : file.text.size();
+  std::string result = file.text.substr(start, end - start);
   if (!result.empty() && result.back() == '\r') result.pop_back();
   return result;
 }

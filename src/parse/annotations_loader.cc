@@ -18,6 +18,7 @@
 #include "model/suggest.h"
 #include "parse/profile_loader.h"
 #include "parse/trans_expr_parser.h"
+#include "parse/yaml_document_check.h"
 
 namespace kse {
 namespace {
@@ -82,6 +83,8 @@ class Loader {
       sink_.Error(At(e.mark), "invalid YAML: " + e.msg + BracketHint(e.mark));
       return std::nullopt;
     }
+    // Load() reads only the first document and drops tags: say so rather than build unguarded.
+    CheckYamlDocument(text_, file_, sink_);
     if (root.IsNull()) return out_;
     if (!root.IsMap()) {
       sink_.Error(At(root.Mark()), "expected a mapping with the keys " + QuotedList(kTopKeys));

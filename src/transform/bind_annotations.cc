@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
+#include <string_view>
+#include <tuple>
 #include <utility>
 
 #include "model/suggest.h"
@@ -34,8 +37,26 @@ std::string Suffix(const std::vector<std::string>& parts, size_t n) {
   return out;
 }
 
+/// The last `n` '/'-separated pieces of `path` (all of it when it has exactly `n`), or nullopt
+/// when it has fewer. PathMatches(path, ref) holds exactly when LastPieces(path, pieces of ref) == ref.
+std::optional<std::string_view> LastPieces(const std::string& path, size_t n) {
+  size_t end = path.size();
+  size_t cut = std::string::npos;
+  for (size_t k = 0; k < n; ++k) {
+    if (end == std::string::npos) return std::nullopt;
+    cut = end == 0 ? std::string::npos : path.rfind('/', end - 1);
+    end = cut;
+  }
+  return std::string_view(path).substr(cut == std::string::npos ? 0 : cut + 1);
+}
+
+size_t Pieces(const std::string& ref) { return static_cast<size_t>(std::count(ref.begin(), ref.end(), '/')) + 1; }
+
 /// State paths computed once, and transitions indexed by their source's and target's names, so that
-/// matching a key looks only at the transitions whose ends could match.
+/// matching a key looks only at the transitions whose ends could match. Within one pair of names,
+/// the transitions are sorted once per pair of suffix lengths (a "level") by their suffixes, so a
+/// key is matched by binary search: `|C~|10000` (10 000 copies of the same transitions, each key
+/// tried against every copy before) takes linear time, not quadratic.
 class KeyIndex {
  public:
   explicit KeyIndex(const Statechart& chart) : chart_(chart) {
@@ -50,14 +71,9 @@ class KeyIndex {
 
   std::vector<size_t> Match(const std::string& source_ref, const std::string& target_ref, int index) const {
     std::vector<size_t> found;
-    auto it = by_names_.find({LastComponent(source_ref), LastComponent(target_ref)});
-    if (it == by_names_.end()) return found;
-    for (size_t i : it->second) {
-      const Transition& t = chart_.transitions[i];
-      if (!PathMatches(path(t.source), source_ref) || !PathMatches(path(t.target), target_ref)) continue;
-      if (index > 0 && t.index != index - 1) continue;
-      found.push_back(i);
-    }
+    const auto [begin, end] = Range(source_ref, target_ref, index);
+    for (auto e = begin; e != end; ++e) found.push_back(e->transition);
+    std::sort(found.begin(), found.end());  // model order (a range without #N is sorted by index first)
     return found;
   }
 
@@ -82,19 +98,70 @@ class KeyIndex {
       const std::string s = Suffix(source, std::min(k, source.size()));
       for (size_t j = 1; j <= std::min(k, target.size()); ++j) {
         const std::string g = Suffix(target, j);
-        if (Match(s, g, index).size() == 1) return s + " -> " + g + tail;
+        const auto [begin, end] = Range(s, g, index);
+        if (end - begin == 1) return s + " -> " + g + tail;
       }
     }
     return path(t.source) + " -> " + path(t.target) + tail;
   }
 
  private:
+  /// A transition under the suffixes of its source and target paths at one level.
+  struct Entry {
+    std::string_view source;
+    std::string_view target;
+    int index;
+    size_t transition;
+  };
+  using Names = std::pair<std::string, std::string>;
+  using Level = std::vector<Entry>;
+  using Iterator = Level::const_iterator;
+
+  /// The transitions that `source_ref -> target_ref` (with `#index`, 0 = none) names, as a range of
+  /// one level.
+  std::pair<Iterator, Iterator> Range(const std::string& source_ref, const std::string& target_ref, int index) const {
+    static const Level kNone;
+    auto names = by_names_.find({LastComponent(source_ref), LastComponent(target_ref)});
+    if (names == by_names_.end()) return {kNone.end(), kNone.end()};
+    const Level& level = LevelOf(names->first, names->second, Pieces(source_ref), Pieces(target_ref));
+    const std::string_view source(source_ref);
+    const std::string_view target(target_ref);
+    auto [begin, end] = std::equal_range(level.begin(), level.end(), Entry{source, target, 0, 0},
+                                         [](const Entry& a, const Entry& b) {
+                                           return std::tie(a.source, a.target) < std::tie(b.source, b.target);
+                                         });
+    if (index == 0) return {begin, end};
+    return std::equal_range(begin, end, Entry{source, target, index - 1, 0},
+                            [](const Entry& a, const Entry& b) { return a.index < b.index; });
+  }
+
+  /// The transitions of one pair of names whose source path has at least `source_pieces` pieces and
+  /// whose target path at least `target_pieces`, sorted by those suffixes, then #N, then model order.
+  /// Built on first use: a key needs only the few levels until it is unique.
+  const Level& LevelOf(const Names& names, const std::vector<size_t>& transitions, size_t source_pieces,
+                       size_t target_pieces) const {
+    auto [it, inserted] = levels_.try_emplace({names, source_pieces, target_pieces});
+    Level& level = it->second;
+    if (!inserted) return level;
+    for (size_t i : transitions) {
+      const Transition& t = chart_.transitions[i];
+      const std::optional<std::string_view> source = LastPieces(path(t.source), source_pieces);
+      const std::optional<std::string_view> target = LastPieces(path(t.target), target_pieces);
+      if (source && target) level.push_back(Entry{*source, *target, t.index, i});
+    }
+    std::sort(level.begin(), level.end(), [](const Entry& a, const Entry& b) {
+      return std::tie(a.source, a.target, a.index, a.transition) < std::tie(b.source, b.target, b.index, b.transition);
+    });
+    return level;
+  }
+
   const Statechart& chart_;
   std::vector<std::string> paths_;
   // Keyed by the last path components of source and target: a key's two refs end with those names,
-  // so a match looks only at transitions between states of the same names (linear Key() per transition).
-  std::map<std::pair<std::string, std::string>, std::vector<size_t>> by_names_;
+  // so a match looks only at transitions between states of the same names.
+  std::map<Names, std::vector<size_t>> by_names_;
   std::map<std::pair<StateId, StateId>, int> pair_counts_;
+  mutable std::map<std::tuple<Names, size_t, size_t>, Level> levels_;
 };
 
 class Binder {

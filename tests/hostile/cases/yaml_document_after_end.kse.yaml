@@ -1,0 +1,5 @@
+variables:
+  x: int
+...
+transitions:
+  "b -> c": "[x > 0]"

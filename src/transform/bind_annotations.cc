@@ -15,26 +15,9 @@
 namespace kse {
 namespace {
 
-std::vector<std::string> SplitPath(const std::string& path) {
-  std::vector<std::string> parts;
-  size_t start = 0;
-  while (true) {
-    const size_t slash = path.find('/', start);
-    parts.push_back(path.substr(start, slash == std::string::npos ? std::string::npos : slash - start));
-    if (slash == std::string::npos) return parts;
-    start = slash + 1;
-  }
-}
-
 std::string LastComponent(const std::string& ref) {
   const size_t slash = ref.rfind('/');
   return slash == std::string::npos ? ref : ref.substr(slash + 1);
-}
-
-std::string Suffix(const std::vector<std::string>& parts, size_t n) {
-  std::string out;
-  for (size_t i = parts.size() - n; i < parts.size(); ++i) out += (out.empty() ? "" : "/") + parts[i];
-  return out;
 }
 
 /// The last `n` '/'-separated pieces of `path` (all of it when it has exactly `n`), or nullopt
@@ -50,7 +33,7 @@ std::optional<std::string_view> LastPieces(const std::string& path, size_t n) {
   return std::string_view(path).substr(cut == std::string::npos ? 0 : cut + 1);
 }
 
-size_t Pieces(const std::string& ref) { return static_cast<size_t>(std::count(ref.begin(), ref.end(), '/')) + 1; }
+size_t Pieces(std::string_view ref) { return static_cast<size_t>(std::count(ref.begin(), ref.end(), '/')) + 1; }
 
 /// State paths computed once, and transitions indexed by their source's and target's names, so that
 /// matching a key looks only at the transitions whose ends could match. Within one pair of names,
@@ -90,19 +73,22 @@ class KeyIndex {
 
   std::string Key(size_t i) const {
     const Transition& t = chart_.transitions[i];
-    const std::vector<std::string> source = SplitPath(path(t.source));
-    const std::vector<std::string> target = SplitPath(path(t.target));
+    const std::string& source = path(t.source);
+    const std::string& target = path(t.target);
+    const size_t source_pieces = Pieces(source);
+    const size_t target_pieces = Pieces(target);
     const int index = PairCount(i) > 1 ? t.index + 1 : 0;
     const std::string tail = index > 0 ? " #" + std::to_string(index) : "";
-    for (size_t k = 1; k <= std::max(source.size(), target.size()); ++k) {
-      const std::string s = Suffix(source, std::min(k, source.size()));
-      for (size_t j = 1; j <= std::min(k, target.size()); ++j) {
-        const std::string g = Suffix(target, j);
-        const auto [begin, end] = Range(s, g, index);
-        if (end - begin == 1) return s + " -> " + g + tail;
+    const auto names = by_names_.find({chart_.state(t.source).name, chart_.state(t.target).name});
+    for (size_t k = 1; k <= std::max(source_pieces, target_pieces); ++k) {
+      const std::string_view s = *LastPieces(source, std::min(k, source_pieces));
+      for (size_t j = 1; j <= std::min(k, target_pieces); ++j) {
+        const std::string_view g = *LastPieces(target, j);
+        const auto [begin, end] = RangeIn(*names, s, g, index);
+        if (end - begin == 1) return std::string(s) + " -> " + std::string(g) + tail;
       }
     }
-    return path(t.source) + " -> " + path(t.target) + tail;
+    return source + " -> " + target + tail;
   }
 
  private:
@@ -123,9 +109,13 @@ class KeyIndex {
     static const Level kNone;
     auto names = by_names_.find({LastComponent(source_ref), LastComponent(target_ref)});
     if (names == by_names_.end()) return {kNone.end(), kNone.end()};
-    const Level& level = LevelOf(names->first, names->second, Pieces(source_ref), Pieces(target_ref));
-    const std::string_view source(source_ref);
-    const std::string_view target(target_ref);
+    return RangeIn(*names, source_ref, target_ref, index);
+  }
+
+  /// Range() among the transitions of one pair of names (the refs' last components).
+  std::pair<Iterator, Iterator> RangeIn(const std::pair<const Names, std::vector<size_t>>& names,
+                                        std::string_view source, std::string_view target, int index) const {
+    const Level& level = LevelOf(names.second, Pieces(source), Pieces(target));
     auto [begin, end] = std::equal_range(level.begin(), level.end(), Entry{source, target, 0, 0},
                                          [](const Entry& a, const Entry& b) {
                                            return std::tie(a.source, a.target) < std::tie(b.source, b.target);
@@ -138,9 +128,8 @@ class KeyIndex {
   /// The transitions of one pair of names whose source path has at least `source_pieces` pieces and
   /// whose target path at least `target_pieces`, sorted by those suffixes, then #N, then model order.
   /// Built on first use: a key needs only the few levels until it is unique.
-  const Level& LevelOf(const Names& names, const std::vector<size_t>& transitions, size_t source_pieces,
-                       size_t target_pieces) const {
-    auto [it, inserted] = levels_.try_emplace({names, source_pieces, target_pieces});
+  const Level& LevelOf(const std::vector<size_t>& transitions, size_t source_pieces, size_t target_pieces) const {
+    auto [it, inserted] = levels_.try_emplace({&transitions, source_pieces, target_pieces});
     Level& level = it->second;
     if (!inserted) return level;
     for (size_t i : transitions) {
@@ -161,7 +150,8 @@ class KeyIndex {
   // so a match looks only at transitions between states of the same names.
   std::map<Names, std::vector<size_t>> by_names_;
   std::map<std::pair<StateId, StateId>, int> pair_counts_;
-  mutable std::map<std::tuple<Names, size_t, size_t>, Level> levels_;
+  // (the pair's transitions in by_names_, source pieces, target pieces) -> level.
+  mutable std::map<std::tuple<const std::vector<size_t>*, size_t, size_t>, Level> levels_;
 };
 
 class Binder {
@@ -292,6 +282,16 @@ std::vector<std::string> TransitionKeys(const Statechart& chart) {
   for (size_t i = 0; i < chart.transitions.size(); ++i) keys.push_back(index.Key(i));
   return keys;
 }
+
+struct TransitionKeyNamer::Index {
+  KeyIndex keys;
+};
+
+TransitionKeyNamer::TransitionKeyNamer(const Statechart& chart) : index_(new Index{KeyIndex(chart)}) {}
+
+TransitionKeyNamer::~TransitionKeyNamer() = default;
+
+std::string TransitionKeyNamer::Key(size_t i) const { return index_->keys.Key(i); }
 
 std::string ActivityName(const State& state) {
   const size_t hash = state.name.find('#');

@@ -1,6 +1,7 @@
 // The bind-annotations pass: `.kse.yaml` keys -> the statechart's transitions and activities.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,19 @@ int PairCount(const Statechart& chart, size_t i);
 /// `Move/choice -> turnLeft`, with ` #N` (N = 1-based rank in its pair) when several transitions
 /// join the same pair.
 std::vector<std::string> TransitionKeys(const Statechart& chart);
+
+/// TransitionKeys one at a time, for callers that name only some transitions (the behavior
+/// warnings): Key(i) == TransitionKeys(chart)[i]. Keeps a reference to `chart`.
+class TransitionKeyNamer {
+ public:
+  explicit TransitionKeyNamer(const Statechart& chart);
+  ~TransitionKeyNamer();
+  std::string Key(size_t i) const;
+
+ private:
+  struct Index;
+  std::unique_ptr<const Index> index_;
+};
 
 /// The activity a basic state runs: its name without a `#N` repeat suffix (`a#2` -> `a`).
 std::string ActivityName(const State& state);

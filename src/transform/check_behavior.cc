@@ -142,7 +142,7 @@ bool Unguarded(const Transition& t) { return !t.expr || (!t.expr->event && !t.ex
 class BehaviorChecker {
  public:
   BehaviorChecker(const Statechart& chart, DiagnosticSink& sink)
-      : chart_(chart), sink_(sink), keys_(TransitionKeys(chart)) {}
+      : chart_(chart), sink_(sink), namer_(chart), keys_(chart.transitions.size()) {}
 
   void Run() {
     std::vector<std::vector<size_t>> outgoing(chart_.states.size());
@@ -161,7 +161,12 @@ class BehaviorChecker {
 
  private:
   SourceRange Where(const Transition& t) const { return t.expr_origin.known() ? t.expr_origin : t.origin; }
-  std::string Key(size_t i) const { return "'" + keys_[i] + "'"; }
+  // Keys are computed only for the transitions a warning names: 10 000 parallel copies hold many
+  // transitions that share their names, and each key costs a few searches among them.
+  std::string Key(size_t i) {
+    if (!keys_[i]) keys_[i] = namer_.Key(i);
+    return "'" + *keys_[i] + "'";
+  }
 
   void ConstantFalse(size_t i) {
     const Transition& t = chart_.transitions[i];
@@ -255,7 +260,8 @@ class BehaviorChecker {
 
   const Statechart& chart_;
   DiagnosticSink& sink_;
-  std::vector<std::string> keys_;
+  TransitionKeyNamer namer_;
+  std::vector<std::optional<std::string>> keys_;
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <string>
+#include <string_view>
 #include <utility>
 
 namespace kse {
@@ -16,6 +17,9 @@ const char* SeverityName(Severity severity) {
   }
   return "error";
 }
+
+constexpr size_t kMaxQuoted = 240;   // bytes of a source line quoted under a diagnostic
+constexpr size_t kBeforeCaret = 80;  // of which before the caret, when the line is longer
 
 void RenderOne(const Diagnostic& d, const SourceFiles& sources, std::string& out) {
   if (!d.range.file.empty()) {
@@ -46,17 +50,39 @@ void RenderOne(const Diagnostic& d, const SourceFiles& sources, std::string& out
   }
   out += '\n';
   if (!d.range.known()) return;
-  std::string line = sources.Line(d.range.file, d.range.begin.line);
+  const std::string_view line = sources.LineView(d.range.file, d.range.begin.line);
   if (line.empty()) return;
-  out += line;
+  const size_t caret_at = std::min(static_cast<size_t>(std::max(1, d.range.begin.column) - 1), line.size());
+  // A long line is quoted as a window around the caret: a 10 000-way choice on one line has a
+  // warning per branch, and quoting the whole line each time made the output quadratic (1 GB).
+  size_t from = 0;
+  size_t to = line.size();
+  if (line.size() > kMaxQuoted) {
+    from = caret_at > kBeforeCaret ? caret_at - kBeforeCaret : 0;
+    to = std::min(line.size(), from + kMaxQuoted);
+    from = to - kMaxQuoted;  // near the end of the line: a full window still
+    // Whole UTF-8 characters only.
+    while (from > 0 && (static_cast<unsigned char>(line[from]) & 0xC0) == 0x80) --from;
+    while (to < line.size() && (static_cast<unsigned char>(line[to]) & 0xC0) == 0x80) ++to;
+  }
+  const std::string_view ellipsis = "...";
+  std::string caret;
+  if (from > 0) {
+    out += ellipsis;
+    caret.append(ellipsis.size(), ' ');
+  }
+  out += line.substr(from, to - from);
+  if (to < line.size()) out += ellipsis;
   out += '\n';
   // The caret line keeps tabs so the caret lines up under the same column.
-  const int column = std::max(1, d.range.begin.column);
-  std::string caret;
-  for (int i = 0; i + 1 < column && i < static_cast<int>(line.size()); ++i) caret += line[i] == '\t' ? '\t' : ' ';
+  for (size_t i = from; i < caret_at; ++i) caret += line[i] == '\t' ? '\t' : ' ';
   caret += '^';
+  const int column = std::max(1, d.range.begin.column);
   if (d.range.end.line == d.range.begin.line && d.range.end.column > column + 1) {
-    caret.append(static_cast<size_t>(d.range.end.column - column - 1), '~');
+    const size_t tildes = static_cast<size_t>(d.range.end.column - column - 1);
+    // Up to the end of the quoted text (and under its "..." when clipped).
+    const size_t room = to > caret_at + 1 ? to - caret_at - 1 : 0;
+    caret.append(std::min(tildes, room + (to < line.size() ? ellipsis.size() : tildes)), '~');
   }
   out += caret;
   out += '\n';
@@ -78,18 +104,19 @@ const std::string* SourceFiles::Find(const std::string& name) const {
   return it == files_.end() ? nullptr : &it->second.text;
 }
 
-std::string SourceFiles::Line(const std::string& name, int line) const {
+std::string_view SourceFiles::LineView(const std::string& name, int line) const {
   auto it = files_.find(name);
-  if (it == files_.end() || line < 1) return "";
+  if (it == files_.end() || line < 1) return {};
   const File& file = it->second;
   const size_t index = static_cast<size_t>(line) - 1;
-  if (index >= file.line_starts.size()) return "";
+  if (index >= file.line_starts.size()) return {};
   const size_t start = file.line_starts[index];
-  const size_t end = index + 1 < file.line_starts.size() ? file.line_starts[index + 1] - 1 : file.text.size();
-  std::string result = file.text.substr(start, end - start);
-  if (!result.empty() && result.back() == '\r') result.pop_back();
-  return result;
+  size_t end = index + 1 < file.line_starts.size() ? file.line_starts[index + 1] - 1 : file.text.size();
+  if (end > start && file.text[end - 1] == '\r') --end;
+  return std::string_view(file.text).substr(start, end - start);
 }
+
+std::string SourceFiles::Line(const std::string& name, int line) const { return std::string(LineView(name, line)); }
 
 std::string RenderDiagnostic(const Diagnostic& diagnostic, const SourceFiles& sources) {
   std::string out;

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "model/diagnostics.h"
@@ -19,6 +20,8 @@ class SourceFiles {
   /// The 1-based line `line` of `name` without its newline, or "" when unknown. Constant time: a
   /// file with a diagnostic on each of its 100 000 lines is rendered in linear time.
   std::string Line(const std::string& name, int line) const;
+  /// Line() without the copy; valid while the file is not added again.
+  std::string_view LineView(const std::string& name, int line) const;
 
  private:
   struct File {

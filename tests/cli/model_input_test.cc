@@ -140,4 +140,38 @@ TEST_F(ModelInput, TenThousandParallelCopiesCheckUnderACpuLimit) {
             std::string::npos);
 }
 
+// A 2 000-way unguarded choice on one line has 1 999 warnings, each quoting the line: 11 KB each
+// (a 10 000-way choice printed 1 GB and peaked at 1.9 GiB). A long line is quoted as a window of at
+// most 240 bytes around the caret, with "..." where it is cut, and the caret still under its byte.
+TEST_F(ModelInput, ALongLineIsQuotedAsAWindowAroundTheCaret) {
+  std::string choice = "g = A0";
+  for (int i = 1; i < 2000; ++i) choice += "|A" + std::to_string(i);
+  Write("wide/g.live", choice + "\n");
+  const Result wide = Kse("check wide/g.live");
+  ASSERT_EQ(wide.status, 0);
+  EXPECT_EQ(LastLine(wide.err), "0 errors, 1999 warnings\n");
+  EXPECT_LT(wide.err.size(), 1999u * 700) << "more than 700 bytes per warning";
+  // A caret in the middle of a long line: the window holds it, the caret points at the same byte.
+  std::string mixed = "g = A0";
+  for (int i = 1; i < 100; ++i) mixed += ".A" + std::to_string(i);
+  const size_t bad = mixed.size() + 8;  // 0-based: the '.' of `c . d`, mixed with the '|'
+  mixed += ".(b | c . d)";
+  for (int i = 1; i < 100; ++i) mixed += ".B" + std::to_string(i);
+  Write("mixed/m.live", mixed + "\n");
+  const Result r = Kse("check mixed/m.live");
+  ASSERT_EQ(r.status, 1);
+  const std::string header = "mixed/m.live:1:" + std::to_string(bad + 1) + ": error: ";
+  ASSERT_EQ(r.err.rfind(header, 0), 0u) << r.err;
+  const size_t quoted = r.err.find('\n') + 1;
+  const size_t caret_line = r.err.find('\n', quoted) + 1;
+  const std::string shown = r.err.substr(quoted, caret_line - 1 - quoted);
+  const std::string caret = r.err.substr(caret_line, r.err.find('\n', caret_line) - caret_line);
+  EXPECT_LE(shown.size(), 246u) << shown;
+  EXPECT_EQ(shown.substr(0, 3), "...");
+  EXPECT_EQ(shown.substr(shown.size() - 3), "...");
+  ASSERT_LT(caret.find('^'), shown.size());
+  EXPECT_EQ(shown[caret.find('^')], mixed[bad]) << shown << "\n" << caret;
+  EXPECT_EQ(shown.substr(caret.find('^') - 4, 9), mixed.substr(bad - 4, 9));
+}
+
 }  // namespace

@@ -31,7 +31,8 @@ for what in unused errors copies; do
     live=$dir/${what}_$n/m.live
     mkdir -p "$(dirname "$live")"
     generate "$what" "$n" "$live"
-    # Exit 1 is the expected "the model has errors"; SIGXCPU (exit 152) is the cap.
+    # Exit 1 is the expected "the model has errors"; SIGXCPU (exit 152) or SIGKILL at the hard limit
+    # (137) is the cap.
     rc=0
     /usr/bin/time -f '%e %U %S %M' -o "$dir/${what}_$n.time" bash -c 'ulimit -t "$0" && exec "$1" check "$2"' \
       "$cap" "$kse" "$live" >/dev/null 2>"$dir/${what}_$n.err" || rc=$?
@@ -43,7 +44,7 @@ for what in unused errors copies; do
     summary=$(tail -1 "$dir/${what}_$n.err")
     ok=-
     target=-
-    if [[ $rc == 152 ]]; then
+    if [[ $rc == 152 || $rc == 137 ]]; then
       ok=MISSED
       summary="stopped at the limit of $cap CPU s"
     elif [[ $rc != 0 && $rc != 1 ]]; then

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -12,18 +13,21 @@
 namespace {
 
 const char kUsage[] =
-    "usage: kse_simspark_standin [--port P] [--trainer-port P] [--cycles N] [--kickoff-after N]\n"
-    "                            [--kickoff-agents N] [--half-time S] [--cycle-ms MS]\n"
-    "                            [--wall-timeout S]\n"
+    "usage: kse_simspark_standin [--port P] [--trainer-port P] [--cycles N] [--play-cycles N]\n"
+    "                            [--kickoff-after N] [--kickoff-agents N] [--half-time S]\n"
+    "                            [--cycle-ms MS] [--wall-timeout S]\n"
     "                            [--port-file FILE] [--hear-interval N] [--hear-range M]\n"
-    "                            [--knock-down UNUM:CYCLE] [--say-log FILE]\n"
+    "                            [--knock-down UNUM:[+]CYCLE] [--say-log FILE]\n"
     "  ports default to 0 (ephemeral); --port-file receives \"AGENT_PORT TRAINER_PORT\";\n"
+    "  --cycles N: stop after N cycles (default 6000); --play-cycles N: once the game has\n"
+    "  lasted N cycles from the kick-off's on (however long the team took to join)\n"
     "  --kickoff-agents N: count --kickoff-after from the Nth agent's init (default 1)\n"
     "  --cycle-ms 20 paces like the real server in real-time mode (default 0: free-running)\n"
     "  --hear-interval N: a player hears one message per team every N cycles (default 2);\n"
     "  --hear-range M: no farther than M metres (default 50); --knock-down U:C throws unum U\n"
-    "  (either team) on its front at cycle C (repeatable); --say-log FILE lists every say\n"
-    "  the server relayed as \"CYCLE TEAM UNUM MESSAGE\", in cycle order\n";
+    "  (either team) on its front at cycle C, U:+C C cycles after the kick-off (repeatable);\n"
+    "  --say-log FILE lists every say the server relayed as \"CYCLE TEAM UNUM MESSAGE\",\n"
+    "  in cycle order\n";
 
 bool Number(const char* text, double* out) {
   char* end = nullptr;
@@ -59,11 +63,17 @@ int main(int argc, char** argv) {
     if (arg == "--knock-down") {
       long unum = 0, at = 0;
       char tail = 0;
-      if (std::sscanf(value, "%ld:%ld%c", &unum, &at, &tail) != 2 || unum < 1 || at < 0) {
-        std::cerr << "kse_simspark_standin: bad value '" << value << "' for --knock-down (UNUM:CYCLE)\n";
+      const char* colon = std::strchr(value, ':');
+      const bool after_kickoff = colon != nullptr && colon[1] == '+';
+      std::string spec = value;
+      if (after_kickoff) spec.erase(static_cast<std::size_t>(colon + 1 - value), 1);
+      if (std::sscanf(spec.c_str(), "%ld:%ld%c", &unum, &at, &tail) != 2 || unum < 1 || at < 0 ||
+          (after_kickoff && at < 1)) {
+        std::cerr << "kse_simspark_standin: bad value '" << value
+                  << "' for --knock-down (UNUM:CYCLE or UNUM:+CYCLES, at least 1)\n";
         return 2;
       }
-      config.knock_downs.push_back({static_cast<int>(unum), at, true});
+      config.knock_downs.push_back({static_cast<int>(unum), at, true, after_kickoff});
       continue;
     }
     if (!Number(value, &v)) {
@@ -76,6 +86,8 @@ int main(int argc, char** argv) {
       config.trainer_port = static_cast<int>(v);
     } else if (arg == "--cycles") {
       config.max_cycles = static_cast<long>(v);
+    } else if (arg == "--play-cycles") {
+      config.play_cycles = static_cast<long>(v);
     } else if (arg == "--kickoff-after") {
       config.kickoff_after = static_cast<long>(v);
     } else if (arg == "--kickoff-agents") {
@@ -108,7 +120,8 @@ int main(int argc, char** argv) {
   std::cerr << "kse_simspark_standin: agents on 127.0.0.1:" << server.agent_port()
             << ", trainer on " << server.trainer_port() << "\n";
   std::string reason = server.Run();
-  std::cout << "stopped after " << server.cycle() << " cycles (" << reason << "), play mode "
+  std::cout << "stopped after " << server.cycle() << " cycles (" << reason << "), kick-off at "
+            << server.kickoff_cycle() << ", play mode "
             << kse::simspark::PlayModeName(server.play_mode()) << ", ball " << server.ball_x()
             << "," << server.ball_y() << "\n";
   for (const auto& a : server.agents()) {

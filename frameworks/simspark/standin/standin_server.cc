@@ -123,6 +123,8 @@ struct StandinServer::Impl {
   double mode_since = 0;
   PlayMode mode = PlayMode::kBeforeKickOff;
   long kickoff_count_from = -1;  // the cycle config.kickoff_agents agents had been initialised
+  long kickoff_cycle = -1;       // the first cycle whose perception shows the game started
+  bool stepping = false;         // in Step(): a mode set now shows in this cycle's perception
   int agents_initialised = 0;
   double ball_x = 0, ball_y = 0;
   bool ball_touched = false;
@@ -363,6 +365,9 @@ struct StandinServer::Impl {
   }
 
   void SetMode(PlayMode m) {
+    if (kickoff_cycle < 0 && m != PlayMode::kBeforeKickOff) {
+      kickoff_cycle = stepping ? cycle : cycle + 1;
+    }
     mode = m;
     mode_since = game_time;
   }
@@ -616,6 +621,7 @@ struct StandinServer::Impl {
   }
 
   void Step() {
+    stepping = true;
     ++cycle;
     now += kDt;
     says.clear();
@@ -623,7 +629,9 @@ struct StandinServer::Impl {
       if (!a.scene) continue;
       Apply(a);
       for (const auto& k : config.knock_downs) {
-        if (a.initialised && k.unum == a.unum && k.at_cycle == cycle && !a.fallen) {
+        const long at = k.after_kickoff ? (kickoff_cycle >= 0 ? kickoff_cycle + k.at_cycle : -1)
+                                        : k.at_cycle;
+        if (a.initialised && k.unum == a.unum && at == cycle && !a.fallen) {
           a.fallen = true;
           a.on_front = k.on_front;
         }
@@ -637,6 +645,7 @@ struct StandinServer::Impl {
       a.synced = false;
       if (a.connection.Send(Perception(a)) != Connection::Result::kOk) a.closed = true;
     }
+    stepping = false;
   }
 };
 
@@ -662,6 +671,7 @@ bool StandinServer::Listen(std::string* error) {
 int StandinServer::agent_port() const { return impl_->agent_port; }
 int StandinServer::trainer_port() const { return impl_->trainer_port; }
 long StandinServer::cycle() const { return impl_->cycle; }
+long StandinServer::kickoff_cycle() const { return impl_->kickoff_cycle; }
 PlayMode StandinServer::play_mode() const { return impl_->mode; }
 double StandinServer::ball_x() const { return impl_->ball_x; }
 double StandinServer::ball_y() const { return impl_->ball_y; }
@@ -729,6 +739,10 @@ std::string StandinServer::Run() {
     if (paced && s.ReadyToStep()) {
       s.Step();
       if (s.cycle >= s.config.max_cycles) reason = "cycle limit";
+      if (s.config.play_cycles >= 0 && s.kickoff_cycle >= 0 &&
+          s.cycle - s.kickoff_cycle + 1 >= s.config.play_cycles) {
+        reason = "play-cycle limit";
+      }
     }
   }
   for (Agent& a : s.agents) {

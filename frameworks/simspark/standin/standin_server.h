@@ -16,6 +16,11 @@ struct StandinConfig {
   int trainer_port = 0;        // 0: ephemeral; -1: no trainer port
   bool sync = true;            // wait for every agent's (syn) before each cycle
   long max_cycles = 6000;      // stop (and close every connection) after this many cycles
+  // ... or once the game has lasted this many cycles (perceptions from the kick-off's on; -1: no
+  // such limit). A team's join takes a number of cycles that depends on the machine's load (the
+  // server steps while a launcher waits for the next agent), so a limit counted from the start
+  // made a game of varying length.
+  long play_cycles = -1;
   double wall_timeout_s = 60;  // stop after this much real time whatever happens
   double cycle_ms = 0;         // least real time per cycle (20: real time; 0: free-running)
   long kickoff_after = -1;     // (kickOff Left) by itself this many cycles after the first init
@@ -30,6 +35,7 @@ struct StandinConfig {
     int unum;
     long at_cycle;
     bool on_front;
+    bool after_kickoff = false;  // at_cycle counts from kickoff_cycle() (at least 1)
   };
   std::vector<KnockDown> knock_downs;  // test hook: throw a robot to the ground
   double hear_range = 50;      // metres: a say is heard no farther away
@@ -74,6 +80,7 @@ class StandinServer {
 
   // Read these after Run() returned.
   long cycle() const;
+  long kickoff_cycle() const;  // the first cycle in a mode after BeforeKickOff; -1: none
   PlayMode play_mode() const;
   double ball_x() const;
   double ball_y() const;

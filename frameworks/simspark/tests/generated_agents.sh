@@ -6,7 +6,9 @@
 #    striker claims the ball and ends at it, the supporter hears the claim and keeps about 2 m
 #    behind it, the guard stays before the own goal; on a stand-in where nobody hears anybody the
 #    supporter goes for the ball too; and when the striker falls (and says free) the supporter
-#    claims the ball at once and goes for it (team_vs_standin.sh --roles).
+#    claims the ball at once and goes for it (team_vs_standin.sh --roles). Each game lasts a number
+#    of cycles from the kick-off, so a join made slow by the machine's load (here: by a 2.5 s
+#    stagger) does not shorten it.
 # Usage: generated_agents.sh KSE STANDIN SOURCE_DIR WORK_DIR [SANITIZE]
 set -euo pipefail
 kse=$1
@@ -45,8 +47,10 @@ bash "$here/agent_vs_standin.sh" "$standin" "$(agent LogicalAgent)" --beam -3,1,
 
 echo "== the team, its roles split by P messages over say/hear"
 team=("$(agent LogicalAgent)" "$(agent player_1)" "$(agent player_2)")
-bash "$here/team_vs_standin.sh" "$standin" "${team[@]}" --roles heard --cycles 2500
+bash "$here/team_vs_standin.sh" "$standin" "${team[@]}" --roles heard --cycles 2200
 echo "== the same team where nobody hears anybody"
-bash "$here/team_vs_standin.sh" "$standin" "${team[@]}" --roles deaf --cycles 1500
+bash "$here/team_vs_standin.sh" "$standin" "${team[@]}" --roles deaf --cycles 1400
+echo "== the same, the team joining slowly (as on a loaded machine: hundreds of cycles before the kick-off)"
+bash "$here/team_vs_standin.sh" "$standin" "${team[@]}" --roles deaf --cycles 1400 --stagger 2.5
 echo "== the same team when the striker falls at the ball"
-bash "$here/team_vs_standin.sh" "$standin" "${team[@]}" --roles handover --cycles 2200
+bash "$here/team_vs_standin.sh" "$standin" "${team[@]}" --roles handover --cycles 1800

@@ -24,7 +24,7 @@ class Standin {
   }
   ~Standin() {
     server_.RequestStop();
-    thread_.join();
+    if (thread_.joinable()) thread_.join();
   }
   int port() const { return server_.agent_port(); }
   int trainer_port() const { return server_.trainer_port(); }
@@ -285,6 +285,43 @@ TEST(Standin, ClosesEveryConnectionAtTheCycleLimit) {
   }
   EXPECT_EQ(r, Connection::Result::kClosed);
   EXPECT_EQ(received, 30);
+}
+
+// --play-cycles and --knock-down U:+C count from the kick-off, so a team whose join took longer
+// (on a loaded machine the server steps while a launcher waits for the next agent) still plays a
+// game of the same length, and the knock-down still comes at the same moment of it. A limit
+// counted from the server's start shortened the team test's game by the join's length.
+TEST(Standin, PlayCyclesAndKnockDownsCountFromTheKickOffHoweverLongTheJoinTook) {
+  for (int join : {6, 90}) {
+    StandinConfig config = Quick();
+    config.max_cycles = 1000;
+    config.play_cycles = 40;
+    config.knock_downs.push_back({1, 15, true, true});
+    Standin standin(config);
+    Client client(standin.port());
+    client.Join("KSE", 1, join);
+    Connection trainer;
+    std::string error;
+    ASSERT_TRUE(trainer.Connect("127.0.0.1", standin.trainer_port(), &error)) << error;
+    ASSERT_EQ(trainer.Send("(kickOff Left)"), Connection::Result::kOk);
+    int played = 0, fallen_at = -1;
+    std::string message;
+    PerceptionParser parser;
+    Perception p;
+    while (client.connection().Receive(&message, 3000) == Connection::Result::kOk) {
+      ASSERT_TRUE(parser.Parse(message, &p, &error)) << error;
+      if (p.game_state.play_mode != PlayMode::kBeforeKickOff) {
+        if (fallen_at < 0 && p.has_acc && p.acc.y < -5) fallen_at = played;
+        ++played;
+      }
+      client.connection().Send("(syn)");  // may fail once the server has gone
+    }
+    standin.Join();
+    EXPECT_EQ(played, 40) << "join of " << join << " cycles";
+    EXPECT_EQ(fallen_at, 15) << "join of " << join << " cycles";
+    EXPECT_EQ(standin.server().cycle(), standin.server().kickoff_cycle() + 39);
+    EXPECT_GT(standin.server().kickoff_cycle(), join);
+  }
 }
 
 }  // namespace

@@ -137,4 +137,17 @@ class Verifier {
 
 bool VerifyStatechart(const Statechart& chart, DiagnosticSink& sink) { return Verifier(chart, sink).Run(); }
 
+bool CheckRuntimeDepth(const Statechart& chart, DiagnosticSink& sink) {
+  for (const State& s : chart.states) {
+    int ancestors = 0;
+    for (StateId p = s.parent; p != kNoState; p = chart.states[static_cast<size_t>(p)].parent) ++ancestors;
+    if (ancestors >= kRuntimeMaxDepth) {
+      sink.Error(s.origin, "state '" + s.name + "' is nested " + std::to_string(ancestors) +
+                               " levels deep; the kse runtime supports at most " + std::to_string(kRuntimeMaxDepth - 1));
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace kse

@@ -13,4 +13,11 @@ namespace kse {
 /// transitions join existing states. A transition whose ends have different parents is a warning.
 bool VerifyStatechart(const Statechart& chart, DiagnosticSink& sink);
 
+/// kse::rt::kMaxDepth: the runtime refuses, at start, a state with this many ancestors.
+inline constexpr int kRuntimeMaxDepth = 16;
+
+/// Reports the first state the runtime would refuse for its nesting and returns true when there is
+/// none: `kse check` (CheckTypes) and the C++ emitter must agree on what the runtime accepts.
+bool CheckRuntimeDepth(const Statechart& chart, DiagnosticSink& sink);
+
 }  // namespace kse

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "model/cpp_names.h"
+#include "model/statechart_verifier.h"
 #include "model/suggest.h"
 #include "model/trans_expr.h"
 
@@ -119,20 +120,8 @@ class TypeChecker {
     CheckDepth();
   }
 
-  /// The runtime refuses, at start, a state with kse::rt::kMaxDepth (16) ancestors; the C++ emitter
-  /// reports it too, and `kse check` must not accept what `kse build` rejects.
-  void CheckDepth() {
-    constexpr int kRuntimeMaxDepth = 16;
-    for (const State& s : chart_.states) {
-      int ancestors = 0;
-      for (StateId p = s.parent; p != kNoState; p = chart_.states[static_cast<size_t>(p)].parent) ++ancestors;
-      if (ancestors >= kRuntimeMaxDepth) {
-        sink_.Error(s.origin, "state '" + s.name + "' is nested " + std::to_string(ancestors) +
-                                  " levels deep; the kse runtime supports at most " + std::to_string(kRuntimeMaxDepth - 1));
-        return;
-      }
-    }
-  }
+  /// `kse check` must not accept what `kse build` rejects: the runtime's nesting limit.
+  void CheckDepth() { CheckRuntimeDepth(chart_, sink_); }
 
   void CheckName(const std::string& name, const std::string& what, const SourceRange& where) {
     CheckName(name, what, where, CppIdentifierProblem(name));

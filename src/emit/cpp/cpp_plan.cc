@@ -7,6 +7,7 @@
 
 #include "emit/cpp/cpp_model.h"
 #include "model/cpp_names.h"
+#include "model/statechart_verifier.h"
 #include "model/trans_expr.h"
 
 namespace kse::cpp {
@@ -341,17 +342,7 @@ bool BuildPlan(const Statechart& chart, const Profile& profile, const Namer& nam
     sink.Error(root_origin, "behavior name " + problem);
     return false;
   }
-  // The runtime refuses, at start, a state with kse::rt::kMaxDepth (16) ancestors: say so here instead.
-  constexpr int kRuntimeMaxDepth = 16;
-  for (const State& s : chart.states) {
-    int ancestors = 0;
-    for (StateId p = s.parent; p != kNoState; p = chart.states[static_cast<size_t>(p)].parent) ++ancestors;
-    if (ancestors >= kRuntimeMaxDepth) {
-      sink.Error(s.origin, "state '" + s.name + "' is nested " + std::to_string(ancestors) +
-                               " levels deep; the kse runtime supports at most " + std::to_string(kRuntimeMaxDepth - 1));
-      return false;
-    }
-  }
+  if (!CheckRuntimeDepth(chart, sink)) return false;
   plan.behavior_header = namer.HeaderFile(chart.name + "_behavior");
   plan.behavior_source = namer.SourceFile(chart.name + "_behavior");
   plan.activities_header = namer.HeaderFile(chart.name + "_activities");

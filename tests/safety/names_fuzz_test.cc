@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -212,7 +213,13 @@ bool Drop(std::vector<std::string>& names, const std::set<std::string>& rejected
 class NamesFuzz : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    work_ = fs::path(KSE_FUZZ_WORK);
+    // ctest runs each test in a process of its own, two at a time: each process gets a folder named
+    // after its --gtest_filter, so one process's clean start never removes another's batches.
+    std::string run = ::testing::GTEST_FLAG(filter);
+    for (char& c : run) {
+      if (std::isalnum(static_cast<unsigned char>(c)) == 0 && c != '.' && c != '_') c = '_';
+    }
+    work_ = fs::path(KSE_FUZZ_WORK) / run;
     fs::remove_all(work_);
     fs::create_directories(work_);
     std::set<std::string> macros = CompilerMacros(KSE_CXX, work_);

@@ -165,6 +165,13 @@ TEST(Standin, JointSpeedsShowTwoMessagesLaterAndPersist) {
   Standin standin(Quick());
   Client client(standin.port());
   client.Join("KSE", 1, 10);
+  // The first five cycles do not wait for (syn): on a loaded machine the server has sent several
+  // perceptions before the client answers the first, and stays that far ahead, so "two messages
+  // later" would count stale ones. Drain them; then every (syn) buys exactly one cycle.
+  std::string stale;
+  while (client.connection().Receive(&stale, 1000) == Connection::Result::kOk) {
+  }
+  client.Send("(syn)");
   std::vector<double> hj1;
   for (int k = 0; k < 8; ++k) {
     client.Receive();

@@ -174,9 +174,10 @@ std::string FormatExpr(const Expr& e) {
     case Expr::Kind::kString: return QuoteString(e.text);
     case Expr::Kind::kName: return JoinPath(e.path);
     case Expr::Kind::kUnary:
-      // `-(-x)`, not `--x`: a sign after the same sign would read as a decrement.
-      return e.op + Wrap(e.operands[0], Precedence(e.operands[0]) < kUnaryPrecedence ||
-                                            (e.operands[0].kind == Expr::Kind::kUnary && e.op != "!"));
+      // `- -x`, not `--x` (a decrement in C++) nor `-(-x)` (a parenthesis per sign would pass the
+      // parser's 64-parenthesis bound long before its 256-operator one, and not parse back).
+      if (e.operands[0].kind == Expr::Kind::kUnary && e.op != "!") return e.op + " " + FormatExpr(e.operands[0]);
+      return e.op + Wrap(e.operands[0], Precedence(e.operands[0]) < kUnaryPrecedence);
     case Expr::Kind::kBinary: {
       // Left-associative: the right operand needs parentheses at equal precedence too.
       const int p = BinaryPrecedence(e.op);

@@ -260,7 +260,7 @@ TEST(CheckTypes, ConstantsThatOverflowIntAreErrors) {
   EXPECT_EQ(Check(Chart("[(-2147483647 - 1) / -1 > posX]")),
             "m.kse.yaml:6:2: error: constant expression (-2147483647 - 1) / -1 overflows int (-2147483648..2147483647)\n");
   EXPECT_EQ(Check(Chart("[-(-2147483648) > posX]")),
-            "m.kse.yaml:6:2: error: constant expression -(-2147483648) overflows int (-2147483648..2147483647)\n");
+            "m.kse.yaml:6:2: error: constant expression - -2147483648 overflows int (-2147483648..2147483647)\n");
   EXPECT_EQ(Check(Chart("[speed < 1e308 * 10]")), "m.kse.yaml:6:10: error: constant expression 1e308 * 10 overflows double\n");
   // The extremes themselves, and arithmetic that stays in range, are fine.
   EXPECT_EQ(Check(Chart("/posX = -2147483648; posX = 2147483647; posX = -2147483647 - 1; posX = 46340 * 46340",

@@ -9,6 +9,18 @@ namespace kse::output_fs {
 
 namespace fs = std::filesystem;
 
+/// True when something (a file, folder or link, followed or not) is at `p`.
+inline bool Exists(const fs::path& p) {
+  std::error_code ec;
+  return fs::exists(fs::symlink_status(p, ec));
+}
+
+/// True when `p` is a folder itself, not a link to one.
+inline bool IsRealDir(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_directory(fs::symlink_status(p, ec));
+}
+
 /// Called before every change to the file system the output writer makes. Test-only hook: with
 /// KSE_TEST_CRASH_AT=N in the environment the Nth call kills the process with SIGKILL, as a
 /// `kill -9` or a power cut between two steps would (tests/safety/output_crash_test.cc loops N over

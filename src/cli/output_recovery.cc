@@ -13,22 +13,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool IsRealDir(const fs::path& p) {
-  std::error_code ec;
-  return fs::is_directory(fs::symlink_status(p, ec));
-}
-
-bool Exists(const fs::path& p) {
-  std::error_code ec;
-  return fs::exists(fs::symlink_status(p, ec));
-}
-
-/// True when some path of `manifest` lies below the folder `rel`.
-bool HoldsOurs(const std::string& rel, const std::set<std::string>& manifest) {
-  const std::string prefix = rel + "/";
-  auto it = manifest.lower_bound(prefix);
-  return it != manifest.end() && it->compare(0, prefix.size(), prefix) == 0;
-}
+using output_fs::Exists;
+using output_fs::IsRealDir;
 
 /// Moves `from` to `to`; when something else is at `to`, to the first free `to`.kse-recovered[-N].
 bool MoveBack(const fs::path& from, const fs::path& to, std::vector<std::string>* notes, std::string* error) {
@@ -110,6 +96,12 @@ bool Drain(const fs::path& from, const fs::path& to, const std::string& prefix, 
 }
 
 }  // namespace
+
+bool HoldsOurs(const std::string& rel, const std::set<std::string>& manifest) {
+  const std::string prefix = rel + "/";
+  auto it = manifest.lower_bound(prefix);
+  return it != manifest.end() && it->compare(0, prefix.size(), prefix) == 0;
+}
 
 std::set<std::string> ReadManifest(const fs::path& dir) {
   std::set<std::string> paths;

@@ -21,6 +21,9 @@ std::set<std::string> ReadManifest(const std::filesystem::path& dir);
 /// (an in-place build lists its temporaries `NAME.kse-new` too), the manifest or its temporary.
 bool IsOurs(const std::string& rel, const std::set<std::string>& manifest);
 
+/// True when some path of `manifest` lies below the folder `rel`.
+bool HoldsOurs(const std::string& rel, const std::set<std::string>& manifest);
+
 /// Empties `leftover` (a temporary or old folder of an interrupted build) into `out` and removes
 /// it. Files kse wrote there (the leftover's manifest) are deleted, or moved back when `out` lists
 /// them and lacks them (an unchanged generated file on its way); every other entry is moved to the

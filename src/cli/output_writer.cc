@@ -21,6 +21,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using output_fs::Exists;
+using output_fs::IsRealDir;
+
 /// OUT and the names kse uses beside it.
 struct OutputPaths {
   fs::path out;
@@ -28,16 +31,6 @@ struct OutputPaths {
   fs::path old;   // OUT between the two renames of the swap
   fs::path lock;  // the lock file
 };
-
-bool Exists(const fs::path& p) {
-  std::error_code ec;
-  return fs::exists(fs::symlink_status(p, ec));
-}
-
-bool IsRealDir(const fs::path& p) {
-  std::error_code ec;
-  return fs::is_directory(fs::symlink_status(p, ec));
-}
 
 /// Resolves `dir` the way the kernel does (trailing slashes, `.`, `..`, linked parents), keeping its
 /// last name unresolved so that OUT itself being a link is still seen (and refused). The temporary
@@ -186,10 +179,8 @@ bool KeepForeignEntries(const fs::path& from, const fs::path& to, const std::str
   for (const fs::path& entry : entries) {
     const std::string rel = prefix + entry.filename().string();
     if (IsOurs(rel, ours)) continue;  // a generated file: replaced, or dropped when stale
-    bool holds_ours = false;
-    for (const std::string& o : ours) holds_ours |= o.compare(0, rel.size() + 1, rel + "/") == 0;
     const fs::path target = to / entry.filename();
-    if (IsRealDir(entry) && (holds_ours || IsRealDir(target))) {
+    if (IsRealDir(entry) && (HoldsOurs(rel, ours) || IsRealDir(target))) {
       if (!output_fs::MakeDirs(target, ec) || !KeepForeignEntries(entry, target, rel + "/", ours, error)) {
         if (error->empty()) *error = "cannot create '" + target.string() + "'";
         return false;

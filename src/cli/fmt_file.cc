@@ -83,9 +83,10 @@ std::optional<std::vector<int>> TransitionRanks(const std::string& path, const A
                "the transitions are sorted in the order of " + live + ", which has errors; fix it first");
     return std::nullopt;
   }
+  const TransitionKeyIndex keys(*chart);
   std::vector<int> ranks;
   for (const TransitionAnnotation& t : annotations.transitions) {
-    const std::vector<size_t> found = MatchTransitionKey(*chart, t.source_ref, t.target_ref, t.index);
+    const std::vector<size_t> found = keys.Match(t.source_ref, t.target_ref, t.index);
     ranks.push_back(found.size() == 1 ? static_cast<int>(found[0]) : -1);
   }
   return ranks;

@@ -163,8 +163,9 @@ ScaffoldUpdate UpdateScaffold(const Statechart& chart, const Annotations& annota
   ScaffoldUpdate result;
   result.text = text;
   std::vector<bool> covered(chart.transitions.size(), false);
+  const TransitionKeyIndex keys(chart);
   for (const TransitionAnnotation& a : annotations.transitions) {
-    const std::vector<size_t> found = MatchTransitionKey(chart, a.source_ref, a.target_ref, a.index);
+    const std::vector<size_t> found = keys.Match(a.source_ref, a.target_ref, a.index);
     if (found.size() == 1) covered[found[0]] = true;
   }
   std::vector<size_t> missing;

@@ -50,9 +50,10 @@ int Update(const std::string& argument, const std::string& schema, const Pipelin
     for (const Diagnostic& d : load_sink.diagnostics()) sink.Report(d);
     return 1;
   }
+  const TransitionKeyIndex keys(*result.chart);
   // Stale and ambiguous keys are reported, never removed.
   for (const TransitionAnnotation& a : annotations->transitions) {
-    const size_t found = MatchTransitionKey(*result.chart, a.source_ref, a.target_ref, a.index).size();
+    const size_t found = keys.Match(a.source_ref, a.target_ref, a.index).size();
     if (found == 0) {
       sink.Warning(a.key_range, "stale key '" + a.key + "' matches no transition; kept (delete it when it is no longer needed)");
     } else if (found > 1) {

@@ -283,15 +283,20 @@ std::vector<std::string> TransitionKeys(const Statechart& chart) {
   return keys;
 }
 
-struct TransitionKeyNamer::Index {
+struct TransitionKeyIndex::Index {
   KeyIndex keys;
 };
 
-TransitionKeyNamer::TransitionKeyNamer(const Statechart& chart) : index_(new Index{KeyIndex(chart)}) {}
+TransitionKeyIndex::TransitionKeyIndex(const Statechart& chart) : index_(new Index{KeyIndex(chart)}) {}
 
-TransitionKeyNamer::~TransitionKeyNamer() = default;
+TransitionKeyIndex::~TransitionKeyIndex() = default;
 
-std::string TransitionKeyNamer::Key(size_t i) const { return index_->keys.Key(i); }
+std::string TransitionKeyIndex::Key(size_t i) const { return index_->keys.Key(i); }
+
+std::vector<size_t> TransitionKeyIndex::Match(const std::string& source_ref, const std::string& target_ref,
+                                              int index) const {
+  return index_->keys.Match(source_ref, target_ref, index);
+}
 
 std::string ActivityName(const State& state) {
   const size_t hash = state.name.find('#');

@@ -37,13 +37,15 @@ int PairCount(const Statechart& chart, size_t i);
 /// join the same pair.
 std::vector<std::string> TransitionKeys(const Statechart& chart);
 
-/// TransitionKeys one at a time, for callers that name only some transitions (the behavior
-/// warnings): Key(i) == TransitionKeys(chart)[i]. Keeps a reference to `chart`.
-class TransitionKeyNamer {
+/// The keys of one chart, indexed once: Key(i) == TransitionKeys(chart)[i], and Match() ==
+/// MatchTransitionKey(chart, ...), for callers that ask many times (the behavior warnings, `kse
+/// fmt` and `kse scaffold --update` over every key of a file). Keeps a reference to `chart`.
+class TransitionKeyIndex {
  public:
-  explicit TransitionKeyNamer(const Statechart& chart);
-  ~TransitionKeyNamer();
+  explicit TransitionKeyIndex(const Statechart& chart);
+  ~TransitionKeyIndex();
   std::string Key(size_t i) const;
+  std::vector<size_t> Match(const std::string& source_ref, const std::string& target_ref, int index) const;
 
  private:
   struct Index;

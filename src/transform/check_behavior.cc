@@ -260,7 +260,7 @@ class BehaviorChecker {
 
   const Statechart& chart_;
   DiagnosticSink& sink_;
-  TransitionKeyNamer namer_;
+  TransitionKeyIndex namer_;
   std::vector<std::optional<std::string>> keys_;
 };
 

@@ -20,6 +20,7 @@
 #include "transform/bind_annotations.h"
 #include "transform/check_behavior.h"
 #include "transform/check_types.h"
+#include "transform/step_plan.h"
 
 namespace kse {
 
@@ -147,6 +148,8 @@ Statechart RunAnnotationStage(const ModelFiles& files, const Statechart& chart, 
   CheckTypes(*bound, profile ? &*profile : nullptr, sink);
   // Behavior warnings on a half-bound model would only repeat the errors' consequences.
   if (sink.error_count() == errors_before) CheckBehavior(*bound, sink);
+  // The step plan (the one semantics both engines execute) is made from a checked model only.
+  if (sink.error_count() == errors_before) bound->step_plan = PlanSteps(*bound);
   return std::move(*bound);
 }
 

@@ -7,6 +7,7 @@
 
 #include "model/profile.h"
 #include "model/source_location.h"
+#include "model/step_plan.h"
 #include "model/trans_expr.h"
 
 namespace kse {
@@ -86,6 +87,7 @@ struct Statechart {
   std::vector<ActivityBinding> activities;
   std::vector<ProfileType> types;  // the model's own C++ types (`types:`), each with its header
   std::vector<RoleDecl> roles;     // message roles (`roles:`), name -> MessageHub role id
+  StepPlan step_plan;              // set by the step-plan pass on a checked model (empty before)
 
   const State& state(StateId id) const { return states[static_cast<size_t>(id)]; }
   State& state(StateId id) { return states[static_cast<size_t>(id)]; }

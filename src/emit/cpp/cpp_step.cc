@@ -23,31 +23,20 @@ std::string Id(int x) { return std::to_string(x); }
 
 class StepWriter {
  public:
-  StepWriter(const Statechart& chart, const Plan& plan) : chart_(chart), plan_(plan) {
-    const int n = static_cast<int>(plan.transition_order.size());
+  StepWriter(const Statechart& chart, const Plan& plan) : chart_(chart), plan_(plan), steps_(chart.step_plan) {
+    const int n = static_cast<int>(steps_.rows.size());
     rows_.resize(static_cast<size_t>(n));
     for (int r = 0; r < n; ++r) {
       Row& row = rows_[static_cast<size_t>(r)];
-      row.index = static_cast<size_t>(plan.transition_order[static_cast<size_t>(r)]);
+      row.index = static_cast<size_t>(steps_.rows[static_cast<size_t>(r)]);
       const Transition& t = chart.transitions[row.index];
+      const SegmentPlan& seg = steps_.segments[row.index];
       row.source = t.source;
       row.target = t.target;
       row.event = plan.transition_event[row.index];
-      row.guarded = !plan.guards[row.index].name.empty();
-      row.lca = Lca(t.source, t.target);
-      row.top = t.source;
-      while (Parent(row.top) != row.lca) row.top = Parent(row.top);
-      row.first = Kind(t.target) == StateKind::kCondition ? Parent(t.target) : t.target;
-      for (StateId x = row.first; x != row.lca; x = Parent(x)) {
-        row.path.push_back(x);
-        stamped_.insert(x);
-      }
-      if (Kind(t.target) == StateKind::kBasic) ran_.insert(Parent(t.target));
-      by_source_[t.source].push_back(r);
-      if (Kind(t.target) == StateKind::kCondition) {
-        chain_rows_.insert(r);
-        any_condition_ = true;
-      }
+      row.lca = seg.lca;
+      row.path.assign(seg.path.rbegin(), seg.path.rend());
+      if (seg.branches_of != kNoState) chain_rows_.insert(r);
       if (Kind(t.source) == StateKind::kCondition) chain_rows_.insert(r);
     }
   }
@@ -57,9 +46,8 @@ class StepWriter {
  private:
   struct Row {
     size_t index = 0;  // the model transition
-    StateId source = kNoState, target = kNoState, lca = kNoState, top = kNoState, first = kNoState;
+    StateId source = kNoState, target = kNoState, lca = kNoState;
     int event = -1;
-    bool guarded = false;
     std::vector<StateId> path;  // entered states, inner (first) to outer (just below lca)
   };
   enum class Phase { kEvent, kEventless, kBranch };
@@ -69,93 +57,36 @@ class StepWriter {
   const std::vector<StateId>& Children(StateId s) const { return chart_.state(s).children; }
   std::string Path(StateId s) const { return Namer::CommentText(chart_.Path(s)); }
 
-  StateId Lca(StateId a, StateId b) const {
-    std::vector<StateId> up;
-    for (StateId x = Parent(a); x != kNoState; x = Parent(x)) up.push_back(x);
-    StateId lca = 0;
-    for (StateId y = Parent(b); y != kNoState && lca == 0; y = Parent(y)) {
-      if (std::find(up.begin(), up.end(), y) != up.end()) lca = y;
-    }
-    while (Kind(lca) == StateKind::kAnd) lca = Parent(lca);  // between regions: leave the whole AND
-    return lca;
-  }
+  const StatePlan& At(StateId s) const { return steps_.states[static_cast<size_t>(s)]; }
 
-  /// A state's rows in trial order (rule 8): guarded first, model order inside.
+  /// A state's rows in trial order (rule 8), from the step plan.
   std::vector<int> Candidates(StateId s, Phase phase) const {
+    const StatePlan& sp = At(s);
+    const std::vector<int>& list = phase == Phase::kEvent       ? sp.event_candidates
+                                   : phase == Phase::kEventless ? sp.eventless_candidates
+                                                                : sp.branches;
     std::vector<int> out;
-    const auto it = by_source_.find(s);
-    if (it == by_source_.end()) return out;
-    for (int guarded = 1; guarded >= 0; --guarded) {
-      for (int r : it->second) {
-        const Row& row = rows_[static_cast<size_t>(r)];
-        if (row.guarded != (guarded == 1)) continue;
-        if (phase == Phase::kEvent && row.event < 0) continue;
-        if (phase == Phase::kEventless && row.event >= 0) continue;
-        out.push_back(r);
-      }
-    }
+    for (int t : list) out.push_back(steps_.segments[static_cast<size_t>(t)].row);
     return out;
   }
 
-  StateId Start(StateId s) const {
-    for (StateId c : Children(s)) {
-      if (Kind(c) == StateKind::kStart) return c;
-    }
-    return kNoState;
-  }
-  StateId End(StateId s) const {
-    for (StateId c : Children(s)) {
-      if (Kind(c) == StateKind::kEnd) return c;
-    }
-    return kNoState;
-  }
+  StateId Start(StateId s) const { return At(s).start; }
 
   /// Rule 7 as a C++ condition ("" = never completes).
   std::string Completed(StateId s) const {
-    switch (Kind(s)) {
-      case StateKind::kBasic:
-      case StateKind::kStart: return "true";
-      case StateKind::kOr: {
-        const StateId e = End(s);
-        return e == kNoState ? "" : "active_child_[" + Id(s) + "] == " + Id(e);
-      }
-      case StateKind::kAnd: {
-        std::string all;
-        for (StateId r : Children(s)) {
-          const std::string c = Completed(r);
-          if (c.empty()) return "";
-          all += (all.empty() ? "" : " && ") + c;
-        }
-        return all.empty() ? "true" : all;
-      }
-      case StateKind::kEnd:
-      case StateKind::kCondition: break;
+    const StatePlan& sp = At(s);
+    if (!sp.can_complete) return "";
+    std::string all;
+    for (StateId o : sp.completion) {
+      all += (all.empty() ? "" : " && ") + std::string("active_child_[") + Id(o) + "] == " + Id(At(o).end);
     }
-    return "";
+    return all.empty() ? "true" : all;
   }
 
   /// Whether a pass through region `s` (an OR) can try any candidate.
-  bool PassNeeded(StateId s) {
-    const auto it = pass_needed_.find(s);
-    if (it != pass_needed_.end()) return it->second;
-    bool needed = false;
-    for (StateId c : Children(s)) needed |= ChildNeeded(c);
-    pass_needed_[s] = needed;
-    return needed;
-  }
-  bool ChildNeeded(StateId c) {
-    // A CONDITION is never active; its rows are branches, tried by Branches<c>.
-    if (Kind(c) == StateKind::kCondition) return false;
-    if (!Candidates(c, Phase::kEvent).empty()) return true;
-    if (!Candidates(c, Phase::kEventless).empty() && !Completed(c).empty()) return true;
-    if (Kind(c) == StateKind::kOr) return PassNeeded(c);
-    if (Kind(c) == StateKind::kAnd) {
-      for (StateId r : Children(c)) {
-        if (PassNeeded(r)) return true;
-      }
-    }
-    return false;
-  }
+  bool PassNeeded(StateId s) const { return At(s).pass_may_fire; }
+  /// A CONDITION is never active; its rows are branches, tried by Branches<c>.
+  bool ChildNeeded(StateId c) const { return At(c).visited_by_pass; }
 
   std::string RowComment(int r) const {
     const Row& row = rows_[static_cast<size_t>(r)];
@@ -192,7 +123,7 @@ class StepWriter {
     if (row.event >= 0 && phase != Phase::kEventless) {
       test = "pass_event_ == kEvent_" + plan_.events[static_cast<size_t>(row.event)];
     }
-    if (row.guarded) test += (test.empty() ? "" : " && ") + plan_.guards[row.index].name + "(*bb_, *this)";
+    if (!plan_.guards[row.index].name.empty()) test += (test.empty() ? "" : " && ") + plan_.guards[row.index].name + "(*bb_, *this)";
     return test;
   }
 
@@ -362,7 +293,8 @@ class StepWriter {
     Line("", "inline void CompiledMachine::Fire<" + Id(r) + ">() {");
     Line("  ", "if (observer_ != nullptr) observer_->OnTransition(*this, " + Id(r) + ");");
     // A CONDITION is never active: a segment out of one exits nothing.
-    if (Kind(row.top) != StateKind::kCondition) Line("  ", "Exit<" + Id(row.top) + ">();");
+    const SegmentPlan& seg = steps_.segments[row.index];
+    if (seg.exit != kNoState) Line("  ", "Exit<" + Id(seg.exit) + ">();");
     if (!plan_.actions[row.index].name.empty()) Line("  ", plan_.actions[row.index].name + "(*bb_, *this);");
     if (!row.path.empty()) {
       WriteEnterPath(row, static_cast<int>(row.path.size()) - 1, Kind(t.target) != StateKind::kCondition, "  ");
@@ -377,11 +309,11 @@ class StepWriter {
     Line("", "template <>");
     Line("", "inline void CompiledMachine::Enter<" + Id(s) + ">() {");
     Line("  ", "active_[" + Id(s) + "] = 1;");
-    if (stamped_.count(s) != 0) Line("  ", "entered_[" + Id(s) + "] = stamp_;");
+    if (At(s).stamp_entered) Line("  ", "entered_[" + Id(s) + "] = stamp_;");
     if (p != kNoState && Kind(p) == StateKind::kOr) Line("  ", "active_child_[" + Id(p) + "] = " + Id(s) + ";");
     Line("  ", "if (observer_ != nullptr) observer_->OnEntered(*this, " + Id(s) + ");");
     if (Kind(s) == StateKind::kBasic) {
-      if (ran_.count(p) != 0) Line("  ", "ran_activity_[" + Id(p) + "] = stamp_;");
+      if (At(p).stamp_activity) Line("  ", "ran_activity_[" + Id(p) + "] = stamp_;");
       const std::string activity = ActivityOf(chart_.state(s));
       if (plan_.activity_index.count(activity) != 0) Line("  ", "Act_" + activity + "(*bb_, *this);");
     }
@@ -429,13 +361,9 @@ class StepWriter {
 
   const Statechart& chart_;
   const Plan& plan_;
+  const StepPlan& steps_;
   std::vector<Row> rows_;
-  std::map<StateId, std::vector<int>> by_source_;
-  std::set<StateId> stamped_;  // states some entry path contains: rule 13(b) compares their stamps
-  std::set<StateId> ran_;      // regions a transition enters a basic state in: rule 13(a)
   std::set<int> chain_rows_;   // rows into or out of a CONDITION: fired by FireChain
-  std::map<StateId, bool> pass_needed_;
-  bool any_condition_ = false;
   std::string out_;
 };
 
@@ -498,7 +426,7 @@ std::string StepWriter::Write() {
   Line("", "}");
   Line("", "");
 
-  if (any_condition_) {
+  if (steps_.any_condition) {
     out_ += "// A compound transition (rule 9): its segments in order, each exit, action and entry.\n";
     Line("", "void CompiledMachine::FireChain() {");
     Line("  ", "if (!MayFire(chain_[0])) return;");

@@ -1,4 +1,4 @@
-// ASEME/Gaia liveness formulas (SPEC §2): one formula per line, `#` comments, blank lines.
+// ASEME/Gaia liveness formulas (docs/liveness.md): one formula per line, `#` comments, blank lines.
 // kse parses one line at a time (rule `line`), so one bad line cannot hide errors on the others;
 // `liveness` is the whole-file form for tools. Operators are deliberately not given a precedence:
 // `expression` accepts any mix, and the facade reports a mix without parentheses as an error that

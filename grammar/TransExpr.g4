@@ -1,4 +1,4 @@
-// Transition expressions `event[condition]/actions` (SPEC §4; docs/annotations.md).
+// Transition expressions `event[condition]/actions` (docs/annotations.md).
 // Source of truth only: the parser is generated into the build tree. Precedence is C's, lowest
 // first: || && | & (== !=) (< <= > >=) (+ -) (* / %) unary (! -). Every part is optional.
 grammar TransExpr;

@@ -2,7 +2,7 @@
 # Expressions are event[condition]/action; action (docs/annotations.md); empty = unguarded.
 framework: console
 
-# The thesis variables (SPEC §5). myInertialSens (a framework class) comes with the SimSpark
+# The thesis variables (docs/original-kse.md). myInertialSens (a framework class) comes with the SimSpark
 # profile; until then `fallen` stands for what the agent reads from it.
 variables:
   ballFound: {type: bool, init: false, doc: "the ball is in sight"}

@@ -1,5 +1,5 @@
 # Annotations of the model 'behavior' (behavior.live): the original Monas engine example, with the
-# Kouretes idiom that throttles the main loop with a timer (SPEC §4).
+# Kouretes idiom that throttles the main loop with a timer (docs/original-kse.md).
 # Expressions are event[condition]/action; action (docs/annotations.md); empty = unguarded.
 framework: console
 

@@ -1,4 +1,4 @@
-# The supporter of the cooperative scenario (SIMSPARK.md): stays 2 m behind the ball on the own
+# The supporter of the cooperative scenario (docs/frameworks/simspark.md, "The team scenario"): stays 2 m behind the ball on the own
 # goal's side, and goes for the ball itself when it is within 2.5 m and the striker has not claimed
 # it. The players coordinate with P(sender, receiver, content) messages (docs/annotations.md,
 # "Messages"), which travel between the processes over say/hear (docs/frameworks/simspark.md):

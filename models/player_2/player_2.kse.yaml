@@ -1,4 +1,4 @@
-# The guard of the cooperative scenario (SIMSPARK.md): stands before the own goal between its
+# The guard of the cooperative scenario (docs/frameworks/simspark.md, "The team scenario"): stands before the own goal between its
 # centre and the ball, and clears the ball itself when it comes within 6 m of the goal line and
 # no team mate has claimed it. Claims are P(sender, receiver, content) messages between the
 # processes (docs/frameworks/simspark.md): the striker and the supporter say inform(_, mine)

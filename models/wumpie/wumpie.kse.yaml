@@ -3,7 +3,7 @@
 # Expressions are event[condition]/action; action (docs/annotations.md); empty = unguarded.
 framework: wumpus
 
-# The thesis variables (SPEC §5) the agent keeps itself, plus dir and climbed. The percepts
+# The thesis variables (docs/original-kse.md) the agent keeps itself, plus dir and climbed. The percepts
 # (Glitter, Stench, Breeze, Bump, Scream) are the profile's `percept` instance, written by the
 # generated Agent::Process before every step; the move is the profile's `action`.
 variables:

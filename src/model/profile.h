@@ -11,7 +11,7 @@
 
 namespace kse {
 
-/// A member the blackboard holds for the framework (SPEC §7 "instances").
+/// A member the blackboard holds for the framework (a profile's `instances:`, docs/profiles.md).
 struct ProfileInstance {
   std::string name;
   std::string type;          // C++ type, or a profile type name

@@ -1,4 +1,4 @@
-// The parsed form of a transition expression `event[condition]/actions` (SPEC §4).
+// The parsed form of a transition expression `event[condition]/actions` (docs/annotations.md).
 #pragma once
 
 #include <cstdint>

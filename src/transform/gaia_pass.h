@@ -1,4 +1,4 @@
-// The Gaia pass: liveness formulas -> statechart with the ASEME operator templates (SPEC §3).
+// The Gaia pass: liveness formulas -> statechart with the ASEME operator templates (docs/gaia-templates.md).
 #pragma once
 
 #include <optional>

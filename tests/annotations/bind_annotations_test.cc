@@ -12,7 +12,7 @@
 namespace kse {
 namespace {
 
-// wumpie's shape (SPEC §3), with two transitions forward -> end to exercise `#N`.
+// wumpie's shape (docs/gaia-templates.md), with two transitions forward -> end to exercise `#N`.
 const char kWumpie[] = R"(or wumpie
   start start
   basic init

@@ -1,4 +1,4 @@
-// The original KSE audits (SPEC §3) through the statechart verifier, on hand-built models: a model
+// The original KSE audits (docs/gaia-templates.md) through the statechart verifier, on hand-built models: a model
 // from the Gaia pass cannot break them, so each rule is broken here by hand, and kept once.
 #include "model/statechart_verifier.h"
 

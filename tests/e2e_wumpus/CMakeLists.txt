@@ -2,7 +2,7 @@
 # generated CMake project (one configure and build each, a fixture), then its wumpsim plays.
 set(e2e_src ${CMAKE_CURRENT_SOURCE_DIR})
 set(e2e_out ${CMAKE_CURRENT_BINARY_DIR})
-set(sample_dir ${PROJECT_SOURCE_DIR}/frameworks/wumpus/tests/recorded)  # testworld.txt: SPEC §8's sample
+set(sample_dir ${PROJECT_SOURCE_DIR}/frameworks/wumpus/tests/recorded)  # testworld.txt: the sample world of docs/wumpus-rules.md
 
 # The generated code and the user activities are built as the rest of kse: with its sanitizers
 # (kse::runtime brings the link flags) and with warnings as errors under KSE_WERROR.

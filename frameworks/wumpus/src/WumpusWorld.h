@@ -1,4 +1,4 @@
-// WumpusWorld.h: one world and the rules of the game (SPEC §8).
+// WumpusWorld.h: one world and the rules of the game (docs/wumpus-rules.md).
 #ifndef WUMPUSWORLD_H
 #define WUMPUSWORLD_H
 

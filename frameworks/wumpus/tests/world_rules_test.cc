@@ -1,4 +1,4 @@
-// world_rules_test.cc: every game rule of SPEC §8 on small hand-made worlds.
+// world_rules_test.cc: every game rule of docs/wumpus-rules.md on small hand-made worlds.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -26,7 +26,7 @@ void Play(WumpusWorld& world, const std::vector<Action>& plan) {
   }
 }
 
-// The sample world of SPEC §8: wumpus (1,3), gold (2,3), pits (3,1) (3,3) (4,4).
+// The sample world of docs/wumpus-rules.md: wumpus (1,3), gold (2,3), pits (3,1) (3,3) (4,4).
 WumpusWorld SampleWorld() {
   return MakeWorld(4, {1, 3}, {2, 3}, {{3, 1}, {3, 3}, {4, 4}});
 }

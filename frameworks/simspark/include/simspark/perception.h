@@ -1,4 +1,4 @@
-// Typed perceptors of one SimSpark server message (SIMSPARK.md "Perception").
+// Typed perceptors of one SimSpark server message (docs/frameworks/simspark.md, "Protocol facts").
 #pragma once
 
 #include <array>

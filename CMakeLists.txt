@@ -20,6 +20,8 @@ include(KseFuzz)  # KSE_BUILD_FUZZERS: libFuzzer instrumentation (clang)
 find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(utf8cpp REQUIRED)         # UTF-8 validation of model files (libutfcpp-dev)
+find_package(nlohmann_json REQUIRED)   # JSON text (nlohmann-json3-dev)
 find_package(Threads REQUIRED)
 
 # frameworks/*/tests register tests too: enable testing before the first add_subdirectory

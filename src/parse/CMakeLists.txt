@@ -10,4 +10,4 @@ add_library(kse_parse STATIC
   yaml_layout_reader.cc
   yaml_document_check.cc)
 target_include_directories(kse_parse PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(kse_parse PUBLIC kse_model PRIVATE kse_grammar yaml-cpp fmt::fmt $<BUILD_INTERFACE:kse_warnings>)
+target_link_libraries(kse_parse PUBLIC kse_model PRIVATE kse_grammar yaml-cpp fmt::fmt utf8cpp $<BUILD_INTERFACE:kse_warnings>)

@@ -1,32 +1,17 @@
-// JsonEmitter: hand-written, one state or transition per line so diffs stay readable.
+// JsonEmitter: one state or transition per line so diffs stay readable; strings escaped by nlohmann's json.
 #include "emit/json/json_emitter.h"
 
-#include <cstdio>
+#include <nlohmann/json.hpp>
+
 #include <string>
 
 namespace kse {
 namespace {
 
+/// A JSON string literal (escaping by nlohmann's json). Model text is valid UTF-8 (the readers
+/// check it); `replace` keeps a stray byte from throwing.
 std::string Quote(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buffer[8];
-          std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(c));
-          out += buffer;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
+  return nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 /// The annotation of a transition, normalised: `"event"`, `"guard"` (null when absent), `"actions"`.

@@ -68,10 +68,10 @@ struct StatePlan {
 
 /// The whole plan of one chart.
 struct StepPlan {
-  std::vector<int> rows;               // transition indices in table order: grouped by source, model order inside
-  std::vector<SegmentPlan> segments;   // per transition index
-  std::vector<StatePlan> states;       // per state id
-  bool any_condition = false;          // some transition enters a CONDITION (compound transitions exist)
+  std::vector<int> rows;              // transition indices in table order: grouped by source, model order inside
+  std::vector<SegmentPlan> segments;  // per transition index
+  std::vector<StatePlan> states;      // per state id
+  bool any_condition = false;         // some transition enters a CONDITION (compound transitions exist)
 
   bool empty() const { return states.empty(); }
 };

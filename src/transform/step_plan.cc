@@ -211,7 +211,8 @@ class Planner {
     } else if (Kind(s) == StateKind::kAnd) {
       for (StateId r : Children(s)) inside |= At(r).pass_may_fire;
     }
-    sp.visited_by_pass = !sp.event_candidates.empty() || (!sp.eventless_candidates.empty() && sp.can_complete) || inside;
+    sp.visited_by_pass =
+        !sp.event_candidates.empty() || (!sp.eventless_candidates.empty() && sp.can_complete) || inside;
   }
 
   const Statechart& chart_;

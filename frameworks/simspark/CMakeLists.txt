@@ -28,7 +28,13 @@ add_executable(kse_simspark_trainer host/trainer_main.cc)
 target_link_libraries(kse_simspark_trainer PRIVATE kse_simspark $<BUILD_INTERFACE:kse_warnings>)
 
 # The stand-in server for tests.
-add_library(kse_simspark_standin_lib STATIC standin/standin_server.cc)
+add_library(kse_simspark_standin_lib STATIC
+  standin/standin_commands.cc
+  standin/standin_hear.cc
+  standin/standin_perception.cc
+  standin/standin_physics.cc
+  standin/standin_referee.cc
+  standin/standin_server.cc)
 target_include_directories(kse_simspark_standin_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kse_simspark_standin_lib PUBLIC kse_simspark
   PRIVATE $<BUILD_INTERFACE:kse_warnings>)

@@ -7,7 +7,10 @@ add_library(kse_simspark STATIC
   src/framing.cc
   src/connection.cc
   src/world_model.cc
-  src/motion.cc
+  src/motion_engine.cc
+  src/motion_keyframes.cc
+  src/motion_poses.cc
+  src/motion_walk.cc
   src/agent.cc
   src/team_messages.cc
   src/ball_chaser.cc)

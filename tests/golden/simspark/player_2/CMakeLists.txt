@@ -25,7 +25,10 @@ add_library(${KSE_BEHAVIOR_TARGET} STATIC
   "${_kse_framework_dir}/src/framing.cc"
   "${_kse_framework_dir}/src/connection.cc"
   "${_kse_framework_dir}/src/world_model.cc"
-  "${_kse_framework_dir}/src/motion.cc"
+  "${_kse_framework_dir}/src/motion_engine.cc"
+  "${_kse_framework_dir}/src/motion_keyframes.cc"
+  "${_kse_framework_dir}/src/motion_poses.cc"
+  "${_kse_framework_dir}/src/motion_walk.cc"
   "${_kse_framework_dir}/src/agent.cc"
   "${_kse_framework_dir}/src/team_messages.cc"
 )

@@ -12,6 +12,7 @@
 #include "behaviors/naobehavior.h"  // the base code
 #include "kse/runtime/clock.h"
 #include "kse_villa/blackboard_types.h"
+#include "kse_villa/team_say.h"
 
 namespace kse::villa {
 
@@ -35,11 +36,14 @@ class StatechartNaoBehavior : public NaoBehavior {
  public:
   StatechartNaoBehavior(const std::string& team, int unum, const std::map<std::string, std::string>& params,
                         const std::string& rsg_file)
-      : NaoBehavior(team, unum, params, rsg_file), trace_(std::getenv("KSE_VILLA_TRACE") != nullptr) {}
+      : NaoBehavior(team, unum, params, rsg_file), team_(team), trace_(std::getenv("KSE_VILLA_TRACE") != nullptr) {}
 
-  /// One server cycle: the base code's Think(), then fall counting (selectSkill() is not called while fallen).
+  /// One server cycle: the team mates' kse messages out of the hear perceptions, the base code's Think()
+  /// (selectSkill() included), the say command for what the behavior sent, then fall counting
+  /// (selectSkill() is not called while fallen).
   std::string Think(const std::string& message) override {
-    std::string action = NaoBehavior::Think(message);
+    say_.Hear(message, team_);
+    std::string action = say_.Say(NaoBehavior::Think(message), worldModel->getTime(), worldModel->getUNum(), NUM_AGENTS);
     const bool fallen = worldModel->isFallen();
     if (fallen && !was_fallen_) {
       ++falls_;
@@ -54,6 +58,10 @@ class StatechartNaoBehavior : public NaoBehavior {
     traced_mode_ = mode;
     return action;
   }
+
+  /// The say/hear bridge: the generated glue makes it the remote of the behavior's MessageHub.
+  TeamSay& teamSay() { return say_; }
+  const TeamSay& teamSay() const { return say_; }
 
  protected:
   /// The behavior's timers run on the server's simulated clock.
@@ -192,6 +200,8 @@ class StatechartNaoBehavior : public NaoBehavior {
   }
 
   kse::rt::ManualClock clock_;
+  std::string team_;
+  TeamSay say_;  // outlives the glue's hub (a base is destroyed after the derived class's members)
   bool trace_ = false;
   bool was_fallen_ = false;
   int falls_ = 0;

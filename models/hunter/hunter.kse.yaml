@@ -1,8 +1,10 @@
 # Annotations of the model 'hunter' (hunter.live): a Wumpus World hunter that really plays.
-# The decisions are here (which branch of Act, in which order, under which condition); the
-# reasoning (map, pit and wumpus inference, safe paths, shots) is the user C++ class
-# hunter::HunterKnowledge (hunter_knowledge.h), which the blackboard holds as `knowledge`: the
-# guards call its const queries, the activities of hunter_play.cc its commands.
+# The decisions are here (which branch of Act, in which order, under which condition): take the
+# gold, bring it home, explore what is proven safe, shoot when that opens a square, step onto an
+# unproven square when its expected score beats climbing out, else give up. The reasoning (map,
+# pit and wumpus inference, the chance of death, safe paths, shots, the expected score of a risk)
+# is the user C++ class hunter::HunterKnowledge (hunter_knowledge.h), which the blackboard holds
+# as `knowledge`: the guards call its const queries, the activities of hunter_play.cc its commands.
 # Expressions are event[condition]/action; empty = unguarded.
 framework: wumpus
 
@@ -23,6 +25,7 @@ types:
       GoldWithinReach: "bool () const"
       SafeUnvisitedReachable: "bool () const"
       ShotWorthIt: "bool () const"
+      RiskWorthIt: "bool () const"
       WorldSize: "int () const"
       StartTry: "void ()"
       Update: "void (Percept)"
@@ -48,9 +51,14 @@ transitions:
   "choice -> fetchGold": "[knowledge.GoldWithinReach()]"
   "choice -> explore": "[knowledge.SafeUnvisitedReachable()]"
   "choice -> shoot": "[knowledge.ShotWorthIt()]"
-  # Nothing safe is left to try: walk home without the gold and climb out.
+  # Nothing safe is left and no shot helps: step onto the unproven square whose expected score
+  # (death at -1000 with its exact chance, the play after it in the caves the percepts allow)
+  # beats walking home now.
+  "choice -> takeRisk": "[knowledge.RiskWorthIt()]"
+  # Nothing is worth trying: walk home without the gold and climb out.
   "choice -> giveUp": ""
   "giveUp -> end": ""
+  "takeRisk -> end": ""
   "shoot -> end": ""
   "explore -> end": ""
   "fetchGold -> end": ""
@@ -71,4 +79,5 @@ activities:
   fetchGold: {call: "hunter::play::FetchGold", header: "hunter_play.h"}
   explore: {call: "hunter::play::Explore", header: "hunter_play.h"}
   shoot: {call: "hunter::play::Shoot", header: "hunter_play.h"}
+  takeRisk: {call: "hunter::play::TakeRisk", header: "hunter_play.h"}
   giveUp: {call: "hunter::play::MoveHome", header: "hunter_play.h"}

@@ -69,6 +69,8 @@ class HunterKnowledge {
   /// The chance that entering `square` kills, from the percepts so far: pits independently with
   /// probability 0.2 given every breeze seen, the wumpus uniformly over its possible squares.
   double DeathRisk(const Location& square) const;
+  /// The chance of a pit on `square` alone (the same enumeration; 0.2 where no breeze is about it).
+  double PitChance(const Location& square) const;
 
   /// Keeps the knowledge on the cell grid with the node-by-node search even in worlds that fit
   /// the bitboard (tests compare the two; call before the first Update).
@@ -77,11 +79,17 @@ class HunterKnowledge {
     Derive();
   }
 
-  /// Lets Decide() step onto an unproven square when nothing safe is left and the risk of the
-  /// least risky one is at most `limit` (0, the default: never).
-  void SetRiskLimit(double limit) { risk_limit_ = limit; }
-  /// The least risky unvisited square next to a reachable safe square, or (0,0) if none.
-  Location LeastRiskySquare() const;
+  /// A step onto a square not proven safe, weighed against climbing out now.
+  struct Risk {
+    Location square{0, 0};  // (0,0): no square to step onto
+    double death = 1;       // DeathRisk(square)
+    int cost = 0;           // actions to step onto it over safe squares
+    double gain = 0;        // expected score of the step and what follows, minus that of climbing now
+  };
+  /// The unproven square next to a reachable safe square whose step has the largest expected gain.
+  Risk BestRisk() const;
+  /// BestRisk() gains more than climbing out now (the arrow is spent or useless first: see ShotWorthIt).
+  bool RiskWorthIt() const;
 
   // --- Commands for activities (each returns the action to do and records it) ------------
   Action Grab() { return Do(GRAB); }
@@ -96,16 +104,14 @@ class HunterKnowledge {
   Action NextMoveTowards(const Location& target);
   /// The next step to the known gold over safe squares, or of the shot that opens the way.
   Action NextGoldMove();
-  /// The next step onto LeastRiskySquare(): over safe squares to it, then into it.
+  /// The next step onto BestRisk().square: over safe squares to it, then into it.
   Action NextRiskyMove();
   /// The next step onto `target`: over safe squares to a neighbour of it, then into it.
   Action NextStepOnto(const Location& target);
-  /// The whole policy: grab on glitter, home with the gold, to the gold if its square is known
-  /// from an earlier try, explore safe squares, shoot when
-  /// that opens the way, take a risk within the risk limit, otherwise go home and climb.
-  Action Decide();
   /// Records an action chosen elsewhere.
   Action Do(Action action);
+
+  struct Cave;  // a cave drawn from the posterior (hunter_risk.cc)
 
  private:
   struct Cell {
@@ -184,10 +190,30 @@ class HunterKnowledge {
   Mask ShootersMask(bool visited_too) const;
   Action BoardShootMove(bool visited_too);
   Plan PlanHome() const;
+  Plan PlanStepOnto(const Location& target) const;  // to a neighbour of target, facing it
   Plan PlanExplore() const;
   Plan PlanGold() const;
 
-  double risk_limit_ = 0;
+  // hunter_risk.cc: the risk of the facts below, evaluated once per try (the walk to the square
+  // changes none of them).
+  struct RiskKey {
+    Mask visited, breeze, stench, wumpus_free_seen, shot_rays;
+    int size, known_extent;
+    bool arrow, gold, wumpus_dead;
+    bool operator==(const RiskKey& o) const {
+      return visited == o.visited && breeze == o.breeze && stench == o.stench &&
+             wumpus_free_seen == o.wumpus_free_seen && shot_rays == o.shot_rays && size == o.size &&
+             known_extent == o.known_extent && arrow == o.arrow && gold == o.gold &&
+             wumpus_dead == o.wumpus_dead;
+    }
+  };
+  Risk EvaluateRisk() const;
+  double Rollout(const Cave& cave, const Location& target) const;
+  Action SafeMove();  // the rollouts' continuation: the statechart's branches without takeRisk
+  mutable bool risk_cached_ = false;
+  mutable RiskKey risk_key_{};
+  mutable Risk risk_;
+
   int size_;           // 0: unknown
   int known_extent_;   // the largest coordinate visited: squares up to it exist
   int cap_;            // side of the cell grid

@@ -20,5 +20,6 @@ void MoveHome(Blackboard& bb) { Move(bb, bb.knowledge.NextMoveHome()); }
 void FetchGold(Blackboard& bb) { Move(bb, bb.knowledge.NextGoldMove()); }
 void Explore(Blackboard& bb) { Move(bb, bb.knowledge.NextExploreMove()); }
 void Shoot(Blackboard& bb) { Move(bb, bb.knowledge.NextShootMove()); }
+void TakeRisk(Blackboard& bb) { Move(bb, bb.knowledge.NextRiskyMove()); }
 
 }  // namespace hunter::play

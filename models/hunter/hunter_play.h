@@ -26,6 +26,8 @@ void FetchGold(Blackboard& bb);
 void Explore(Blackboard& bb);
 /// `shoot`: the next step of the most useful shot (walk, turn, SHOOT).
 void Shoot(Blackboard& bb);
+/// `takeRisk`: the next step onto the unproven square worth the risk (walk, turn, step in).
+void TakeRisk(Blackboard& bb);
 
 }  // namespace hunter::play
 

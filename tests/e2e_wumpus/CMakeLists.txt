@@ -36,22 +36,17 @@ set_tests_properties(e2e_wumpus.wumpie_wins_the_sample_world_with_986 PROPERTIES
 add_test(NAME e2e_wumpus.hunter_wins_the_sample_world
   COMMAND ${CMAKE_COMMAND} -DPROGRAM=${e2e_out}/hunter_wumpus/build/wumpsim "-DARGS=-world|testworld.txt"
     -DWORKDIR=${sample_dir} -DMIN_WINS=1 -DMAX_DEATHS=0 -P ${e2e_src}/play.cmake)
-# Measured 318.379 (332 wins, 0 deaths) on the glibc -seed 1 worlds, the same as Decide() alone.
-add_test(NAME e2e_wumpus.hunter_1000_seed1_worlds_average_above_floor_without_death
+# The floors are set a little below the measurement of the hunter whose takeRisk branch steps onto
+# unproven squares by their expected score (docs/frameworks/wumpus.md): 324.892 with 350 wins and 11
+# deaths on the glibc -seed 1 worlds, 337.617 with 3647 wins and 130 deaths on 10 000 -seed 7 worlds.
+# The safe hunter before it (318.379 and 332.81, no death) is below both average floors.
+add_test(NAME e2e_wumpus.hunter_1000_seed1_worlds_average_above_floor
   COMMAND ${CMAKE_COMMAND} -DPROGRAM=${e2e_out}/hunter_wumpus/build/wumpsim "-DARGS=-trials|1000|-seed|1"
-    -DWORKDIR=${e2e_out} -DMIN_AVERAGE=318 -DMIN_WINS=330 -DMAX_DEATHS=0 -P ${e2e_src}/play.cmake)
+    -DWORKDIR=${e2e_out} -DMIN_AVERAGE=320 -DMIN_WINS=340 -DMAX_DEATHS=15 -P ${e2e_src}/play.cmake)
+add_test(NAME e2e_wumpus.hunter_10000_seed7_worlds_average_above_floor
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=${e2e_out}/hunter_wumpus/build/wumpsim "-DARGS=-trials|10000|-seed|7"
+    -DWORKDIR=${e2e_out} -DMIN_AVERAGE=335 -DMIN_WINS=3600 -DMAX_DEATHS=150 -P ${e2e_src}/play.cmake)
 set_tests_properties(e2e_wumpus.hunter_wins_the_sample_world
-  e2e_wumpus.hunter_1000_seed1_worlds_average_above_floor_without_death PROPERTIES
-  FIXTURES_REQUIRED e2e_wumpus_hunter TIMEOUT 120 LABELS e2e)
-
-# The statechart takes exactly the decisions of HunterKnowledge::Decide() (wumpsim_hunter, built by
-# frameworks/wumpus/tests): the same text, boards and moves included, over 300 worlds of 3 tries
-# (the gold's square and the shots are remembered across tries: fetchGold is exercised).
-if(TARGET wumpsim_hunter)
-  add_test(NAME e2e_wumpus.hunter_statechart_plays_the_games_of_decide_over_300_worlds_3_tries
-    COMMAND ${CMAKE_COMMAND} -DEXPECTED=$<TARGET_FILE:wumpsim_hunter>
-      -DACTUAL=${e2e_out}/hunter_wumpus/build/wumpsim "-DARGS=-trials|300|-seed|5|-tries|3"
-      -P ${e2e_src}/same_games.cmake)
-  set_tests_properties(e2e_wumpus.hunter_statechart_plays_the_games_of_decide_over_300_worlds_3_tries
-    PROPERTIES FIXTURES_REQUIRED e2e_wumpus_hunter TIMEOUT 120 LABELS e2e)
-endif()
+  e2e_wumpus.hunter_1000_seed1_worlds_average_above_floor
+  e2e_wumpus.hunter_10000_seed7_worlds_average_above_floor PROPERTIES
+  FIXTURES_REQUIRED e2e_wumpus_hunter TIMEOUT 300 LABELS e2e)

@@ -4,7 +4,7 @@
 #   [-DMIN_AVERAGE=N] [-DMIN_WINS=N] [-DMAX_DEATHS=N]
 string(REPLACE "|" ";" args "${ARGS}")
 execute_process(COMMAND "${PROGRAM}" ${args} -quiet WORKING_DIRECTORY "${WORKDIR}"
-  OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc TIMEOUT 120)
+  OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc TIMEOUT 280)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "wumpsim exited with ${rc}:\n${out}${err}")
 endif()

@@ -65,9 +65,11 @@ target_link_libraries(wumpus_tests PRIVATE wumpus_world GTest::gtest_main
 target_compile_definitions(wumpus_tests PRIVATE WUMPUS_RECORDED="${recorded}")
 gtest_discover_tests(wumpus_tests TEST_PREFIX wumpus. PROPERTIES TIMEOUT 60)
 
-# The hunter's knowledge (models/hunter user code) and a test agent that plays by it alone.
+# The hunter's knowledge (models/hunter user code: percepts, inference, planning, risks); the
+# hunter itself, its statechart deciding, plays in tests/e2e_wumpus.
 set(hunter_dir ${PROJECT_SOURCE_DIR}/models/hunter)
-add_library(hunter_knowledge STATIC ${hunter_dir}/hunter_knowledge.cc)
+add_library(hunter_knowledge STATIC ${hunter_dir}/hunter_knowledge.cc ${hunter_dir}/hunter_inference.cc
+  ${hunter_dir}/hunter_planning.cc ${hunter_dir}/hunter_risk.cc)
 target_include_directories(hunter_knowledge PUBLIC ${hunter_dir})
 target_link_libraries(hunter_knowledge PUBLIC wumpus_world PRIVATE $<BUILD_INTERFACE:kse_warnings>)
 
@@ -75,23 +77,6 @@ add_executable(hunter_knowledge_tests hunter_knowledge_test.cc)
 target_link_libraries(hunter_knowledge_tests PRIVATE hunter_knowledge GTest::gtest_main
   $<BUILD_INTERFACE:kse_warnings>)
 gtest_discover_tests(hunter_knowledge_tests TEST_PREFIX wumpus. PROPERTIES TIMEOUT 120)
-
-wumpus_add_simulator(wumpsim_hunter ${CMAKE_CURRENT_SOURCE_DIR}/hunter_agent/Agent.cc
-  LIBRARIES hunter_knowledge)
-target_link_libraries(wumpsim_hunter PRIVATE $<BUILD_INTERFACE:kse_warnings>)
-
-# The hunter agent through wumpsim itself: it wins the sample world, and over the 1000 worlds
-# of -seed 1 it never dies and stays above the floor set from its measured 318.4.
-add_test(NAME wumpus.hunter_wins_the_sample_world
-  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:wumpsim_hunter>
-    "-DARGS=-world|testworld.txt|-quiet"
-    -DWORKDIR=${recorded} -DMIN_AVERAGE=900 -DMIN_WINS=1 -DMAX_DEATHS=0
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_scores.cmake)
-add_test(NAME wumpus.hunter_1000_seed1_worlds_no_death_average_above_floor
-  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:wumpsim_hunter>
-    "-DARGS=-trials|1000|-seed|1|-quiet"
-    -DWORKDIR=${recorded} -DMIN_AVERAGE=310 -DMAX_DEATHS=0
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_scores.cmake)
 
 # The framework used from a copied location by a separate project (as a generated one will be).
 add_test(NAME wumpus.framework_builds_standalone_from_a_copy

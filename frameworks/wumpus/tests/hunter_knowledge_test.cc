@@ -1,4 +1,4 @@
-// hunter_knowledge_test.cc: the hunter's inference, planning and play over 1000 random worlds.
+// hunter_knowledge_test.cc: the hunter's inference, planning, risks and play over random worlds.
 #include "hunter_knowledge.h"
 
 #include <gtest/gtest.h>
@@ -18,6 +18,24 @@ Percept Sense(bool stench, bool breeze, bool glitter = false, bool bump = false,
   return Percept(stench, breeze, glitter, bump, scream);
 }
 
+// The branch order of the statechart's Act (models/hunter/hunter.kse.yaml), to drive the knowledge
+// in these tests; the statechart itself plays in tests/e2e_wumpus. `risks`: with its takeRisk
+// branch; `*risked` says whether that branch chose the move.
+Action Play(HunterKnowledge& k, bool risks = true, bool* risked = nullptr) {
+  if (risked != nullptr) *risked = false;
+  if (k.GlitterHere() && !k.HasGold()) return k.Grab();
+  if (k.HasGold() && k.AtHome()) return k.Climb();
+  if (k.HasGold()) return k.NextMoveHome();
+  if (k.GoldWithinReach()) return k.NextGoldMove();
+  if (k.SafeUnvisitedReachable()) return k.NextExploreMove();
+  if (k.ShotWorthIt()) return k.NextShootMove();
+  if (risks && k.RiskWorthIt()) {
+    if (risked != nullptr) *risked = true;
+    return k.NextRiskyMove();
+  }
+  return k.NextMoveHome();
+}
+
 TEST(HunterKnowledge, QuietStartMakesBothNeighboursSafe) {
   HunterKnowledge k(4);
   k.Update(Sense(false, false));
@@ -25,7 +43,7 @@ TEST(HunterKnowledge, QuietStartMakesBothNeighboursSafe) {
   EXPECT_TRUE(k.Safe(Location(1, 2)));
   EXPECT_FALSE(k.Safe(Location(2, 2))) << "nothing is known about a diagonal square";
   EXPECT_TRUE(k.SafeUnvisitedReachable());
-  EXPECT_EQ(k.Decide(), GOFORWARD);
+  EXPECT_EQ(Play(k), GOFORWARD);
 }
 
 TEST(HunterKnowledge, BreezeAtHomeLeavesNothingSafeSoItClimbs) {
@@ -34,7 +52,7 @@ TEST(HunterKnowledge, BreezeAtHomeLeavesNothingSafeSoItClimbs) {
   EXPECT_FALSE(k.PitFree(Location(2, 1)));
   EXPECT_FALSE(k.SafeUnvisitedReachable());
   EXPECT_FALSE(k.ShotWorthIt()) << "the arrow cannot clear a pit";
-  EXPECT_EQ(k.Decide(), CLIMB);
+  EXPECT_EQ(Play(k), CLIMB);
 }
 
 TEST(HunterKnowledge, StenchAtHomeIsWorthAShotAndAMissLocatesTheWumpus) {
@@ -44,7 +62,7 @@ TEST(HunterKnowledge, StenchAtHomeIsWorthAShotAndAMissLocatesTheWumpus) {
   EXPECT_TRUE(k.PitFree(Location(2, 1)));
   EXPECT_FALSE(k.Safe(Location(2, 1)));
   EXPECT_TRUE(k.ShotWorthIt());
-  EXPECT_EQ(k.Decide(), SHOOT);  // already facing a candidate
+  EXPECT_EQ(Play(k), SHOOT);  // already facing a candidate
   k.Update(Sense(true, false));  // no scream
   EXPECT_FALSE(k.HasArrow());
   EXPECT_TRUE(k.WumpusLocated());
@@ -56,7 +74,7 @@ TEST(HunterKnowledge, StenchAtHomeIsWorthAShotAndAMissLocatesTheWumpus) {
 TEST(HunterKnowledge, ScreamMakesTheWumpusSquaresSafe) {
   HunterKnowledge k(4);
   k.Update(Sense(true, false));
-  ASSERT_EQ(k.Decide(), SHOOT);
+  ASSERT_EQ(Play(k), SHOOT);
   k.Update(Sense(true, false, false, false, true));
   EXPECT_TRUE(k.WumpusDead());
   EXPECT_TRUE(k.Safe(Location(2, 1)));
@@ -67,7 +85,7 @@ TEST(HunterKnowledge, ScreamMakesTheWumpusSquaresSafe) {
 TEST(HunterKnowledge, TwoStenchesLocateTheWumpusWithoutShooting) {
   HunterKnowledge k(4);
   k.Update(Sense(false, false));        // (1,1)
-  ASSERT_EQ(k.Decide(), GOFORWARD);
+  ASSERT_EQ(Play(k), GOFORWARD);
   k.Update(Sense(true, false));         // (2,1) stinks: wumpus at (3,1) or (2,2)
   EXPECT_FALSE(k.WumpusLocated());
   // (1,1) has no stench, so (1,2) is wumpus-free; walk there via (1,1).
@@ -120,26 +138,26 @@ TEST(HunterKnowledge, BumpTeachesTheWorldSize) {
 TEST(HunterKnowledge, GrabsOnGlitterThenGoesHomeAndClimbs) {
   HunterKnowledge k(4);
   k.Update(Sense(false, false));
-  ASSERT_EQ(k.Decide(), GOFORWARD);
+  ASSERT_EQ(Play(k), GOFORWARD);
   k.Update(Sense(false, false, true));  // gold at (2,1)
   EXPECT_TRUE(k.GlitterHere());
-  EXPECT_EQ(k.Decide(), GRAB);
+  EXPECT_EQ(Play(k), GRAB);
   k.Update(Sense(false, false));
   EXPECT_TRUE(k.HasGold());
-  EXPECT_EQ(k.Decide(), TURNLEFT);  // turning back home: two turns, then forward
+  EXPECT_EQ(Play(k), TURNLEFT);  // turning back home: two turns, then forward
   k.Update(Sense(false, false));
-  EXPECT_EQ(k.Decide(), TURNLEFT);
+  EXPECT_EQ(Play(k), TURNLEFT);
   k.Update(Sense(false, false));
-  EXPECT_EQ(k.Decide(), GOFORWARD);
+  EXPECT_EQ(Play(k), GOFORWARD);
   k.Update(Sense(false, false));
   EXPECT_TRUE(k.AtHome());
-  EXPECT_EQ(k.Decide(), CLIMB);
+  EXPECT_EQ(Play(k), CLIMB);
 }
 
 TEST(HunterKnowledge, MapSurvivesANewTryButTheArrowAndGoldReset) {
   HunterKnowledge k(4);
   k.Update(Sense(true, false));
-  ASSERT_EQ(k.Decide(), SHOOT);
+  ASSERT_EQ(Play(k), SHOOT);
   k.Update(Sense(true, false));  // miss: wumpus at (1,2)
   k.StartTry();
   k.Update(Sense(true, false));
@@ -163,15 +181,44 @@ TEST(HunterKnowledge, DeathRiskIsThePosteriorOfPitAndWumpus) {
   EXPECT_EQ(both.DeathRisk(Location(1, 1)), 0);
 }
 
-TEST(HunterKnowledge, RiskLimitLetsItStepOntoTheLeastRiskySquare) {
+TEST(HunterKnowledge, NoRiskWithABreezeAtHome) {
+  // Either neighbour holds a pit with 0.2 / 0.36 = 0.56: a step loses more than it can win.
   HunterKnowledge k(4);
   k.Update(Sense(false, true));
-  EXPECT_EQ(k.LeastRiskySquare(), Location(2, 1)) << "equal risk, already facing it";
-  EXPECT_EQ(k.Decide(), CLIMB) << "no risk by default";
-  HunterKnowledge bold(4);
-  bold.SetRiskLimit(0.6);
-  bold.Update(Sense(false, true));
-  EXPECT_EQ(bold.Decide(), GOFORWARD);
+  EXPECT_FALSE(k.RiskWorthIt());
+  EXPECT_EQ(Play(k), CLIMB);
+}
+
+// A cave where the safe squares run out at (3,3) (the wumpus at (2,1), pits at (3,1), (3,4) and
+// (4,4), the gold at (4,1)): (4,2) and (4,3) are unproven with a pit chance of 0.2 each (the
+// breezes around them have other explanations), worth a step by the expected score; the safe
+// hunter climbs out. Neither holds a pit, so the risk costs nothing here but the walk.
+TEST(HunterKnowledge, TakesACalculatedRiskWhenNothingSafeIsLeft) {
+  WorldState layout;
+  layout.worldSize = 4;
+  layout.wumpusLocation = Location(2, 1);
+  layout.goldLocation = Location(4, 1);
+  layout.pitLocations = {Location(3, 1), Location(3, 4), Location(4, 4)};
+  WumpusWorld world(layout);
+  HunterKnowledge k;
+  k.StartTry();
+  int risky_steps = 0;
+  for (int moves = 0; !world.GameOver() && moves < 1000; ++moves) {
+    k.Update(world.GetPercept());
+    bool risked = false;
+    const Action action = Play(k, true, &risked);
+    if (risked) {
+      const HunterKnowledge::Risk risk = k.BestRisk();
+      EXPECT_GT(risk.gain, 0);
+      EXPECT_NEAR(risk.death, 0.2, 1e-9);
+      EXPECT_TRUE(risk.square == Location(4, 2) || risk.square == Location(4, 3));
+      if (action == GOFORWARD && k.Here() == Location(3, 3)) ++risky_steps;
+    }
+    world.ExecuteAction(action);
+  }
+  EXPECT_TRUE(world.State().agentAlive);
+  EXPECT_FALSE(world.State().agentInCave);
+  EXPECT_GE(risky_steps, 1);
 }
 
 TEST(HunterKnowledge, GoldSeenInOneTryIsFetchedDirectlyInTheNext) {
@@ -188,9 +235,9 @@ TEST(HunterKnowledge, GoldSeenInOneTryIsFetchedDirectlyInTheNext) {
   k.Update(Sense(false, false));
   EXPECT_EQ(k.GoldLocation(), Location(2, 2));
   EXPECT_FALSE(k.HasGold());
-  EXPECT_EQ(k.Decide(), GOFORWARD);  // (1,2) is unvisited too, but the gold comes first
+  EXPECT_EQ(Play(k), GOFORWARD);  // (1,2) is unvisited too, but the gold comes first
   k.Update(Sense(false, false));
-  EXPECT_EQ(k.Decide(), TURNLEFT);
+  EXPECT_EQ(Play(k), TURNLEFT);
 }
 
 struct Tally {
@@ -198,12 +245,14 @@ struct Tally {
   long long total = 0;
   int wins = 0;
   int deaths = 0;
-  int unsafe_steps = 0;
+  int unsafe_steps = 0;  // onto a square not proven safe, not chosen as a risk
+  int risky_steps = 0;   // onto a square not proven safe, chosen as a risk worth it
 };
 
 // Plays `trials` random worlds from `seed` as `wumpsim -trials N -seed S` draws them, checking
-// before every GOFORWARD that the hunter knew the square ahead was safe (or a wall).
-Tally PlayRandomWorlds(unsigned seed, int trials, int size_hint, int size = 4) {
+// before every GOFORWARD that the hunter knew the square ahead was safe (or a wall), unless its
+// takeRisk branch chose the step.
+Tally PlayRandomWorlds(unsigned seed, int trials, int size_hint, int size = 4, bool risks = true) {
   Tally tally;
   std::srand(seed);
   for (int trial = 0; trial < trials; ++trial) {
@@ -213,7 +262,8 @@ Tally PlayRandomWorlds(unsigned seed, int trials, int size_hint, int size = 4) {
     k.StartTry();
     for (int moves = 0; !world.GameOver() && moves < 1000; ++moves) {
       k.Update(world.GetPercept());
-      const Action action = k.Decide();
+      bool risked = false;
+      const Action action = Play(k, risks, &risked);
       if (action == GOFORWARD) {
         const WorldState& s = world.State();
         Location ahead = s.agentLocation;
@@ -222,7 +272,7 @@ Tally PlayRandomWorlds(unsigned seed, int trials, int size_hint, int size = 4) {
         if (s.agentOrientation == LEFT) --ahead.X;
         if (s.agentOrientation == DOWN) --ahead.Y;
         const bool inside = ahead.X >= 1 && ahead.Y >= 1 && ahead.X <= size && ahead.Y <= size;
-        if (inside && !k.Safe(ahead)) ++tally.unsafe_steps;
+        if (inside && !k.Safe(ahead)) ++(risked ? tally.risky_steps : tally.unsafe_steps);
       }
       world.ExecuteAction(action);
     }
@@ -238,7 +288,7 @@ Tally PlayRandomWorlds(unsigned seed, int trials, int size_hint, int size = 4) {
 // Worlds up to 6 x 6 keep the knowledge on a bitboard with searches by masks; the cell grid with
 // the node-by-node search is the definition. Both play the same random games (the hunter's own
 // moves and, in some games, random ones: bumps, shots and grabs anywhere) and must agree on every
-// query, every square and every command, in every size, with and without a risk limit.
+// query, every square and every command, in every size, with and without risks.
 TEST(HunterKnowledge, BoardAnswersExactlyAsTheGridOverRandomGames) {
   long long mismatches = 0;
   long long steps = 0;
@@ -246,14 +296,12 @@ TEST(HunterKnowledge, BoardAnswersExactlyAsTheGridOverRandomGames) {
     std::srand(seed);
     const int size = 2 + static_cast<int>(seed % 6);  // 2..7: 7 leaves the board
     const bool told = seed % 5 == 0;
-    const double limit = seed % 4 == 1 ? 0.6 : (seed % 4 == 2 ? 0.25 : 0);
+    const bool risks = seed % 2 == 1;
     const int random_percent = static_cast<int>(seed % 3) * 15;
     WumpusWorld world(size);
     HunterKnowledge board(told ? size : 0);
     HunterKnowledge grid(told ? size : 0);
     grid.UseGridOnly();
-    board.SetRiskLimit(limit);
-    grid.SetRiskLimit(limit);
     unsigned dice = seed * 2654435761u;
     auto roll = [&dice](unsigned n) {
       dice = dice * 1103515245u + 12345u;
@@ -287,7 +335,7 @@ TEST(HunterKnowledge, BoardAnswersExactlyAsTheGridOverRandomGames) {
             expect(board.Visited(q) == grid.Visited(q), "Visited");
             expect(board.PitFree(q) == grid.PitFree(q), "PitFree");
             expect(board.WumpusFree(q) == grid.WumpusFree(q), "WumpusFree");
-            if (limit > 0) expect(board.DeathRisk(q) == grid.DeathRisk(q), "DeathRisk");
+            if (risks) expect(board.DeathRisk(q) == grid.DeathRisk(q), "DeathRisk");
           }
         }
         const Location target(1 + static_cast<int>(roll(static_cast<unsigned>(size))),
@@ -301,7 +349,10 @@ TEST(HunterKnowledge, BoardAnswersExactlyAsTheGridOverRandomGames) {
         same_command(&HunterKnowledge::NextMoveHome, "NextMoveHome");
         same_command(&HunterKnowledge::NextShootMove, "NextShootMove");
         same_command(&HunterKnowledge::NextGoldMove, "NextGoldMove");
-        if (limit > 0) same_command(&HunterKnowledge::NextRiskyMove, "NextRiskyMove");
+        if (risks) {
+          expect(board.RiskWorthIt() == grid.RiskWorthIt(), "RiskWorthIt");
+          same_command(&HunterKnowledge::NextRiskyMove, "NextRiskyMove");
+        }
         {
           HunterKnowledge b = board;
           HunterKnowledge g = grid;
@@ -313,8 +364,8 @@ TEST(HunterKnowledge, BoardAnswersExactlyAsTheGridOverRandomGames) {
           board.Do(action);
           grid.Do(action);
         } else {
-          action = board.Decide();
-          expect(grid.Decide() == action, "Decide");
+          action = Play(board, risks);
+          expect(Play(grid, risks) == action, "Play");
         }
         world.ExecuteAction(action);
       }
@@ -324,27 +375,29 @@ TEST(HunterKnowledge, BoardAnswersExactlyAsTheGridOverRandomGames) {
   EXPECT_GT(steps, 3000) << "the games must be long enough to say something";
 }
 
-// The floor is set from the measurement (318.6 on seed 1, the worlds of
-// `wumpsim -trials 1000 -seed 1`), a little below it so that only a real regression fails.
-constexpr double kSafeAverageFloor = 310;
+// The hunter with its risks on the worlds of `wumpsim -trials 1000 -seed 1`: every step onto an
+// unproven square is one the takeRisk branch chose by its expected score (so every death is such a
+// step), and the average stays above a floor set a little below the measurement (see
+// docs/frameworks/wumpus.md; the safe hunter alone scored 318.379 there).
+constexpr double kAverageFloor = 320;  // measured 324.892
 
-TEST(HunterPlay, ThousandSeed1WorldsNoDeathNoUnprovenStepAverageAboveFloor) {
+TEST(HunterPlay, ThousandSeed1WorldsOnlyChosenRisksAverageAboveFloor) {
   const Tally tally = PlayRandomWorlds(1, 1000, 0);
   const double average = static_cast<double>(tally.total) / tally.games;
-  std::cout << "hunter (safe only, size learned from bumps): 1000 worlds, seed 1: average "
-            << average << ", wins " << tally.wins << " (" << tally.wins / 10.0 << " %), deaths "
-            << tally.deaths << "\n";
-  EXPECT_EQ(tally.deaths, 0);
+  std::cout << "hunter (risks by expected score, size learned from bumps): 1000 worlds, seed 1: "
+            << "average " << average << ", wins " << tally.wins << ", deaths " << tally.deaths
+            << ", risky steps " << tally.risky_steps << "\n";
   EXPECT_EQ(tally.unsafe_steps, 0);
-  EXPECT_GE(average, kSafeAverageFloor);
+  EXPECT_LE(tally.deaths, tally.risky_steps);
+  EXPECT_GT(tally.risky_steps, 0);
+  EXPECT_GE(average, kAverageFloor);
 }
 
-TEST(HunterPlay, KnowingTheSizeChangesLittle) {
-  const Tally learned = PlayRandomWorlds(1, 1000, 0);
-  const Tally told = PlayRandomWorlds(1, 1000, 4);
-  std::cout << "hunter (safe only, size told): 1000 worlds, seed 1: average "
-            << static_cast<double>(told.total) / told.games << ", wins " << told.wins
-            << ", deaths " << told.deaths << "\n";
+TEST(HunterPlay, SafeOnlyNeverDiesAndKnowingTheSizeChangesLittle) {
+  const Tally learned = PlayRandomWorlds(1, 1000, 0, 4, false);
+  const Tally told = PlayRandomWorlds(1, 1000, 4, 4, false);
+  EXPECT_EQ(learned.deaths, 0);
+  EXPECT_EQ(learned.unsafe_steps + learned.risky_steps, 0);
   EXPECT_EQ(told.deaths, 0);
   EXPECT_EQ(told.wins, learned.wins) << "the size only saves bumps, it never proves a square";
   EXPECT_GE(told.total, learned.total);
@@ -354,7 +407,6 @@ TEST(HunterPlay, LaterTriesInTheSameWorldScoreAtLeastAsWell) {
   std::srand(5);
   long long first = 0;
   long long later = 0;
-  int deaths = 0;
   for (int trial = 0; trial < 300; ++trial) {
     WumpusWorld world(4);
     HunterKnowledge k;
@@ -363,21 +415,19 @@ TEST(HunterPlay, LaterTriesInTheSameWorldScoreAtLeastAsWell) {
       k.StartTry();
       for (int moves = 0; !world.GameOver() && moves < 1000; ++moves) {
         k.Update(world.GetPercept());
-        world.ExecuteAction(k.Decide());
+        world.ExecuteAction(Play(k, false));
       }
       (attempt == 0 ? first : later) += world.GetScore();
-      if (!world.State().agentAlive) ++deaths;
     }
   }
-  EXPECT_EQ(deaths, 0);
   EXPECT_GE(later / 2, first) << "the map, the gold's square and the wumpus's are kept";
 }
 
-TEST(HunterPlay, NeverStepsOnAnUnprovenSquareInOtherWorldSizes) {
+TEST(HunterPlay, OnlyChosenRisksInOtherWorldSizes) {
   for (int size : {2, 3, 5, 8}) {
     const Tally tally = PlayRandomWorlds(7, 200, 0, size);
-    EXPECT_EQ(tally.deaths, 0) << "size " << size;
     EXPECT_EQ(tally.unsafe_steps, 0) << "size " << size;
+    EXPECT_LE(tally.deaths, tally.risky_steps) << "size " << size;
     EXPECT_GT(tally.wins, 0) << "size " << size;
   }
 }

@@ -59,6 +59,11 @@ void Act_shoot([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
   hunter::play::Shoot(bb);
 }
 
+// takeRisk: your code, bound in hunter.kse.yaml.
+void Act_takeRisk([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
+  hunter::play::TakeRisk(bb);
+}
+
 // giveUp: your code, bound in hunter.kse.yaml.
 void Act_giveUp([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
   hunter::play::MoveHome(bb);
@@ -66,42 +71,47 @@ void Act_giveUp([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
 
 // ---- Guards and actions: one function per annotated transition part. ----
 
-// hunter.kse.yaml:38  0.2TO0.3  init -> Hunt~  /climbed = false
+// hunter.kse.yaml:41  0.2TO0.3  init -> Hunt~  /climbed = false
 void Action_0_2_to_0_3(Blackboard& bb, Engine& /*k*/) {
   bb.climbed = false;
 }
 
-// hunter.kse.yaml:45  0.3.2.3.2TO0.3.2.3.3  choice -> grab  [knowledge.GlitterHere() && !knowledge.HasGold()]
+// hunter.kse.yaml:48  0.3.2.3.2TO0.3.2.3.3  choice -> grab  [knowledge.GlitterHere() && !knowledge.HasGold()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_3(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.GlitterHere() && !bb.knowledge.HasGold();
 }
 
-// hunter.kse.yaml:46  0.3.2.3.2TO0.3.2.3.4  choice -> climb  [knowledge.HasGold() && knowledge.AtHome()]
+// hunter.kse.yaml:49  0.3.2.3.2TO0.3.2.3.4  choice -> climb  [knowledge.HasGold() && knowledge.AtHome()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_4(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.HasGold() && bb.knowledge.AtHome();
 }
 
-// hunter.kse.yaml:47  0.3.2.3.2TO0.3.2.3.5  choice -> goHome  [knowledge.HasGold()]
+// hunter.kse.yaml:50  0.3.2.3.2TO0.3.2.3.5  choice -> goHome  [knowledge.HasGold()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_5(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.HasGold();
 }
 
-// hunter.kse.yaml:48  0.3.2.3.2TO0.3.2.3.6  choice -> fetchGold  [knowledge.GoldWithinReach()]
+// hunter.kse.yaml:51  0.3.2.3.2TO0.3.2.3.6  choice -> fetchGold  [knowledge.GoldWithinReach()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_6(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.GoldWithinReach();
 }
 
-// hunter.kse.yaml:49  0.3.2.3.2TO0.3.2.3.7  choice -> explore  [knowledge.SafeUnvisitedReachable()]
+// hunter.kse.yaml:52  0.3.2.3.2TO0.3.2.3.7  choice -> explore  [knowledge.SafeUnvisitedReachable()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_7(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.SafeUnvisitedReachable();
 }
 
-// hunter.kse.yaml:50  0.3.2.3.2TO0.3.2.3.8  choice -> shoot  [knowledge.ShotWorthIt()]
+// hunter.kse.yaml:53  0.3.2.3.2TO0.3.2.3.8  choice -> shoot  [knowledge.ShotWorthIt()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_8(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.ShotWorthIt();
 }
 
-// hunter.kse.yaml:62  0.3.2TO0.3.2  Hunt -> Hunt  [!climbed]
+// hunter.kse.yaml:57  0.3.2.3.2TO0.3.2.3.9  choice -> takeRisk  [knowledge.RiskWorthIt()]
+bool Guard_0_3_2_3_2_to_0_3_2_3_9(Blackboard& bb, const Engine& /*k*/) {
+  return bb.knowledge.RiskWorthIt();
+}
+
+// hunter.kse.yaml:70  0.3.2TO0.3.2  Hunt -> Hunt  [!climbed]
 bool Guard_0_3_2_to_0_3_2(Blackboard& bb, const Engine& /*k*/) {
   return !bb.climbed;
 }
@@ -121,42 +131,45 @@ constexpr kse::rt::State<Blackboard> kStates[] = {
   {Kind::kOr,        6,     11,         10,          7,       1,    nullptr,        "hunter/Hunt~/Hunt/Act"},           // 9 0.3.2.3
   {Kind::kEnd,       6,     kNone,      kNone,       0,       0,    nullptr,        "hunter/Hunt~/Hunt/end"},           // 10 0.3.2.4
   {Kind::kStart,     9,     kNone,      12,          8,       1,    nullptr,        "hunter/Hunt~/Hunt/Act/start"},     // 11 0.3.2.3.1
-  {Kind::kCondition, 9,     kNone,      13,          9,       7,    nullptr,        "hunter/Hunt~/Hunt/Act/choice"},    // 12 0.3.2.3.2
-  {Kind::kBasic,     9,     kNone,      14,          16,      1,    &Act_grab,      "hunter/Hunt~/Hunt/Act/grab"},      // 13 0.3.2.3.3
-  {Kind::kBasic,     9,     kNone,      15,          17,      1,    &Act_climb,     "hunter/Hunt~/Hunt/Act/climb"},     // 14 0.3.2.3.4
-  {Kind::kBasic,     9,     kNone,      16,          18,      1,    &Act_goHome,    "hunter/Hunt~/Hunt/Act/goHome"},    // 15 0.3.2.3.5
-  {Kind::kBasic,     9,     kNone,      17,          19,      1,    &Act_fetchGold, "hunter/Hunt~/Hunt/Act/fetchGold"}, // 16 0.3.2.3.6
-  {Kind::kBasic,     9,     kNone,      18,          20,      1,    &Act_explore,   "hunter/Hunt~/Hunt/Act/explore"},   // 17 0.3.2.3.7
-  {Kind::kBasic,     9,     kNone,      19,          21,      1,    &Act_shoot,     "hunter/Hunt~/Hunt/Act/shoot"},     // 18 0.3.2.3.8
-  {Kind::kBasic,     9,     kNone,      20,          22,      1,    &Act_giveUp,    "hunter/Hunt~/Hunt/Act/giveUp"},    // 19 0.3.2.3.9
-  {Kind::kEnd,       9,     kNone,      kNone,       0,       0,    nullptr,        "hunter/Hunt~/Hunt/Act/end"},       // 20 0.3.2.3.10
+  {Kind::kCondition, 9,     kNone,      13,          9,       8,    nullptr,        "hunter/Hunt~/Hunt/Act/choice"},    // 12 0.3.2.3.2
+  {Kind::kBasic,     9,     kNone,      14,          17,      1,    &Act_grab,      "hunter/Hunt~/Hunt/Act/grab"},      // 13 0.3.2.3.3
+  {Kind::kBasic,     9,     kNone,      15,          18,      1,    &Act_climb,     "hunter/Hunt~/Hunt/Act/climb"},     // 14 0.3.2.3.4
+  {Kind::kBasic,     9,     kNone,      16,          19,      1,    &Act_goHome,    "hunter/Hunt~/Hunt/Act/goHome"},    // 15 0.3.2.3.5
+  {Kind::kBasic,     9,     kNone,      17,          20,      1,    &Act_fetchGold, "hunter/Hunt~/Hunt/Act/fetchGold"}, // 16 0.3.2.3.6
+  {Kind::kBasic,     9,     kNone,      18,          21,      1,    &Act_explore,   "hunter/Hunt~/Hunt/Act/explore"},   // 17 0.3.2.3.7
+  {Kind::kBasic,     9,     kNone,      19,          22,      1,    &Act_shoot,     "hunter/Hunt~/Hunt/Act/shoot"},     // 18 0.3.2.3.8
+  {Kind::kBasic,     9,     kNone,      20,          23,      1,    &Act_takeRisk,  "hunter/Hunt~/Hunt/Act/takeRisk"},  // 19 0.3.2.3.9
+  {Kind::kBasic,     9,     kNone,      21,          24,      1,    &Act_giveUp,    "hunter/Hunt~/Hunt/Act/giveUp"},    // 20 0.3.2.3.10
+  {Kind::kEnd,       9,     kNone,      kNone,       0,       0,    nullptr,        "hunter/Hunt~/Hunt/Act/end"},       // 21 0.3.2.3.11
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
   // source target event     guard                          action              origin
-  {1,       2,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:37 0.1TO0.2"},
-  {2,       3,     kNoEvent, nullptr,                       &Action_0_2_to_0_3, "hunter.kse.yaml:38 0.2TO0.3"},
-  {3,       4,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:39 0.3TO0.4"},
-  {5,       6,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:61 0.3.1TO0.3.2"},
-  {6,       6,     kNoEvent, &Guard_0_3_2_to_0_3_2,         nullptr,            "hunter.kse.yaml:62 0.3.2TO0.3.2"},
-  {7,       8,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:40 0.3.2.1TO0.3.2.2"},
-  {8,       9,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:41 0.3.2.2TO0.3.2.3"},
-  {9,       10,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:42 0.3.2.3TO0.3.2.4"},
-  {11,      12,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:43 0.3.2.3.1TO0.3.2.3.2"},
-  {12,      13,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_3, nullptr,            "hunter.kse.yaml:45 0.3.2.3.2TO0.3.2.3.3"},
-  {12,      14,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_4, nullptr,            "hunter.kse.yaml:46 0.3.2.3.2TO0.3.2.3.4"},
-  {12,      15,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_5, nullptr,            "hunter.kse.yaml:47 0.3.2.3.2TO0.3.2.3.5"},
-  {12,      16,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_6, nullptr,            "hunter.kse.yaml:48 0.3.2.3.2TO0.3.2.3.6"},
-  {12,      17,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_7, nullptr,            "hunter.kse.yaml:49 0.3.2.3.2TO0.3.2.3.7"},
-  {12,      18,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_8, nullptr,            "hunter.kse.yaml:50 0.3.2.3.2TO0.3.2.3.8"},
-  {12,      19,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:52 0.3.2.3.2TO0.3.2.3.9"},
-  {13,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:59 0.3.2.3.3TO0.3.2.3.10"},
-  {14,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:58 0.3.2.3.4TO0.3.2.3.10"},
-  {15,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:57 0.3.2.3.5TO0.3.2.3.10"},
-  {16,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:56 0.3.2.3.6TO0.3.2.3.10"},
-  {17,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:55 0.3.2.3.7TO0.3.2.3.10"},
-  {18,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:54 0.3.2.3.8TO0.3.2.3.10"},
-  {19,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:53 0.3.2.3.9TO0.3.2.3.10"},
+  {1,       2,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:40 0.1TO0.2"},
+  {2,       3,     kNoEvent, nullptr,                       &Action_0_2_to_0_3, "hunter.kse.yaml:41 0.2TO0.3"},
+  {3,       4,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:42 0.3TO0.4"},
+  {5,       6,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:69 0.3.1TO0.3.2"},
+  {6,       6,     kNoEvent, &Guard_0_3_2_to_0_3_2,         nullptr,            "hunter.kse.yaml:70 0.3.2TO0.3.2"},
+  {7,       8,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:43 0.3.2.1TO0.3.2.2"},
+  {8,       9,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:44 0.3.2.2TO0.3.2.3"},
+  {9,       10,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:45 0.3.2.3TO0.3.2.4"},
+  {11,      12,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:46 0.3.2.3.1TO0.3.2.3.2"},
+  {12,      13,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_3, nullptr,            "hunter.kse.yaml:48 0.3.2.3.2TO0.3.2.3.3"},
+  {12,      14,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_4, nullptr,            "hunter.kse.yaml:49 0.3.2.3.2TO0.3.2.3.4"},
+  {12,      15,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_5, nullptr,            "hunter.kse.yaml:50 0.3.2.3.2TO0.3.2.3.5"},
+  {12,      16,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_6, nullptr,            "hunter.kse.yaml:51 0.3.2.3.2TO0.3.2.3.6"},
+  {12,      17,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_7, nullptr,            "hunter.kse.yaml:52 0.3.2.3.2TO0.3.2.3.7"},
+  {12,      18,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_8, nullptr,            "hunter.kse.yaml:53 0.3.2.3.2TO0.3.2.3.8"},
+  {12,      19,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_9, nullptr,            "hunter.kse.yaml:57 0.3.2.3.2TO0.3.2.3.9"},
+  {12,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:59 0.3.2.3.2TO0.3.2.3.10"},
+  {13,      21,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:67 0.3.2.3.3TO0.3.2.3.11"},
+  {14,      21,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:66 0.3.2.3.4TO0.3.2.3.11"},
+  {15,      21,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:65 0.3.2.3.5TO0.3.2.3.11"},
+  {16,      21,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:64 0.3.2.3.6TO0.3.2.3.11"},
+  {17,      21,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:63 0.3.2.3.7TO0.3.2.3.11"},
+  {18,      21,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:62 0.3.2.3.8TO0.3.2.3.11"},
+  {19,      21,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:61 0.3.2.3.9TO0.3.2.3.11"},
+  {20,      21,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:60 0.3.2.3.10TO0.3.2.3.11"},
 };
 // clang-format on
 
@@ -288,6 +301,8 @@ template <> inline void CompiledMachine::Enter<19>();
 template <> inline void CompiledMachine::Exit<19>();
 template <> inline void CompiledMachine::Enter<20>();
 template <> inline void CompiledMachine::Exit<20>();
+template <> inline void CompiledMachine::Enter<21>();
+template <> inline void CompiledMachine::Exit<21>();
 template <> inline void CompiledMachine::Fire<0>();
 template <> inline void CompiledMachine::Fire<1>();
 template <> inline void CompiledMachine::Fire<2>();
@@ -311,6 +326,8 @@ template <> inline void CompiledMachine::Fire<19>();
 template <> inline void CompiledMachine::Fire<20>();
 template <> inline void CompiledMachine::Fire<21>();
 template <> inline void CompiledMachine::Fire<22>();
+template <> inline void CompiledMachine::Fire<23>();
+template <> inline void CompiledMachine::Fire<24>();
 
 CompiledMachine::CompiledMachine(Blackboard& bb, kse::rt::Clock& clock, const kse::rt::Options& options)
     : kse::rt::CompiledMachine<Blackboard>(kChart, bb, clock, options) {}
@@ -366,6 +383,9 @@ void CompiledMachine::FireChain() {
         break;
       case 15:
         Fire<15>();
+        break;
+      case 16:
+        Fire<16>();
         break;
       default:
         break;
@@ -459,7 +479,7 @@ inline bool CompiledMachine::Pass<6>() {
     }
     case 9: {  // hunter/Hunt~/Hunt/Act
       if (Pass<9>()) return true;
-      if (active_child_[9] == 20) {
+      if (active_child_[9] == 21) {
         // row 7: Act -> end
         if (entered_[10] == stamp_) {
           return false;
@@ -495,59 +515,67 @@ inline bool CompiledMachine::Pass<9>() {
       return false;
     }
     case 13: {  // hunter/Hunt~/Hunt/Act/grab
-      // row 16: grab -> end
-      if (entered_[20] == stamp_) {
-        return false;
-      }
-      if (MayFire(16)) Fire<16>();
-      return true;
-    }
-    case 14: {  // hunter/Hunt~/Hunt/Act/climb
-      // row 17: climb -> end
-      if (entered_[20] == stamp_) {
+      // row 17: grab -> end
+      if (entered_[21] == stamp_) {
         return false;
       }
       if (MayFire(17)) Fire<17>();
       return true;
     }
-    case 15: {  // hunter/Hunt~/Hunt/Act/goHome
-      // row 18: goHome -> end
-      if (entered_[20] == stamp_) {
+    case 14: {  // hunter/Hunt~/Hunt/Act/climb
+      // row 18: climb -> end
+      if (entered_[21] == stamp_) {
         return false;
       }
       if (MayFire(18)) Fire<18>();
       return true;
     }
-    case 16: {  // hunter/Hunt~/Hunt/Act/fetchGold
-      // row 19: fetchGold -> end
-      if (entered_[20] == stamp_) {
+    case 15: {  // hunter/Hunt~/Hunt/Act/goHome
+      // row 19: goHome -> end
+      if (entered_[21] == stamp_) {
         return false;
       }
       if (MayFire(19)) Fire<19>();
       return true;
     }
-    case 17: {  // hunter/Hunt~/Hunt/Act/explore
-      // row 20: explore -> end
-      if (entered_[20] == stamp_) {
+    case 16: {  // hunter/Hunt~/Hunt/Act/fetchGold
+      // row 20: fetchGold -> end
+      if (entered_[21] == stamp_) {
         return false;
       }
       if (MayFire(20)) Fire<20>();
       return true;
     }
-    case 18: {  // hunter/Hunt~/Hunt/Act/shoot
-      // row 21: shoot -> end
-      if (entered_[20] == stamp_) {
+    case 17: {  // hunter/Hunt~/Hunt/Act/explore
+      // row 21: explore -> end
+      if (entered_[21] == stamp_) {
         return false;
       }
       if (MayFire(21)) Fire<21>();
       return true;
     }
-    case 19: {  // hunter/Hunt~/Hunt/Act/giveUp
-      // row 22: giveUp -> end
-      if (entered_[20] == stamp_) {
+    case 18: {  // hunter/Hunt~/Hunt/Act/shoot
+      // row 22: shoot -> end
+      if (entered_[21] == stamp_) {
         return false;
       }
       if (MayFire(22)) Fire<22>();
+      return true;
+    }
+    case 19: {  // hunter/Hunt~/Hunt/Act/takeRisk
+      // row 23: takeRisk -> end
+      if (entered_[21] == stamp_) {
+        return false;
+      }
+      if (MayFire(23)) Fire<23>();
+      return true;
+    }
+    case 20: {  // hunter/Hunt~/Hunt/Act/giveUp
+      // row 24: giveUp -> end
+      if (entered_[21] == stamp_) {
+        return false;
+      }
+      if (MayFire(24)) Fire<24>();
       return true;
     }
     default:
@@ -595,11 +623,17 @@ inline CompiledMachine::Try CompiledMachine::Branches<12>(int depth, [[maybe_unu
     chain_len_ = depth + 1;
     return twice || entered_[18] == stamp_ || ran_activity_[9] == stamp_ ? Try::kDeferred : Try::kFire;
   }
-  // row 15: choice -> giveUp
-  {
+  // row 15: choice -> takeRisk  [knowledge.RiskWorthIt()]
+  if (Guard_0_3_2_3_2_to_0_3_2_3_9(*bb_, *this)) {
     chain_[depth] = 15;
     chain_len_ = depth + 1;
     return twice || entered_[19] == stamp_ || ran_activity_[9] == stamp_ ? Try::kDeferred : Try::kFire;
+  }
+  // row 16: choice -> giveUp
+  {
+    chain_[depth] = 16;
+    chain_len_ = depth + 1;
+    return twice || entered_[20] == stamp_ || ran_activity_[9] == stamp_ ? Try::kDeferred : Try::kFire;
   }
   return Try::kNo;
 }
@@ -722,67 +756,82 @@ inline void CompiledMachine::Fire<14>() {
   Enter<18>();
 }
 
-// row 15: choice -> giveUp
+// row 15: choice -> takeRisk  [knowledge.RiskWorthIt()]
 template <>
 inline void CompiledMachine::Fire<15>() {
   if (observer_ != nullptr) observer_->OnTransition(*this, 15);
   Enter<19>();
 }
 
-// row 16: grab -> end
+// row 16: choice -> giveUp
 template <>
 inline void CompiledMachine::Fire<16>() {
   if (observer_ != nullptr) observer_->OnTransition(*this, 16);
-  Exit<13>();
   Enter<20>();
 }
 
-// row 17: climb -> end
+// row 17: grab -> end
 template <>
 inline void CompiledMachine::Fire<17>() {
   if (observer_ != nullptr) observer_->OnTransition(*this, 17);
-  Exit<14>();
-  Enter<20>();
+  Exit<13>();
+  Enter<21>();
 }
 
-// row 18: goHome -> end
+// row 18: climb -> end
 template <>
 inline void CompiledMachine::Fire<18>() {
   if (observer_ != nullptr) observer_->OnTransition(*this, 18);
-  Exit<15>();
-  Enter<20>();
+  Exit<14>();
+  Enter<21>();
 }
 
-// row 19: fetchGold -> end
+// row 19: goHome -> end
 template <>
 inline void CompiledMachine::Fire<19>() {
   if (observer_ != nullptr) observer_->OnTransition(*this, 19);
-  Exit<16>();
-  Enter<20>();
+  Exit<15>();
+  Enter<21>();
 }
 
-// row 20: explore -> end
+// row 20: fetchGold -> end
 template <>
 inline void CompiledMachine::Fire<20>() {
   if (observer_ != nullptr) observer_->OnTransition(*this, 20);
-  Exit<17>();
-  Enter<20>();
+  Exit<16>();
+  Enter<21>();
 }
 
-// row 21: shoot -> end
+// row 21: explore -> end
 template <>
 inline void CompiledMachine::Fire<21>() {
   if (observer_ != nullptr) observer_->OnTransition(*this, 21);
-  Exit<18>();
-  Enter<20>();
+  Exit<17>();
+  Enter<21>();
 }
 
-// row 22: giveUp -> end
+// row 22: shoot -> end
 template <>
 inline void CompiledMachine::Fire<22>() {
   if (observer_ != nullptr) observer_->OnTransition(*this, 22);
+  Exit<18>();
+  Enter<21>();
+}
+
+// row 23: takeRisk -> end
+template <>
+inline void CompiledMachine::Fire<23>() {
+  if (observer_ != nullptr) observer_->OnTransition(*this, 23);
   Exit<19>();
-  Enter<20>();
+  Enter<21>();
+}
+
+// row 24: giveUp -> end
+template <>
+inline void CompiledMachine::Fire<24>() {
+  if (observer_ != nullptr) observer_->OnTransition(*this, 24);
+  Exit<20>();
+  Enter<21>();
 }
 
 // Entering hunter.
@@ -1043,6 +1092,9 @@ inline void CompiledMachine::Exit<9>() {
     case 20:
       Exit<20>();
       break;
+    case 21:
+      Exit<21>();
+      break;
     default:
       break;
   }
@@ -1198,7 +1250,7 @@ inline void CompiledMachine::Exit<18>() {
   if (observer_ != nullptr) observer_->OnExited(*this, 18);
 }
 
-// Entering hunter/Hunt~/Hunt/Act/giveUp.
+// Entering hunter/Hunt~/Hunt/Act/takeRisk.
 template <>
 inline void CompiledMachine::Enter<19>() {
   active_[19] = 1;
@@ -1206,10 +1258,10 @@ inline void CompiledMachine::Enter<19>() {
   active_child_[9] = 19;
   if (observer_ != nullptr) observer_->OnEntered(*this, 19);
   ran_activity_[9] = stamp_;
-  Act_giveUp(*bb_, *this);
+  Act_takeRisk(*bb_, *this);
 }
 
-// Exiting hunter/Hunt~/Hunt/Act/giveUp, inner to outer.
+// Exiting hunter/Hunt~/Hunt/Act/takeRisk, inner to outer.
 template <>
 inline void CompiledMachine::Exit<19>() {
   active_[19] = 0;
@@ -1217,21 +1269,40 @@ inline void CompiledMachine::Exit<19>() {
   if (observer_ != nullptr) observer_->OnExited(*this, 19);
 }
 
-// Entering hunter/Hunt~/Hunt/Act/end.
+// Entering hunter/Hunt~/Hunt/Act/giveUp.
 template <>
 inline void CompiledMachine::Enter<20>() {
   active_[20] = 1;
   entered_[20] = stamp_;
   active_child_[9] = 20;
   if (observer_ != nullptr) observer_->OnEntered(*this, 20);
+  ran_activity_[9] = stamp_;
+  Act_giveUp(*bb_, *this);
 }
 
-// Exiting hunter/Hunt~/Hunt/Act/end, inner to outer.
+// Exiting hunter/Hunt~/Hunt/Act/giveUp, inner to outer.
 template <>
 inline void CompiledMachine::Exit<20>() {
   active_[20] = 0;
   active_child_[9] = kNone;
   if (observer_ != nullptr) observer_->OnExited(*this, 20);
+}
+
+// Entering hunter/Hunt~/Hunt/Act/end.
+template <>
+inline void CompiledMachine::Enter<21>() {
+  active_[21] = 1;
+  entered_[21] = stamp_;
+  active_child_[9] = 21;
+  if (observer_ != nullptr) observer_->OnEntered(*this, 21);
+}
+
+// Exiting hunter/Hunt~/Hunt/Act/end, inner to outer.
+template <>
+inline void CompiledMachine::Exit<21>() {
+  active_[21] = 0;
+  active_child_[9] = kNone;
+  if (observer_ != nullptr) observer_->OnExited(*this, 21);
 }
 
 

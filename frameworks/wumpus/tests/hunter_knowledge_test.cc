@@ -292,11 +292,13 @@ Tally PlayRandomWorlds(unsigned seed, int trials, int size_hint, int size = 4, b
 TEST(HunterKnowledge, BoardAnswersExactlyAsTheGridOverRandomGames) {
   long long mismatches = 0;
   long long steps = 0;
+  long long risky_states = 0;
   for (unsigned seed = 1; seed <= 150; ++seed) {
     std::srand(seed);
     const int size = 2 + static_cast<int>(seed % 6);  // 2..7: 7 leaves the board
     const bool told = seed % 5 == 0;
-    const bool risks = seed % 2 == 1;
+    // Risks (rollouts on copies, slow on the grid) in every tenth game: sizes 3, 5 and 7.
+    const bool risks = seed % 10 == 1;
     const int random_percent = static_cast<int>(seed % 3) * 15;
     WumpusWorld world(size);
     HunterKnowledge board(told ? size : 0);
@@ -351,6 +353,7 @@ TEST(HunterKnowledge, BoardAnswersExactlyAsTheGridOverRandomGames) {
         same_command(&HunterKnowledge::NextGoldMove, "NextGoldMove");
         if (risks) {
           expect(board.RiskWorthIt() == grid.RiskWorthIt(), "RiskWorthIt");
+          if (board.RiskWorthIt()) ++risky_states;
           same_command(&HunterKnowledge::NextRiskyMove, "NextRiskyMove");
         }
         {
@@ -373,6 +376,7 @@ TEST(HunterKnowledge, BoardAnswersExactlyAsTheGridOverRandomGames) {
   }
   EXPECT_EQ(mismatches, 0);
   EXPECT_GT(steps, 3000) << "the games must be long enough to say something";
+  EXPECT_GT(risky_states, 0) << "some games must reach a risk worth taking";
 }
 
 // The hunter with its risks on the worlds of `wumpsim -trials 1000 -seed 1`: every step onto an

@@ -1,7 +1,7 @@
 # The `kse` command: CLI11 subcommands from one table, wiring parse -> transform -> emit.
 add_library(kse_cli STATIC
   pipeline.cc
-  annotation_stage.cc
+  pipeline_inputs.cc
   scaffold.cc
   atomic_file.cc
   file_text.cc

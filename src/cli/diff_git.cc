@@ -15,10 +15,6 @@
 #include <system_error>
 #include <vector>
 
-#include "cli/annotation_stage.h"
-#include "model/statechart_verifier.h"
-#include "parse/liveness_parser.h"
-#include "transform/gaia_pass.h"
 
 extern char** environ;
 
@@ -96,7 +92,7 @@ PipelineResult RunPipelineAtRevision(const ModelFiles& files, const std::string&
     sink.Error({files.live_display, {}, {}}, "cannot read '" + live_file + "' as of git revision '" + rev + "'");
     return result;
   }
-  // The annotation stage reads its file from disk: give it the old text in a folder of its own.
+  // The load-annotations pass reads its file from disk: give it the old text in a folder of its own.
   std::error_code ec;
   std::string pattern = (fs::temp_directory_path(ec) / "kse-diff-XXXXXX").string();
   if (mkdtemp(pattern.data()) == nullptr) {
@@ -112,17 +108,7 @@ PipelineResult RunPipelineAtRevision(const ModelFiles& files, const std::string&
   if (std::optional<std::string> yaml = GitShow(files.folder, rev, files.name + ".kse.yaml", true)) {
     std::ofstream(old.annotations_path, std::ios::binary) << *yaml;
   }
-  result.files = old;
-  sources.Add(old.live_display, *live);
-  const int errors_before = sink.error_count();
-  result.ast = ParseLiveness(*live, old.live_display, sink);
-  if (sink.error_count() == errors_before) {
-    result.chart = RunGaiaPass(result.ast, sink);
-    if (result.chart) {
-      VerifyStatechart(*result.chart, sink);
-      result.chart = RunAnnotationStage(old, *result.chart, "", sources, sink);
-    }
-  }
+  result = RunPipelineOn(old, *live, sources, sink);
   fs::remove_all(pattern, ec);
   return result;
 }

@@ -8,14 +8,11 @@
 #include <utility>
 #include <vector>
 
-#include "cli/annotation_stage.h"
 #include "cli/file_text.h"
+#include "cli/pipeline_inputs.h"
 #include "cli/profile_search.h"
 #include "emit/framework_mock.h"
-#include "model/statechart_verifier.h"
 #include "parse/file_reader.h"
-#include "parse/liveness_parser.h"
-#include "transform/gaia_pass.h"
 
 namespace kse {
 namespace fs = std::filesystem;
@@ -78,20 +75,40 @@ std::optional<ModelFiles> ResolveModel(const std::string& model, DiagnosticSink&
 
 PipelineResult RunPipeline(const std::string& model, SourceFiles& sources, DiagnosticSink& sink,
                            const std::string& framework, const std::vector<std::string>& profile_dirs) {
+  PipelineOptions options;
+  options.framework = framework;
+  options.profile_dirs = profile_dirs;
+  return RunPipeline(model, sources, sink, options);
+}
+
+PipelineResult RunPipeline(const std::string& model, SourceFiles& sources, DiagnosticSink& sink,
+                           const PipelineOptions& options) {
+  std::optional<ModelFiles> files = ResolveModel(model, sink);
+  if (!files) return {};
+  std::optional<std::string> text = ReadTextFile(files->live_path, files->live_display, sink);
+  if (!text) {
+    PipelineResult result;
+    result.files = std::move(files);
+    return result;
+  }
+  return RunPipelineOn(*files, *text, sources, sink, options);
+}
+
+PipelineResult RunPipelineOn(const ModelFiles& files, const std::string& live_text, SourceFiles& sources,
+                             DiagnosticSink& sink, const PipelineOptions& options) {
+  sources.Add(files.live_display, live_text);
+  PipelineState state;
+  state.files = files;
+  state.live_text = live_text;
+  state.framework = options.framework;
+  state.profile_dirs = options.profile_dirs;
+  state.sources = &sources;
+  static const PassPipeline passes = RegistryPipeline(PipelineInputPasses());
+  RunPasses(passes, state, sink, options.passes);
   PipelineResult result;
-  result.files = ResolveModel(model, sink);
-  if (!result.files) return result;
-  const ModelFiles& files = *result.files;
-  std::optional<std::string> text = ReadTextFile(files.live_path, files.live_display, sink);
-  if (!text) return result;
-  sources.Add(files.live_display, *text);
-  const int errors_before = sink.error_count();
-  result.ast = ParseLiveness(*text, files.live_display, sink);
-  if (sink.error_count() > errors_before) return result;
-  result.chart = RunGaiaPass(result.ast, sink);
-  if (!result.chart) return result;
-  VerifyStatechart(*result.chart, sink);
-  result.chart = RunAnnotationStage(files, *result.chart, framework, sources, sink, profile_dirs);
+  result.files = files;
+  result.ast = std::move(state.ast);
+  result.chart = std::move(state.chart);
   return result;
 }
 

@@ -3,9 +3,10 @@
 // Public API (for `check`, `graph`, `build`, `scaffold` ... and the annotations stage):
 //   ResolveModel(model, sink)            MODEL is a `.live` file or a folder holding exactly one `.live`;
 //                                        gives the paths of NAME.live and NAME.kse.yaml beside it.
-//   RunPipeline(model, sources, sink)    reads the files into `sources` (for caret rendering), parses,
-//                                        runs the Gaia pass and the verifier; result.chart is set when
-//                                        the statechart could be built (check sink.has_errors()).
+//   RunPipeline(model, sources, sink)    reads the files into `sources` (for caret rendering) and runs
+//                                        the registry's passes (transform/pass_registry.h) with the pass
+//                                        manager; result.chart is set when the statechart could be
+//                                        built (check sink.has_errors()).
 //   PrintDiagnostics(sink, sources, ..)  the CLI's only renderer: diagnostics, then `N errors, M warnings`.
 // File names in diagnostics are as the user gave them: `kse check models/wumpie` reports
 // `models/wumpie/wumpie.live:3:7: error: ...`.
@@ -24,18 +25,10 @@
 #include "model/profile.h"
 #include "model/source_files.h"
 #include "model/statechart.h"
+#include "transform/pass_manager.h"
+#include "transform/pipeline_state.h"
 
 namespace kse {
-
-/// Where one model's files are.
-struct ModelFiles {
-  std::string name;              // the `.live` file's stem: "wumpie"
-  std::string folder;            // folder holding the `.live`, as given ("" = current folder)
-  std::string live_path;         // path to open
-  std::string live_display;      // how diagnostics name it (equal to live_path: as given)
-  std::string annotations_path;  // NAME.kse.yaml beside the `.live`; may not exist
-  std::string annotations_display;
-};
 
 /// Resolves MODEL; reports an error (no such file, no or several `.live` files) and returns nullopt.
 std::optional<ModelFiles> ResolveModel(const std::string& model, DiagnosticSink& sink);
@@ -47,13 +40,28 @@ struct PipelineResult {
   std::optional<Statechart> chart;  // set when the Gaia pass ran; later stages may still have errors
 };
 
-/// Reads MODEL into `sources`, parses it, and runs the passes (Gaia, then the verifier). The Gaia
-/// pass only runs when parsing reported no error.
+/// What the pipeline is run with besides the model.
+struct PipelineOptions {
+  std::string framework;                  // `--framework`: type against this profile
+  std::vector<std::string> profile_dirs;  // `--profile-path`, searched first
+  PassOptions passes;                     // verifier between passes, `--dump-after`
+};
+
+/// Reads MODEL into `sources` and runs every pass of kPasses in order until one stops (parse,
+/// gaia, load-annotations, bind-annotations, load-profile, check-types, check-behavior: see
+/// cli/pipeline_inputs.h and transform/pipeline_passes.h for what stops).
 /// Expressions are typed against the profile `framework` names, else the one `framework:` names
 /// (console with a model of another framework: that one's, which the console build mocks); profiles
 /// are looked up on `profile_dirs` (`--profile-path`) first.
 PipelineResult RunPipeline(const std::string& model, SourceFiles& sources, DiagnosticSink& sink,
                            const std::string& framework = "", const std::vector<std::string>& profile_dirs = {});
+PipelineResult RunPipeline(const std::string& model, SourceFiles& sources, DiagnosticSink& sink,
+                           const PipelineOptions& options);
+
+/// The passes on `files` whose `.live` text is `live_text` (added to `sources` here): for a model
+/// whose text does not come from `files.live_path` (`kse diff --git`, tests).
+PipelineResult RunPipelineOn(const ModelFiles& files, const std::string& live_text, SourceFiles& sources,
+                             DiagnosticSink& sink, const PipelineOptions& options = {});
 
 /// The profile `kse build` generates for: `framework`, else the chart's `framework:`, else console;
 /// looked up on `profile_dirs` first. Console for a model written for another framework is the

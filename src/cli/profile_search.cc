@@ -5,6 +5,7 @@
 #include <system_error>
 
 #include "model/cpp_names.h"
+#include "model/suggest.h"
 #include "parse/file_reader.h"
 
 namespace kse {
@@ -62,6 +63,38 @@ std::optional<Profile> LoadNamedProfile(const std::string& name, const ProfileSe
   d.notes.push_back(Diagnostic{Severity::kNote, SourceRange{}, "known frameworks: " + list, {}});
   sink.Report(d);
   return std::nullopt;
+}
+
+std::vector<std::string> CheckProfileDirs() {
+  std::vector<std::string> dirs;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "kse" / "frameworks";
+    if (fs::is_directory(installed, ec)) dirs.push_back(installed.string());
+  }
+  dirs.push_back(std::string(KSE_SOURCE_DIR) + "/frameworks");
+  return dirs;
+}
+
+std::optional<Profile> LoadFrameworkProfile(const std::string& name, const SourceRange& where, SourceFiles& sources,
+                                            DiagnosticSink& sink, const std::vector<std::string>& profile_dirs) {
+  ProfileSearchPath path{profile_dirs};
+  for (const std::string& dir : CheckProfileDirs()) path.dirs.push_back(dir);
+  const std::string file = FindProfileFile(name, path);
+  // The console profile is compiled into `kse build` and declares no names: type without it.
+  if (file.empty() && name == "console") return Profile{};
+  if (file.empty()) {
+    std::vector<std::string> known;
+    for (const auto& [framework, profile_file] : ListProfileFiles(path)) known.push_back(framework);
+    sink.Error(where, "unknown framework '" + name + "'" + DidYouMean(name, known) +
+                          (known.empty() ? "" : " (known: " + QuotedList(known) + ")"));
+    return std::nullopt;
+  }
+  std::optional<std::string> text = ReadTextFile(file, file, sink);
+  if (!text) return std::nullopt;
+  sources.Add(file, *text);
+  return ParseProfile(*text, file, fs::path(file).parent_path().string(), sink);
 }
 
 std::string KsePackageDir() {

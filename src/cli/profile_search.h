@@ -24,6 +24,15 @@ const char* EmbeddedProfile(const std::string& name);
 std::optional<Profile> LoadNamedProfile(const std::string& name, const ProfileSearchPath& path,
                                         SourceFiles& sources, DiagnosticSink& sink);
 
+/// Where `kse check` looks for frameworks/NAME/profile.yaml: the installed share/kse/frameworks
+/// beside the kse executable, then the frameworks/ folder of the source tree kse was built from.
+std::vector<std::string> CheckProfileDirs();
+
+/// Reads the profile of framework `name` from `profile_dirs`, then CheckProfileDirs() (reporting at
+/// `where` when there is none).
+std::optional<Profile> LoadFrameworkProfile(const std::string& name, const SourceRange& where, SourceFiles& sources,
+                                            DiagnosticSink& sink, const std::vector<std::string>& profile_dirs = {});
+
 /// The folder of the kse CMake package generated projects use (kseConfig.cmake): the installed
 /// <prefix>/lib/cmake/kse when kse runs installed, else the build tree kse was built in.
 std::string KsePackageDir();

@@ -13,11 +13,11 @@
 #include <system_error>
 #include <vector>
 
-#include "cli/annotation_stage.h"
 #include "cli/atomic_file.h"
 #include "cli/commands.h"
 #include "cli/file_text.h"
 #include "cli/pipeline.h"
+#include "cli/pipeline_inputs.h"
 #include "cli/scaffold.h"
 #include "parse/annotations_loader.h"
 #include "transform/bind_annotations.h"

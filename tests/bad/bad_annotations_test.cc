@@ -9,10 +9,7 @@
 #include <vector>
 
 #include "casefile/case_file.h"
-#include "cli/annotation_stage.h"
 #include "cli/pipeline.h"
-#include "parse/liveness_parser.h"
-#include "transform/gaia_pass.h"
 
 namespace kse {
 namespace {
@@ -47,12 +44,8 @@ std::string CheckOutput(const std::string& name) {
   files.annotations_display = "bad/" + name + ".kse.yaml";
   DiagnosticSink sink;
   SourceFiles sources;
-  const std::string live = testing::ReadFile(files.live_path);
-  sources.Add(files.live_display, live);
-  std::optional<Statechart> chart = RunGaiaPass(ParseLiveness(live, files.live_display, sink), sink);
-  EXPECT_FALSE(sink.has_errors()) << "the bundled model " << model << " must be valid";
-  if (!chart) return "";
-  RunAnnotationStage(files, *chart, "", sources, sink);
+  const PipelineResult result = RunPipelineOn(files, testing::ReadFile(files.live_path), sources, sink);
+  EXPECT_TRUE(result.chart) << "the bundled model " << model << " must be valid";
   return RenderDiagnostics(sink, sources) + DiagnosticSummary(sink) + "\n";
 }
 

@@ -1,7 +1,5 @@
-// RunAnnotationStage: loads, binds and checks the annotations of one model.
-#include "cli/annotation_stage.h"
-
-#include <unistd.h>
+// The input passes: NAME.live parsed, NAME.kse.yaml read (or a misnamed one warned about), the profile loaded.
+#include "cli/pipeline_inputs.h"
 
 #include <algorithm>
 #include <cctype>
@@ -13,13 +11,10 @@
 #include <vector>
 
 #include "cli/file_text.h"
-#include "model/suggest.h"
+#include "cli/profile_search.h"
 #include "parse/annotations_loader.h"
 #include "parse/file_reader.h"
-#include "parse/profile_loader.h"
-#include "transform/bind_annotations.h"
-#include "transform/check_behavior.h"
-#include "transform/check_types.h"
+#include "parse/liveness_parser.h"
 
 namespace kse {
 
@@ -34,38 +29,6 @@ std::optional<Annotations> ReadAnnotations(const std::string& path, const std::s
   sources.Add(display, *text);
   if (text_out != nullptr) *text_out = *text;
   return LoadAnnotations(*text, display, sink);
-}
-
-std::vector<std::string> CheckProfileDirs() {
-  std::vector<std::string> dirs;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "kse" / "frameworks";
-    if (fs::is_directory(installed, ec)) dirs.push_back(installed.string());
-  }
-  dirs.push_back(std::string(KSE_SOURCE_DIR) + "/frameworks");
-  return dirs;
-}
-
-std::optional<Profile> LoadFrameworkProfile(const std::string& name, const SourceRange& where, SourceFiles& sources,
-                                            DiagnosticSink& sink, const std::vector<std::string>& profile_dirs) {
-  ProfileSearchPath path{profile_dirs};
-  for (const std::string& dir : CheckProfileDirs()) path.dirs.push_back(dir);
-  const std::string file = FindProfileFile(name, path);
-  // The console profile is compiled into `kse build` and declares no names: type without it.
-  if (file.empty() && name == "console") return Profile{};
-  if (file.empty()) {
-    std::vector<std::string> known;
-    for (const auto& [framework, profile_file] : ListProfileFiles(path)) known.push_back(framework);
-    sink.Error(where, "unknown framework '" + name + "'" + DidYouMean(name, known) +
-                          (known.empty() ? "" : " (known: " + QuotedList(known) + ")"));
-    return std::nullopt;
-  }
-  std::optional<std::string> text = ReadTextFile(file, file, sink);
-  if (!text) return std::nullopt;
-  sources.Add(file, *text);
-  return ParseProfile(*text, file, fs::path(file).parent_path().string(), sink);
 }
 
 namespace {
@@ -117,37 +80,41 @@ void WarnMisnamedAnnotations(const ModelFiles& files, const std::string& root, D
 
 }  // namespace
 
-Statechart RunAnnotationStage(const ModelFiles& files, const Statechart& chart, const std::string& framework,
-                              SourceFiles& sources, DiagnosticSink& sink,
-                              const std::vector<std::string>& profile_dirs) {
-  std::error_code ec;
+bool ParseStep(PipelineState& state, DiagnosticSink& sink) {
   const int errors_before = sink.error_count();
-  Annotations annotations;
-  if (fs::exists(files.annotations_path, ec)) {
-    std::optional<Annotations> loaded =
-        ReadAnnotations(files.annotations_path, files.annotations_display, sources, sink);
-    if (!loaded) return chart;
-    annotations = std::move(*loaded);
-  } else {
-    WarnMisnamedAnnotations(files, chart.name, sink);
+  state.ast = ParseLiveness(state.live_text, state.files.live_display, sink);
+  return sink.error_count() == errors_before;
+}
+
+bool LoadAnnotationsStep(PipelineState& state, DiagnosticSink& sink) {
+  const ModelFiles& files = state.files;
+  state.errors_before_annotations = sink.error_count();
+  std::error_code ec;
+  if (!fs::exists(files.annotations_path, ec)) {
+    WarnMisnamedAnnotations(files, state.chart ? state.chart->name : files.name, sink);
+    state.annotations = Annotations{};
+    return true;
   }
-  std::optional<Statechart> bound = BindAnnotations(chart, annotations, sink);
-  if (!bound) return chart;
-  std::optional<Profile> profile;
-  std::string name = !framework.empty() ? framework : annotations.framework;
+  state.annotations = ReadAnnotations(files.annotations_path, files.annotations_display, *state.sources, sink);
+  return state.annotations.has_value();
+}
+
+bool LoadProfileStep(PipelineState& state, DiagnosticSink& sink) {
+  const Annotations& annotations = *state.annotations;
+  std::string name = !state.framework.empty() ? state.framework : annotations.framework;
   // On the console a model written for another framework keeps that framework's names (mocked).
   const bool mocked = name == "console" && !annotations.framework.empty() && annotations.framework != "console";
   if (mocked) name = annotations.framework;
-  if (!name.empty()) {
-    const SourceRange where = framework.empty() || mocked ? annotations.framework_range : SourceRange{"kse", {}, {}};
-    profile = LoadFrameworkProfile(name, where, sources, sink, profile_dirs);
-    // Without the profile every framework name would be reported again as unknown.
-    if (!profile) return std::move(*bound);
-  }
-  CheckTypes(*bound, profile ? &*profile : nullptr, sink);
-  // Behavior warnings on a half-bound model would only repeat the errors' consequences.
-  if (sink.error_count() == errors_before) CheckBehavior(*bound, sink);
-  return std::move(*bound);
+  if (name.empty()) return true;
+  const SourceRange where = state.framework.empty() || mocked ? annotations.framework_range : SourceRange{"kse", {}, {}};
+  state.profile = LoadFrameworkProfile(name, where, *state.sources, sink, state.profile_dirs);
+  return state.profile.has_value();
+}
+
+const InputPasses& PipelineInputPasses() {
+  static const InputPasses inputs = {
+      {"parse", &ParseStep}, {"load-annotations", &LoadAnnotationsStep}, {"load-profile", &LoadProfileStep}};
+  return inputs;
 }
 
 }  // namespace kse

@@ -37,6 +37,7 @@ add_subdirectory(src/parse)
 add_subdirectory(src/transform)
 add_subdirectory(src/emit)
 add_subdirectory(src/format)
+add_subdirectory(src/profile)
 add_subdirectory(src/cli)
 add_subdirectory(frameworks)
 include(KsePackage)  # find_package(kse) for generated projects: build tree and `cmake --install`

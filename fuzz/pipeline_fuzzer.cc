@@ -9,7 +9,6 @@
 #include <map>
 #include <string>
 
-#include "cli/profile_search.h"
 #include "emit/emitter_registry.h"
 #include "emit/output_context.h"
 #include "fuzz/fuzz_checks.h"
@@ -17,6 +16,7 @@
 #include "parse/annotations_loader.h"
 #include "parse/liveness_parser.h"
 #include "parse/profile_loader.h"
+#include "profile/profile_search.h"
 #include "transform/bind_annotations.h"
 #include "transform/check_behavior.h"
 #include "transform/check_types.h"
@@ -35,7 +35,7 @@ const std::map<std::string, kse::Profile>& Profiles() {
     }
     if (out.count("console") == 0) {
       kse::DiagnosticSink sink;
-      if (std::optional<kse::Profile> p = kse::ParseProfile(kse::EmbeddedProfile("console"), "console", "", sink)) {
+      if (std::optional<kse::Profile> p = kse::ParseEmbeddedProfile("console", "console", sink)) {
         out.emplace("console", std::move(*p));
       }
     }

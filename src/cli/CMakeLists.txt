@@ -19,16 +19,10 @@ add_library(kse_cli STATIC
   output_fs.cc
   output_lock.cc
   output_recovery.cc
-  output_writer.cc
-  profile_search.cc
-  ${CMAKE_CURRENT_BINARY_DIR}/embedded_profiles.cc)
-# The console profile is compiled into kse (profile_search.cc); regenerate when it changes.
-file(READ ${PROJECT_SOURCE_DIR}/frameworks/console/profile.yaml KSE_CONSOLE_PROFILE_TEXT)
-configure_file(embedded_profiles.cc.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_profiles.cc @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/frameworks/console/profile.yaml)
+  output_writer.cc)
 target_compile_definitions(kse_cli PRIVATE KSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KSE_BINARY_DIR="${PROJECT_BINARY_DIR}")
 target_include_directories(kse_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(kse_cli PUBLIC kse_parse kse_transform kse_emit kse_format CLI11::CLI11 fmt::fmt PRIVATE $<BUILD_INTERFACE:kse_warnings>)
+target_link_libraries(kse_cli PUBLIC kse_parse kse_transform kse_emit kse_format kse_profile CLI11::CLI11 fmt::fmt PRIVATE $<BUILD_INTERFACE:kse_warnings>)
 
 add_executable(kse main.cc)
 target_link_libraries(kse PRIVATE kse_cli $<BUILD_INTERFACE:kse_warnings>)

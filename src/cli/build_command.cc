@@ -11,8 +11,9 @@
 #include "cli/commands.h"
 #include "cli/output_writer.h"
 #include "cli/pipeline.h"
-#include "cli/profile_search.h"
 #include "emit/emitter_registry.h"
+#include "profile/build_profile.h"
+#include "profile/profile_search.h"
 
 namespace kse {
 namespace fs = std::filesystem;
@@ -27,6 +28,14 @@ std::string CMakeString(const std::string& s) {
     out += c;
   }
   return out + "\"";
+}
+
+/// The folder of the kse CMake package generated projects use (kseConfig.cmake): the installed
+/// <prefix>/lib/cmake/kse when kse runs installed, else the build tree kse was built in.
+std::string KsePackageDir() {
+  const std::string prefix = InstalledPrefix();
+  if (!prefix.empty()) return prefix + "/lib/cmake/kse";
+  return KSE_BINARY_DIR;
 }
 
 std::string LocationFile(const std::string& model, const std::string& framework_dir, const std::string& model_dir) {
@@ -68,13 +77,14 @@ bool RefuseUserFiles(const OutputContext& out, const std::string& out_dir) {
 }  // namespace
 
 /// parse -> Gaia -> bind NAME.kse.yaml -> type checks against the profile (RunPipeline), then the
-/// profile the C++ is generated for (the same name, also looked up on --profile-path).
+/// profile the C++ is generated for (the one the checks loaded, not read again).
 std::optional<Statechart> BuildModel(const std::string& model, const std::string& framework_option,
                                      const std::vector<std::string>& profile_dirs, Profile* profile_out,
                                      ModelFiles* files_out, SourceFiles& sources, DiagnosticSink& sink) {
   PipelineResult result = RunPipeline(model, sources, sink, framework_option, profile_dirs);
   if (sink.has_errors() || !result.chart || !result.files) return std::nullopt;
-  std::optional<Profile> profile = LoadBuildProfile(*result.chart, framework_option, profile_dirs, sources, sink);
+  std::optional<Profile> profile = LoadBuildProfile(*result.chart, framework_option, std::move(result.profile),
+                                                    DefaultProfileSearchPath(profile_dirs), sources, sink);
   if (!profile) return std::nullopt;
   *profile_out = std::move(*profile);
   *files_out = *result.files;

@@ -8,7 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/pipeline.h"
-#include "cli/profile_search.h"
+#include "profile/profile_search.h"
 
 namespace kse {
 
@@ -26,8 +26,8 @@ CommandRunner SetupFrameworksCommand(CLI::App& command) {
     DiagnosticSink sink;
     SourceFiles sources;
     for (const auto& [name, file] : found) {
-      std::optional<Profile> p = LoadNamedProfile(name, ProfileSearchPath{file.empty() ? std::vector<std::string>{} : path.dirs},
-                                                  sources, sink);
+      std::optional<Profile> p = LoadNamedProfile(
+          name, ProfileSearchPath{file.empty() ? std::vector<std::string>{} : path.dirs}, {}, sources, sink);
       const std::string description = p ? p->description : "(invalid profile: run `kse build` for the errors)";
       std::printf("%-*s  %s\n", static_cast<int>(width), name.c_str(), description.c_str());
     }

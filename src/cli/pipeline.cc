@@ -10,8 +10,6 @@
 
 #include "cli/file_text.h"
 #include "cli/pipeline_inputs.h"
-#include "cli/profile_search.h"
-#include "emit/framework_mock.h"
 #include "parse/file_reader.h"
 
 namespace kse {
@@ -109,23 +107,8 @@ PipelineResult RunPipelineOn(const ModelFiles& files, const std::string& live_te
   result.files = files;
   result.ast = std::move(state.ast);
   result.chart = std::move(state.chart);
+  result.profile = std::move(state.profile);
   return result;
-}
-
-std::optional<Profile> LoadBuildProfile(const Statechart& chart, const std::string& framework,
-                                        const std::vector<std::string>& profile_dirs, SourceFiles& sources,
-                                        DiagnosticSink& sink) {
-  const std::string name = !framework.empty() ? framework : (!chart.framework.empty() ? chart.framework : "console");
-  const ProfileSearchPath path = DefaultProfileSearchPath(profile_dirs);
-  std::optional<Profile> profile = LoadNamedProfile(name, path, sources, sink);
-  if (!profile || name != "console" || chart.framework.empty() || chart.framework == "console") return profile;
-  std::optional<Profile> mocked = LoadNamedProfile(chart.framework, path, sources, sink);
-  if (!mocked) return std::nullopt;
-  MockOptions options;
-  options.model = chart.name;
-  options.real_types = std::any_of(chart.activities.begin(), chart.activities.end(),
-                                   [](const ActivityBinding& b) { return b.kind == ActivityBinding::Kind::kUser; });
-  return MockFramework(*mocked, *profile, options);
 }
 
 std::string DiagnosticSummary(const DiagnosticSink& sink) {

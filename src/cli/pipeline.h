@@ -38,6 +38,7 @@ struct PipelineResult {
   std::optional<ModelFiles> files;
   LivenessAst ast;
   std::optional<Statechart> chart;  // set when the Gaia pass ran; later stages may still have errors
+  std::optional<Profile> profile;   // what load-profile loaded (profile/build_profile.h reuses it)
 };
 
 /// What the pipeline is run with besides the model.
@@ -62,14 +63,6 @@ PipelineResult RunPipeline(const std::string& model, SourceFiles& sources, Diagn
 /// whose text does not come from `files.live_path` (`kse diff --git`, tests).
 PipelineResult RunPipelineOn(const ModelFiles& files, const std::string& live_text, SourceFiles& sources,
                              DiagnosticSink& sink, const PipelineOptions& options = {});
-
-/// The profile `kse build` generates for: `framework`, else the chart's `framework:`, else console;
-/// looked up on `profile_dirs` first. Console for a model written for another framework is the
-/// console profile mocking that one (emit/framework_mock.h); a model with C++ of its own (an
-/// activity bound with `call:`) keeps the framework's real types, headers and sources.
-std::optional<Profile> LoadBuildProfile(const Statechart& chart, const std::string& framework,
-                                        const std::vector<std::string>& profile_dirs, SourceFiles& sources,
-                                        DiagnosticSink& sink);
 
 /// "1 error, 2 warnings".
 std::string DiagnosticSummary(const DiagnosticSink& sink);

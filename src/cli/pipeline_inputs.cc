@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "cli/file_text.h"
-#include "cli/profile_search.h"
 #include "parse/annotations_loader.h"
 #include "parse/file_reader.h"
 #include "parse/liveness_parser.h"
+#include "profile/profile_search.h"
 
 namespace kse {
 
@@ -107,7 +107,7 @@ bool LoadProfileStep(PipelineState& state, DiagnosticSink& sink) {
   if (mocked) name = annotations.framework;
   if (name.empty()) return true;
   const SourceRange where = state.framework.empty() || mocked ? annotations.framework_range : SourceRange{"kse", {}, {}};
-  state.profile = LoadFrameworkProfile(name, where, *state.sources, sink, state.profile_dirs);
+  state.profile = LoadNamedProfile(name, DefaultProfileSearchPath(state.profile_dirs), where, *state.sources, sink);
   return state.profile.has_value();
 }
 

@@ -21,7 +21,7 @@ bool LoadAnnotationsStep(PipelineState& state, DiagnosticSink& sink);
 
 /// Loads the profile the expressions are typed against: the one `state.framework` names, else the
 /// annotations' `framework:` (none when neither names one). Console with annotations naming another
-/// framework types against that one: the console build mocks its names (emit/framework_mock.h).
+/// framework types against that one: the console build mocks its names (profile/framework_mock.h).
 /// False when the named profile cannot be loaded (every framework name would be reported again).
 bool LoadProfileStep(PipelineState& state, DiagnosticSink& sink);
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "parse/annotations_loader.h"
+#include "profile/profile_search.h"
 #include "transform/bind_annotations.h"
 
 namespace kse {
@@ -128,8 +129,8 @@ std::string DefaultSchemaReference(const std::string& model_folder) {
   namespace fs = std::filesystem;
   std::error_code ec;
   // <prefix>/share/kse/schemas when this kse runs as an installed <prefix>/bin/kse.
-  fs::path schema = fs::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "share/kse/schemas";
-  if (ec || !fs::is_directory(schema, ec)) schema = fs::path(KSE_SOURCE_DIR) / "schemas";
+  const std::string prefix = InstalledPrefix();
+  fs::path schema = prefix.empty() ? fs::path(KSE_SOURCE_DIR) / "schemas" : fs::path(prefix) / "share/kse/schemas";
   schema /= "kse.schema.json";
   const fs::path folder = fs::absolute(model_folder.empty() ? "." : model_folder, ec);
   const fs::path relative = fs::weakly_canonical(schema, ec).lexically_relative(fs::weakly_canonical(folder, ec));

@@ -5,7 +5,6 @@ add_library(kse_emit STATIC
   cpp/cpp_plan.cc
   cpp/cpp_project.cc
   cpp/cpp_step.cc
-  framework_mock.cc
   namer.cc
   printer.cc
   output_context.cc

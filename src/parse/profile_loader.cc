@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
+#include <sstream>
 #include <utility>
 
 #include "model/cpp_names.h"
@@ -452,7 +454,33 @@ void ReadActivities(Reader& r, const YAML::Node& node, Profile& p) {
   });
 }
 
-void ReadGlue(Reader& r, const YAML::Node& node, Profile& p) {
+/// A glue file's template: the text written in the profile, or `{template: FILE}`, the text of
+/// FILE beside the profile (so C++ glue is a C++ file there, not a YAML string).
+void ReadGlueFile(Reader& r, const std::string& path, const YAML::Node& value, const ProfileFileReader& read_file,
+                  Profile& p) {
+  if (!value.IsMap()) {
+    ProfileGlueFile file{path, r.String(value, "glue template"), r.Range(value)};
+    CheckGlueTemplate(r, value, file.text);
+    p.glue.files.push_back(std::move(file));
+    return;
+  }
+  bool has_template = false;
+  r.Map(value, "glue file '" + path + "'", {"template"}, [&](const YAML::Node&, const YAML::Node& x) {
+    has_template = true;
+    const std::string name = r.Line(x, "'template'");
+    if (!r.RelativePath(x, name, "glue template")) return;
+    std::optional<std::string> text = read_file ? read_file(name) : std::nullopt;
+    if (!text) {
+      r.Error(x, "cannot read glue template '" + name + "' beside the profile");
+      return;
+    }
+    CheckGlueTemplate(r, x, *text);
+    p.glue.files.push_back(ProfileGlueFile{path, std::move(*text), r.Range(x)});
+  });
+  if (!has_template) r.Error(value, "glue file '" + path + "' has no 'template'");
+}
+
+void ReadGlue(Reader& r, const YAML::Node& node, const ProfileFileReader& read_file, Profile& p) {
   r.Map(node, "'glue'", {"entry", "files"}, [&](const YAML::Node& k, const YAML::Node& x) {
     if (k.Scalar() == "entry") {
       p.glue.entry = r.Line(x, "'entry'");
@@ -460,9 +488,7 @@ void ReadGlue(Reader& r, const YAML::Node& node, Profile& p) {
     }
     r.NamedMap(x, "'glue.files'", [&](const std::string& path, const YAML::Node& fk, const YAML::Node& fv) {
       r.RelativePath(fk, path, "glue file");
-      ProfileGlueFile file{path, r.String(fv, "glue template"), r.Range(fv)};
-      CheckGlueTemplate(r, fv, file.text);
-      p.glue.files.push_back(std::move(file));
+      ReadGlueFile(r, path, fv, read_file, p);
     });
   });
 }
@@ -557,7 +583,15 @@ const std::vector<std::string>& GluePlaceholders() {
 }
 
 std::optional<Profile> ParseProfile(const std::string& text, const std::string& display_name,
-                                    const std::string& dir, DiagnosticSink& sink) {
+                                    const std::string& dir, DiagnosticSink& sink, const ProfileFileReader& read_file) {
+  const ProfileFileReader from_dir = [&dir](const std::string& relative) -> std::optional<std::string> {
+    if (dir.empty()) return std::nullopt;
+    std::ifstream in(fs::path(dir) / relative, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return bytes.str();
+  };
   const int errors_before = sink.error_count();
   YAML::Node root;
   try {
@@ -618,7 +652,7 @@ std::optional<Profile> ParseProfile(const std::string& text, const std::string& 
       } else if (key == "activities") {
         ReadActivities(r, x, p);
       } else if (key == "glue") {
-        ReadGlue(r, x, p);
+        ReadGlue(r, x, read_file ? read_file : from_dir, p);
       } else if (key == "build") {
         ReadBuild(r, x, p);
       } else if (key == "naming") {

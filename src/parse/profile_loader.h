@@ -1,6 +1,7 @@
 // Reads and validates a framework profile (frameworks/NAME/profile.yaml, docs/profiles.md).
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,11 +18,17 @@ namespace kse {
 /// The placeholders a glue template may use (docs/profiles.md), sorted.
 const std::vector<std::string>& GluePlaceholders();
 
+/// Reads a file a profile names beside itself (a glue `template:`), by its path relative to the
+/// profile's folder: the text, or nullopt when there is none.
+using ProfileFileReader = std::function<std::optional<std::string>(const std::string& relative_path)>;
+
 /// Parses profile text. `display_name` names the file in diagnostics; `dir` is the framework
-/// folder recorded in the result ("" for an embedded profile). Reports every problem with
-/// file:line:col and returns nullopt when there was an error.
+/// folder recorded in the result ("" for an embedded profile). Glue templates are read with
+/// `read_file`, by default from `dir` (none for an embedded profile without a reader). Reports
+/// every problem with file:line:col and returns nullopt when there was an error.
 std::optional<Profile> ParseProfile(const std::string& text, const std::string& display_name,
-                                    const std::string& dir, DiagnosticSink& sink);
+                                    const std::string& dir, DiagnosticSink& sink,
+                                    const ProfileFileReader& read_file = {});
 
 /// A model's `types:` section (docs/annotations.md): the profile schema plus `header`, with a
 /// qualified `cpp` name. Type names inside members and methods are left to check-types.

@@ -3,10 +3,6 @@ add_executable(emit_unit_test printer_test.cc namer_test.cc cpp_emitter_test.cc 
 target_link_libraries(emit_unit_test PRIVATE kse_emit kse_model GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
 gtest_discover_tests(emit_unit_test)
 
-# The console's stand-ins for another framework (emit/framework_mock.h).
-add_executable(framework_mock_test framework_mock_test.cc)
-target_link_libraries(framework_mock_test PRIVATE kse_emit kse_parse GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
-gtest_discover_tests(framework_mock_test)
 
 # Goldens (tests/golden/<framework>/<model>/, KSE_UPDATE_GOLDENS=1 rewrites), determinism, output writer.
 add_executable(emit_golden_test golden_test.cc output_writer_test.cc)

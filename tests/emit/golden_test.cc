@@ -11,8 +11,9 @@
 #include <vector>
 
 #include "cli/pipeline.h"
-#include "cli/profile_search.h"
 #include "emit/cpp/cpp_emitter.h"
+#include "profile/build_profile.h"
+#include "profile/profile_search.h"
 
 namespace kse {
 namespace {
@@ -87,7 +88,9 @@ bool Generate(const Pairing& p, OutputContext& out, std::string* errors) {
   // The model path as a user in the source tree would give it: diagnostics only, never in the output.
   PipelineResult result = RunPipeline(std::string(KSE_SOURCE_DIR) + "/models/" + p.model, sources, sink, p.framework);
   std::optional<Profile> profile;
-  if (!sink.has_errors() && result.chart) profile = LoadBuildProfile(*result.chart, p.framework, {}, sources, sink);
+  if (!sink.has_errors() && result.chart) {
+    profile = LoadBuildProfile(*result.chart, p.framework, result.profile, DefaultProfileSearchPath({}), sources, sink);
+  }
   const bool ok = profile && !sink.has_errors() && NewCppEmitter()->Generate(*result.chart, *profile, out, sink);
   *errors = RenderDiagnostics(sink, sources);
   return ok && !sink.has_errors();

@@ -103,6 +103,7 @@ const std::map<std::string, std::string> kProfileProbes = {
     {"events/*", "name: p\ndescription: d\nevents: {e: {PROBE: 1}}\n"},
     {"activities/*", "name: p\ndescription: d\nactivities: {a: {cpp: x, PROBE: 1}}\n"},
     {"glue", "name: p\ndescription: d\nglue: {PROBE: 1}\n"},
+    {"glue/files/*", "name: p\ndescription: d\nglue: {files: {a.cc: {template: a.cc.in, PROBE: 1}}}\n"},
     {"build", "name: p\ndescription: d\nbuild: {PROBE: 1}\n"},
     {"build/host", "name: p\ndescription: d\nbuild: {host: {name: h, PROBE: 1}}\n"},
     {"build/module", "name: p\ndescription: d\nbuild: {module: {sources: [a.cc], PROBE: 1}}\n"},

@@ -1,5 +1,5 @@
 // MockFramework: what stands in for each name of a framework profile on the console.
-#include "emit/framework_mock.h"
+#include "profile/framework_mock.h"
 
 #include <gtest/gtest.h>
 

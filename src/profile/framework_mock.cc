@@ -1,5 +1,5 @@
 // MockFramework: the console profile with stand-ins for another framework's names (see the header).
-#include "emit/framework_mock.h"
+#include "profile/framework_mock.h"
 
 #include <algorithm>
 #include <map>

@@ -5,6 +5,8 @@
 #include <string_view>
 #include <vector>
 
+#include "model/suggest.h"
+
 namespace kse {
 
 /// True for [A-Za-z_][A-Za-z0-9_]* (ASCII only: no universal character names).
@@ -42,8 +44,6 @@ inline constexpr std::string_view kSetterPrefix = "setVar_";
 /// Levenshtein distance, for "did you mean" suggestions.
 int EditDistance(std::string_view a, std::string_view b);
 
-/// The candidate closest to `word` when it is close enough to suggest (distance <= max(1, len/3)),
-/// else "". Ties go to the first candidate.
-std::string ClosestName(std::string_view word, const std::vector<std::string>& candidates);
+// ClosestName, the one "did you mean" rule, is in model/suggest.h (included above for its callers).
 
 }  // namespace kse

@@ -8,7 +8,7 @@
 
 namespace kse {
 
-std::string DidYouMean(std::string_view word, const std::vector<std::string>& candidates) {
+std::string ClosestName(std::string_view word, const std::vector<std::string>& candidates) {
   // One edit for short words, where two would suggest anything; a third of the word otherwise.
   const int length = static_cast<int>(word.size());
   const int limit = length <= 3 ? 1 : std::max(2, length / 3);
@@ -21,7 +21,12 @@ std::string DidYouMean(std::string_view word, const std::vector<std::string>& ca
       best_distance = d;
     }
   }
-  return best == nullptr ? "" : "; did you mean '" + *best + "'?";
+  return best == nullptr ? "" : *best;
+}
+
+std::string DidYouMean(std::string_view word, const std::vector<std::string>& candidates) {
+  const std::string best = ClosestName(word, candidates);
+  return best.empty() ? "" : "; did you mean '" + best + "'?";
 }
 
 std::string QuotedList(const std::vector<std::string>& items) {

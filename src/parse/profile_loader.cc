@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "model/cpp_names.h"
+#include "model/suggest.h"
 #include "parse/file_reader.h"
 
 namespace kse {
@@ -59,10 +60,7 @@ class Reader {
         continue;
       }
       if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        std::string message = "unknown key '" + key + "' in " + what;
-        const std::string hint = ClosestName(key, allowed);
-        if (!hint.empty()) message += "; did you mean '" + hint + "'?";
-        Error(kv.first, message);
+        Error(kv.first, "unknown key '" + key + "' in " + what + DidYouMean(key, allowed));
         continue;
       }
       each(kv.first, kv.second);
@@ -106,9 +104,7 @@ class Reader {
     if (std::find(choices.begin(), choices.end(), s) != choices.end()) return s;
     std::string message = what + " must be one of";
     for (size_t i = 0; i < choices.size(); ++i) message += (i ? ", '" : " '") + choices[i] + "'";
-    message += ", found '" + s + "'";
-    const std::string hint = ClosestName(s, choices);
-    if (!hint.empty()) message += "; did you mean '" + hint + "'?";
+    message += ", found '" + s + "'" + DidYouMean(s, choices);
     Error(node, message);
     return choices.front();
   }
@@ -568,10 +564,8 @@ void CheckTypeUses(Reader& r, const Profile& p, const std::vector<TypeUse>& uses
   for (const TypeUse& use : uses) {
     if (use.type.empty() || std::find(known.begin(), known.end(), use.type) != known.end()) continue;
     if (use.allow_void && use.type == "void") continue;
-    std::string message = "unknown type '" + use.type + "' for " + use.what + " (declare it under 'types')";
-    const std::string hint = ClosestName(use.type, known);
-    if (!hint.empty()) message += "; did you mean '" + hint + "'?";
-    r.Error(use.node, message);
+    r.Error(use.node, "unknown type '" + use.type + "' for " + use.what + " (declare it under 'types')" +
+                          DidYouMean(use.type, known));
   }
 }
 

@@ -62,5 +62,20 @@ TEST(CppNames, SuggestsTheClosestName) {
   EXPECT_EQ(EditDistance("kitten", "sitting"), 3);
 }
 
+// One rule for every "did you mean": the profile reader's ClosestName once allowed only one edit
+// below six characters, so a profile's 'tpye' got no hint where an annotations file's did.
+TEST(Suggest, ClosestNameAndDidYouMeanFollowOneRule) {
+  EXPECT_EQ(ClosestName("tpye", {"doc", "type"}), "type");
+  EXPECT_EQ(DidYouMean("tpye", {"doc", "type"}), "; did you mean 'type'?");
+  EXPECT_EQ(ClosestName("ab", {"xy"}), "");
+  EXPECT_EQ(ClosestName("abc", {"abd", "abx"}), "abd");  // the first of a tie
+  EXPECT_EQ(ClosestName("type", {"type"}), "");           // never the word itself
+  for (const char* word : {"a", "tpye", "instnces", "header_sufix", "zzzzzzzzzzzz"}) {
+    const std::vector<std::string> names = {"type", "instances", "header_suffix", "b"};
+    const std::string best = ClosestName(word, names);
+    EXPECT_EQ(DidYouMean(word, names), best.empty() ? "" : "; did you mean '" + best + "'?") << word;
+  }
+}
+
 }  // namespace
 }  // namespace kse

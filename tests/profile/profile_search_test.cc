@@ -60,7 +60,7 @@ TEST(ProfileSearch, AMissingOrBadGlueTemplateIsAnErrorAtItsName) {
   DiagnosticSink bad;
   EXPECT_FALSE(LoadNamedProfile("fw", ProfileSearchPath{{dir.string()}}, {}, sources, bad));
   EXPECT_EQ(RenderDiagnostics(bad, SourceFiles()),
-            shown + ":6:25: error: unknown glue placeholder '$modle$'\n");
+            shown + ":6:25: error: unknown glue placeholder '$modle$'; did you mean '$model$'?\n");
 }
 
 TEST(ProfileSearch, AGlueFileMappingNeedsATemplateAndNoOtherKey) {

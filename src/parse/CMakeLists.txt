@@ -8,6 +8,7 @@ add_library(kse_parse STATIC
   trans_expr_parser.cc
   annotations_loader.cc
   yaml_layout_reader.cc
-  yaml_document_check.cc)
+  yaml_document_check.cc
+  yaml_keys.cc)
 target_include_directories(kse_parse PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(kse_parse PUBLIC kse_model PRIVATE kse_grammar yaml-cpp fmt::fmt $<BUILD_INTERFACE:kse_warnings>)

@@ -9,7 +9,6 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <map>
 #include <set>
 #include <string>
 #include <utility>
@@ -19,6 +18,7 @@
 #include "parse/profile_loader.h"
 #include "parse/trans_expr_parser.h"
 #include "parse/yaml_document_check.h"
+#include "parse/yaml_keys.h"
 
 namespace kse {
 namespace {
@@ -129,7 +129,7 @@ class Loader {
   /// The entries of a mapping, keys checked: scalars, listed in `allowed` (if non-empty), no duplicates.
   std::vector<Entry> Entries(const YAML::Node& map, const std::vector<std::string>& allowed) {
     std::vector<Entry> entries;
-    std::map<std::string, int> seen;  // key -> its line (a map: sections hold thousands of keys)
+    MappingKeys seen;
     for (const auto& pair : map) {
       const YAML::Node key = pair.first;
       if (!key.IsScalar()) {
@@ -137,9 +137,8 @@ class Loader {
         continue;
       }
       const std::string name = key.Scalar();
-      const auto [first, inserted] = seen.emplace(name, key.Mark().line + 1);
-      if (!inserted) {
-        sink_.Error(KeyRange(key), "duplicate key '" + name + "'; the first is on line " + std::to_string(first->second));
+      if (const std::string duplicate = seen.Add(name, key.Mark().line + 1); !duplicate.empty()) {
+        sink_.Error(KeyRange(key), duplicate);
         continue;
       }
       if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {

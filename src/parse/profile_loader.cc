@@ -9,13 +9,13 @@
 #include <fstream>
 #include <functional>
 #include <map>
-#include <set>
 #include <sstream>
 #include <utility>
 
 #include "model/cpp_names.h"
 #include "model/suggest.h"
 #include "parse/file_reader.h"
+#include "parse/yaml_keys.h"
 
 namespace kse {
 namespace {
@@ -52,11 +52,11 @@ class Reader {
       Error(map, what + " must be a mapping, found " + KindName(map));
       return false;
     }
-    std::set<std::string> seen;
+    MappingKeys seen;
     for (const auto& kv : map) {
       const std::string key = kv.first.as<std::string>("");
-      if (!seen.insert(key).second) {
-        Error(kv.first, "duplicate key '" + key + "' in " + what);
+      if (const std::string duplicate = seen.Add(key, kv.first.Mark().line + 1, what); !duplicate.empty()) {
+        Error(kv.first, duplicate);
         continue;
       }
       if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {

@@ -108,7 +108,7 @@ TEST(ProfileLoader, UnknownKeySuggestsTheClosest) {
 
 TEST(ProfileLoader, DuplicateKeysAreErrors) {
   EXPECT_EQ(Errors("name: x\ndescription: d\nactivities:\n  A: \"f();\"\n  A: \"g();\"\n"),
-            "p.yaml:5:3: error: duplicate key 'A' in 'activities'\n");
+            "p.yaml:5:3: error: duplicate key 'A' in 'activities'; the first is on line 4\n");
 }
 
 TEST(ProfileLoader, WrongYamlTypes) {

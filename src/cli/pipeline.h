@@ -49,7 +49,7 @@ struct PipelineOptions {
 };
 
 /// Reads MODEL into `sources` and runs every pass of kPasses in order until one stops (parse,
-/// gaia, load-annotations, bind-annotations, load-profile, check-types, check-behavior: see
+/// gaia, load-annotations, bind-annotations, load-profile, check-types, check-behavior, step-plan: see
 /// cli/pipeline_inputs.h and transform/pipeline_passes.h for what stops).
 /// Expressions are typed against the profile `framework` names, else the one `framework:` names
 /// (console with a model of another framework: that one's, which the console build mocks); profiles

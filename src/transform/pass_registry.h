@@ -34,8 +34,8 @@ inline constexpr PassInfo kPasses[] = {
      &RunCheckTypesStep},
     {"check-behavior", "warn about stalling choices, dead branches, spinning loops, false guards, unreachable states",
      &RunCheckBehaviorStep},
-    // Register the step planner here, after check-behavior:
-    //   {"step-plan", "...", &RunStepPlanStep},  (kse::PlanSteps(chart), transform/step_plan.h)
+    {"step-plan", "plan each step of a checked chart: exits, entries, candidates, completion tests (model/step_plan.h)",
+     &RunStepPlanStep},
 };
 
 /// The row named `name`, or nullptr.

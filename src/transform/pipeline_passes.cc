@@ -8,6 +8,7 @@
 #include "transform/check_behavior.h"
 #include "transform/check_types.h"
 #include "transform/gaia_pass.h"
+#include "transform/step_plan.h"
 
 namespace kse {
 
@@ -36,6 +37,12 @@ bool RunCheckTypesStep(PipelineState& state, DiagnosticSink& sink) {
 bool RunCheckBehaviorStep(PipelineState& state, DiagnosticSink& sink) {
   if (!state.chart) return false;
   if (sink.error_count() == state.errors_before_annotations) CheckBehavior(*state.chart, sink);
+  return true;
+}
+
+bool RunStepPlanStep(PipelineState& state, DiagnosticSink& sink) {
+  if (!state.chart) return false;
+  if (sink.error_count() == state.errors_before_annotations) state.chart->step_plan = PlanSteps(*state.chart);
   return true;
 }
 

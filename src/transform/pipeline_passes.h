@@ -18,4 +18,8 @@ bool RunCheckTypesStep(PipelineState& state, DiagnosticSink& sink);
 /// The behavior warnings, only when the annotations added no error (they would repeat its consequences).
 bool RunCheckBehaviorStep(PipelineState& state, DiagnosticSink& sink);
 
+/// Fills chart.step_plan (the one semantics both engines execute), only for a model the
+/// annotations added no error to: the plan is made from a checked model only.
+bool RunStepPlanStep(PipelineState& state, DiagnosticSink& sink);
+
 }  // namespace kse

@@ -117,7 +117,7 @@ TEST(DumpAfterOption, AnUnknownPassIsAUsageErrorListingThePasses) {
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err,
             "kse check: unknown pass 'gia' for --dump-after; did you mean 'gaia'? (passes: parse, gaia, "
-            "load-annotations, bind-annotations, load-profile, check-types, check-behavior)\n");
+            "load-annotations, bind-annotations, load-profile, check-types, check-behavior, step-plan)\n");
 }
 
 TEST(DumpAfterOption, APassThePipelineDoesNotReachPrintsNothing) {

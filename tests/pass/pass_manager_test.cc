@@ -64,10 +64,23 @@ TEST(PassManager, RunsThePassesInOrderAndCallsTheHookAfterEach) {
   options.after_pass = [&](std::string_view pass, const PipelineState&) { seen.emplace_back(pass); };
   EXPECT_TRUE(RunPasses(RegistryPipeline(PipelineInputPasses()), state, sink, options));
   EXPECT_EQ(seen, (std::vector<std::string>{"parse", "gaia", "load-annotations", "bind-annotations", "load-profile",
-                                            "check-types", "check-behavior"}));
+                                            "check-types", "check-behavior", "step-plan"}));
   ASSERT_TRUE(state.chart);
   EXPECT_EQ(state.chart->name, "m");
   EXPECT_EQ(sink.error_count(), 0);
+  EXPECT_FALSE(state.chart->step_plan.empty()) << "step-plan did not run on a checked model";
+}
+
+TEST(PassManager, NoStepPlanForAModelWithErrorsInItsAnnotations) {
+  SourceFiles sources;
+  PipelineState state = SmallModel(sources);
+  state.annotations = Annotations{};
+  DiagnosticSink sink;
+  const PassPipeline pipeline = RegistryPipeline(PipelineInputPasses());
+  ASSERT_TRUE(RunPasses({pipeline[0], pipeline[1]}, state, sink));  // parse, gaia
+  sink.Error({"m.kse.yaml", {1, 1}, {1, 1}}, "an error of the annotations");
+  EXPECT_TRUE(RunStepPlanStep(state, sink));
+  EXPECT_TRUE(state.chart->step_plan.empty());
 }
 
 TEST(PassManager, APassReturningFalseStopsThePipelineAfterItsHook) {

@@ -21,6 +21,7 @@
 #include "transform/check_behavior.h"
 #include "transform/check_types.h"
 #include "transform/gaia_pass.h"
+#include "transform/step_plan.h"
 
 namespace {
 
@@ -79,6 +80,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto profile = profiles.find(annotations->framework.empty() ? "console" : annotations->framework);
   kse::CheckTypes(*bound, profile == profiles.end() ? nullptr : &profile->second, sink);
   if (sink.error_count() == errors_before) kse::CheckBehavior(*bound, sink);
+  // As the pipeline's step-plan pass: the C++ emitter executes the plan of a checked model.
+  if (sink.error_count() == errors_before) bound->step_plan = kse::PlanSteps(*bound);
   kse::fuzz::CheckDiagnostics(sink, "fuzz.kse.yaml", yaml);
   kse::fuzz::CheckDiagnostics(sink, "fuzz.live", live);
   if (!sink.has_errors() && profile != profiles.end()) Emit(*bound, profile->second);

@@ -9,7 +9,6 @@
 #include <map>
 #include <string>
 
-#include "cli/profile_search.h"
 #include "emit/emitter_registry.h"
 #include "emit/output_context.h"
 #include "fuzz/fuzz_checks.h"
@@ -17,10 +16,12 @@
 #include "parse/annotations_loader.h"
 #include "parse/liveness_parser.h"
 #include "parse/profile_loader.h"
+#include "profile/profile_search.h"
 #include "transform/bind_annotations.h"
 #include "transform/check_behavior.h"
 #include "transform/check_types.h"
 #include "transform/gaia_pass.h"
+#include "transform/step_plan.h"
 
 namespace {
 
@@ -35,7 +36,7 @@ const std::map<std::string, kse::Profile>& Profiles() {
     }
     if (out.count("console") == 0) {
       kse::DiagnosticSink sink;
-      if (std::optional<kse::Profile> p = kse::ParseProfile(kse::EmbeddedProfile("console"), "console", "", sink)) {
+      if (std::optional<kse::Profile> p = kse::ParseEmbeddedProfile("console", "console", sink)) {
         out.emplace("console", std::move(*p));
       }
     }
@@ -79,6 +80,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto profile = profiles.find(annotations->framework.empty() ? "console" : annotations->framework);
   kse::CheckTypes(*bound, profile == profiles.end() ? nullptr : &profile->second, sink);
   if (sink.error_count() == errors_before) kse::CheckBehavior(*bound, sink);
+  // As the pipeline's step-plan pass: the C++ emitter executes the plan of a checked model.
+  if (sink.error_count() == errors_before) bound->step_plan = kse::PlanSteps(*bound);
   kse::fuzz::CheckDiagnostics(sink, "fuzz.kse.yaml", yaml);
   kse::fuzz::CheckDiagnostics(sink, "fuzz.live", live);
   if (!sink.has_errors() && profile != profiles.end()) Emit(*bound, profile->second);

@@ -6,13 +6,16 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
-#include <set>
+#include <sstream>
 #include <utility>
 
 #include "model/cpp_names.h"
+#include "model/suggest.h"
 #include "parse/file_reader.h"
+#include "parse/yaml_keys.h"
 
 namespace kse {
 namespace {
@@ -49,18 +52,15 @@ class Reader {
       Error(map, what + " must be a mapping, found " + KindName(map));
       return false;
     }
-    std::set<std::string> seen;
+    MappingKeys seen;
     for (const auto& kv : map) {
       const std::string key = kv.first.as<std::string>("");
-      if (!seen.insert(key).second) {
-        Error(kv.first, "duplicate key '" + key + "' in " + what);
+      if (const std::string duplicate = seen.Add(key, kv.first.Mark().line + 1, what); !duplicate.empty()) {
+        Error(kv.first, duplicate);
         continue;
       }
       if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        std::string message = "unknown key '" + key + "' in " + what;
-        const std::string hint = ClosestName(key, allowed);
-        if (!hint.empty()) message += "; did you mean '" + hint + "'?";
-        Error(kv.first, message);
+        Error(kv.first, "unknown key '" + key + "' in " + what + DidYouMean(key, allowed));
         continue;
       }
       each(kv.first, kv.second);
@@ -104,9 +104,7 @@ class Reader {
     if (std::find(choices.begin(), choices.end(), s) != choices.end()) return s;
     std::string message = what + " must be one of";
     for (size_t i = 0; i < choices.size(); ++i) message += (i ? ", '" : " '") + choices[i] + "'";
-    message += ", found '" + s + "'";
-    const std::string hint = ClosestName(s, choices);
-    if (!hint.empty()) message += "; did you mean '" + hint + "'?";
+    message += ", found '" + s + "'" + DidYouMean(s, choices);
     Error(node, message);
     return choices.front();
   }
@@ -452,7 +450,33 @@ void ReadActivities(Reader& r, const YAML::Node& node, Profile& p) {
   });
 }
 
-void ReadGlue(Reader& r, const YAML::Node& node, Profile& p) {
+/// A glue file's template: the text written in the profile, or `{template: FILE}`, the text of
+/// FILE beside the profile (so C++ glue is a C++ file there, not a YAML string).
+void ReadGlueFile(Reader& r, const std::string& path, const YAML::Node& value, const ProfileFileReader& read_file,
+                  Profile& p) {
+  if (!value.IsMap()) {
+    ProfileGlueFile file{path, r.String(value, "glue template"), r.Range(value)};
+    CheckGlueTemplate(r, value, file.text);
+    p.glue.files.push_back(std::move(file));
+    return;
+  }
+  bool has_template = false;
+  r.Map(value, "glue file '" + path + "'", {"template"}, [&](const YAML::Node&, const YAML::Node& x) {
+    has_template = true;
+    const std::string name = r.Line(x, "'template'");
+    if (!r.RelativePath(x, name, "glue template")) return;
+    std::optional<std::string> text = read_file ? read_file(name) : std::nullopt;
+    if (!text) {
+      r.Error(x, "cannot read glue template '" + name + "' beside the profile");
+      return;
+    }
+    CheckGlueTemplate(r, x, *text);
+    p.glue.files.push_back(ProfileGlueFile{path, std::move(*text), r.Range(x)});
+  });
+  if (!has_template) r.Error(value, "glue file '" + path + "' has no 'template'");
+}
+
+void ReadGlue(Reader& r, const YAML::Node& node, const ProfileFileReader& read_file, Profile& p) {
   r.Map(node, "'glue'", {"entry", "files"}, [&](const YAML::Node& k, const YAML::Node& x) {
     if (k.Scalar() == "entry") {
       p.glue.entry = r.Line(x, "'entry'");
@@ -460,9 +484,7 @@ void ReadGlue(Reader& r, const YAML::Node& node, Profile& p) {
     }
     r.NamedMap(x, "'glue.files'", [&](const std::string& path, const YAML::Node& fk, const YAML::Node& fv) {
       r.RelativePath(fk, path, "glue file");
-      ProfileGlueFile file{path, r.String(fv, "glue template"), r.Range(fv)};
-      CheckGlueTemplate(r, fv, file.text);
-      p.glue.files.push_back(std::move(file));
+      ReadGlueFile(r, path, fv, read_file, p);
     });
   });
 }
@@ -542,10 +564,8 @@ void CheckTypeUses(Reader& r, const Profile& p, const std::vector<TypeUse>& uses
   for (const TypeUse& use : uses) {
     if (use.type.empty() || std::find(known.begin(), known.end(), use.type) != known.end()) continue;
     if (use.allow_void && use.type == "void") continue;
-    std::string message = "unknown type '" + use.type + "' for " + use.what + " (declare it under 'types')";
-    const std::string hint = ClosestName(use.type, known);
-    if (!hint.empty()) message += "; did you mean '" + hint + "'?";
-    r.Error(use.node, message);
+    r.Error(use.node, "unknown type '" + use.type + "' for " + use.what + " (declare it under 'types')" +
+                          DidYouMean(use.type, known));
   }
 }
 
@@ -557,7 +577,15 @@ const std::vector<std::string>& GluePlaceholders() {
 }
 
 std::optional<Profile> ParseProfile(const std::string& text, const std::string& display_name,
-                                    const std::string& dir, DiagnosticSink& sink) {
+                                    const std::string& dir, DiagnosticSink& sink, const ProfileFileReader& read_file) {
+  const ProfileFileReader from_dir = [&dir](const std::string& relative) -> std::optional<std::string> {
+    if (dir.empty()) return std::nullopt;
+    std::ifstream in(fs::path(dir) / relative, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return bytes.str();
+  };
   const int errors_before = sink.error_count();
   YAML::Node root;
   try {
@@ -618,7 +646,7 @@ std::optional<Profile> ParseProfile(const std::string& text, const std::string& 
       } else if (key == "activities") {
         ReadActivities(r, x, p);
       } else if (key == "glue") {
-        ReadGlue(r, x, p);
+        ReadGlue(r, x, read_file ? read_file : from_dir, p);
       } else if (key == "build") {
         ReadBuild(r, x, p);
       } else if (key == "naming") {

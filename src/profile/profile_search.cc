@@ -1,20 +1,19 @@
 // Profile lookup: --profile-path, installed or source-tree frameworks, the embedded console profile.
-#include "cli/profile_search.h"
+#include "profile/profile_search.h"
 
 #include <filesystem>
 #include <system_error>
 
-#include "model/cpp_names.h"
+#include "model/suggest.h"
 #include "parse/file_reader.h"
 
 namespace kse {
 namespace fs = std::filesystem;
 
-extern const char kEmbeddedConsoleProfile[];  // embedded_profiles.cc, generated at build time
+// embedded_profiles.cc, generated at build time from frameworks/console/.
+extern const char kEmbeddedConsoleProfile[];
+extern const char kEmbeddedConsoleMainTemplate[];
 
-namespace {
-
-/// <prefix> when this kse runs as <prefix>/bin/kse next to an installed share/kse, else "".
 std::string InstalledPrefix() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
@@ -23,8 +22,6 @@ std::string InstalledPrefix() {
   if (fs::is_directory(prefix / "share" / "kse" / "frameworks", ec)) return prefix.string();
   return "";
 }
-
-}  // namespace
 
 ProfileSearchPath DefaultProfileSearchPath(const std::vector<std::string>& extra_dirs) {
   ProfileSearchPath path{extra_dirs};
@@ -35,8 +32,18 @@ ProfileSearchPath DefaultProfileSearchPath(const std::vector<std::string>& extra
 
 const char* EmbeddedProfile(const std::string& name) { return name == "console" ? kEmbeddedConsoleProfile : nullptr; }
 
+std::optional<Profile> ParseEmbeddedProfile(const std::string& name, const std::string& display, DiagnosticSink& sink) {
+  const char* text = EmbeddedProfile(name);
+  if (text == nullptr) return std::nullopt;
+  const ProfileFileReader read_embedded = [&name](const std::string& relative) -> std::optional<std::string> {
+    if (name == "console" && relative == "console_main.cc.in") return std::string(kEmbeddedConsoleMainTemplate);
+    return std::nullopt;
+  };
+  return ParseProfile(text, display, "", sink, read_embedded);
+}
+
 std::optional<Profile> LoadNamedProfile(const std::string& name, const ProfileSearchPath& path,
-                                        SourceFiles& sources, DiagnosticSink& sink) {
+                                        const SourceRange& where, SourceFiles& sources, DiagnosticSink& sink) {
   const std::string file = FindProfileFile(name, path);
   if (!file.empty()) {
     const std::string display = fs::path(file).lexically_normal().string();
@@ -48,26 +55,17 @@ std::optional<Profile> LoadNamedProfile(const std::string& name, const ProfileSe
   if (const char* embedded = EmbeddedProfile(name)) {
     const std::string display = "<embedded>/" + name + "/profile.yaml";
     sources.Add(display, embedded);
-    return ParseProfile(embedded, display, "", sink);
+    return ParseEmbeddedProfile(name, display, sink);
   }
   std::vector<std::string> known;
   for (const auto& [n, f] : ListProfileFiles(path)) known.push_back(n);
   if (EmbeddedProfile("console") != nullptr && FindProfileFile("console", path).empty()) known.push_back("console");
-  std::string message = "unknown framework '" + name + "'";
-  const std::string hint = ClosestName(name, known);
-  if (!hint.empty()) message += "; did you mean '" + hint + "'?";
   std::string list;
   for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-  Diagnostic d{Severity::kError, SourceRange{}, message, {}};
+  Diagnostic d{Severity::kError, where, "unknown framework '" + name + "'" + DidYouMean(name, known), {}};
   d.notes.push_back(Diagnostic{Severity::kNote, SourceRange{}, "known frameworks: " + list, {}});
   sink.Report(d);
   return std::nullopt;
-}
-
-std::string KsePackageDir() {
-  const std::string prefix = InstalledPrefix();
-  if (!prefix.empty()) return prefix + "/lib/cmake/kse";
-  return KSE_BINARY_DIR;
 }
 
 }  // namespace kse

@@ -11,10 +11,20 @@ namespace {
 
 bool Contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
+TEST(CppEmitter, AModelWithoutItsStepPlanIsAnInternalErrorNotACrash) {
+  OutputContext out;
+  DiagnosticSink sink;
+  EXPECT_FALSE(NewCppEmitter()->Generate(testing_chart::Demo(), testing_chart::DemoProfile(), out, sink));
+  ASSERT_EQ(sink.diagnostics().size(), 1u);
+  EXPECT_EQ(sink.diagnostics()[0].message,
+            "internal error: the model has no step plan (the step-plan pass did not run on it)");
+  EXPECT_TRUE(out.files().empty());
+}
+
 TEST(CppEmitter, WritesTheBehaviorFilesGlueAndCMakeLists) {
   OutputContext out;
   DiagnosticSink sink;
-  ASSERT_TRUE(NewCppEmitter()->Generate(testing_chart::Demo(), testing_chart::DemoProfile(), out, sink))
+  ASSERT_TRUE(NewCppEmitter()->Generate(testing_chart::Planned(testing_chart::Demo()), testing_chart::DemoProfile(), out, sink))
       << RenderDiagnostics(sink, SourceFiles());
   std::vector<std::string> paths;
   for (const auto& [path, text] : out.files()) paths.push_back(path);
@@ -41,8 +51,8 @@ TEST(CppEmitter, IsDeterministic) {
   OutputContext a;
   OutputContext b;
   DiagnosticSink sink;
-  ASSERT_TRUE(NewCppEmitter()->Generate(testing_chart::Demo(), testing_chart::DemoProfile(), a, sink));
-  ASSERT_TRUE(NewCppEmitter()->Generate(testing_chart::Demo(), testing_chart::DemoProfile(), b, sink));
+  ASSERT_TRUE(NewCppEmitter()->Generate(testing_chart::Planned(testing_chart::Demo()), testing_chart::DemoProfile(), a, sink));
+  ASSERT_TRUE(NewCppEmitter()->Generate(testing_chart::Planned(testing_chart::Demo()), testing_chart::DemoProfile(), b, sink));
   EXPECT_EQ(a.files(), b.files());
 }
 
@@ -52,7 +62,7 @@ TEST(CppEmitter, RejectsNamesThatAreNotCppIdentifiers) {
   chart.variables[0].name = "a; system(\"x\")";
   OutputContext out;
   DiagnosticSink sink;
-  EXPECT_FALSE(NewCppEmitter()->Generate(chart, testing_chart::DemoProfile(), out, sink));
+  EXPECT_FALSE(NewCppEmitter()->Generate(testing_chart::Planned(chart), testing_chart::DemoProfile(), out, sink));
   EXPECT_EQ(RenderDiagnostics(sink, SourceFiles()),
             "demo.kse.yaml:3:3: error: variable 'a; system(\"x\")' is not a C++ identifier (letters, digits and '_', "
             "not starting with a digit)\n"
@@ -66,7 +76,7 @@ TEST(CppEmitter, EscapesStringsFromTheModel) {
   chart.variables.push_back(Variable{"name", "string", "\"a\\\"b\"", "", {}});
   OutputContext out;
   DiagnosticSink sink;
-  ASSERT_TRUE(NewCppEmitter()->Generate(chart, testing_chart::DemoProfile(), out, sink));
+  ASSERT_TRUE(NewCppEmitter()->Generate(testing_chart::Planned(chart), testing_chart::DemoProfile(), out, sink));
   const std::string& source = out.files().at("demo_behavior.cc");
   EXPECT_FALSE(Contains(source, "\n#include <evil>"));
   EXPECT_TRUE(Contains(source, "x */  #include <evil>"));
@@ -77,7 +87,7 @@ TEST(CppEmitter, LineDirectivesPointGuardsBackToTheModelWhenTheProfileAsks) {
   profile.line_directives = true;
   OutputContext out;
   DiagnosticSink sink;
-  ASSERT_TRUE(NewCppEmitter()->Generate(testing_chart::Demo(), profile, out, sink));
+  ASSERT_TRUE(NewCppEmitter()->Generate(testing_chart::Planned(testing_chart::Demo()), profile, out, sink));
   const std::string& source = out.files().at("demo_behavior.cc");
   EXPECT_TRUE(Contains(source, "bool Guard_0_3_to_0_3(Blackboard& bb, const Engine& /*k*/) {\n#line 7 \"demo.kse.yaml\"\n"));
   // After the function the numbering is the generated file's again: the directive names its own next line.

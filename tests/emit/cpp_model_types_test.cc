@@ -52,7 +52,7 @@ Statechart WithKnowledge() {
 TEST(CppModelTypes, HeaderIncludesTheTypeAndDefaultConstructsTheVariable) {
   OutputContext out;
   DiagnosticSink sink;
-  ASSERT_TRUE(NewCppEmitter()->Generate(WithKnowledge(), testing_chart::DemoProfile(), out, sink))
+  ASSERT_TRUE(NewCppEmitter()->Generate(testing_chart::Planned(WithKnowledge()), testing_chart::DemoProfile(), out, sink))
       << RenderDiagnostics(sink, SourceFiles());
   const std::string& header = out.files().at("demo_behavior.h");
   EXPECT_TRUE(Contains(header, "// The model's own types (demo.kse.yaml `types:`).\n#include \"hunter_knowledge.h\"\n"));
@@ -65,7 +65,7 @@ TEST(CppModelTypes, HeaderIncludesTheTypeAndDefaultConstructsTheVariable) {
 TEST(CppModelTypes, MethodCallsBecomeMemberCallsOnTheBlackboard) {
   OutputContext out;
   DiagnosticSink sink;
-  ASSERT_TRUE(NewCppEmitter()->Generate(WithKnowledge(), testing_chart::DemoProfile(), out, sink))
+  ASSERT_TRUE(NewCppEmitter()->Generate(testing_chart::Planned(WithKnowledge()), testing_chart::DemoProfile(), out, sink))
       << RenderDiagnostics(sink, SourceFiles());
   const std::string& source = out.files().at("demo_behavior.cc");
   EXPECT_TRUE(Contains(source, "  return bb.knowledge.Safe() && bb.count >= 3;\n"));
@@ -96,7 +96,7 @@ Statechart WithMessages() {
 TEST(CppMessages, RolesJoinHubAndPayloadTestsAreGenerated) {
   OutputContext out;
   DiagnosticSink sink;
-  ASSERT_TRUE(NewCppEmitter()->Generate(WithMessages(), testing_chart::DemoProfile(), out, sink))
+  ASSERT_TRUE(NewCppEmitter()->Generate(testing_chart::Planned(WithMessages()), testing_chart::DemoProfile(), out, sink))
       << RenderDiagnostics(sink, SourceFiles());
   const std::string& header = out.files().at("demo_behavior.h");
   EXPECT_TRUE(Contains(header, "#include \"kse/runtime/message_hub.h\"\n"));

@@ -6,8 +6,15 @@
 
 #include "model/profile.h"
 #include "model/statechart.h"
+#include "transform/step_plan.h"
 
 namespace kse::testing_chart {
+
+/// `c` with its step plan, as the pipeline's step-plan pass hands the emitter a checked model.
+inline Statechart Planned(Statechart c) {
+  c.step_plan = PlanSteps(c);
+  return c;
+}
 
 inline SourceRange At(const std::string& file, int line, int column) {
   return SourceRange{file, {line, column}, {line, column + 1}};

@@ -18,6 +18,14 @@ class CppEmitter final : public Emitter {
  public:
   bool Generate(const Statechart& chart, const Profile& framework, OutputContext& out,
                 DiagnosticSink& sink) const override {
+    // Both engines print the step plan, the one source of what a step does: a model that did not
+    // pass the step-plan pass is its caller's bug, reported rather than read out of range.
+    if (chart.step_plan.states.size() != chart.states.size() ||
+        chart.step_plan.segments.size() != chart.transitions.size()) {
+      sink.Error(SourceRange{chart.live_file, {}, {}},
+                 "internal error: the model has no step plan (the step-plan pass did not run on it)");
+      return false;
+    }
     // The model's own types (`types:` in its .kse.yaml) join the profile's for this behavior.
     Profile profile = framework;
     profile.types.insert(profile.types.end(), chart.types.begin(), chart.types.end());

@@ -5,6 +5,7 @@ add_library(kse_emit STATIC
   cpp/cpp_plan.cc
   cpp/cpp_project.cc
   cpp/cpp_step.cc
+  cpp/cpp_tables.cc
   framework_mock.cc
   namer.cc
   printer.cc

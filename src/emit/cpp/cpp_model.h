@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "emit/namer.h"
+#include "emit/printer.h"
 #include "model/diagnostics.h"
 #include "model/profile.h"
 #include "model/statechart.h"
@@ -70,6 +71,8 @@ std::string PrintActivitiesHeader(const Profile& profile, const Plan& plan);
 std::string PrintSkeleton(const Plan& plan, const ActivityPlan& activity);
 /// NAME::CompiledMachine's definitions (cpp_step.cc): the chart's step as straight-line code.
 std::string PrintCompiledStep(const Statechart& chart, const Plan& plan);
+/// The behavior source's chart tables (cpp_tables.cc): kStates, kTransitions and kChart.
+void PrintChartTables(Printer& p, const Statechart& chart, const Plan& plan);
 /// Charts up to this many states get a compiled step; larger ones run the table engine. g++ -O2
 /// spends about 20 ms per state on the compiled step (a ring of 1000 states: 22 s, W4's bound is 3 s),
 /// against a row of constant data for the table engine (docs/performance.md).

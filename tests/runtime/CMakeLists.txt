@@ -1,4 +1,5 @@
-# Runtime engine tests: one file per rule group of docs/semantics.md, over hand-written tables.
+# Runtime engine tests: one file per rule group of docs/semantics.md, over hand-built tables whose
+# step plan is the generator's (test_chart.cc runs kse::PlanSteps, hence kse_transform).
 # Every test is named runtime.<Group>.<Rule> and labelled `runtime`: ctest -L runtime (or -R '^runtime\.').
 # The threaded runner under TSan: tools/run-tests builds this target with -DKSE_SANITIZE=thread.
 add_executable(kse_runtime_tests
@@ -21,12 +22,12 @@ add_executable(kse_runtime_tests
   thesis_models_test.cc
   threaded_runner_test.cc
   timers_test.cc)
-target_link_libraries(kse_runtime_tests PRIVATE kse::runtime GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
+target_link_libraries(kse_runtime_tests PRIVATE kse::runtime kse_transform GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
 gtest_discover_tests(kse_runtime_tests TEST_PREFIX "runtime." PROPERTIES LABELS runtime DISCOVERY_TIMEOUT 30)
 
 # The allocation test replaces the global operator new: it gets a binary of its own.
 add_executable(kse_runtime_alloc_tests test_chart.cc thesis_charts.cc allocations_test.cc)
-target_link_libraries(kse_runtime_alloc_tests PRIVATE kse::runtime GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
+target_link_libraries(kse_runtime_alloc_tests PRIVATE kse::runtime kse_transform GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
 gtest_discover_tests(kse_runtime_alloc_tests TEST_PREFIX "runtime." PROPERTIES LABELS runtime DISCOVERY_TIMEOUT 30)
 
 add_test(NAME runtime.example.wumpie COMMAND kse_runtime_example_wumpie)

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 
+#include "model/statechart.h"
+#include "transform/step_plan.h"
+
 namespace kse::rt::testing {
 
 ChartBuilder::ChartBuilder(std::string name) : name_(std::move(name)) {}
@@ -10,7 +13,7 @@ ChartBuilder::ChartBuilder(std::string name) : name_(std::move(name)) {}
 StateId ChartBuilder::Add(Kind kind, StateId parent, const std::string& name, Activity<TB> activity) {
   const auto id = static_cast<StateId>(states_.size());
   paths_.push_back(parent == kNoState ? name : paths_[static_cast<size_t>(parent)] + "/" + name);
-  states_.push_back(State<TB>{kind, parent, kNoState, kNoState, 0, 0, activity, nullptr});
+  states_.push_back(State<TB>{kind, parent, kNoState, kNoState, 0, 0, kNoState, 0, activity, 0, -1, 0, false, nullptr});
   last_child_.push_back(kNoState);
   if (parent != kNoState) {
     StateId& last = last_child_[static_cast<size_t>(parent)];
@@ -26,7 +29,7 @@ StateId ChartBuilder::Add(Kind kind, StateId parent, const std::string& name, Ac
 
 int ChartBuilder::Tr(StateId source, StateId target, Guard<TB> guard, Action<TB> action, EventId event) {
   const int order = static_cast<int>(transitions_.size());
-  transitions_.push_back(Tr_{Transition<TB>{source, target, event, guard, action, nullptr}, order});
+  transitions_.push_back(Tr_{Transition<TB>{source, target, event, guard, action, kNoState, 0, 0, 0, kNoState, false, nullptr}, order});
   auto name = [&](StateId s) {
     const std::string& p = paths_[static_cast<size_t>(s)];
     return p.substr(p.rfind('/') + 1);
@@ -174,6 +177,85 @@ std::vector<StateId> ChartBuilder::Replicate(StateId f, const std::string& x, in
   return ids;
 }
 
+namespace {
+
+::kse::StateKind ModelKind(Kind kind) {
+  switch (kind) {
+    case Kind::kOr: return ::kse::StateKind::kOr;
+    case Kind::kAnd: return ::kse::StateKind::kAnd;
+    case Kind::kBasic: return ::kse::StateKind::kBasic;
+    case Kind::kStart: return ::kse::StateKind::kStart;
+    case Kind::kEnd: return ::kse::StateKind::kEnd;
+    case Kind::kCondition: return ::kse::StateKind::kCondition;
+  }
+  return ::kse::StateKind::kOr;
+}
+
+}  // namespace
+
+bool ChartBuilder::Plannable() const {
+  // The rows a machine rejects before it reads the plan (a transition at the root or out of
+  // range, a child chain that is not a tree) get no plan: the planner assumes a checked chart.
+  const int n = static_cast<int>(states_.size());
+  for (const Tr_& t : transitions_) {
+    if (t.row.source <= 0 || t.row.source >= n || t.row.target <= 0 || t.row.target >= n) return false;
+  }
+  return n > 0 && states_[0].parent == kNoState;
+}
+
+void ChartBuilder::Plan(const std::vector<Tr_>& sorted) {
+  // The rows as a model chart (kinds, tree, transitions in creation order with an event trigger
+  // and a guard where the row has one), planned by the generator's own pass.
+  ::kse::Statechart model;
+  model.name = name_;
+  for (size_t i = 0; i < states_.size(); ++i) {
+    const std::string& p = paths_[i];
+    model.AddState(ModelKind(states_[i].kind), p.substr(p.rfind('/') + 1), std::to_string(i), states_[i].parent, {});
+  }
+  for (const Tr_& t : transitions_) {
+    ::kse::Transition mt;
+    mt.source = t.row.source;
+    mt.target = t.row.target;
+    if (t.row.event != kNoEvent || t.row.guard != nullptr) {
+      mt.expr.emplace();
+      if (t.row.event != kNoEvent) mt.expr->event = ::kse::EventTrigger{"event" + std::to_string(t.row.event), {}, false, {}};
+      if (t.row.guard != nullptr) mt.expr->guard = ::kse::Expr{};
+    }
+    model.transitions.push_back(std::move(mt));
+  }
+  const ::kse::StepPlan plan = ::kse::PlanSteps(model);
+  lists_.clear();
+  candidates_.assign(sorted.size(), 0);
+  // Row r of the table is transition sorted[r].order of the model (both grouped by source, stable).
+  for (size_t r = 0; r < sorted.size(); ++r) {
+    const ::kse::SegmentPlan& seg = plan.segments[static_cast<size_t>(sorted[r].order)];
+    Transition<TB>& row = rows_[r];
+    row.exit = static_cast<StateId>(seg.exit);
+    row.list_first = static_cast<std::int32_t>(lists_.size());
+    row.path_count = static_cast<std::int16_t>(seg.path.size());
+    row.entry_count = static_cast<std::int16_t>(seg.entry.size());
+    row.activity_region = static_cast<StateId>(seg.activity_region);
+    row.into_condition = seg.branches_of != ::kse::kNoState;
+    for (int x : seg.path) lists_.push_back(static_cast<StateId>(x));
+    for (int x : seg.entry) lists_.push_back(static_cast<StateId>(x));
+  }
+  for (size_t i = 0; i < states_.size(); ++i) {
+    const ::kse::StatePlan& sp = plan.states[i];
+    State<TB>& s = states_[i];
+    s.start = static_cast<StateId>(sp.start);
+    s.event_candidates = static_cast<std::int16_t>(sp.event_candidates.size());
+    s.completion_count = static_cast<std::int16_t>(sp.can_complete ? static_cast<int>(sp.completion.size()) : -1);
+    s.completion_first = static_cast<std::int32_t>(lists_.size());
+    for (int x : sp.completion) lists_.push_back(static_cast<StateId>(x));
+    s.ready_weight = static_cast<std::int8_t>(sp.ready_weight);
+    s.ready_and = sp.ready_and;
+    int k = s.first_transition;
+    for (const std::vector<int>* group : {&sp.event_candidates, &sp.eventless_candidates, &sp.branches}) {
+      for (int index : *group) candidates_[static_cast<size_t>(k++)] = static_cast<TransitionId>(plan.segments[static_cast<size_t>(index)].row);
+    }
+  }
+}
+
 const Chart<TB>& ChartBuilder::Build() {
   for (size_t i = 0; i < states_.size(); ++i) {
     states_[i].path = paths_[i].c_str();
@@ -192,6 +274,9 @@ const Chart<TB>& ChartBuilder::Build() {
     ++s.transition_count;
     rows_.push_back(row);
   }
+  lists_.clear();
+  candidates_.clear();
+  if (Plannable()) Plan(sorted);
   event_ptrs_.clear();
   for (const std::string& e : event_names_) event_ptrs_.push_back(e.c_str());
   timer_ptrs_.clear();
@@ -204,7 +289,10 @@ const Chart<TB>& ChartBuilder::Build() {
                      event_ptrs_.data(),
                      static_cast<int>(event_ptrs_.size()),
                      timer_ptrs_.data(),
-                     static_cast<int>(timer_ptrs_.size())};
+                     static_cast<int>(timer_ptrs_.size()),
+                     candidates_.empty() ? nullptr : candidates_.data(),
+                     lists_.data(),
+                     static_cast<int>(lists_.size())};
   return chart_;
 }
 

@@ -78,7 +78,8 @@ class ChartBuilder {
   /// |x~|n: F becomes an AND of n regions, each START -> x -> END with x's forever loop x -> x.
   std::vector<StateId> Replicate(StateId f, const std::string& x, int n);
 
-  /// The chart (valid until the builder changes or dies). Transitions are grouped by source.
+  /// The chart (valid until the builder changes or dies). Transitions are grouped by source. Its
+  /// step plan is the generator's: the rows become a kse::Statechart planned by kse::PlanSteps.
   const Chart<TB>& Build();
   /// The state with that path ("root/a/b"), or kNoState.
   StateId Find(const std::string& path) const;
@@ -90,6 +91,9 @@ class ChartBuilder {
     Transition<TB> row;
     int order;
   };
+  bool Plannable() const;
+  void Plan(const std::vector<Tr_>& sorted);
+
   std::string name_;
   std::vector<std::string> paths_;  // Build() points the rows at these
   std::vector<State<TB>> states_;
@@ -98,6 +102,8 @@ class ChartBuilder {
   std::vector<Transition<TB>> rows_;
   std::vector<std::string> origins_;
   std::vector<std::string> event_names_, timer_names_;
+  std::vector<TransitionId> candidates_;  // the step plan, from kse::PlanSteps over these rows
+  std::vector<StateId> lists_;
   std::vector<const char*> event_ptrs_, timer_ptrs_;
   Chart<TB> chart_{};
 };

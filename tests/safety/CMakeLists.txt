@@ -16,7 +16,7 @@ set_tests_properties(safety.BuildWritesOnlyInsideOutAndNeverClobbersUserFiles PR
 # Timer edge cases beyond tests/runtime/timers_test.cc, on the runtime's own test charts.
 add_executable(kse_clock_edges_tests clock_edges_test.cc ${PROJECT_SOURCE_DIR}/tests/runtime/test_chart.cc)
 target_include_directories(kse_clock_edges_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime)
-target_link_libraries(kse_clock_edges_tests PRIVATE kse::runtime GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
+target_link_libraries(kse_clock_edges_tests PRIVATE kse::runtime kse_transform GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
 gtest_discover_tests(kse_clock_edges_tests TEST_PREFIX "safety.")
 
 # `kse build` killed (SIGKILL through the test-only KSE_TEST_CRASH_AT hook) at every step of a swap,

@@ -15,7 +15,7 @@ add_executable(kse_simspark_tests
   # The hub link's tests drive hand-built charts (the runtime tests' ChartBuilder).
   ${PROJECT_SOURCE_DIR}/tests/runtime/test_chart.cc)
 target_include_directories(kse_simspark_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime)
-target_link_libraries(kse_simspark_tests PRIVATE kse_simspark_standin_lib kse::runtime GTest::gtest_main
+target_link_libraries(kse_simspark_tests PRIVATE kse_simspark_standin_lib kse::runtime kse_transform GTest::gtest_main
   $<BUILD_INTERFACE:kse_warnings>)
 target_compile_definitions(kse_simspark_tests PRIVATE
   KSE_SIMSPARK_RECORDED="${CMAKE_CURRENT_SOURCE_DIR}/recorded")

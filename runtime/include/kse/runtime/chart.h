@@ -30,8 +30,27 @@
 //    A guard gets a const Engine: it can read timers, the time and the current event, not change
 //    anything (misuse does not compile).
 //
+//  * The step plan (docs/semantics.md, rules 6-13), decided once per chart by the generator's
+//    step-plan pass (src/transform/step_plan.h) and executed by the engine, which derives none of it:
+//    - per state: `start` (an OR's START, else kNoState); `event_candidates`: the state's
+//      candidates are the rows candidates[first_transition .. first_transition + transition_count)
+//      of the chart's `candidates` array, a permutation of its own transition rows in rule-8 order,
+//      the first `event_candidates` of them waiting for an event, the rest eventless (a
+//      CONDITION: 0, all its rows are branches in rule-8 order); `completion_count` and
+//      `completion_first`: rule 7, -1 if it never completes, 0 if it always has (basic, START),
+//      else the OR states at lists[completion_first ..] that must rest at their END (an OR: itself;
+//      an AND: its regions); `ready_weight` and `ready_and` as StatePlan::ready_weight/ready_and.
+//    - per transition: `exit`, the active state it exits with its active descendants (kNoState
+//      out of a CONDITION); at lists[list_first ..] first the `path_count` states of its explicit
+//      entry path outer to inner (rule 13(b) defers it if one was entered in this step), then the
+//      `entry_count` states it enters, in order (the path, an AND's other regions by default, the
+//      target's default entry); `activity_region`, a basic target's parent (rule 13(a)), else
+//      kNoState; `into_condition`: its target is a CONDITION whose branches continue the chain.
+//    - `lists` is one shared array of state ids for the paths, entries and completions.
+//
 // The tables are constant data (constexpr where the functions are); the engine never writes them,
-// so any number of machines can share one chart. The engine checks them once, at construction.
+// so any number of machines can share one chart. The engine checks them once, at construction
+// (bounds and structure, E100/E101), and never recomputes them.
 #pragma once
 
 #include <cstdint>
@@ -72,7 +91,13 @@ struct State {
   StateId next_sibling;
   TransitionId first_transition;
   std::int16_t transition_count;
+  StateId start;                   // the step plan: see the file comment
+  std::int16_t event_candidates;   // the step plan
   Activity<Bb> activity;
+  std::int32_t completion_first;   // the step plan (rule 7) ...
+  std::int16_t completion_count;
+  std::int8_t ready_weight;
+  bool ready_and;                  // ... to here
   const char* path;
 };
 
@@ -84,6 +109,12 @@ struct Transition {
   EventId event;
   Guard<Bb> guard;
   Action<Bb> action;
+  StateId exit;  // the step plan (rule 10, 13), to `origin`
+  std::int32_t list_first;
+  std::int16_t path_count;
+  std::int16_t entry_count;
+  StateId activity_region;
+  bool into_condition;
   const char* origin;
 };
 
@@ -99,6 +130,9 @@ struct Chart {
   int event_count;
   const char* const* timer_names;  // may be nullptr when timer_count == 0
   int timer_count;
+  const TransitionId* candidates;  // transition_count rows: each state's candidates (the step plan)
+  const StateId* lists;            // the plan's paths, entries and completions
+  int list_count;
 };
 
 }  // namespace kse::rt

@@ -267,148 +267,167 @@ bool Guard_0_2_to_0_2(Blackboard& bb, const Engine& /*k*/) {
 }
 
 // clang-format off
+// The chart and its step plan (kse/runtime/chart.h): states, then transitions grouped by source.
 constexpr kse::rt::State<Blackboard> kStates[] = {
-  // kind            parent first child next sibling first tr count activity            path                                                                                        // id label
-  {Kind::kOr,        kNone, 1,          kNone,       0,       0,    nullptr,            "Goalie"},                                                                                  // 0 0
-  {Kind::kStart,     0,     kNone,      2,           0,       1,    nullptr,            "Goalie/start"},                                                                            // 1 0.1
-  {Kind::kOr,        0,     3,          65,          1,       2,    nullptr,            "Goalie/(NonPlaying|Playing)"},                                                             // 2 0.2
-  {Kind::kStart,     2,     kNone,      4,           3,       1,    nullptr,            "Goalie/(NonPlaying|Playing)/start"},                                                       // 3 0.2.1
-  {Kind::kCondition, 2,     kNone,      5,           4,       2,    nullptr,            "Goalie/(NonPlaying|Playing)/choice"},                                                      // 4 0.2.2
-  {Kind::kOr,        2,     8,          6,           6,       1,    nullptr,            "Goalie/(NonPlaying|Playing)/NonPlaying"},                                                  // 5 0.2.3
-  {Kind::kOr,        2,     19,         7,           7,       1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing"},                                                     // 6 0.2.4
-  {Kind::kEnd,       2,     kNone,      kNone,       0,       0,    nullptr,            "Goalie/(NonPlaying|Playing)/end"},                                                         // 7 0.2.5
-  {Kind::kStart,     5,     kNone,      9,           8,       1,    nullptr,            "Goalie/(NonPlaying|Playing)/NonPlaying/start"},                                            // 8 0.2.3.1
-  {Kind::kBasic,     5,     kNone,      10,          9,       1,    &Act_NoPLay,        "Goalie/(NonPlaying|Playing)/NonPlaying/NoPLay"},                                           // 9 0.2.3.2
-  {Kind::kOr,        5,     12,         11,          10,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]"},                                  // 10 0.2.3.3
-  {Kind::kEnd,       5,     kNone,      kNone,       0,       0,    nullptr,            "Goalie/(NonPlaying|Playing)/NonPlaying/end"},                                              // 11 0.2.3.4
-  {Kind::kStart,     10,    kNone,      13,          11,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/start"},                            // 12 0.2.3.3.1
-  {Kind::kCondition, 10,    kNone,      14,          12,      2,    nullptr,            "Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/choice"},                           // 13 0.2.3.3.2
-  {Kind::kOr,        10,    15,         18,          14,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+"},                    // 14 0.2.3.3.3
-  {Kind::kStart,     14,    kNone,      16,          15,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+/start"},              // 15 0.2.3.3.3.1
-  {Kind::kBasic,     14,    kNone,      17,          16,      2,    &Act_GoToPosition,  "Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+/GoToPosition"},       // 16 0.2.3.3.3.2
-  {Kind::kEnd,       14,    kNone,      kNone,       0,       0,    nullptr,            "Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+/end"},                // 17 0.2.3.3.3.3
-  {Kind::kEnd,       10,    kNone,      kNone,       0,       0,    nullptr,            "Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/end"},                              // 18 0.2.3.3.4
-  {Kind::kStart,     6,     kNone,      20,          18,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/start"},                                               // 19 0.2.4.1
-  {Kind::kOr,        6,     24,         21,          19,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/[Localize+]"},                                         // 20 0.2.4.2
-  {Kind::kOr,        6,     31,         22,          20,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]"},                                     // 21 0.2.4.3
-  {Kind::kOr,        6,     38,         23,          21,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction"},                                          // 22 0.2.4.4
-  {Kind::kEnd,       6,     kNone,      kNone,       0,       0,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/end"},                                                 // 23 0.2.4.5
-  {Kind::kStart,     20,    kNone,      25,          22,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/[Localize+]/start"},                                   // 24 0.2.4.2.1
-  {Kind::kCondition, 20,    kNone,      26,          23,      2,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/[Localize+]/choice"},                                  // 25 0.2.4.2.2
-  {Kind::kOr,        20,    27,         30,          25,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+"},                               // 26 0.2.4.2.3
-  {Kind::kStart,     26,    kNone,      28,          26,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+/start"},                         // 27 0.2.4.2.3.1
-  {Kind::kBasic,     26,    kNone,      29,          27,      2,    &Act_Localize,      "Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+/Localize"},                      // 28 0.2.4.2.3.2
-  {Kind::kEnd,       26,    kNone,      kNone,       0,       0,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+/end"},                           // 29 0.2.4.2.3.3
-  {Kind::kEnd,       20,    kNone,      kNone,       0,       0,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/[Localize+]/end"},                                     // 30 0.2.4.2.4
-  {Kind::kStart,     21,    kNone,      32,          29,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/start"},                               // 31 0.2.4.3.1
-  {Kind::kCondition, 21,    kNone,      33,          30,      2,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/choice"},                              // 32 0.2.4.3.2
-  {Kind::kOr,        21,    34,         37,          32,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+"},                       // 33 0.2.4.3.3
-  {Kind::kStart,     33,    kNone,      35,          33,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+/start"},                 // 34 0.2.4.3.3.1
-  {Kind::kBasic,     33,    kNone,      36,          34,      2,    &Act_GoToPosition,  "Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+/GoToPosition"},          // 35 0.2.4.3.3.2
-  {Kind::kEnd,       33,    kNone,      kNone,       0,       0,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+/end"},                   // 36 0.2.4.3.3.3
-  {Kind::kEnd,       21,    kNone,      kNone,       0,       0,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/end"},                                 // 37 0.2.4.3.4
-  {Kind::kStart,     22,    kNone,      39,          36,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/start"},                                    // 38 0.2.4.4.1
-  {Kind::kCondition, 22,    kNone,      40,          37,      4,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/choice"},                                   // 39 0.2.4.4.2
-  {Kind::kOr,        22,    45,         41,          41,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+"},                                    // 40 0.2.4.4.3
-  {Kind::kOr,        22,    48,         42,          42,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+"},                            // 41 0.2.4.4.4
-  {Kind::kOr,        22,    51,         43,          43,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+"},                                    // 42 0.2.4.4.5
-  {Kind::kOr,        22,    54,         44,          44,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall"},                               // 43 0.2.4.4.6
-  {Kind::kEnd,       22,    kNone,      kNone,       0,       0,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/end"},                                      // 44 0.2.4.4.7
-  {Kind::kStart,     40,    kNone,      46,          45,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+/start"},                              // 45 0.2.4.4.3.1
-  {Kind::kBasic,     40,    kNone,      47,          46,      2,    &Act_Scan,          "Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+/Scan"},                               // 46 0.2.4.4.3.2
-  {Kind::kEnd,       40,    kNone,      kNone,       0,       0,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+/end"},                                // 47 0.2.4.4.3.3
-  {Kind::kStart,     41,    kNone,      49,          48,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+/start"},                      // 48 0.2.4.4.4.1
-  {Kind::kBasic,     41,    kNone,      50,          49,      2,    &Act_ApproachBall,  "Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+/ApproachBall"},               // 49 0.2.4.4.4.2
-  {Kind::kEnd,       41,    kNone,      kNone,       0,       0,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+/end"},                        // 50 0.2.4.4.4.3
-  {Kind::kStart,     42,    kNone,      52,          51,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+/start"},                              // 51 0.2.4.4.5.1
-  {Kind::kBasic,     42,    kNone,      53,          52,      2,    &Act_Kick,          "Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+/Kick"},                               // 52 0.2.4.4.5.2
-  {Kind::kEnd,       42,    kNone,      kNone,       0,       0,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+/end"},                                // 53 0.2.4.4.5.3
-  {Kind::kStart,     43,    kNone,      55,          54,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/start"},                         // 54 0.2.4.4.6.1
-  {Kind::kOr,        43,    58,         56,          55,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+"},                        // 55 0.2.4.4.6.2
-  {Kind::kOr,        43,    61,         57,          56,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]"},               // 56 0.2.4.4.6.3
-  {Kind::kEnd,       43,    kNone,      kNone,       0,       0,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/end"},                           // 57 0.2.4.4.6.4
-  {Kind::kStart,     55,    kNone,      59,          57,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+/start"},                  // 58 0.2.4.4.6.2.1
-  {Kind::kBasic,     55,    kNone,      60,          58,      2,    &Act_Stare,         "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+/Stare"},                  // 59 0.2.4.4.6.2.2
-  {Kind::kEnd,       55,    kNone,      kNone,       0,       0,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+/end"},                    // 60 0.2.4.4.6.2.3
-  {Kind::kStart,     56,    kNone,      62,          60,      1,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/start"},         // 61 0.2.4.4.6.3.1
-  {Kind::kCondition, 56,    kNone,      63,          61,      2,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/choice"},        // 62 0.2.4.4.6.3.2
-  {Kind::kBasic,     56,    kNone,      64,          63,      1,    &Act_SpecialAction, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/SpecialAction"}, // 63 0.2.4.4.6.3.3
-  {Kind::kEnd,       56,    kNone,      kNone,       0,       0,    nullptr,            "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/end"},           // 64 0.2.4.4.6.3.4
-  {Kind::kEnd,       0,     kNone,      kNone,       0,       0,    nullptr,            "Goalie/end"},                                                                              // 65 0.3
+  // kind            parent child  next   rows count start  events activity            completion count ready and    path                                                                                        // id label
+  {Kind::kOr,        kNone, 1,     kNone, 0,   0,    1,     0,     nullptr,            133,       1,    0,    false, "Goalie"},                                                                                  // 0 0
+  {Kind::kStart,     0,     kNone, 2,     0,   1,    kNone, 0,     nullptr,            0,         0,    1,    false, "Goalie/start"},                                                                            // 1 0.1
+  {Kind::kOr,        0,     3,     65,    1,   2,    3,     0,     nullptr,            134,       1,    0,    false, "Goalie/(NonPlaying|Playing)"},                                                             // 2 0.2
+  {Kind::kStart,     2,     kNone, 4,     3,   1,    kNone, 0,     nullptr,            0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/start"},                                                       // 3 0.2.1
+  {Kind::kCondition, 2,     kNone, 5,     4,   2,    kNone, 0,     nullptr,            0,         -1,   0,    false, "Goalie/(NonPlaying|Playing)/choice"},                                                      // 4 0.2.2
+  {Kind::kOr,        2,     8,     6,     6,   1,    8,     0,     nullptr,            135,       1,    0,    false, "Goalie/(NonPlaying|Playing)/NonPlaying"},                                                  // 5 0.2.3
+  {Kind::kOr,        2,     19,    7,     7,   1,    19,    0,     nullptr,            136,       1,    0,    false, "Goalie/(NonPlaying|Playing)/Playing"},                                                     // 6 0.2.4
+  {Kind::kEnd,       2,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,            0,         -1,   1,    false, "Goalie/(NonPlaying|Playing)/end"},                                                         // 7 0.2.5
+  {Kind::kStart,     5,     kNone, 9,     8,   1,    kNone, 0,     nullptr,            0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/NonPlaying/start"},                                            // 8 0.2.3.1
+  {Kind::kBasic,     5,     kNone, 10,    9,   1,    kNone, 0,     &Act_NoPLay,        0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/NonPlaying/NoPLay"},                                           // 9 0.2.3.2
+  {Kind::kOr,        5,     12,    11,    10,  1,    12,    0,     nullptr,            137,       1,    0,    false, "Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]"},                                  // 10 0.2.3.3
+  {Kind::kEnd,       5,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,            0,         -1,   1,    false, "Goalie/(NonPlaying|Playing)/NonPlaying/end"},                                              // 11 0.2.3.4
+  {Kind::kStart,     10,    kNone, 13,    11,  1,    kNone, 0,     nullptr,            0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/start"},                            // 12 0.2.3.3.1
+  {Kind::kCondition, 10,    kNone, 14,    12,  2,    kNone, 0,     nullptr,            0,         -1,   0,    false, "Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/choice"},                           // 13 0.2.3.3.2
+  {Kind::kOr,        10,    15,    18,    14,  1,    15,    0,     nullptr,            138,       1,    0,    false, "Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+"},                    // 14 0.2.3.3.3
+  {Kind::kStart,     14,    kNone, 16,    15,  1,    kNone, 0,     nullptr,            0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+/start"},              // 15 0.2.3.3.3.1
+  {Kind::kBasic,     14,    kNone, 17,    16,  2,    kNone, 0,     &Act_GoToPosition,  0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+/GoToPosition"},       // 16 0.2.3.3.3.2
+  {Kind::kEnd,       14,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,            0,         -1,   1,    false, "Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+/end"},                // 17 0.2.3.3.3.3
+  {Kind::kEnd,       10,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,            0,         -1,   1,    false, "Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/end"},                              // 18 0.2.3.3.4
+  {Kind::kStart,     6,     kNone, 20,    18,  1,    kNone, 0,     nullptr,            0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/Playing/start"},                                               // 19 0.2.4.1
+  {Kind::kOr,        6,     24,    21,    19,  1,    24,    0,     nullptr,            139,       1,    0,    false, "Goalie/(NonPlaying|Playing)/Playing/[Localize+]"},                                         // 20 0.2.4.2
+  {Kind::kOr,        6,     31,    22,    20,  1,    31,    0,     nullptr,            140,       1,    0,    false, "Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]"},                                     // 21 0.2.4.3
+  {Kind::kOr,        6,     38,    23,    21,  1,    38,    0,     nullptr,            141,       1,    0,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction"},                                          // 22 0.2.4.4
+  {Kind::kEnd,       6,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,            0,         -1,   1,    false, "Goalie/(NonPlaying|Playing)/Playing/end"},                                                 // 23 0.2.4.5
+  {Kind::kStart,     20,    kNone, 25,    22,  1,    kNone, 0,     nullptr,            0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/Playing/[Localize+]/start"},                                   // 24 0.2.4.2.1
+  {Kind::kCondition, 20,    kNone, 26,    23,  2,    kNone, 0,     nullptr,            0,         -1,   0,    false, "Goalie/(NonPlaying|Playing)/Playing/[Localize+]/choice"},                                  // 25 0.2.4.2.2
+  {Kind::kOr,        20,    27,    30,    25,  1,    27,    0,     nullptr,            142,       1,    0,    false, "Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+"},                               // 26 0.2.4.2.3
+  {Kind::kStart,     26,    kNone, 28,    26,  1,    kNone, 0,     nullptr,            0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+/start"},                         // 27 0.2.4.2.3.1
+  {Kind::kBasic,     26,    kNone, 29,    27,  2,    kNone, 0,     &Act_Localize,      0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+/Localize"},                      // 28 0.2.4.2.3.2
+  {Kind::kEnd,       26,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,            0,         -1,   1,    false, "Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+/end"},                           // 29 0.2.4.2.3.3
+  {Kind::kEnd,       20,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,            0,         -1,   1,    false, "Goalie/(NonPlaying|Playing)/Playing/[Localize+]/end"},                                     // 30 0.2.4.2.4
+  {Kind::kStart,     21,    kNone, 32,    29,  1,    kNone, 0,     nullptr,            0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/start"},                               // 31 0.2.4.3.1
+  {Kind::kCondition, 21,    kNone, 33,    30,  2,    kNone, 0,     nullptr,            0,         -1,   0,    false, "Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/choice"},                              // 32 0.2.4.3.2
+  {Kind::kOr,        21,    34,    37,    32,  1,    34,    0,     nullptr,            143,       1,    0,    false, "Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+"},                       // 33 0.2.4.3.3
+  {Kind::kStart,     33,    kNone, 35,    33,  1,    kNone, 0,     nullptr,            0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+/start"},                 // 34 0.2.4.3.3.1
+  {Kind::kBasic,     33,    kNone, 36,    34,  2,    kNone, 0,     &Act_GoToPosition,  0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+/GoToPosition"},          // 35 0.2.4.3.3.2
+  {Kind::kEnd,       33,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,            0,         -1,   1,    false, "Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+/end"},                   // 36 0.2.4.3.3.3
+  {Kind::kEnd,       21,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,            0,         -1,   1,    false, "Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/end"},                                 // 37 0.2.4.3.4
+  {Kind::kStart,     22,    kNone, 39,    36,  1,    kNone, 0,     nullptr,            0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/start"},                                    // 38 0.2.4.4.1
+  {Kind::kCondition, 22,    kNone, 40,    37,  4,    kNone, 0,     nullptr,            0,         -1,   0,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/choice"},                                   // 39 0.2.4.4.2
+  {Kind::kOr,        22,    45,    41,    41,  1,    45,    0,     nullptr,            144,       1,    0,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+"},                                    // 40 0.2.4.4.3
+  {Kind::kOr,        22,    48,    42,    42,  1,    48,    0,     nullptr,            145,       1,    0,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+"},                            // 41 0.2.4.4.4
+  {Kind::kOr,        22,    51,    43,    43,  1,    51,    0,     nullptr,            146,       1,    0,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+"},                                    // 42 0.2.4.4.5
+  {Kind::kOr,        22,    54,    44,    44,  1,    54,    0,     nullptr,            147,       1,    0,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall"},                               // 43 0.2.4.4.6
+  {Kind::kEnd,       22,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,            0,         -1,   1,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/end"},                                      // 44 0.2.4.4.7
+  {Kind::kStart,     40,    kNone, 46,    45,  1,    kNone, 0,     nullptr,            0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+/start"},                              // 45 0.2.4.4.3.1
+  {Kind::kBasic,     40,    kNone, 47,    46,  2,    kNone, 0,     &Act_Scan,          0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+/Scan"},                               // 46 0.2.4.4.3.2
+  {Kind::kEnd,       40,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,            0,         -1,   1,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+/end"},                                // 47 0.2.4.4.3.3
+  {Kind::kStart,     41,    kNone, 49,    48,  1,    kNone, 0,     nullptr,            0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+/start"},                      // 48 0.2.4.4.4.1
+  {Kind::kBasic,     41,    kNone, 50,    49,  2,    kNone, 0,     &Act_ApproachBall,  0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+/ApproachBall"},               // 49 0.2.4.4.4.2
+  {Kind::kEnd,       41,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,            0,         -1,   1,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+/end"},                        // 50 0.2.4.4.4.3
+  {Kind::kStart,     42,    kNone, 52,    51,  1,    kNone, 0,     nullptr,            0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+/start"},                              // 51 0.2.4.4.5.1
+  {Kind::kBasic,     42,    kNone, 53,    52,  2,    kNone, 0,     &Act_Kick,          0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+/Kick"},                               // 52 0.2.4.4.5.2
+  {Kind::kEnd,       42,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,            0,         -1,   1,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+/end"},                                // 53 0.2.4.4.5.3
+  {Kind::kStart,     43,    kNone, 55,    54,  1,    kNone, 0,     nullptr,            0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/start"},                         // 54 0.2.4.4.6.1
+  {Kind::kOr,        43,    58,    56,    55,  1,    58,    0,     nullptr,            148,       1,    0,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+"},                        // 55 0.2.4.4.6.2
+  {Kind::kOr,        43,    61,    57,    56,  1,    61,    0,     nullptr,            149,       1,    0,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]"},               // 56 0.2.4.4.6.3
+  {Kind::kEnd,       43,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,            0,         -1,   1,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/end"},                           // 57 0.2.4.4.6.4
+  {Kind::kStart,     55,    kNone, 59,    57,  1,    kNone, 0,     nullptr,            0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+/start"},                  // 58 0.2.4.4.6.2.1
+  {Kind::kBasic,     55,    kNone, 60,    58,  2,    kNone, 0,     &Act_Stare,         0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+/Stare"},                  // 59 0.2.4.4.6.2.2
+  {Kind::kEnd,       55,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,            0,         -1,   1,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+/end"},                    // 60 0.2.4.4.6.2.3
+  {Kind::kStart,     56,    kNone, 62,    60,  1,    kNone, 0,     nullptr,            0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/start"},         // 61 0.2.4.4.6.3.1
+  {Kind::kCondition, 56,    kNone, 63,    61,  2,    kNone, 0,     nullptr,            0,         -1,   0,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/choice"},        // 62 0.2.4.4.6.3.2
+  {Kind::kBasic,     56,    kNone, 64,    63,  1,    kNone, 0,     &Act_SpecialAction, 0,         0,    1,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/SpecialAction"}, // 63 0.2.4.4.6.3.3
+  {Kind::kEnd,       56,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,            0,         -1,   1,    false, "Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/end"},           // 64 0.2.4.4.6.3.4
+  {Kind::kEnd,       0,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,            0,         -1,   0,    false, "Goalie/end"},                                                                              // 65 0.3
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
-  // source target event     guard                                  action                                  origin
-  {1,       2,     kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:86 0.1TO0.2"},
-  {2,       2,     kNoEvent, &Guard_0_2_to_0_2,                     nullptr,                                "Goalie.kse.yaml:87 0.2TO0.2"},
-  {2,       65,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:88 0.2TO0.3"},
-  {3,       4,     kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:22 0.2.1TO0.2.2"},
-  {4,       5,     kNoEvent, &Guard_0_2_2_to_0_2_3,                 nullptr,                                "Goalie.kse.yaml:23 0.2.2TO0.2.3"},
-  {4,       6,     kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:24 0.2.2TO0.2.4"},
-  {5,       7,     kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:26 0.2.3TO0.2.5"},
-  {6,       7,     kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:25 0.2.4TO0.2.5"},
-  {8,       9,     kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:27 0.2.3.1TO0.2.3.2"},
-  {9,       10,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:28 0.2.3.2TO0.2.3.3"},
-  {10,      11,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:29 0.2.3.3TO0.2.3.4"},
-  {12,      13,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:33 0.2.3.3.1TO0.2.3.3.2"},
-  {13,      14,    kNoEvent, &Guard_0_2_3_3_2_to_0_2_3_3_3,         nullptr,                                "Goalie.kse.yaml:35 0.2.3.3.2TO0.2.3.3.3"},
-  {13,      18,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:36 0.2.3.3.2TO0.2.3.3.4"},
-  {14,      18,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:37 0.2.3.3.3TO0.2.3.3.4"},
-  {15,      16,    kNoEvent, nullptr,                               &Action_0_2_3_3_3_1_to_0_2_3_3_3_2,     "Goalie.kse.yaml:30 0.2.3.3.3.1TO0.2.3.3.3.2"},
-  {16,      16,    kNoEvent, &Guard_0_2_3_3_3_2_to_0_2_3_3_3_2,     &Action_0_2_3_3_3_2_to_0_2_3_3_3_2,     "Goalie.kse.yaml:31 0.2.3.3.3.2TO0.2.3.3.3.2"},
-  {16,      17,    kNoEvent, &Guard_0_2_3_3_3_2_to_0_2_3_3_3_3,     nullptr,                                "Goalie.kse.yaml:32 0.2.3.3.3.2TO0.2.3.3.3.3"},
-  {19,      20,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:38 0.2.4.1TO0.2.4.2"},
-  {20,      21,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:39 0.2.4.2TO0.2.4.3"},
-  {21,      22,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:40 0.2.4.3TO0.2.4.4"},
-  {22,      23,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:41 0.2.4.4TO0.2.4.5"},
-  {24,      25,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:45 0.2.4.2.1TO0.2.4.2.2"},
-  {25,      26,    kNoEvent, &Guard_0_2_4_2_2_to_0_2_4_2_3,         nullptr,                                "Goalie.kse.yaml:46 0.2.4.2.2TO0.2.4.2.3"},
-  {25,      30,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:47 0.2.4.2.2TO0.2.4.2.4"},
-  {26,      30,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:48 0.2.4.2.3TO0.2.4.2.4"},
-  {27,      28,    kNoEvent, nullptr,                               &Action_0_2_4_2_3_1_to_0_2_4_2_3_2,     "Goalie.kse.yaml:42 0.2.4.2.3.1TO0.2.4.2.3.2"},
-  {28,      28,    kNoEvent, &Guard_0_2_4_2_3_2_to_0_2_4_2_3_2,     &Action_0_2_4_2_3_2_to_0_2_4_2_3_2,     "Goalie.kse.yaml:43 0.2.4.2.3.2TO0.2.4.2.3.2"},
-  {28,      29,    kNoEvent, &Guard_0_2_4_2_3_2_to_0_2_4_2_3_3,     nullptr,                                "Goalie.kse.yaml:44 0.2.4.2.3.2TO0.2.4.2.3.3"},
-  {31,      32,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:52 0.2.4.3.1TO0.2.4.3.2"},
-  {32,      33,    kNoEvent, &Guard_0_2_4_3_2_to_0_2_4_3_3,         nullptr,                                "Goalie.kse.yaml:53 0.2.4.3.2TO0.2.4.3.3"},
-  {32,      37,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:54 0.2.4.3.2TO0.2.4.3.4"},
-  {33,      37,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:55 0.2.4.3.3TO0.2.4.3.4"},
-  {34,      35,    kNoEvent, nullptr,                               &Action_0_2_4_3_3_1_to_0_2_4_3_3_2,     "Goalie.kse.yaml:49 0.2.4.3.3.1TO0.2.4.3.3.2"},
-  {35,      35,    kNoEvent, &Guard_0_2_4_3_3_2_to_0_2_4_3_3_2,     &Action_0_2_4_3_3_2_to_0_2_4_3_3_2,     "Goalie.kse.yaml:50 0.2.4.3.3.2TO0.2.4.3.3.2"},
-  {35,      36,    kNoEvent, &Guard_0_2_4_3_3_2_to_0_2_4_3_3_3,     nullptr,                                "Goalie.kse.yaml:51 0.2.4.3.3.2TO0.2.4.3.3.3"},
-  {38,      39,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:56 0.2.4.4.1TO0.2.4.4.2"},
-  {39,      40,    kNoEvent, &Guard_0_2_4_4_2_to_0_2_4_4_3,         nullptr,                                "Goalie.kse.yaml:58 0.2.4.4.2TO0.2.4.4.3"},
-  {39,      41,    kNoEvent, &Guard_0_2_4_4_2_to_0_2_4_4_4,         nullptr,                                "Goalie.kse.yaml:59 0.2.4.4.2TO0.2.4.4.4"},
-  {39,      42,    kNoEvent, &Guard_0_2_4_4_2_to_0_2_4_4_5,         &Action_0_2_4_4_2_to_0_2_4_4_5,         "Goalie.kse.yaml:60 0.2.4.4.2TO0.2.4.4.5"},
-  {39,      43,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:61 0.2.4.4.2TO0.2.4.4.6"},
-  {40,      44,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:65 0.2.4.4.3TO0.2.4.4.7"},
-  {41,      44,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:64 0.2.4.4.4TO0.2.4.4.7"},
-  {42,      44,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:63 0.2.4.4.5TO0.2.4.4.7"},
-  {43,      44,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:62 0.2.4.4.6TO0.2.4.4.7"},
-  {45,      46,    kNoEvent, nullptr,                               &Action_0_2_4_4_3_1_to_0_2_4_4_3_2,     "Goalie.kse.yaml:66 0.2.4.4.3.1TO0.2.4.4.3.2"},
-  {46,      46,    kNoEvent, &Guard_0_2_4_4_3_2_to_0_2_4_4_3_2,     &Action_0_2_4_4_3_2_to_0_2_4_4_3_2,     "Goalie.kse.yaml:67 0.2.4.4.3.2TO0.2.4.4.3.2"},
-  {46,      47,    kNoEvent, &Guard_0_2_4_4_3_2_to_0_2_4_4_3_3,     nullptr,                                "Goalie.kse.yaml:68 0.2.4.4.3.2TO0.2.4.4.3.3"},
-  {48,      49,    kNoEvent, nullptr,                               &Action_0_2_4_4_4_1_to_0_2_4_4_4_2,     "Goalie.kse.yaml:69 0.2.4.4.4.1TO0.2.4.4.4.2"},
-  {49,      49,    kNoEvent, &Guard_0_2_4_4_4_2_to_0_2_4_4_4_2,     &Action_0_2_4_4_4_2_to_0_2_4_4_4_2,     "Goalie.kse.yaml:70 0.2.4.4.4.2TO0.2.4.4.4.2"},
-  {49,      50,    kNoEvent, &Guard_0_2_4_4_4_2_to_0_2_4_4_4_3,     nullptr,                                "Goalie.kse.yaml:71 0.2.4.4.4.2TO0.2.4.4.4.3"},
-  {51,      52,    kNoEvent, nullptr,                               &Action_0_2_4_4_5_1_to_0_2_4_4_5_2,     "Goalie.kse.yaml:72 0.2.4.4.5.1TO0.2.4.4.5.2"},
-  {52,      52,    kNoEvent, &Guard_0_2_4_4_5_2_to_0_2_4_4_5_2,     &Action_0_2_4_4_5_2_to_0_2_4_4_5_2,     "Goalie.kse.yaml:73 0.2.4.4.5.2TO0.2.4.4.5.2"},
-  {52,      53,    kNoEvent, &Guard_0_2_4_4_5_2_to_0_2_4_4_5_3,     nullptr,                                "Goalie.kse.yaml:74 0.2.4.4.5.2TO0.2.4.4.5.3"},
-  {54,      55,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:75 0.2.4.4.6.1TO0.2.4.4.6.2"},
-  {55,      56,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:76 0.2.4.4.6.2TO0.2.4.4.6.3"},
-  {56,      57,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:77 0.2.4.4.6.3TO0.2.4.4.6.4"},
-  {58,      59,    kNoEvent, nullptr,                               &Action_0_2_4_4_6_2_1_to_0_2_4_4_6_2_2, "Goalie.kse.yaml:78 0.2.4.4.6.2.1TO0.2.4.4.6.2.2"},
-  {59,      59,    kNoEvent, &Guard_0_2_4_4_6_2_2_to_0_2_4_4_6_2_2, &Action_0_2_4_4_6_2_2_to_0_2_4_4_6_2_2, "Goalie.kse.yaml:79 0.2.4.4.6.2.2TO0.2.4.4.6.2.2"},
-  {59,      60,    kNoEvent, &Guard_0_2_4_4_6_2_2_to_0_2_4_4_6_2_3, nullptr,                                "Goalie.kse.yaml:80 0.2.4.4.6.2.2TO0.2.4.4.6.2.3"},
-  {61,      62,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:81 0.2.4.4.6.3.1TO0.2.4.4.6.3.2"},
-  {62,      63,    kNoEvent, &Guard_0_2_4_4_6_3_2_to_0_2_4_4_6_3_3, nullptr,                                "Goalie.kse.yaml:83 0.2.4.4.6.3.2TO0.2.4.4.6.3.3"},
-  {62,      64,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:84 0.2.4.4.6.3.2TO0.2.4.4.6.3.4"},
-  {63,      64,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:85 0.2.4.4.6.3.3TO0.2.4.4.6.3.4"},
+  // source target event     guard                                  action                                  exit   lists path entry region branches origin
+  {1,       2,     kNoEvent, nullptr,                               nullptr,                                1,     0,    1,   2,    kNone, false,   "Goalie.kse.yaml:86 0.1TO0.2"},
+  {2,       2,     kNoEvent, &Guard_0_2_to_0_2,                     nullptr,                                2,     3,    1,   2,    kNone, false,   "Goalie.kse.yaml:87 0.2TO0.2"},
+  {2,       65,    kNoEvent, nullptr,                               nullptr,                                2,     6,    1,   1,    kNone, false,   "Goalie.kse.yaml:88 0.2TO0.3"},
+  {3,       4,     kNoEvent, nullptr,                               nullptr,                                3,     8,    0,   0,    kNone, true,    "Goalie.kse.yaml:22 0.2.1TO0.2.2"},
+  {4,       5,     kNoEvent, &Guard_0_2_2_to_0_2_3,                 nullptr,                                kNone, 8,    1,   2,    kNone, false,   "Goalie.kse.yaml:23 0.2.2TO0.2.3"},
+  {4,       6,     kNoEvent, nullptr,                               nullptr,                                kNone, 11,   1,   2,    kNone, false,   "Goalie.kse.yaml:24 0.2.2TO0.2.4"},
+  {5,       7,     kNoEvent, nullptr,                               nullptr,                                5,     14,   1,   1,    kNone, false,   "Goalie.kse.yaml:26 0.2.3TO0.2.5"},
+  {6,       7,     kNoEvent, nullptr,                               nullptr,                                6,     16,   1,   1,    kNone, false,   "Goalie.kse.yaml:25 0.2.4TO0.2.5"},
+  {8,       9,     kNoEvent, nullptr,                               nullptr,                                8,     18,   1,   1,    5,     false,   "Goalie.kse.yaml:27 0.2.3.1TO0.2.3.2"},
+  {9,       10,    kNoEvent, nullptr,                               nullptr,                                9,     20,   1,   2,    kNone, false,   "Goalie.kse.yaml:28 0.2.3.2TO0.2.3.3"},
+  {10,      11,    kNoEvent, nullptr,                               nullptr,                                10,    23,   1,   1,    kNone, false,   "Goalie.kse.yaml:29 0.2.3.3TO0.2.3.4"},
+  {12,      13,    kNoEvent, nullptr,                               nullptr,                                12,    25,   0,   0,    kNone, true,    "Goalie.kse.yaml:33 0.2.3.3.1TO0.2.3.3.2"},
+  {13,      14,    kNoEvent, &Guard_0_2_3_3_2_to_0_2_3_3_3,         nullptr,                                kNone, 25,   1,   2,    kNone, false,   "Goalie.kse.yaml:35 0.2.3.3.2TO0.2.3.3.3"},
+  {13,      18,    kNoEvent, nullptr,                               nullptr,                                kNone, 28,   1,   1,    kNone, false,   "Goalie.kse.yaml:36 0.2.3.3.2TO0.2.3.3.4"},
+  {14,      18,    kNoEvent, nullptr,                               nullptr,                                14,    30,   1,   1,    kNone, false,   "Goalie.kse.yaml:37 0.2.3.3.3TO0.2.3.3.4"},
+  {15,      16,    kNoEvent, nullptr,                               &Action_0_2_3_3_3_1_to_0_2_3_3_3_2,     15,    32,   1,   1,    14,    false,   "Goalie.kse.yaml:30 0.2.3.3.3.1TO0.2.3.3.3.2"},
+  {16,      16,    kNoEvent, &Guard_0_2_3_3_3_2_to_0_2_3_3_3_2,     &Action_0_2_3_3_3_2_to_0_2_3_3_3_2,     16,    34,   1,   1,    14,    false,   "Goalie.kse.yaml:31 0.2.3.3.3.2TO0.2.3.3.3.2"},
+  {16,      17,    kNoEvent, &Guard_0_2_3_3_3_2_to_0_2_3_3_3_3,     nullptr,                                16,    36,   1,   1,    kNone, false,   "Goalie.kse.yaml:32 0.2.3.3.3.2TO0.2.3.3.3.3"},
+  {19,      20,    kNoEvent, nullptr,                               nullptr,                                19,    38,   1,   2,    kNone, false,   "Goalie.kse.yaml:38 0.2.4.1TO0.2.4.2"},
+  {20,      21,    kNoEvent, nullptr,                               nullptr,                                20,    41,   1,   2,    kNone, false,   "Goalie.kse.yaml:39 0.2.4.2TO0.2.4.3"},
+  {21,      22,    kNoEvent, nullptr,                               nullptr,                                21,    44,   1,   2,    kNone, false,   "Goalie.kse.yaml:40 0.2.4.3TO0.2.4.4"},
+  {22,      23,    kNoEvent, nullptr,                               nullptr,                                22,    47,   1,   1,    kNone, false,   "Goalie.kse.yaml:41 0.2.4.4TO0.2.4.5"},
+  {24,      25,    kNoEvent, nullptr,                               nullptr,                                24,    49,   0,   0,    kNone, true,    "Goalie.kse.yaml:45 0.2.4.2.1TO0.2.4.2.2"},
+  {25,      26,    kNoEvent, &Guard_0_2_4_2_2_to_0_2_4_2_3,         nullptr,                                kNone, 49,   1,   2,    kNone, false,   "Goalie.kse.yaml:46 0.2.4.2.2TO0.2.4.2.3"},
+  {25,      30,    kNoEvent, nullptr,                               nullptr,                                kNone, 52,   1,   1,    kNone, false,   "Goalie.kse.yaml:47 0.2.4.2.2TO0.2.4.2.4"},
+  {26,      30,    kNoEvent, nullptr,                               nullptr,                                26,    54,   1,   1,    kNone, false,   "Goalie.kse.yaml:48 0.2.4.2.3TO0.2.4.2.4"},
+  {27,      28,    kNoEvent, nullptr,                               &Action_0_2_4_2_3_1_to_0_2_4_2_3_2,     27,    56,   1,   1,    26,    false,   "Goalie.kse.yaml:42 0.2.4.2.3.1TO0.2.4.2.3.2"},
+  {28,      28,    kNoEvent, &Guard_0_2_4_2_3_2_to_0_2_4_2_3_2,     &Action_0_2_4_2_3_2_to_0_2_4_2_3_2,     28,    58,   1,   1,    26,    false,   "Goalie.kse.yaml:43 0.2.4.2.3.2TO0.2.4.2.3.2"},
+  {28,      29,    kNoEvent, &Guard_0_2_4_2_3_2_to_0_2_4_2_3_3,     nullptr,                                28,    60,   1,   1,    kNone, false,   "Goalie.kse.yaml:44 0.2.4.2.3.2TO0.2.4.2.3.3"},
+  {31,      32,    kNoEvent, nullptr,                               nullptr,                                31,    62,   0,   0,    kNone, true,    "Goalie.kse.yaml:52 0.2.4.3.1TO0.2.4.3.2"},
+  {32,      33,    kNoEvent, &Guard_0_2_4_3_2_to_0_2_4_3_3,         nullptr,                                kNone, 62,   1,   2,    kNone, false,   "Goalie.kse.yaml:53 0.2.4.3.2TO0.2.4.3.3"},
+  {32,      37,    kNoEvent, nullptr,                               nullptr,                                kNone, 65,   1,   1,    kNone, false,   "Goalie.kse.yaml:54 0.2.4.3.2TO0.2.4.3.4"},
+  {33,      37,    kNoEvent, nullptr,                               nullptr,                                33,    67,   1,   1,    kNone, false,   "Goalie.kse.yaml:55 0.2.4.3.3TO0.2.4.3.4"},
+  {34,      35,    kNoEvent, nullptr,                               &Action_0_2_4_3_3_1_to_0_2_4_3_3_2,     34,    69,   1,   1,    33,    false,   "Goalie.kse.yaml:49 0.2.4.3.3.1TO0.2.4.3.3.2"},
+  {35,      35,    kNoEvent, &Guard_0_2_4_3_3_2_to_0_2_4_3_3_2,     &Action_0_2_4_3_3_2_to_0_2_4_3_3_2,     35,    71,   1,   1,    33,    false,   "Goalie.kse.yaml:50 0.2.4.3.3.2TO0.2.4.3.3.2"},
+  {35,      36,    kNoEvent, &Guard_0_2_4_3_3_2_to_0_2_4_3_3_3,     nullptr,                                35,    73,   1,   1,    kNone, false,   "Goalie.kse.yaml:51 0.2.4.3.3.2TO0.2.4.3.3.3"},
+  {38,      39,    kNoEvent, nullptr,                               nullptr,                                38,    75,   0,   0,    kNone, true,    "Goalie.kse.yaml:56 0.2.4.4.1TO0.2.4.4.2"},
+  {39,      40,    kNoEvent, &Guard_0_2_4_4_2_to_0_2_4_4_3,         nullptr,                                kNone, 75,   1,   2,    kNone, false,   "Goalie.kse.yaml:58 0.2.4.4.2TO0.2.4.4.3"},
+  {39,      41,    kNoEvent, &Guard_0_2_4_4_2_to_0_2_4_4_4,         nullptr,                                kNone, 78,   1,   2,    kNone, false,   "Goalie.kse.yaml:59 0.2.4.4.2TO0.2.4.4.4"},
+  {39,      42,    kNoEvent, &Guard_0_2_4_4_2_to_0_2_4_4_5,         &Action_0_2_4_4_2_to_0_2_4_4_5,         kNone, 81,   1,   2,    kNone, false,   "Goalie.kse.yaml:60 0.2.4.4.2TO0.2.4.4.5"},
+  {39,      43,    kNoEvent, nullptr,                               nullptr,                                kNone, 84,   1,   2,    kNone, false,   "Goalie.kse.yaml:61 0.2.4.4.2TO0.2.4.4.6"},
+  {40,      44,    kNoEvent, nullptr,                               nullptr,                                40,    87,   1,   1,    kNone, false,   "Goalie.kse.yaml:65 0.2.4.4.3TO0.2.4.4.7"},
+  {41,      44,    kNoEvent, nullptr,                               nullptr,                                41,    89,   1,   1,    kNone, false,   "Goalie.kse.yaml:64 0.2.4.4.4TO0.2.4.4.7"},
+  {42,      44,    kNoEvent, nullptr,                               nullptr,                                42,    91,   1,   1,    kNone, false,   "Goalie.kse.yaml:63 0.2.4.4.5TO0.2.4.4.7"},
+  {43,      44,    kNoEvent, nullptr,                               nullptr,                                43,    93,   1,   1,    kNone, false,   "Goalie.kse.yaml:62 0.2.4.4.6TO0.2.4.4.7"},
+  {45,      46,    kNoEvent, nullptr,                               &Action_0_2_4_4_3_1_to_0_2_4_4_3_2,     45,    95,   1,   1,    40,    false,   "Goalie.kse.yaml:66 0.2.4.4.3.1TO0.2.4.4.3.2"},
+  {46,      46,    kNoEvent, &Guard_0_2_4_4_3_2_to_0_2_4_4_3_2,     &Action_0_2_4_4_3_2_to_0_2_4_4_3_2,     46,    97,   1,   1,    40,    false,   "Goalie.kse.yaml:67 0.2.4.4.3.2TO0.2.4.4.3.2"},
+  {46,      47,    kNoEvent, &Guard_0_2_4_4_3_2_to_0_2_4_4_3_3,     nullptr,                                46,    99,   1,   1,    kNone, false,   "Goalie.kse.yaml:68 0.2.4.4.3.2TO0.2.4.4.3.3"},
+  {48,      49,    kNoEvent, nullptr,                               &Action_0_2_4_4_4_1_to_0_2_4_4_4_2,     48,    101,  1,   1,    41,    false,   "Goalie.kse.yaml:69 0.2.4.4.4.1TO0.2.4.4.4.2"},
+  {49,      49,    kNoEvent, &Guard_0_2_4_4_4_2_to_0_2_4_4_4_2,     &Action_0_2_4_4_4_2_to_0_2_4_4_4_2,     49,    103,  1,   1,    41,    false,   "Goalie.kse.yaml:70 0.2.4.4.4.2TO0.2.4.4.4.2"},
+  {49,      50,    kNoEvent, &Guard_0_2_4_4_4_2_to_0_2_4_4_4_3,     nullptr,                                49,    105,  1,   1,    kNone, false,   "Goalie.kse.yaml:71 0.2.4.4.4.2TO0.2.4.4.4.3"},
+  {51,      52,    kNoEvent, nullptr,                               &Action_0_2_4_4_5_1_to_0_2_4_4_5_2,     51,    107,  1,   1,    42,    false,   "Goalie.kse.yaml:72 0.2.4.4.5.1TO0.2.4.4.5.2"},
+  {52,      52,    kNoEvent, &Guard_0_2_4_4_5_2_to_0_2_4_4_5_2,     &Action_0_2_4_4_5_2_to_0_2_4_4_5_2,     52,    109,  1,   1,    42,    false,   "Goalie.kse.yaml:73 0.2.4.4.5.2TO0.2.4.4.5.2"},
+  {52,      53,    kNoEvent, &Guard_0_2_4_4_5_2_to_0_2_4_4_5_3,     nullptr,                                52,    111,  1,   1,    kNone, false,   "Goalie.kse.yaml:74 0.2.4.4.5.2TO0.2.4.4.5.3"},
+  {54,      55,    kNoEvent, nullptr,                               nullptr,                                54,    113,  1,   2,    kNone, false,   "Goalie.kse.yaml:75 0.2.4.4.6.1TO0.2.4.4.6.2"},
+  {55,      56,    kNoEvent, nullptr,                               nullptr,                                55,    116,  1,   2,    kNone, false,   "Goalie.kse.yaml:76 0.2.4.4.6.2TO0.2.4.4.6.3"},
+  {56,      57,    kNoEvent, nullptr,                               nullptr,                                56,    119,  1,   1,    kNone, false,   "Goalie.kse.yaml:77 0.2.4.4.6.3TO0.2.4.4.6.4"},
+  {58,      59,    kNoEvent, nullptr,                               &Action_0_2_4_4_6_2_1_to_0_2_4_4_6_2_2, 58,    121,  1,   1,    55,    false,   "Goalie.kse.yaml:78 0.2.4.4.6.2.1TO0.2.4.4.6.2.2"},
+  {59,      59,    kNoEvent, &Guard_0_2_4_4_6_2_2_to_0_2_4_4_6_2_2, &Action_0_2_4_4_6_2_2_to_0_2_4_4_6_2_2, 59,    123,  1,   1,    55,    false,   "Goalie.kse.yaml:79 0.2.4.4.6.2.2TO0.2.4.4.6.2.2"},
+  {59,      60,    kNoEvent, &Guard_0_2_4_4_6_2_2_to_0_2_4_4_6_2_3, nullptr,                                59,    125,  1,   1,    kNone, false,   "Goalie.kse.yaml:80 0.2.4.4.6.2.2TO0.2.4.4.6.2.3"},
+  {61,      62,    kNoEvent, nullptr,                               nullptr,                                61,    127,  0,   0,    kNone, true,    "Goalie.kse.yaml:81 0.2.4.4.6.3.1TO0.2.4.4.6.3.2"},
+  {62,      63,    kNoEvent, &Guard_0_2_4_4_6_3_2_to_0_2_4_4_6_3_3, nullptr,                                kNone, 127,  1,   1,    56,    false,   "Goalie.kse.yaml:83 0.2.4.4.6.3.2TO0.2.4.4.6.3.3"},
+  {62,      64,    kNoEvent, nullptr,                               nullptr,                                kNone, 129,  1,   1,    kNone, false,   "Goalie.kse.yaml:84 0.2.4.4.6.3.2TO0.2.4.4.6.3.4"},
+  {63,      64,    kNoEvent, nullptr,                               nullptr,                                63,    131,  1,   1,    kNone, false,   "Goalie.kse.yaml:85 0.2.4.4.6.3.3TO0.2.4.4.6.3.4"},
+};
+// Each state's candidates in rule-8 order: rows, at the state's own rows' places.
+constexpr kse::rt::TransitionId kCandidates[] = {
+  /* 0 */ 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19,
+  /* 20 */ 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39,
+  /* 40 */ 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59,
+  /* 60 */ 60, 61, 62, 63,
+};
+// Per transition row its entry path, then every state it enters; per state its completion test.
+constexpr kse::rt::StateId kLists[] = {
+  /* 0 */ 2, 2, 3, 2, 2, 3, 65, 65, 5, 5, 8, 6, 6, 19, 7, 7, 7, 7, 9, 9,
+  /* 20 */ 10, 10, 12, 11, 11, 14, 14, 15, 18, 18, 18, 18, 16, 16, 16, 16, 17, 17, 20, 20,
+  /* 40 */ 24, 21, 21, 31, 22, 22, 38, 23, 23, 26, 26, 27, 30, 30, 30, 30, 28, 28, 28, 28,
+  /* 60 */ 29, 29, 33, 33, 34, 37, 37, 37, 37, 35, 35, 35, 35, 36, 36, 40, 40, 45, 41, 41,
+  /* 80 */ 48, 42, 42, 51, 43, 43, 54, 44, 44, 44, 44, 44, 44, 44, 44, 46, 46, 46, 46, 47,
+  /* 100 */ 47, 49, 49, 49, 49, 50, 50, 52, 52, 52, 52, 53, 53, 55, 55, 58, 56, 56, 61, 57,
+  /* 120 */ 57, 59, 59, 59, 59, 60, 60, 63, 63, 64, 64, 64, 64, 0, 2, 5, 6, 10, 14, 20,
+  /* 140 */ 21, 22, 26, 33, 40, 41, 42, 43, 55, 56,
 };
 // clang-format on
 
 constexpr kse::rt::Chart<Blackboard> kChart = {
     "Goalie", kStates, static_cast<int>(std::size(kStates)), kTransitions, static_cast<int>(std::size(kTransitions)),
-    nullptr, 0, kTimerNames, static_cast<int>(std::size(kTimerNames))};
+    nullptr, 0, kTimerNames, static_cast<int>(std::size(kTimerNames)), kCandidates, kLists, static_cast<int>(std::size(kLists))};
 
 bool Parse(std::string_view text, bool* out) {
   if (text != "true" && text != "false") return false;

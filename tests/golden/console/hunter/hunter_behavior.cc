@@ -107,62 +107,74 @@ bool Guard_0_3_2_to_0_3_2(Blackboard& bb, const Engine& /*k*/) {
 }
 
 // clang-format off
+// The chart and its step plan (kse/runtime/chart.h): states, then transitions grouped by source.
 constexpr kse::rt::State<Blackboard> kStates[] = {
-  // kind            parent first child next sibling first tr count activity        path                                // id label
-  {Kind::kOr,        kNone, 1,          kNone,       0,       0,    nullptr,        "hunter"},                          // 0 0
-  {Kind::kStart,     0,     kNone,      2,           0,       1,    nullptr,        "hunter/start"},                    // 1 0.1
-  {Kind::kBasic,     0,     kNone,      3,           1,       1,    &Act_init,      "hunter/init"},                     // 2 0.2
-  {Kind::kOr,        0,     5,          4,           2,       1,    nullptr,        "hunter/Hunt~"},                    // 3 0.3
-  {Kind::kEnd,       0,     kNone,      kNone,       0,       0,    nullptr,        "hunter/end"},                      // 4 0.4
-  {Kind::kStart,     3,     kNone,      6,           3,       1,    nullptr,        "hunter/Hunt~/start"},              // 5 0.3.1
-  {Kind::kOr,        3,     7,          kNone,       4,       1,    nullptr,        "hunter/Hunt~/Hunt"},               // 6 0.3.2
-  {Kind::kStart,     6,     kNone,      8,           5,       1,    nullptr,        "hunter/Hunt~/Hunt/start"},         // 7 0.3.2.1
-  {Kind::kBasic,     6,     kNone,      9,           6,       1,    &Act_sense,     "hunter/Hunt~/Hunt/sense"},         // 8 0.3.2.2
-  {Kind::kOr,        6,     11,         10,          7,       1,    nullptr,        "hunter/Hunt~/Hunt/Act"},           // 9 0.3.2.3
-  {Kind::kEnd,       6,     kNone,      kNone,       0,       0,    nullptr,        "hunter/Hunt~/Hunt/end"},           // 10 0.3.2.4
-  {Kind::kStart,     9,     kNone,      12,          8,       1,    nullptr,        "hunter/Hunt~/Hunt/Act/start"},     // 11 0.3.2.3.1
-  {Kind::kCondition, 9,     kNone,      13,          9,       7,    nullptr,        "hunter/Hunt~/Hunt/Act/choice"},    // 12 0.3.2.3.2
-  {Kind::kBasic,     9,     kNone,      14,          16,      1,    &Act_grab,      "hunter/Hunt~/Hunt/Act/grab"},      // 13 0.3.2.3.3
-  {Kind::kBasic,     9,     kNone,      15,          17,      1,    &Act_climb,     "hunter/Hunt~/Hunt/Act/climb"},     // 14 0.3.2.3.4
-  {Kind::kBasic,     9,     kNone,      16,          18,      1,    &Act_goHome,    "hunter/Hunt~/Hunt/Act/goHome"},    // 15 0.3.2.3.5
-  {Kind::kBasic,     9,     kNone,      17,          19,      1,    &Act_fetchGold, "hunter/Hunt~/Hunt/Act/fetchGold"}, // 16 0.3.2.3.6
-  {Kind::kBasic,     9,     kNone,      18,          20,      1,    &Act_explore,   "hunter/Hunt~/Hunt/Act/explore"},   // 17 0.3.2.3.7
-  {Kind::kBasic,     9,     kNone,      19,          21,      1,    &Act_shoot,     "hunter/Hunt~/Hunt/Act/shoot"},     // 18 0.3.2.3.8
-  {Kind::kBasic,     9,     kNone,      20,          22,      1,    &Act_giveUp,    "hunter/Hunt~/Hunt/Act/giveUp"},    // 19 0.3.2.3.9
-  {Kind::kEnd,       9,     kNone,      kNone,       0,       0,    nullptr,        "hunter/Hunt~/Hunt/Act/end"},       // 20 0.3.2.3.10
+  // kind            parent child  next   rows count start  events activity        completion count ready and    path                                // id label
+  {Kind::kOr,        kNone, 1,     kNone, 0,   0,    1,     0,     nullptr,        48,        1,    0,    false, "hunter"},                          // 0 0
+  {Kind::kStart,     0,     kNone, 2,     0,   1,    kNone, 0,     nullptr,        0,         0,    1,    false, "hunter/start"},                    // 1 0.1
+  {Kind::kBasic,     0,     kNone, 3,     1,   1,    kNone, 0,     &Act_init,      0,         0,    1,    false, "hunter/init"},                     // 2 0.2
+  {Kind::kOr,        0,     5,     4,     2,   1,    5,     0,     nullptr,        0,         -1,   0,    false, "hunter/Hunt~"},                    // 3 0.3
+  {Kind::kEnd,       0,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,        0,         -1,   0,    false, "hunter/end"},                      // 4 0.4
+  {Kind::kStart,     3,     kNone, 6,     3,   1,    kNone, 0,     nullptr,        0,         0,    1,    false, "hunter/Hunt~/start"},              // 5 0.3.1
+  {Kind::kOr,        3,     7,     kNone, 4,   1,    7,     0,     nullptr,        49,        1,    0,    false, "hunter/Hunt~/Hunt"},               // 6 0.3.2
+  {Kind::kStart,     6,     kNone, 8,     5,   1,    kNone, 0,     nullptr,        0,         0,    1,    false, "hunter/Hunt~/Hunt/start"},         // 7 0.3.2.1
+  {Kind::kBasic,     6,     kNone, 9,     6,   1,    kNone, 0,     &Act_sense,     0,         0,    1,    false, "hunter/Hunt~/Hunt/sense"},         // 8 0.3.2.2
+  {Kind::kOr,        6,     11,    10,    7,   1,    11,    0,     nullptr,        50,        1,    0,    false, "hunter/Hunt~/Hunt/Act"},           // 9 0.3.2.3
+  {Kind::kEnd,       6,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,        0,         -1,   1,    false, "hunter/Hunt~/Hunt/end"},           // 10 0.3.2.4
+  {Kind::kStart,     9,     kNone, 12,    8,   1,    kNone, 0,     nullptr,        0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/start"},     // 11 0.3.2.3.1
+  {Kind::kCondition, 9,     kNone, 13,    9,   7,    kNone, 0,     nullptr,        0,         -1,   0,    false, "hunter/Hunt~/Hunt/Act/choice"},    // 12 0.3.2.3.2
+  {Kind::kBasic,     9,     kNone, 14,    16,  1,    kNone, 0,     &Act_grab,      0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/grab"},      // 13 0.3.2.3.3
+  {Kind::kBasic,     9,     kNone, 15,    17,  1,    kNone, 0,     &Act_climb,     0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/climb"},     // 14 0.3.2.3.4
+  {Kind::kBasic,     9,     kNone, 16,    18,  1,    kNone, 0,     &Act_goHome,    0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/goHome"},    // 15 0.3.2.3.5
+  {Kind::kBasic,     9,     kNone, 17,    19,  1,    kNone, 0,     &Act_fetchGold, 0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/fetchGold"}, // 16 0.3.2.3.6
+  {Kind::kBasic,     9,     kNone, 18,    20,  1,    kNone, 0,     &Act_explore,   0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/explore"},   // 17 0.3.2.3.7
+  {Kind::kBasic,     9,     kNone, 19,    21,  1,    kNone, 0,     &Act_shoot,     0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/shoot"},     // 18 0.3.2.3.8
+  {Kind::kBasic,     9,     kNone, 20,    22,  1,    kNone, 0,     &Act_giveUp,    0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/giveUp"},    // 19 0.3.2.3.9
+  {Kind::kEnd,       9,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,        0,         -1,   1,    false, "hunter/Hunt~/Hunt/Act/end"},       // 20 0.3.2.3.10
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
-  // source target event     guard                          action              origin
-  {1,       2,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:37 0.1TO0.2"},
-  {2,       3,     kNoEvent, nullptr,                       &Action_0_2_to_0_3, "hunter.kse.yaml:38 0.2TO0.3"},
-  {3,       4,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:39 0.3TO0.4"},
-  {5,       6,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:61 0.3.1TO0.3.2"},
-  {6,       6,     kNoEvent, &Guard_0_3_2_to_0_3_2,         nullptr,            "hunter.kse.yaml:62 0.3.2TO0.3.2"},
-  {7,       8,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:40 0.3.2.1TO0.3.2.2"},
-  {8,       9,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:41 0.3.2.2TO0.3.2.3"},
-  {9,       10,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:42 0.3.2.3TO0.3.2.4"},
-  {11,      12,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:43 0.3.2.3.1TO0.3.2.3.2"},
-  {12,      13,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_3, nullptr,            "hunter.kse.yaml:45 0.3.2.3.2TO0.3.2.3.3"},
-  {12,      14,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_4, nullptr,            "hunter.kse.yaml:46 0.3.2.3.2TO0.3.2.3.4"},
-  {12,      15,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_5, nullptr,            "hunter.kse.yaml:47 0.3.2.3.2TO0.3.2.3.5"},
-  {12,      16,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_6, nullptr,            "hunter.kse.yaml:48 0.3.2.3.2TO0.3.2.3.6"},
-  {12,      17,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_7, nullptr,            "hunter.kse.yaml:49 0.3.2.3.2TO0.3.2.3.7"},
-  {12,      18,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_8, nullptr,            "hunter.kse.yaml:50 0.3.2.3.2TO0.3.2.3.8"},
-  {12,      19,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:52 0.3.2.3.2TO0.3.2.3.9"},
-  {13,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:59 0.3.2.3.3TO0.3.2.3.10"},
-  {14,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:58 0.3.2.3.4TO0.3.2.3.10"},
-  {15,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:57 0.3.2.3.5TO0.3.2.3.10"},
-  {16,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:56 0.3.2.3.6TO0.3.2.3.10"},
-  {17,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:55 0.3.2.3.7TO0.3.2.3.10"},
-  {18,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:54 0.3.2.3.8TO0.3.2.3.10"},
-  {19,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:53 0.3.2.3.9TO0.3.2.3.10"},
+  // source target event     guard                          action              exit   lists path entry region branches origin
+  {1,       2,     kNoEvent, nullptr,                       nullptr,            1,     0,    1,   1,    0,     false,   "hunter.kse.yaml:37 0.1TO0.2"},
+  {2,       3,     kNoEvent, nullptr,                       &Action_0_2_to_0_3, 2,     2,    1,   2,    kNone, false,   "hunter.kse.yaml:38 0.2TO0.3"},
+  {3,       4,     kNoEvent, nullptr,                       nullptr,            3,     5,    1,   1,    kNone, false,   "hunter.kse.yaml:39 0.3TO0.4"},
+  {5,       6,     kNoEvent, nullptr,                       nullptr,            5,     7,    1,   2,    kNone, false,   "hunter.kse.yaml:61 0.3.1TO0.3.2"},
+  {6,       6,     kNoEvent, &Guard_0_3_2_to_0_3_2,         nullptr,            6,     10,   1,   2,    kNone, false,   "hunter.kse.yaml:62 0.3.2TO0.3.2"},
+  {7,       8,     kNoEvent, nullptr,                       nullptr,            7,     13,   1,   1,    6,     false,   "hunter.kse.yaml:40 0.3.2.1TO0.3.2.2"},
+  {8,       9,     kNoEvent, nullptr,                       nullptr,            8,     15,   1,   2,    kNone, false,   "hunter.kse.yaml:41 0.3.2.2TO0.3.2.3"},
+  {9,       10,    kNoEvent, nullptr,                       nullptr,            9,     18,   1,   1,    kNone, false,   "hunter.kse.yaml:42 0.3.2.3TO0.3.2.4"},
+  {11,      12,    kNoEvent, nullptr,                       nullptr,            11,    20,   0,   0,    kNone, true,    "hunter.kse.yaml:43 0.3.2.3.1TO0.3.2.3.2"},
+  {12,      13,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_3, nullptr,            kNone, 20,   1,   1,    9,     false,   "hunter.kse.yaml:45 0.3.2.3.2TO0.3.2.3.3"},
+  {12,      14,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_4, nullptr,            kNone, 22,   1,   1,    9,     false,   "hunter.kse.yaml:46 0.3.2.3.2TO0.3.2.3.4"},
+  {12,      15,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_5, nullptr,            kNone, 24,   1,   1,    9,     false,   "hunter.kse.yaml:47 0.3.2.3.2TO0.3.2.3.5"},
+  {12,      16,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_6, nullptr,            kNone, 26,   1,   1,    9,     false,   "hunter.kse.yaml:48 0.3.2.3.2TO0.3.2.3.6"},
+  {12,      17,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_7, nullptr,            kNone, 28,   1,   1,    9,     false,   "hunter.kse.yaml:49 0.3.2.3.2TO0.3.2.3.7"},
+  {12,      18,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_8, nullptr,            kNone, 30,   1,   1,    9,     false,   "hunter.kse.yaml:50 0.3.2.3.2TO0.3.2.3.8"},
+  {12,      19,    kNoEvent, nullptr,                       nullptr,            kNone, 32,   1,   1,    9,     false,   "hunter.kse.yaml:52 0.3.2.3.2TO0.3.2.3.9"},
+  {13,      20,    kNoEvent, nullptr,                       nullptr,            13,    34,   1,   1,    kNone, false,   "hunter.kse.yaml:59 0.3.2.3.3TO0.3.2.3.10"},
+  {14,      20,    kNoEvent, nullptr,                       nullptr,            14,    36,   1,   1,    kNone, false,   "hunter.kse.yaml:58 0.3.2.3.4TO0.3.2.3.10"},
+  {15,      20,    kNoEvent, nullptr,                       nullptr,            15,    38,   1,   1,    kNone, false,   "hunter.kse.yaml:57 0.3.2.3.5TO0.3.2.3.10"},
+  {16,      20,    kNoEvent, nullptr,                       nullptr,            16,    40,   1,   1,    kNone, false,   "hunter.kse.yaml:56 0.3.2.3.6TO0.3.2.3.10"},
+  {17,      20,    kNoEvent, nullptr,                       nullptr,            17,    42,   1,   1,    kNone, false,   "hunter.kse.yaml:55 0.3.2.3.7TO0.3.2.3.10"},
+  {18,      20,    kNoEvent, nullptr,                       nullptr,            18,    44,   1,   1,    kNone, false,   "hunter.kse.yaml:54 0.3.2.3.8TO0.3.2.3.10"},
+  {19,      20,    kNoEvent, nullptr,                       nullptr,            19,    46,   1,   1,    kNone, false,   "hunter.kse.yaml:53 0.3.2.3.9TO0.3.2.3.10"},
+};
+// Each state's candidates in rule-8 order: rows, at the state's own rows' places.
+constexpr kse::rt::TransitionId kCandidates[] = {
+  /* 0 */ 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19,
+  /* 20 */ 20, 21, 22,
+};
+// Per transition row its entry path, then every state it enters; per state its completion test.
+constexpr kse::rt::StateId kLists[] = {
+  /* 0 */ 2, 2, 3, 3, 5, 4, 4, 6, 6, 7, 6, 6, 7, 8, 8, 9, 9, 11, 10, 10,
+  /* 20 */ 13, 13, 14, 14, 15, 15, 16, 16, 17, 17, 18, 18, 19, 19, 20, 20, 20, 20, 20, 20,
+  /* 40 */ 20, 20, 20, 20, 20, 20, 20, 20, 0, 6, 9,
 };
 // clang-format on
 
 constexpr kse::rt::Chart<Blackboard> kChart = {
     "hunter", kStates, static_cast<int>(std::size(kStates)), kTransitions, static_cast<int>(std::size(kTransitions)),
-    nullptr, 0, nullptr, 0};
+    nullptr, 0, nullptr, 0, kCandidates, kLists, static_cast<int>(std::size(kLists))};
 
 bool Parse(std::string_view text, bool* out) {
   if (text != "true" && text != "false") return false;

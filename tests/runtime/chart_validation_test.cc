@@ -13,12 +13,17 @@ namespace {
 struct Copy {
   std::vector<State<TB>> states;
   std::vector<Transition<TB>> transitions;
+  std::vector<TransitionId> candidates;
+  std::vector<StateId> lists;
   Chart<TB> chart;
   explicit Copy(const Chart<TB>& c)
       : states(c.states, c.states + c.state_count), transitions(c.transitions, c.transitions + c.transition_count),
+        candidates(c.candidates, c.candidates + c.transition_count), lists(c.lists, c.lists + c.list_count),
         chart(c) {
     chart.states = states.data();
     chart.transitions = transitions.data();
+    chart.candidates = candidates.data();
+    chart.lists = lists.data();
   }
 };
 
@@ -96,6 +101,87 @@ TEST(ChartValidation, RejectsChartTooDeep) {
   }
   b.Add(Kind::kStart, parent, "start");
   EXPECT_EQ(Construct(b.Build()), std::vector<ErrorId>{ErrorId::kChartTooDeep});
+}
+
+// The step plan is checked, not derived: each broken part is E100 and the machine never starts.
+TEST(ChartValidation, RejectsBrokenStepPlan) {
+  ChartBuilder w("wumpie");
+  const Wumpie ids = BuildWumpie(w);
+  const Chart<TB>& good = w.Build();
+  const size_t move = static_cast<size_t>(ids.move);
+  const size_t choice = static_cast<size_t>(w.Child(ids.move, "condition"));
+  const std::vector<std::pair<const char*, void (*)(Copy&, size_t, size_t)>> breaks = {
+      {"no candidates", [](Copy& c, size_t, size_t) { c.chart.candidates = nullptr; }},
+      {"a candidate of another state",
+       [](Copy& c, size_t, size_t ch) {
+         std::swap(c.candidates[0], c.candidates[static_cast<size_t>(c.states[ch].first_transition)]);
+       }},
+      {"a candidate twice", [](Copy& c, size_t, size_t ch) {
+         const size_t k = static_cast<size_t>(c.states[ch].first_transition);
+         c.candidates[k + 1] = c.candidates[k];
+       }},
+      {"a candidate out of range", [](Copy& c, size_t, size_t) { c.candidates[0] = 999; }},
+      {"more event candidates than rows", [](Copy& c, size_t m, size_t) { c.states[m].event_candidates = 5; }},
+      {"an eventless row among the event ones", [](Copy& c, size_t, size_t) { c.states[1].event_candidates = 1; }},
+      {"no START", [](Copy& c, size_t m, size_t) { c.states[m].start = kNoState; }},
+      {"a START that is not its child", [](Copy& c, size_t m, size_t) { c.states[m].start = 1; }},
+      {"a completion range past the lists",
+       [](Copy& c, size_t m, size_t) { c.states[m].completion_first = c.chart.list_count; }},
+      {"a completion test naming a basic state",
+       [](Copy& c, size_t m, size_t) { c.lists[static_cast<size_t>(c.states[m].completion_first)] = 2; }},
+      {"a negative completion count", [](Copy& c, size_t m, size_t) { c.states[m].completion_count = -2; }},
+      {"ready_weight 2", [](Copy& c, size_t m, size_t) { c.states[m].ready_weight = 2; }},
+      {"a list entry out of range", [](Copy& c, size_t, size_t) { c.lists[0] = 999; }},
+      {"an exit out of range", [](Copy& c, size_t, size_t) { c.transitions[0].exit = 999; }},
+      {"an exit at the root", [](Copy& c, size_t, size_t) { c.transitions[0].exit = 0; }},
+      {"an entry range past the lists",
+       [](Copy& c, size_t, size_t) { c.transitions[0].entry_count = static_cast<std::int16_t>(c.chart.list_count); }},
+      {"a negative list offset", [](Copy& c, size_t, size_t) { c.transitions[0].list_first = -1; }},
+      {"an activity region out of range", [](Copy& c, size_t, size_t) { c.transitions[0].activity_region = 999; }},
+      {"into_condition on a plain target", [](Copy& c, size_t, size_t) { c.transitions[0].into_condition = true; }},
+      {"a negative list count", [](Copy& c, size_t, size_t) { c.chart.list_count = -1; }},
+  };
+  for (const auto& [what, apply] : breaks) {
+    Copy c(good);
+    apply(c, move, choice);
+    bool valid = true;
+    EXPECT_EQ(Construct(c.chart, &valid), std::vector<ErrorId>{ErrorId::kChartInvalid}) << what;
+    EXPECT_FALSE(valid) << what;
+  }
+  Copy intact(good);
+  EXPECT_TRUE(Construct(intact.chart).empty());
+}
+
+// The engine enters what the plan lists, in its order, and exits the plan's state: it derives
+// neither (a plan that enters c for a -> b is followed to the letter).
+TEST(ChartValidation, TheEngineExecutesThePlansExitAndEntries) {
+  ChartBuilder b("m");
+  const StateId root = b.Or(kNoState, "m");
+  const auto t = b.Sequence(root, {"a", "b", "c"});
+  Copy c(b.Build());
+  Transition<TB>* a_to_b = nullptr;
+  for (Transition<TB>& row : c.transitions) {
+    if (row.source == t[0]) a_to_b = &row;
+  }
+  ASSERT_NE(a_to_b, nullptr);
+  ASSERT_EQ(a_to_b->path_count, 1);
+  ASSERT_EQ(a_to_b->entry_count, 1);
+  c.lists[static_cast<size_t>(a_to_b->list_first)] = t[2];
+  c.lists[static_cast<size_t>(a_to_b->list_first + 1)] = t[2];
+  TB bb;
+  ManualClock clock;
+  Machine<TB> m(c.chart, bb, clock);
+  ASSERT_TRUE(m.IsValid());
+  Recorder rec;
+  m.SetObserver(&rec);
+  m.Start();
+  m.Step();  // start -> a; a -> b waits (rule 13(a))
+  rec.lines.clear();
+  m.Step();
+  ASSERT_GE(rec.lines.size(), 3u);
+  EXPECT_EQ(rec.lines[0], "transition a->b");
+  EXPECT_EQ(rec.lines[1], "exit m/a");
+  EXPECT_EQ(rec.lines[2], "enter m/c");
 }
 
 void StepInsideAction(TB& /*bb*/, Engine& k) { k.Step(); }

@@ -8,13 +8,15 @@ namespace kse::rt::testing {
 namespace {
 
 // 64-bit targets. Raise a limit only on purpose, and say why in the commit.
-static_assert(sizeof(void*) != 8 || sizeof(State<TB>) <= 32, "a state row grew");
-static_assert(sizeof(void*) != 8 || sizeof(Transition<TB>) <= 32, "a transition row grew");
+// 40 and 48: the rows carry the step plan (chart.h), constant data shared by every instance, which
+// replaced the per-instance index (16 bytes per state, 32 per transition) the engine used to build.
+static_assert(sizeof(void*) != 8 || sizeof(State<TB>) <= 40, "a state row grew");
+static_assert(sizeof(void*) != 8 || sizeof(Transition<TB>) <= 48, "a transition row grew");
 static_assert(sizeof(Payload) <= 40, "payloads are copied on every post");
 static_assert(sizeof(Event) <= 40, "events are copied on every post");
-// 424: two vectors of derived tables (per-state candidate ranges, per-transition candidates) replace
-// the least-common-ancestor and candidate-order work the step used to redo every pass.
-static_assert(sizeof(void*) != 8 || sizeof(Machine<TB>) <= 424, "the per-instance object grew");
+// 376: the engine executes the chart's step plan; it keeps no derived index of its own (it had two
+// vectors of one, 424 bytes).
+static_assert(sizeof(void*) != 8 || sizeof(Machine<TB>) <= 376, "the per-instance object grew");
 static_assert(sizeof(void*) != 8 || sizeof(MessageHub) <= 3728, "the hub grew");
 
 TEST(Sizeof, PerInstanceFootprint) {
@@ -25,13 +27,11 @@ TEST(Sizeof, PerInstanceFootprint) {
   ManualClock clock;
   Options options;
   Machine<TB> m(chart, bb, clock, options);
-  // Per state: active child, active flag, two stamps, and 16 bytes of candidate ranges; per
-  // transition: one 32-byte candidate (guard, action, ids, least common ancestor, exit and entry).
-  const std::size_t per_state = sizeof(StateId) + 1 + 2 * sizeof(std::uint32_t) + 16;
-  const std::size_t per_transition = 32;
+  // Per state: active child, active flag, two stamps; nothing per transition (the step plan is the
+  // chart's constant data, not the instance's).
+  const std::size_t per_state = sizeof(StateId) + 1 + 2 * sizeof(std::uint32_t);
   const std::size_t queue = static_cast<std::size_t>(options.queue_capacity + 1) * sizeof(Event);
-  EXPECT_EQ(m.HeapBytes(), static_cast<std::size_t>(chart.state_count) * per_state +
-                               static_cast<std::size_t>(chart.transition_count) * per_transition + queue);
+  EXPECT_EQ(m.HeapBytes(), static_cast<std::size_t>(chart.state_count) * per_state + queue);
   std::printf("sizeof(Machine)=%zu sizeof(State row)=%zu sizeof(Transition row)=%zu sizeof(Event)=%zu "
               "wumpie: %d states, heap %zu bytes\n",
               sizeof(Machine<TB>), sizeof(State<TB>), sizeof(Transition<TB>), sizeof(Event), chart.state_count,

@@ -18,9 +18,11 @@
 //      step fires at most one transition per state of the chart.
 //   3. the event is spent after the pass in which it fired something; an event whose transition
 //      was deferred goes back to the head of the queue; any other unused event is discarded.
-// No heap allocation happens in Start(), Step() or Stop(): all storage is sized at construction,
-// where the tables are also indexed once (per transition its least common ancestor, the state to
-// exit and where entry starts; per state its candidates in trial order), so a step recomputes none.
+// No heap allocation happens in Start(), Step() or Stop(): all storage is sized at construction.
+// The engine executes the chart's step plan (chart.h), computed once by the generator: per state
+// its candidates in trial order and its completion test, per transition the state it exits and
+// the states it enters in order. It derives none of it; exit alone is structural (the active
+// descendants, inner to outer, rule 10).
 #pragma once
 
 #include <algorithm>
@@ -97,58 +99,28 @@ class Machine final : public ChartEngine<Bb> {
   enum class Try : std::uint8_t { kNo, kDeferred, kFire };
   enum class Phase : std::uint8_t { kEvent, kEventless, kBranch };
 
-  /// Derived at construction from the tables (static facts the step would otherwise recompute):
-  /// a transition as the step tries and fires it.
-  struct Candidate {
-    Guard<Bb> guard;
-    Action<Bb> action;
-    TransitionId id;        // its row in the chart's transition table
-    EventId event;
-    StateId target;
-    StateId lca;            // the least common proper ancestor (never an AND) of source and target
-    StateId top;            // the state to exit: the source's ancestor (or itself) just below lca
-    StateId first;          // where entry starts upwards: the target, or a CONDITION target's parent
-    StateId target_parent;  // whose region an entered basic target runs its activity in
-    Kind target_kind;
-  };
-  /// Per state: its candidates in trial order (guarded first, model order inside) as ranges of cand_.
-  struct StateInfo {
-    std::int16_t event_first = 0, event_count = 0;          // transitions with an event
-    std::int16_t eventless_first = 0, eventless_count = 0;  // eventless transitions
-    std::int16_t branch_first = 0, branch_count = 0;        // a CONDITION's branches (all its rows)
-    StateId start = kNoState;                               // an OR's START child
-    std::int8_t ready_weight = 0;  // ready_ change on entry (basic, START: own eventless rows; END: its OR's)
-    bool ready_and = false;        // an END in a region of an AND with eventless rows: that AND may complete
-  };
-
   const State<Bb>& S(StateId s) const { return chart_->states[s]; }
   const Transition<Bb>& T(TransitionId t) const { return chart_->transitions[t]; }
+  /// The plan's lists (chart.h): a transition's entry path and entries, a state's completion test.
+  const StateId* Path(const Transition<Bb>& t) const { return chart_->lists + t.list_first; }
+  const StateId* Entries(const Transition<Bb>& t) const { return chart_->lists + t.list_first + t.path_count; }
 
   bool Validate();
-  void BuildIndex();
+  bool ValidatePlan();
   bool Fail(ErrorId id, const char* format, int a, int b = 0);
   bool PassRegion(StateId region);
   Try TryRange(int first, int count, Phase phase, int depth);
-  Try TryOne(int candidate, int depth);
+  Try TryOne(TransitionId id, int depth);
   bool EntersStateTwice() const;
   bool Completed(StateId state) const;
   void FireChain();
   void EnterState(StateId state);
-  void EnterInside(StateId state);
-  void EnterDefault(StateId state) {
-    EnterState(state);
-    EnterInside(state);
-  }
-  void EnterPath(const StateId* path, int j, bool default_at_end);
   void ExitState(StateId state);
   void ExitChildrenReverse(StateId first);
-  StateId Lca(StateId a, StateId b) const;
 
   std::int16_t ready_ = 0;  // active states with eventless transitions that have completed (rule 7)
   int chain_len_ = 0;
-  std::array<std::int16_t, kMaxDepth> chain_{};   // the segments (indices into cand_) about to fire
-  std::vector<Candidate> cand_;                   // every transition, grouped by source in trial order
-  std::vector<StateInfo> info_;                   // per state: its candidate ranges
+  std::array<TransitionId, kMaxDepth> chain_{};  // the segments (transition rows) about to fire
 };
 
 }  // namespace kse::rt

@@ -1,4 +1,4 @@
-// The template definitions of Machine<Bb>: checking the tables, the step, entry and exit.
+// The template definitions of Machine<Bb>: checking the tables and their step plan, then executing it.
 #pragma once
 
 #include <algorithm>
@@ -15,62 +15,9 @@ template <class Bb>
 Machine<Bb>::Machine(const Chart<Bb>& chart, Bb& blackboard, Clock& clock, const Options& options)
     : Base(chart, blackboard, clock, options) {
   if (!valid_) return;
-  valid_ = Validate();
+  valid_ = Validate() && ValidatePlan();
   if (!valid_) return;
   this->SizeConfiguration(chart.state_count);
-  BuildIndex();
-}
-
-template <class Bb>
-void Machine<Bb>::BuildIndex() {
-  const Chart<Bb>& c = *chart_;
-  info_.assign(Index(static_cast<StateId>(c.state_count)), StateInfo{});
-  cand_.reserve(static_cast<std::size_t>(c.transition_count));
-  // Appends the rows of `s` that `want` accepts, guarded ones first, model order inside (rule 8).
-  const auto add = [&](const State<Bb>& s, auto want) {
-    for (int guarded = 1; guarded >= 0; --guarded) {
-      for (int i = 0; i < s.transition_count; ++i) {
-        const TransitionId id = static_cast<TransitionId>(s.first_transition + i);
-        const Transition<Bb>& t = T(id);
-        if ((t.guard != nullptr) != (guarded == 1) || !want(t)) continue;
-        Candidate cd{t.guard, t.action, id, t.event, t.target, kNoState, t.source, t.target,
-                     S(t.target).parent, S(t.target).kind};
-        cd.lca = Lca(t.source, t.target);
-        while (S(cd.top).parent != cd.lca) cd.top = S(cd.top).parent;
-        if (cd.target_kind == Kind::kCondition) cd.first = cd.target_parent;
-        cand_.push_back(cd);
-      }
-    }
-  };
-  const auto here = [this] { return static_cast<std::int16_t>(cand_.size()); };
-  for (int i = 0; i < c.state_count; ++i) {
-    const State<Bb>& s = c.states[i];
-    StateInfo& in = info_[Index(static_cast<StateId>(i))];
-    for (StateId ch = s.first_child; s.kind == Kind::kOr && ch != kNoState; ch = S(ch).next_sibling) {
-      if (S(ch).kind == Kind::kStart) in.start = ch;
-    }
-    if (s.kind == Kind::kCondition) {
-      in.branch_first = here();
-      add(s, [](const Transition<Bb>&) { return true; });
-      in.branch_count = static_cast<std::int16_t>(here() - in.branch_first);
-      continue;
-    }
-    in.event_first = here();
-    add(s, [](const Transition<Bb>& t) { return t.event != kNoEvent; });
-    in.event_count = static_cast<std::int16_t>(here() - in.event_first);
-    in.eventless_first = here();
-    add(s, [](const Transition<Bb>& t) { return t.event == kNoEvent; });
-    in.eventless_count = static_cast<std::int16_t>(here() - in.eventless_first);
-  }
-  for (int i = 0; i < c.state_count; ++i) {
-    const State<Bb>& s = c.states[i];
-    StateInfo& in = info_[Index(static_cast<StateId>(i))];
-    if (s.kind == Kind::kBasic || s.kind == Kind::kStart) in.ready_weight = in.eventless_count != 0;
-    if (s.kind != Kind::kEnd) continue;
-    in.ready_weight = info_[Index(s.parent)].eventless_count != 0;
-    const StateId g = S(s.parent).parent;
-    in.ready_and = g != kNoState && S(g).kind == Kind::kAnd && info_[Index(g)].eventless_count != 0;
-  }
 }
 
 template <class Bb>
@@ -154,11 +101,71 @@ bool Machine<Bb>::Validate() {
 }
 
 template <class Bb>
+bool Machine<Bb>::ValidatePlan() {
+  // The step plan is checked, not derived again: every id and range is in bounds and means what
+  // the engine will use it for, so a broken table cannot make the step read outside the chart.
+  const Chart<Bb>& c = *chart_;
+  if (c.transition_count > 0 && c.candidates == nullptr)
+    return Fail(ErrorId::kChartInvalid, "candidates is null with %d transitions", c.transition_count);
+  if (c.list_count < 0 || (c.list_count > 0 && c.lists == nullptr))
+    return Fail(ErrorId::kChartInvalid, "list_count %d: the plan's lists are missing", c.list_count);
+  for (int i = 0; i < c.list_count; ++i) {
+    if (c.lists[i] < 0 || c.lists[i] >= c.state_count)
+      return Fail(ErrorId::kChartInvalid, "plan list %d: state %d out of range", i, c.lists[i]);
+  }
+  const auto in_lists = [&c](std::int32_t first, int count) {
+    return first >= 0 && count >= 0 && first <= c.list_count && count <= c.list_count - first;
+  };
+  std::vector<int> seen(Index(static_cast<StateId>(c.transition_count)), 0);
+  for (int i = 0; i < c.state_count; ++i) {
+    const State<Bb>& s = c.states[i];
+    for (int k = s.first_transition; k < s.first_transition + s.transition_count; ++k) {
+      const TransitionId id = c.candidates[k];
+      if (id < 0 || id >= c.transition_count || c.transitions[id].source != i || ++seen[Index(id)] > 1)
+        return Fail(ErrorId::kChartInvalid, "state %d: candidate %d is not one of its own rows", i, id);
+      const bool waits = k < s.first_transition + s.event_candidates;
+      if (s.kind != Kind::kCondition && waits != (c.transitions[id].event != kNoEvent))
+        return Fail(ErrorId::kChartInvalid, "state %d: candidate %d is in the wrong (event/eventless) group", i, id);
+    }
+    if (s.event_candidates < 0 || s.event_candidates > s.transition_count ||
+        (s.kind == Kind::kCondition && s.event_candidates != 0))
+      return Fail(ErrorId::kChartInvalid, "state %d: event_candidates %d out of range", i, s.event_candidates);
+    const bool has_start = s.start >= 0 && s.start < c.state_count && c.states[s.start].parent == i &&
+                           c.states[s.start].kind == Kind::kStart;
+    if (s.kind == Kind::kOr ? !has_start : s.start != kNoState)
+      return Fail(ErrorId::kChartInvalid, "state %d: start %d is not its START child", i, s.start);
+    if (s.completion_count < -1 || (s.completion_count > 0 && !in_lists(s.completion_first, s.completion_count)))
+      return Fail(ErrorId::kChartInvalid, "state %d: completion range out of bounds (first %d)", i, s.completion_first);
+    for (int k = 0; k < s.completion_count; ++k) {
+      if (c.states[c.lists[s.completion_first + k]].kind != Kind::kOr)
+        return Fail(ErrorId::kChartInvalid, "state %d: its completion test names %d, not an OR", i,
+                    c.lists[s.completion_first + k]);
+    }
+    if (s.ready_weight < 0 || s.ready_weight > 1 || (s.ready_and && (s.kind != Kind::kEnd || s.parent == 0)))
+      return Fail(ErrorId::kChartInvalid, "state %d: ready_weight %d or ready_and out of range", i, s.ready_weight);
+  }
+  for (int i = 0; i < c.transition_count; ++i) {
+    const Transition<Bb>& t = c.transitions[i];
+    if (t.exit != kNoState && (t.exit <= 0 || t.exit >= c.state_count))
+      return Fail(ErrorId::kChartInvalid, "transition %d: exit %d out of range", i, t.exit);
+    if (t.path_count > kMaxDepth || !in_lists(t.list_first, t.path_count) ||
+        !in_lists(t.list_first + t.path_count, t.entry_count))
+      return Fail(ErrorId::kChartInvalid, "transition %d: entry ranges out of bounds (first %d)", i, t.list_first);
+    if (t.activity_region != kNoState && (t.activity_region < 0 || t.activity_region >= c.state_count))
+      return Fail(ErrorId::kChartInvalid, "transition %d: activity region %d out of range", i, t.activity_region);
+    if (t.into_condition != (c.states[t.target].kind == Kind::kCondition))
+      return Fail(ErrorId::kChartInvalid, "transition %d: into_condition disagrees with its target %d", i, t.target);
+  }
+  return true;
+}
+
+template <class Bb>
 void Machine<Bb>::Start() {
   if (!MayStart()) return;
   if (active_[0] != 0) ExitState(0);  // a finished run still shows root/END
   Started();
-  EnterDefault(0);
+  EnterState(0);
+  EnterState(S(0).start);
 }
 
 template <class Bb>
@@ -192,9 +199,9 @@ bool Machine<Bb>::PassRegion(StateId region) {
   for (StateId r = region;;) {
     const StateId c = active_child_[Index(r)];
     if (c == kNoState) break;
-    const StateInfo& in = info_[Index(c)];
-    if (in.event_count != 0 && EventAvailable()) {
-      const Try t = TryRange(in.event_first, in.event_count, Phase::kEvent, 0);
+    const State<Bb>& cs = S(c);
+    if (cs.event_candidates != 0 && EventAvailable()) {
+      const Try t = TryRange(cs.first_transition, cs.event_candidates, Phase::kEvent, 0);
       if (t == Try::kFire) {
         event_fired_in_pass_ = true;
         FireChain();
@@ -206,7 +213,6 @@ bool Machine<Bb>::PassRegion(StateId region) {
       }
     }
     down[Index(static_cast<StateId>(n++))] = c;
-    const State<Bb>& cs = S(c);
     if (cs.kind == Kind::kOr) {
       r = c;
       continue;
@@ -223,9 +229,10 @@ bool Machine<Bb>::PassRegion(StateId region) {
   }
   while (n > 0) {
     const StateId c = down[Index(static_cast<StateId>(--n))];
-    const StateInfo& in = info_[Index(c)];
-    if (in.eventless_count != 0 && Completed(c) &&
-        TryRange(in.eventless_first, in.eventless_count, Phase::kEventless, 0) == Try::kFire) {
+    const State<Bb>& cs = S(c);
+    const int eventless = cs.transition_count - cs.event_candidates;
+    if (eventless != 0 && Completed(c) &&
+        TryRange(cs.first_transition + cs.event_candidates, eventless, Phase::kEventless, 0) == Try::kFire) {
       FireChain();
       return true;
     }
@@ -236,7 +243,8 @@ bool Machine<Bb>::PassRegion(StateId region) {
 template <class Bb>
 typename Machine<Bb>::Try Machine<Bb>::TryRange(int first, int count, Phase phase, int depth) {
   for (int k = first; k < first + count; ++k) {
-    const EventId e = cand_[Index(static_cast<StateId>(k))].event;
+    const TransitionId id = chart_->candidates[k];
+    const EventId e = T(id).event;
     // The event phase holds only event rows, the eventless phase only eventless ones; a branch
     // with an event needs the step's event.
     if (phase == Phase::kEvent) {
@@ -244,33 +252,34 @@ typename Machine<Bb>::Try Machine<Bb>::TryRange(int first, int count, Phase phas
     } else if (phase == Phase::kBranch && e != kNoEvent && (!EventAvailable() || e != current_.id)) {
       continue;
     }
-    const Try r = TryOne(k, depth);
+    const Try r = TryOne(id, depth);
     if (r != Try::kNo) return r;
   }
   return Try::kNo;
 }
 
 template <class Bb>
-typename Machine<Bb>::Try Machine<Bb>::TryOne(int candidate, int depth) {
-  const Candidate& cd = cand_[Index(static_cast<StateId>(candidate))];
-  if (cd.guard != nullptr && !cd.guard(*bb_, *this)) return Try::kNo;
-  chain_[Index(static_cast<StateId>(depth))] = static_cast<std::int16_t>(candidate);
-  if (cd.target_kind == Kind::kCondition) {
+typename Machine<Bb>::Try Machine<Bb>::TryOne(TransitionId id, int depth) {
+  const Transition<Bb>& t = T(id);
+  if (t.guard != nullptr && !t.guard(*bb_, *this)) return Try::kNo;
+  chain_[Index(static_cast<StateId>(depth))] = id;
+  if (t.into_condition) {
     if (depth + 1 >= kMaxDepth) return Try::kNo;  // a chain of conditions longer than any template makes
-    const StateInfo& ti = info_[Index(cd.target)];
-    return TryRange(ti.branch_first, ti.branch_count, Phase::kBranch, depth + 1);
+    const State<Bb>& branches = S(t.target);
+    return TryRange(branches.first_transition, branches.transition_count, Phase::kBranch, depth + 1);
   }
   chain_len_ = depth + 1;
-  if (cd.target_kind == Kind::kBasic && ran_activity_[Index(cd.target_parent)] == stamp_) return Try::kDeferred;
+  if (t.activity_region != kNoState && ran_activity_[Index(t.activity_region)] == stamp_) return Try::kDeferred;
   return EntersStateTwice() ? Try::kDeferred : Try::kFire;
 }
 
 template <class Bb>
 bool Machine<Bb>::EntersStateTwice() const {
   for (int k = 0; k < chain_len_; ++k) {
-    const Candidate& cd = cand_[Index(chain_[Index(static_cast<StateId>(k))])];
-    for (StateId x = cd.first; x != cd.lca; x = S(x).parent) {
-      if (entered_[Index(x)] == stamp_) return true;
+    const Transition<Bb>& t = T(chain_[Index(static_cast<StateId>(k))]);
+    const StateId* path = Path(t);
+    for (int i = 0; i < t.path_count; ++i) {
+      if (entered_[Index(path[i])] == stamp_) return true;
     }
   }
   return false;
@@ -278,71 +287,38 @@ bool Machine<Bb>::EntersStateTwice() const {
 
 template <class Bb>
 bool Machine<Bb>::Completed(StateId state) const {
+  // Rule 7 as the plan states it: never, always, or when each listed OR rests at its END.
   const State<Bb>& s = S(state);
-  switch (s.kind) {
-    case Kind::kBasic:
-    case Kind::kStart:
-      return true;
-    case Kind::kOr: {
-      const StateId c = active_child_[Index(state)];
-      return c != kNoState && S(c).kind == Kind::kEnd;
-    }
-    case Kind::kAnd:
-      for (StateId r = s.first_child; r != kNoState; r = S(r).next_sibling) {
-        if (!Completed(r)) return false;
-      }
-      return true;
-    case Kind::kEnd:
-    case Kind::kCondition:
-      break;
+  const StateId* ors = chart_->lists + s.completion_first;
+  for (int i = 0; i < s.completion_count; ++i) {
+    const StateId c = active_child_[Index(ors[i])];
+    if (c == kNoState || S(c).kind != Kind::kEnd) return false;
   }
-  return false;
+  return s.completion_count >= 0;
 }
 
 template <class Bb>
 void Machine<Bb>::FireChain() {
   // MayFire without its argument on the hot path: the row is looked up only for the error.
-  if (fired_ >= max_microsteps_) return ReportLivelock(cand_[Index(chain_[0])].id);
+  if (fired_ >= max_microsteps_) return ReportLivelock(chain_[0]);
   ++fired_;
   // chain_ stays as it is while the segments fire: only a pass's candidate search writes it, and
   // actions and activities cannot start one (Step from user code is E201).
   const int len = chain_len_;
   for (int k = 0; k < len; ++k) {
-    const Candidate& cd = cand_[Index(chain_[Index(static_cast<StateId>(k))])];
-    if (observer_ != nullptr) observer_->OnTransition(*this, cd.id);
-    if (active_[Index(cd.top)] != 0) ExitState(cd.top);
-    if (cd.action != nullptr) cd.action(*bb_, *this);
-    const bool default_at_end = cd.target_kind != Kind::kCondition;
-    if (cd.first != cd.lca && S(cd.first).parent == cd.lca) {  // the common case: a path of one state
-      if (active_[Index(cd.first)] == 0) EnterState(cd.first);
-      if (default_at_end) EnterInside(cd.first);
-    } else {
-      std::array<StateId, kMaxDepth> path;
-      int n = 0;
-      for (StateId x = cd.first; x != cd.lca; x = S(x).parent) path[Index(static_cast<StateId>(n++))] = x;
-      if (n > 0) EnterPath(path.data(), n - 1, default_at_end);
+    const TransitionId id = chain_[Index(static_cast<StateId>(k))];
+    const Transition<Bb>& t = T(id);
+    if (observer_ != nullptr) observer_->OnTransition(*this, id);
+    if (t.exit != kNoState && active_[Index(t.exit)] != 0) ExitState(t.exit);
+    if (t.action != nullptr) t.action(*bb_, *this);
+    // The plan's entries in order; one already active (a later segment of a compound transition
+    // re-entering the first one's states) is not entered again.
+    const StateId* entries = Entries(t);
+    for (int i = 0; i < t.entry_count; ++i) {
+      if (active_[Index(entries[i])] == 0) EnterState(entries[i]);
     }
     if (!running_) return;  // the root reached its END
   }
-}
-
-template <class Bb>
-StateId Machine<Bb>::Lca(StateId a, StateId b) const {
-  std::array<StateId, kMaxDepth> up;
-  int n = 0;
-  for (StateId x = S(a).parent; x != kNoState; x = S(x).parent) up[Index(static_cast<StateId>(n++))] = x;
-  StateId lca = 0;
-  for (StateId y = S(b).parent; y != kNoState && lca == 0; y = S(y).parent) {
-    for (int i = 0; i < n; ++i) {
-      if (up[Index(static_cast<StateId>(i))] == y) {
-        lca = y;
-        break;
-      }
-    }
-  }
-  // A transition between regions of an AND leaves and re-enters the whole AND.
-  while (S(lca).kind == Kind::kAnd) lca = S(lca).parent;
-  return lca;
 }
 
 template <class Bb>
@@ -354,46 +330,14 @@ void Machine<Bb>::EnterState(StateId state) {
   // ready_: an entered basic or START has completed; an entered END completes its OR (which was
   // not complete: its previous child has exited), and maybe the AND of which that OR is a region.
   // An entered OR or AND has no active child yet, so it has not completed.
-  const StateInfo& in = info_[Index(state)];
-  ready_ = static_cast<std::int16_t>(ready_ + in.ready_weight);
-  if (in.ready_and && Completed(S(s.parent).parent)) ++ready_;
+  ready_ = static_cast<std::int16_t>(ready_ + s.ready_weight);
+  if (s.ready_and && Completed(S(s.parent).parent)) ++ready_;
   if (observer_ != nullptr) observer_->OnEntered(*this, state);
   if (s.kind == Kind::kBasic) {
     ran_activity_[Index(s.parent)] = stamp_;
     if (s.activity != nullptr) s.activity(*bb_, *this);
   } else if (s.kind == Kind::kEnd && s.parent == 0) {
     Finish();
-  }
-}
-
-template <class Bb>
-void Machine<Bb>::EnterInside(StateId state) {
-  const State<Bb>& s = S(state);
-  if (s.kind == Kind::kOr) {
-    EnterDefault(info_[Index(state)].start);
-  } else if (s.kind == Kind::kAnd) {
-    for (StateId r = s.first_child; r != kNoState; r = S(r).next_sibling) EnterDefault(r);
-  }
-}
-
-template <class Bb>
-void Machine<Bb>::EnterPath(const StateId* path, int j, bool default_at_end) {
-  const StateId x = path[j];
-  if (active_[Index(x)] == 0) EnterState(x);
-  if (j == 0) {
-    if (default_at_end) EnterInside(x);
-    return;
-  }
-  if (S(x).kind == Kind::kAnd) {
-    for (StateId r = S(x).first_child; r != kNoState; r = S(r).next_sibling) {
-      if (r == path[j - 1]) {
-        EnterPath(path, j - 1, default_at_end);
-      } else if (active_[Index(r)] == 0) {
-        EnterDefault(r);
-      }
-    }
-  } else {
-    EnterPath(path, j - 1, default_at_end);
   }
 }
 
@@ -407,9 +351,8 @@ void Machine<Bb>::ExitState(StateId state) {
     ExitChildrenReverse(s.first_child);
   }
   // ready_, the mirror of EnterState: an exiting OR or AND has no active child left (not complete).
-  const StateInfo& in = info_[Index(state)];
-  ready_ = static_cast<std::int16_t>(ready_ - in.ready_weight);
-  if (in.ready_and && Completed(S(s.parent).parent)) --ready_;
+  ready_ = static_cast<std::int16_t>(ready_ - s.ready_weight);
+  if (s.ready_and && Completed(S(s.parent).parent)) --ready_;
   active_[Index(state)] = 0;
   if (s.parent != kNoState && S(s.parent).kind == Kind::kOr) active_child_[Index(s.parent)] = kNoState;
   if (observer_ != nullptr) observer_->OnExited(*this, state);
@@ -429,15 +372,15 @@ bool Machine<Bb>::SetConfigurationForTest(std::initializer_list<StateId> leaves)
   if (!PlaceConfiguration(leaves)) return false;
   for (int i = 0; i < chart_->state_count; ++i) {
     const StateId x = static_cast<StateId>(i);
-    ready_ += active_[Index(x)] != 0 && info_[Index(x)].eventless_count != 0 && Completed(x);
+    const State<Bb>& s = S(x);
+    ready_ += active_[Index(x)] != 0 && s.transition_count != s.event_candidates && Completed(x);
   }
   return true;
 }
 
 template <class Bb>
 std::size_t Machine<Bb>::HeapBytes() const {
-  return this->ServiceHeapBytes() + this->ConfigurationHeapBytes() + cand_.capacity() * sizeof(Candidate) +
-         info_.capacity() * sizeof(StateInfo);
+  return this->ServiceHeapBytes() + this->ConfigurationHeapBytes();
 }
 
 }  // namespace kse::rt

@@ -17,4 +17,4 @@ add_library(kse_emit STATIC
   diff/diff_report.cc
   doc/doc_page.cc)
 target_include_directories(kse_emit PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(kse_emit PUBLIC kse_model fmt::fmt PRIVATE $<BUILD_INTERFACE:kse_warnings>)
+target_link_libraries(kse_emit PUBLIC kse_model kse_transform fmt::fmt PRIVATE $<BUILD_INTERFACE:kse_warnings>)

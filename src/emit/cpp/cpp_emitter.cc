@@ -6,6 +6,7 @@
 
 #include "emit/cpp/cpp_model.h"
 #include "emit/printer.h"
+#include "transform/step_plan.h"
 
 namespace kse {
 namespace {
@@ -16,8 +17,16 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 
 class CppEmitter final : public Emitter {
  public:
-  bool Generate(const Statechart& chart, const Profile& framework, OutputContext& out,
+  bool Generate(const Statechart& checked, const Profile& framework, OutputContext& out,
                 DiagnosticSink& sink) const override {
+    // Both engines' tables print the step plan; a chart that did not come through the annotation
+    // stage (built by hand, or by a harness) gets it here, from the same pass.
+    Statechart planned;
+    if (checked.step_plan.empty() && !checked.states.empty()) {
+      planned = checked;
+      planned.step_plan = PlanSteps(checked);
+    }
+    const Statechart& chart = planned.states.empty() ? checked : planned;
     // The model's own types (`types:` in its .kse.yaml) join the profile's for this behavior.
     Profile profile = framework;
     profile.types.insert(profile.types.end(), chart.types.begin(), chart.types.end());

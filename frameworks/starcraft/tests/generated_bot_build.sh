@@ -34,8 +34,11 @@ cmake -S "$work/out" -B "$work/out/build" "${generator[@]}" "${flags[@]}" > "$wo
 cmake --build "$work/out/build" -j 2 > "$work/build.log" || { cat "$work/build.log"; exit 1; }
 module=$work/out/build/$model.so
 [[ -f $module ]] || { echo "the generated project built no module $module"; ls "$work/out/build"; exit 1; }
+# The symbol list is read whole first: `nm | grep -q` under pipefail fails when grep stops reading early
+# and nm dies of SIGPIPE, which a larger module made happen.
+exported=$(nm -D --defined-only "$module")
 for symbol in newAIModule gameInit; do
-  nm -D --defined-only "$module" | grep -qw "$symbol" || { echo "$module does not export $symbol"; exit 1; }
+  grep -qw "$symbol" <<<"$exported" || { echo "$module does not export $symbol"; exit 1; }
 done
 cmake -DPROGRAM="$work/out/build/bwapi_standin_host" "-DARGS=--frames|$frames|--quiet" "${limits[@]}" \
   -P "$here/check_outcome.cmake"

@@ -5,6 +5,7 @@ add_library(kse_emit STATIC
   cpp/cpp_plan.cc
   cpp/cpp_project.cc
   cpp/cpp_step.cc
+  cpp/cpp_tables.cc
   namer.cc
   printer.cc
   output_context.cc

@@ -59,11 +59,6 @@ void Act_shoot([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
   hunter::play::Shoot(bb);
 }
 
-// takeRisk: your code, bound in hunter.kse.yaml.
-void Act_takeRisk([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
-  hunter::play::TakeRisk(bb);
-}
-
 // giveUp: your code, bound in hunter.kse.yaml.
 void Act_giveUp([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
   hunter::play::MoveHome(bb);
@@ -71,111 +66,115 @@ void Act_giveUp([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
 
 // ---- Guards and actions: one function per annotated transition part. ----
 
-// hunter.kse.yaml:41  0.2TO0.3  init -> Hunt~  /climbed = false
+// hunter.kse.yaml:38  0.2TO0.3  init -> Hunt~  /climbed = false
 void Action_0_2_to_0_3(Blackboard& bb, Engine& /*k*/) {
   bb.climbed = false;
 }
 
-// hunter.kse.yaml:48  0.3.2.3.2TO0.3.2.3.3  choice -> grab  [knowledge.GlitterHere() && !knowledge.HasGold()]
+// hunter.kse.yaml:45  0.3.2.3.2TO0.3.2.3.3  choice -> grab  [knowledge.GlitterHere() && !knowledge.HasGold()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_3(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.GlitterHere() && !bb.knowledge.HasGold();
 }
 
-// hunter.kse.yaml:49  0.3.2.3.2TO0.3.2.3.4  choice -> climb  [knowledge.HasGold() && knowledge.AtHome()]
+// hunter.kse.yaml:46  0.3.2.3.2TO0.3.2.3.4  choice -> climb  [knowledge.HasGold() && knowledge.AtHome()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_4(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.HasGold() && bb.knowledge.AtHome();
 }
 
-// hunter.kse.yaml:50  0.3.2.3.2TO0.3.2.3.5  choice -> goHome  [knowledge.HasGold()]
+// hunter.kse.yaml:47  0.3.2.3.2TO0.3.2.3.5  choice -> goHome  [knowledge.HasGold()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_5(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.HasGold();
 }
 
-// hunter.kse.yaml:51  0.3.2.3.2TO0.3.2.3.6  choice -> fetchGold  [knowledge.GoldWithinReach()]
+// hunter.kse.yaml:48  0.3.2.3.2TO0.3.2.3.6  choice -> fetchGold  [knowledge.GoldWithinReach()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_6(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.GoldWithinReach();
 }
 
-// hunter.kse.yaml:52  0.3.2.3.2TO0.3.2.3.7  choice -> explore  [knowledge.SafeUnvisitedReachable()]
+// hunter.kse.yaml:49  0.3.2.3.2TO0.3.2.3.7  choice -> explore  [knowledge.SafeUnvisitedReachable()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_7(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.SafeUnvisitedReachable();
 }
 
-// hunter.kse.yaml:53  0.3.2.3.2TO0.3.2.3.8  choice -> shoot  [knowledge.ShotWorthIt()]
+// hunter.kse.yaml:50  0.3.2.3.2TO0.3.2.3.8  choice -> shoot  [knowledge.ShotWorthIt()]
 bool Guard_0_3_2_3_2_to_0_3_2_3_8(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.ShotWorthIt();
 }
 
-// hunter.kse.yaml:57  0.3.2.3.2TO0.3.2.3.9  choice -> takeRisk  [knowledge.RiskWorthIt()]
-bool Guard_0_3_2_3_2_to_0_3_2_3_9(Blackboard& bb, const Engine& /*k*/) {
-  return bb.knowledge.RiskWorthIt();
-}
-
-// hunter.kse.yaml:70  0.3.2TO0.3.2  Hunt -> Hunt  [!climbed]
+// hunter.kse.yaml:62  0.3.2TO0.3.2  Hunt -> Hunt  [!climbed]
 bool Guard_0_3_2_to_0_3_2(Blackboard& bb, const Engine& /*k*/) {
   return !bb.climbed;
 }
 
 // clang-format off
+// The chart and its step plan (kse/runtime/chart.h): states, then transitions grouped by source.
 constexpr kse::rt::State<Blackboard> kStates[] = {
-  // kind            parent first child next sibling first tr count activity        path                                // id label
-  {Kind::kOr,        kNone, 1,          kNone,       0,       0,    nullptr,        "hunter"},                          // 0 0
-  {Kind::kStart,     0,     kNone,      2,           0,       1,    nullptr,        "hunter/start"},                    // 1 0.1
-  {Kind::kBasic,     0,     kNone,      3,           1,       1,    &Act_init,      "hunter/init"},                     // 2 0.2
-  {Kind::kOr,        0,     5,          4,           2,       1,    nullptr,        "hunter/Hunt~"},                    // 3 0.3
-  {Kind::kEnd,       0,     kNone,      kNone,       0,       0,    nullptr,        "hunter/end"},                      // 4 0.4
-  {Kind::kStart,     3,     kNone,      6,           3,       1,    nullptr,        "hunter/Hunt~/start"},              // 5 0.3.1
-  {Kind::kOr,        3,     7,          kNone,       4,       1,    nullptr,        "hunter/Hunt~/Hunt"},               // 6 0.3.2
-  {Kind::kStart,     6,     kNone,      8,           5,       1,    nullptr,        "hunter/Hunt~/Hunt/start"},         // 7 0.3.2.1
-  {Kind::kBasic,     6,     kNone,      9,           6,       1,    &Act_sense,     "hunter/Hunt~/Hunt/sense"},         // 8 0.3.2.2
-  {Kind::kOr,        6,     11,         10,          7,       1,    nullptr,        "hunter/Hunt~/Hunt/Act"},           // 9 0.3.2.3
-  {Kind::kEnd,       6,     kNone,      kNone,       0,       0,    nullptr,        "hunter/Hunt~/Hunt/end"},           // 10 0.3.2.4
-  {Kind::kStart,     9,     kNone,      12,          8,       1,    nullptr,        "hunter/Hunt~/Hunt/Act/start"},     // 11 0.3.2.3.1
-  {Kind::kCondition, 9,     kNone,      13,          9,       8,    nullptr,        "hunter/Hunt~/Hunt/Act/choice"},    // 12 0.3.2.3.2
-  {Kind::kBasic,     9,     kNone,      14,          17,      1,    &Act_grab,      "hunter/Hunt~/Hunt/Act/grab"},      // 13 0.3.2.3.3
-  {Kind::kBasic,     9,     kNone,      15,          18,      1,    &Act_climb,     "hunter/Hunt~/Hunt/Act/climb"},     // 14 0.3.2.3.4
-  {Kind::kBasic,     9,     kNone,      16,          19,      1,    &Act_goHome,    "hunter/Hunt~/Hunt/Act/goHome"},    // 15 0.3.2.3.5
-  {Kind::kBasic,     9,     kNone,      17,          20,      1,    &Act_fetchGold, "hunter/Hunt~/Hunt/Act/fetchGold"}, // 16 0.3.2.3.6
-  {Kind::kBasic,     9,     kNone,      18,          21,      1,    &Act_explore,   "hunter/Hunt~/Hunt/Act/explore"},   // 17 0.3.2.3.7
-  {Kind::kBasic,     9,     kNone,      19,          22,      1,    &Act_shoot,     "hunter/Hunt~/Hunt/Act/shoot"},     // 18 0.3.2.3.8
-  {Kind::kBasic,     9,     kNone,      20,          23,      1,    &Act_takeRisk,  "hunter/Hunt~/Hunt/Act/takeRisk"},  // 19 0.3.2.3.9
-  {Kind::kBasic,     9,     kNone,      21,          24,      1,    &Act_giveUp,    "hunter/Hunt~/Hunt/Act/giveUp"},    // 20 0.3.2.3.10
-  {Kind::kEnd,       9,     kNone,      kNone,       0,       0,    nullptr,        "hunter/Hunt~/Hunt/Act/end"},       // 21 0.3.2.3.11
+  // kind            parent child  next   rows count start  events activity        completion count ready and    path                                // id label
+  {Kind::kOr,        kNone, 1,     kNone, 0,   0,    1,     0,     nullptr,        48,        1,    0,    false, "hunter"},                          // 0 0
+  {Kind::kStart,     0,     kNone, 2,     0,   1,    kNone, 0,     nullptr,        0,         0,    1,    false, "hunter/start"},                    // 1 0.1
+  {Kind::kBasic,     0,     kNone, 3,     1,   1,    kNone, 0,     &Act_init,      0,         0,    1,    false, "hunter/init"},                     // 2 0.2
+  {Kind::kOr,        0,     5,     4,     2,   1,    5,     0,     nullptr,        0,         -1,   0,    false, "hunter/Hunt~"},                    // 3 0.3
+  {Kind::kEnd,       0,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,        0,         -1,   0,    false, "hunter/end"},                      // 4 0.4
+  {Kind::kStart,     3,     kNone, 6,     3,   1,    kNone, 0,     nullptr,        0,         0,    1,    false, "hunter/Hunt~/start"},              // 5 0.3.1
+  {Kind::kOr,        3,     7,     kNone, 4,   1,    7,     0,     nullptr,        49,        1,    0,    false, "hunter/Hunt~/Hunt"},               // 6 0.3.2
+  {Kind::kStart,     6,     kNone, 8,     5,   1,    kNone, 0,     nullptr,        0,         0,    1,    false, "hunter/Hunt~/Hunt/start"},         // 7 0.3.2.1
+  {Kind::kBasic,     6,     kNone, 9,     6,   1,    kNone, 0,     &Act_sense,     0,         0,    1,    false, "hunter/Hunt~/Hunt/sense"},         // 8 0.3.2.2
+  {Kind::kOr,        6,     11,    10,    7,   1,    11,    0,     nullptr,        50,        1,    0,    false, "hunter/Hunt~/Hunt/Act"},           // 9 0.3.2.3
+  {Kind::kEnd,       6,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,        0,         -1,   1,    false, "hunter/Hunt~/Hunt/end"},           // 10 0.3.2.4
+  {Kind::kStart,     9,     kNone, 12,    8,   1,    kNone, 0,     nullptr,        0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/start"},     // 11 0.3.2.3.1
+  {Kind::kCondition, 9,     kNone, 13,    9,   7,    kNone, 0,     nullptr,        0,         -1,   0,    false, "hunter/Hunt~/Hunt/Act/choice"},    // 12 0.3.2.3.2
+  {Kind::kBasic,     9,     kNone, 14,    16,  1,    kNone, 0,     &Act_grab,      0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/grab"},      // 13 0.3.2.3.3
+  {Kind::kBasic,     9,     kNone, 15,    17,  1,    kNone, 0,     &Act_climb,     0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/climb"},     // 14 0.3.2.3.4
+  {Kind::kBasic,     9,     kNone, 16,    18,  1,    kNone, 0,     &Act_goHome,    0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/goHome"},    // 15 0.3.2.3.5
+  {Kind::kBasic,     9,     kNone, 17,    19,  1,    kNone, 0,     &Act_fetchGold, 0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/fetchGold"}, // 16 0.3.2.3.6
+  {Kind::kBasic,     9,     kNone, 18,    20,  1,    kNone, 0,     &Act_explore,   0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/explore"},   // 17 0.3.2.3.7
+  {Kind::kBasic,     9,     kNone, 19,    21,  1,    kNone, 0,     &Act_shoot,     0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/shoot"},     // 18 0.3.2.3.8
+  {Kind::kBasic,     9,     kNone, 20,    22,  1,    kNone, 0,     &Act_giveUp,    0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/giveUp"},    // 19 0.3.2.3.9
+  {Kind::kEnd,       9,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,        0,         -1,   1,    false, "hunter/Hunt~/Hunt/Act/end"},       // 20 0.3.2.3.10
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
-  // source target event     guard                          action              origin
-  {1,       2,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:40 0.1TO0.2"},
-  {2,       3,     kNoEvent, nullptr,                       &Action_0_2_to_0_3, "hunter.kse.yaml:41 0.2TO0.3"},
-  {3,       4,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:42 0.3TO0.4"},
-  {5,       6,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:69 0.3.1TO0.3.2"},
-  {6,       6,     kNoEvent, &Guard_0_3_2_to_0_3_2,         nullptr,            "hunter.kse.yaml:70 0.3.2TO0.3.2"},
-  {7,       8,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:43 0.3.2.1TO0.3.2.2"},
-  {8,       9,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:44 0.3.2.2TO0.3.2.3"},
-  {9,       10,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:45 0.3.2.3TO0.3.2.4"},
-  {11,      12,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:46 0.3.2.3.1TO0.3.2.3.2"},
-  {12,      13,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_3, nullptr,            "hunter.kse.yaml:48 0.3.2.3.2TO0.3.2.3.3"},
-  {12,      14,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_4, nullptr,            "hunter.kse.yaml:49 0.3.2.3.2TO0.3.2.3.4"},
-  {12,      15,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_5, nullptr,            "hunter.kse.yaml:50 0.3.2.3.2TO0.3.2.3.5"},
-  {12,      16,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_6, nullptr,            "hunter.kse.yaml:51 0.3.2.3.2TO0.3.2.3.6"},
-  {12,      17,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_7, nullptr,            "hunter.kse.yaml:52 0.3.2.3.2TO0.3.2.3.7"},
-  {12,      18,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_8, nullptr,            "hunter.kse.yaml:53 0.3.2.3.2TO0.3.2.3.8"},
-  {12,      19,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_9, nullptr,            "hunter.kse.yaml:57 0.3.2.3.2TO0.3.2.3.9"},
-  {12,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:59 0.3.2.3.2TO0.3.2.3.10"},
-  {13,      21,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:67 0.3.2.3.3TO0.3.2.3.11"},
-  {14,      21,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:66 0.3.2.3.4TO0.3.2.3.11"},
-  {15,      21,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:65 0.3.2.3.5TO0.3.2.3.11"},
-  {16,      21,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:64 0.3.2.3.6TO0.3.2.3.11"},
-  {17,      21,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:63 0.3.2.3.7TO0.3.2.3.11"},
-  {18,      21,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:62 0.3.2.3.8TO0.3.2.3.11"},
-  {19,      21,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:61 0.3.2.3.9TO0.3.2.3.11"},
-  {20,      21,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:60 0.3.2.3.10TO0.3.2.3.11"},
+  // source target event     guard                          action              exit   lists path entry region branches origin
+  {1,       2,     kNoEvent, nullptr,                       nullptr,            1,     0,    1,   1,    0,     false,   "hunter.kse.yaml:37 0.1TO0.2"},
+  {2,       3,     kNoEvent, nullptr,                       &Action_0_2_to_0_3, 2,     2,    1,   2,    kNone, false,   "hunter.kse.yaml:38 0.2TO0.3"},
+  {3,       4,     kNoEvent, nullptr,                       nullptr,            3,     5,    1,   1,    kNone, false,   "hunter.kse.yaml:39 0.3TO0.4"},
+  {5,       6,     kNoEvent, nullptr,                       nullptr,            5,     7,    1,   2,    kNone, false,   "hunter.kse.yaml:61 0.3.1TO0.3.2"},
+  {6,       6,     kNoEvent, &Guard_0_3_2_to_0_3_2,         nullptr,            6,     10,   1,   2,    kNone, false,   "hunter.kse.yaml:62 0.3.2TO0.3.2"},
+  {7,       8,     kNoEvent, nullptr,                       nullptr,            7,     13,   1,   1,    6,     false,   "hunter.kse.yaml:40 0.3.2.1TO0.3.2.2"},
+  {8,       9,     kNoEvent, nullptr,                       nullptr,            8,     15,   1,   2,    kNone, false,   "hunter.kse.yaml:41 0.3.2.2TO0.3.2.3"},
+  {9,       10,    kNoEvent, nullptr,                       nullptr,            9,     18,   1,   1,    kNone, false,   "hunter.kse.yaml:42 0.3.2.3TO0.3.2.4"},
+  {11,      12,    kNoEvent, nullptr,                       nullptr,            11,    20,   0,   0,    kNone, true,    "hunter.kse.yaml:43 0.3.2.3.1TO0.3.2.3.2"},
+  {12,      13,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_3, nullptr,            kNone, 20,   1,   1,    9,     false,   "hunter.kse.yaml:45 0.3.2.3.2TO0.3.2.3.3"},
+  {12,      14,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_4, nullptr,            kNone, 22,   1,   1,    9,     false,   "hunter.kse.yaml:46 0.3.2.3.2TO0.3.2.3.4"},
+  {12,      15,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_5, nullptr,            kNone, 24,   1,   1,    9,     false,   "hunter.kse.yaml:47 0.3.2.3.2TO0.3.2.3.5"},
+  {12,      16,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_6, nullptr,            kNone, 26,   1,   1,    9,     false,   "hunter.kse.yaml:48 0.3.2.3.2TO0.3.2.3.6"},
+  {12,      17,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_7, nullptr,            kNone, 28,   1,   1,    9,     false,   "hunter.kse.yaml:49 0.3.2.3.2TO0.3.2.3.7"},
+  {12,      18,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_8, nullptr,            kNone, 30,   1,   1,    9,     false,   "hunter.kse.yaml:50 0.3.2.3.2TO0.3.2.3.8"},
+  {12,      19,    kNoEvent, nullptr,                       nullptr,            kNone, 32,   1,   1,    9,     false,   "hunter.kse.yaml:52 0.3.2.3.2TO0.3.2.3.9"},
+  {13,      20,    kNoEvent, nullptr,                       nullptr,            13,    34,   1,   1,    kNone, false,   "hunter.kse.yaml:59 0.3.2.3.3TO0.3.2.3.10"},
+  {14,      20,    kNoEvent, nullptr,                       nullptr,            14,    36,   1,   1,    kNone, false,   "hunter.kse.yaml:58 0.3.2.3.4TO0.3.2.3.10"},
+  {15,      20,    kNoEvent, nullptr,                       nullptr,            15,    38,   1,   1,    kNone, false,   "hunter.kse.yaml:57 0.3.2.3.5TO0.3.2.3.10"},
+  {16,      20,    kNoEvent, nullptr,                       nullptr,            16,    40,   1,   1,    kNone, false,   "hunter.kse.yaml:56 0.3.2.3.6TO0.3.2.3.10"},
+  {17,      20,    kNoEvent, nullptr,                       nullptr,            17,    42,   1,   1,    kNone, false,   "hunter.kse.yaml:55 0.3.2.3.7TO0.3.2.3.10"},
+  {18,      20,    kNoEvent, nullptr,                       nullptr,            18,    44,   1,   1,    kNone, false,   "hunter.kse.yaml:54 0.3.2.3.8TO0.3.2.3.10"},
+  {19,      20,    kNoEvent, nullptr,                       nullptr,            19,    46,   1,   1,    kNone, false,   "hunter.kse.yaml:53 0.3.2.3.9TO0.3.2.3.10"},
+};
+// Each state's candidates in rule-8 order: rows, at the state's own rows' places.
+constexpr kse::rt::TransitionId kCandidates[] = {
+  /* 0 */ 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19,
+  /* 20 */ 20, 21, 22,
+};
+// Per transition row its entry path, then every state it enters; per state its completion test.
+constexpr kse::rt::StateId kLists[] = {
+  /* 0 */ 2, 2, 3, 3, 5, 4, 4, 6, 6, 7, 6, 6, 7, 8, 8, 9, 9, 11, 10, 10,
+  /* 20 */ 13, 13, 14, 14, 15, 15, 16, 16, 17, 17, 18, 18, 19, 19, 20, 20, 20, 20, 20, 20,
+  /* 40 */ 20, 20, 20, 20, 20, 20, 20, 20, 0, 6, 9,
 };
 // clang-format on
 
 constexpr kse::rt::Chart<Blackboard> kChart = {
     "hunter", kStates, static_cast<int>(std::size(kStates)), kTransitions, static_cast<int>(std::size(kTransitions)),
-    nullptr, 0, nullptr, 0};
+    nullptr, 0, nullptr, 0, kCandidates, kLists, static_cast<int>(std::size(kLists))};
 
 bool Parse(std::string_view text, bool* out) {
   if (text != "true" && text != "false") return false;
@@ -301,8 +300,6 @@ template <> inline void CompiledMachine::Enter<19>();
 template <> inline void CompiledMachine::Exit<19>();
 template <> inline void CompiledMachine::Enter<20>();
 template <> inline void CompiledMachine::Exit<20>();
-template <> inline void CompiledMachine::Enter<21>();
-template <> inline void CompiledMachine::Exit<21>();
 template <> inline void CompiledMachine::Fire<0>();
 template <> inline void CompiledMachine::Fire<1>();
 template <> inline void CompiledMachine::Fire<2>();
@@ -326,8 +323,6 @@ template <> inline void CompiledMachine::Fire<19>();
 template <> inline void CompiledMachine::Fire<20>();
 template <> inline void CompiledMachine::Fire<21>();
 template <> inline void CompiledMachine::Fire<22>();
-template <> inline void CompiledMachine::Fire<23>();
-template <> inline void CompiledMachine::Fire<24>();
 
 CompiledMachine::CompiledMachine(Blackboard& bb, kse::rt::Clock& clock, const kse::rt::Options& options)
     : kse::rt::CompiledMachine<Blackboard>(kChart, bb, clock, options) {}
@@ -383,9 +378,6 @@ void CompiledMachine::FireChain() {
         break;
       case 15:
         Fire<15>();
-        break;
-      case 16:
-        Fire<16>();
         break;
       default:
         break;
@@ -479,7 +471,7 @@ inline bool CompiledMachine::Pass<6>() {
     }
     case 9: {  // hunter/Hunt~/Hunt/Act
       if (Pass<9>()) return true;
-      if (active_child_[9] == 21) {
+      if (active_child_[9] == 20) {
         // row 7: Act -> end
         if (entered_[10] == stamp_) {
           return false;
@@ -515,67 +507,59 @@ inline bool CompiledMachine::Pass<9>() {
       return false;
     }
     case 13: {  // hunter/Hunt~/Hunt/Act/grab
-      // row 17: grab -> end
-      if (entered_[21] == stamp_) {
+      // row 16: grab -> end
+      if (entered_[20] == stamp_) {
+        return false;
+      }
+      if (MayFire(16)) Fire<16>();
+      return true;
+    }
+    case 14: {  // hunter/Hunt~/Hunt/Act/climb
+      // row 17: climb -> end
+      if (entered_[20] == stamp_) {
         return false;
       }
       if (MayFire(17)) Fire<17>();
       return true;
     }
-    case 14: {  // hunter/Hunt~/Hunt/Act/climb
-      // row 18: climb -> end
-      if (entered_[21] == stamp_) {
+    case 15: {  // hunter/Hunt~/Hunt/Act/goHome
+      // row 18: goHome -> end
+      if (entered_[20] == stamp_) {
         return false;
       }
       if (MayFire(18)) Fire<18>();
       return true;
     }
-    case 15: {  // hunter/Hunt~/Hunt/Act/goHome
-      // row 19: goHome -> end
-      if (entered_[21] == stamp_) {
+    case 16: {  // hunter/Hunt~/Hunt/Act/fetchGold
+      // row 19: fetchGold -> end
+      if (entered_[20] == stamp_) {
         return false;
       }
       if (MayFire(19)) Fire<19>();
       return true;
     }
-    case 16: {  // hunter/Hunt~/Hunt/Act/fetchGold
-      // row 20: fetchGold -> end
-      if (entered_[21] == stamp_) {
+    case 17: {  // hunter/Hunt~/Hunt/Act/explore
+      // row 20: explore -> end
+      if (entered_[20] == stamp_) {
         return false;
       }
       if (MayFire(20)) Fire<20>();
       return true;
     }
-    case 17: {  // hunter/Hunt~/Hunt/Act/explore
-      // row 21: explore -> end
-      if (entered_[21] == stamp_) {
+    case 18: {  // hunter/Hunt~/Hunt/Act/shoot
+      // row 21: shoot -> end
+      if (entered_[20] == stamp_) {
         return false;
       }
       if (MayFire(21)) Fire<21>();
       return true;
     }
-    case 18: {  // hunter/Hunt~/Hunt/Act/shoot
-      // row 22: shoot -> end
-      if (entered_[21] == stamp_) {
+    case 19: {  // hunter/Hunt~/Hunt/Act/giveUp
+      // row 22: giveUp -> end
+      if (entered_[20] == stamp_) {
         return false;
       }
       if (MayFire(22)) Fire<22>();
-      return true;
-    }
-    case 19: {  // hunter/Hunt~/Hunt/Act/takeRisk
-      // row 23: takeRisk -> end
-      if (entered_[21] == stamp_) {
-        return false;
-      }
-      if (MayFire(23)) Fire<23>();
-      return true;
-    }
-    case 20: {  // hunter/Hunt~/Hunt/Act/giveUp
-      // row 24: giveUp -> end
-      if (entered_[21] == stamp_) {
-        return false;
-      }
-      if (MayFire(24)) Fire<24>();
       return true;
     }
     default:
@@ -623,17 +607,11 @@ inline CompiledMachine::Try CompiledMachine::Branches<12>(int depth, [[maybe_unu
     chain_len_ = depth + 1;
     return twice || entered_[18] == stamp_ || ran_activity_[9] == stamp_ ? Try::kDeferred : Try::kFire;
   }
-  // row 15: choice -> takeRisk  [knowledge.RiskWorthIt()]
-  if (Guard_0_3_2_3_2_to_0_3_2_3_9(*bb_, *this)) {
+  // row 15: choice -> giveUp
+  {
     chain_[depth] = 15;
     chain_len_ = depth + 1;
     return twice || entered_[19] == stamp_ || ran_activity_[9] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 16: choice -> giveUp
-  {
-    chain_[depth] = 16;
-    chain_len_ = depth + 1;
-    return twice || entered_[20] == stamp_ || ran_activity_[9] == stamp_ ? Try::kDeferred : Try::kFire;
   }
   return Try::kNo;
 }
@@ -756,82 +734,67 @@ inline void CompiledMachine::Fire<14>() {
   Enter<18>();
 }
 
-// row 15: choice -> takeRisk  [knowledge.RiskWorthIt()]
+// row 15: choice -> giveUp
 template <>
 inline void CompiledMachine::Fire<15>() {
   if (observer_ != nullptr) observer_->OnTransition(*this, 15);
   Enter<19>();
 }
 
-// row 16: choice -> giveUp
+// row 16: grab -> end
 template <>
 inline void CompiledMachine::Fire<16>() {
   if (observer_ != nullptr) observer_->OnTransition(*this, 16);
+  Exit<13>();
   Enter<20>();
 }
 
-// row 17: grab -> end
+// row 17: climb -> end
 template <>
 inline void CompiledMachine::Fire<17>() {
   if (observer_ != nullptr) observer_->OnTransition(*this, 17);
-  Exit<13>();
-  Enter<21>();
+  Exit<14>();
+  Enter<20>();
 }
 
-// row 18: climb -> end
+// row 18: goHome -> end
 template <>
 inline void CompiledMachine::Fire<18>() {
   if (observer_ != nullptr) observer_->OnTransition(*this, 18);
-  Exit<14>();
-  Enter<21>();
+  Exit<15>();
+  Enter<20>();
 }
 
-// row 19: goHome -> end
+// row 19: fetchGold -> end
 template <>
 inline void CompiledMachine::Fire<19>() {
   if (observer_ != nullptr) observer_->OnTransition(*this, 19);
-  Exit<15>();
-  Enter<21>();
+  Exit<16>();
+  Enter<20>();
 }
 
-// row 20: fetchGold -> end
+// row 20: explore -> end
 template <>
 inline void CompiledMachine::Fire<20>() {
   if (observer_ != nullptr) observer_->OnTransition(*this, 20);
-  Exit<16>();
-  Enter<21>();
+  Exit<17>();
+  Enter<20>();
 }
 
-// row 21: explore -> end
+// row 21: shoot -> end
 template <>
 inline void CompiledMachine::Fire<21>() {
   if (observer_ != nullptr) observer_->OnTransition(*this, 21);
-  Exit<17>();
-  Enter<21>();
+  Exit<18>();
+  Enter<20>();
 }
 
-// row 22: shoot -> end
+// row 22: giveUp -> end
 template <>
 inline void CompiledMachine::Fire<22>() {
   if (observer_ != nullptr) observer_->OnTransition(*this, 22);
-  Exit<18>();
-  Enter<21>();
-}
-
-// row 23: takeRisk -> end
-template <>
-inline void CompiledMachine::Fire<23>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 23);
   Exit<19>();
-  Enter<21>();
-}
-
-// row 24: giveUp -> end
-template <>
-inline void CompiledMachine::Fire<24>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 24);
-  Exit<20>();
-  Enter<21>();
+  Enter<20>();
 }
 
 // Entering hunter.
@@ -1092,9 +1055,6 @@ inline void CompiledMachine::Exit<9>() {
     case 20:
       Exit<20>();
       break;
-    case 21:
-      Exit<21>();
-      break;
     default:
       break;
   }
@@ -1250,7 +1210,7 @@ inline void CompiledMachine::Exit<18>() {
   if (observer_ != nullptr) observer_->OnExited(*this, 18);
 }
 
-// Entering hunter/Hunt~/Hunt/Act/takeRisk.
+// Entering hunter/Hunt~/Hunt/Act/giveUp.
 template <>
 inline void CompiledMachine::Enter<19>() {
   active_[19] = 1;
@@ -1258,10 +1218,10 @@ inline void CompiledMachine::Enter<19>() {
   active_child_[9] = 19;
   if (observer_ != nullptr) observer_->OnEntered(*this, 19);
   ran_activity_[9] = stamp_;
-  Act_takeRisk(*bb_, *this);
+  Act_giveUp(*bb_, *this);
 }
 
-// Exiting hunter/Hunt~/Hunt/Act/takeRisk, inner to outer.
+// Exiting hunter/Hunt~/Hunt/Act/giveUp, inner to outer.
 template <>
 inline void CompiledMachine::Exit<19>() {
   active_[19] = 0;
@@ -1269,40 +1229,21 @@ inline void CompiledMachine::Exit<19>() {
   if (observer_ != nullptr) observer_->OnExited(*this, 19);
 }
 
-// Entering hunter/Hunt~/Hunt/Act/giveUp.
+// Entering hunter/Hunt~/Hunt/Act/end.
 template <>
 inline void CompiledMachine::Enter<20>() {
   active_[20] = 1;
   entered_[20] = stamp_;
   active_child_[9] = 20;
   if (observer_ != nullptr) observer_->OnEntered(*this, 20);
-  ran_activity_[9] = stamp_;
-  Act_giveUp(*bb_, *this);
 }
 
-// Exiting hunter/Hunt~/Hunt/Act/giveUp, inner to outer.
+// Exiting hunter/Hunt~/Hunt/Act/end, inner to outer.
 template <>
 inline void CompiledMachine::Exit<20>() {
   active_[20] = 0;
   active_child_[9] = kNone;
   if (observer_ != nullptr) observer_->OnExited(*this, 20);
-}
-
-// Entering hunter/Hunt~/Hunt/Act/end.
-template <>
-inline void CompiledMachine::Enter<21>() {
-  active_[21] = 1;
-  entered_[21] = stamp_;
-  active_child_[9] = 21;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 21);
-}
-
-// Exiting hunter/Hunt~/Hunt/Act/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<21>() {
-  active_[21] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 21);
 }
 
 

@@ -2,6 +2,8 @@
 #include "emit/namer.h"
 
 #include <algorithm>
+#include <map>
+#include <set>
 
 #include "model/cpp_names.h"
 
@@ -79,6 +81,95 @@ std::string Namer::LabelPart(std::string_view label) {
   std::string out;
   for (char c : label) out += (c == '.') ? '_' : c;
   return out;
+}
+
+namespace {
+
+/// A state's own name as identifier text: the formula operators as words ("(Play|NoPlay)+" ->
+/// "Play_or_NoPlay_plus", so that it differs from "(Play|NoPlay)"), runs of other characters as
+/// one `_`, none at the ends.
+std::string Sanitized(std::string_view name) {
+  std::string out;
+  auto word = [&](const char* w) {
+    if (!out.empty() && out.back() != '_') out += '_';
+    out += w;
+    out += '_';
+  };
+  for (size_t i = 0; i < name.size(); ++i) {
+    const char c = name[i];
+    if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9')) {
+      out += c;
+    } else if (name.compare(i, 2, "||") == 0) {
+      word("and");
+      ++i;
+    } else if (c == '|') {
+      word("or");
+    } else if (c == '.') {
+      word("then");
+    } else if (c == '+') {
+      word("plus");
+    } else if (c == '*') {
+      word("star");
+    } else if (c == '~' || name.compare(i, 2, "\xcf\x89") == 0) {  // ~ or ω
+      word("forever");
+      if (c != '~') ++i;
+    } else if (!out.empty() && out.back() != '_') {
+      out += '_';
+    }
+  }
+  while (!out.empty() && out.back() == '_') out.pop_back();
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> Namer::StateNames(const Statechart& chart, const std::vector<std::string>& taken,
+                                           const std::vector<std::string>& taken_prefixes) {
+  const size_t n = chart.states.size();
+  // parts[s]: the sanitized names from s up to the root (empty ones left out), the root as the model.
+  std::vector<std::vector<std::string>> parts(n);
+  for (size_t s = 0; s < n; ++s) {
+    for (StateId x = static_cast<StateId>(s); x != kNoState; x = chart.state(x).parent) {
+      const std::string part = Sanitized(x == 0 ? chart.name : chart.state(x).name);
+      if (!part.empty()) parts[s].push_back(part);
+    }
+    if (parts[s].empty()) parts[s].push_back("State");
+  }
+  auto name_of = [&](size_t s, size_t depth) {
+    std::string out;
+    for (size_t i = depth; i-- > 0;) out += (out.empty() ? "" : "_") + parts[s][i];
+    if (!out.empty() && out[0] >= 'a' && out[0] <= 'z') out[0] = static_cast<char>(out[0] - 'a' + 'A');
+    return out;
+  };
+  auto blocked = [&](const std::string& name) {
+    const std::string k = "k" + name;
+    if (std::find(taken.begin(), taken.end(), k) != taken.end()) return true;
+    return std::any_of(taken_prefixes.begin(), taken_prefixes.end(),
+                       [&](const std::string& p) { return k.compare(0, p.size(), p) == 0; });
+  };
+  std::vector<size_t> depth(n, 1);
+  std::vector<std::string> names(n);
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::map<std::string, std::vector<size_t>> users;
+    for (size_t s = 0; s < n; ++s) users[names[s] = name_of(s, depth[s])].push_back(s);
+    for (const auto& [name, states] : users) {
+      if (states.size() < 2 && !blocked(name)) continue;
+      for (size_t s : states) {
+        if (depth[s] < parts[s].size()) {
+          ++depth[s];
+          changed = true;
+        }
+      }
+    }
+  }
+  // What a full path cannot tell apart (or a name the generated code uses already): the id decides.
+  std::map<std::string, int> count;
+  for (const std::string& name : names) ++count[name];
+  for (size_t s = 0; s < n; ++s) {
+    if (count[names[s]] > 1 || blocked(names[s])) names[s] += "_" + std::to_string(s);
+  }
+  return names;
 }
 
 }  // namespace kse

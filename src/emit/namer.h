@@ -7,6 +7,7 @@
 
 #include "model/diagnostics.h"
 #include "model/profile.h"
+#include "model/statechart.h"
 
 namespace kse {
 
@@ -33,6 +34,14 @@ class Namer {
   static std::string CommentText(std::string_view text);
   /// A positional Gaia label as identifier text: "0.3.2" -> "0_3_2".
   static std::string LabelPart(std::string_view label);
+  /// One readable, unique identifier per state, for the generated code's enumerators and functions:
+  /// the shortest tail of the state's path that no other state shares, each name's characters other
+  /// than letters and digits as one `_`, the first letter upper case ("Move/turnLeft" -> "TurnLeft",
+  /// "Move/start" -> "Move_start", "(Play|NoPlay)" -> "Play_NoPlay"); the root is the model's name.
+  /// A tail that still collides (or is one of `taken`, or starts with one of `taken_prefixes`) gets
+  /// `_` and the state's id. Deterministic: it depends on the tree alone.
+  static std::vector<std::string> StateNames(const Statechart& chart, const std::vector<std::string>& taken,
+                                             const std::vector<std::string>& taken_prefixes);
 
  private:
   std::string header_suffix_;

@@ -72,6 +72,7 @@ struct StepPlan {
   std::vector<SegmentPlan> segments;   // per transition index
   std::vector<StatePlan> states;       // per state id
   bool any_condition = false;          // some transition enters a CONDITION (compound transitions exist)
+  std::vector<int> start_entry;        // every state Start() enters, in order: the root, then its default entry
 
   bool empty() const { return states.empty(); }
 };

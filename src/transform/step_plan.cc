@@ -34,6 +34,9 @@ class Planner {
     for (StateId s = 0; s < static_cast<StateId>(states); ++s) Completion(s);
     for (StateId s = 0; s < static_cast<StateId>(states); ++s) Ready(s);
     for (StateId s : PostOrder()) PassFacts(s);
+    SegmentPlan start;
+    EnterDefault(start, 0);
+    plan_.start_entry = std::move(start.entry);
     return std::move(plan_);
   }
 

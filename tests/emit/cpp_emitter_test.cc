@@ -29,9 +29,16 @@ TEST(CppEmitter, WritesTheBehaviorFilesGlueAndCMakeLists) {
   EXPECT_TRUE(Contains(header, "kEvent_go,"));
   const std::string& source = out.files().at("demo_behavior.cc");
   EXPECT_TRUE(Contains(source, "// demo.kse.yaml:7  0.3TO0.3  Work -> Work  go[count < 3]/count += 1"));
-  EXPECT_TRUE(Contains(source, "bool Guard_0_3_to_0_3(Blackboard& bb, const Engine& /*k*/) {\n  return bb.count < 3;\n}"));
-  EXPECT_TRUE(Contains(source, "void Action_0_3_to_0_3(Blackboard& bb, Engine& /*k*/) {\n  bb.count += 1;\n}"));
+  EXPECT_TRUE(Contains(source, "bool Guard_Work_to_Work(Blackboard& bb, const Engine& /*k*/) {\n  return bb.count < 3;\n}"));
+  EXPECT_TRUE(Contains(source, "void Action_Work_to_Work(Blackboard& bb, Engine& /*k*/) {\n  bb.count += 1;\n}"));
   EXPECT_TRUE(Contains(source, "bb.log = 1;"));  // the profile activity's statement
+  // The compiled step: states as enumerators with their origin, functions named after them, no
+  // numeric template specializations.
+  EXPECT_TRUE(Contains(source, "  kWork = 3,  // demo.live:"));
+  EXPECT_TRUE(Contains(source, "bool CompiledMachine::Pass_Demo() {"));
+  EXPECT_TRUE(Contains(source, "    case kWork:  // demo.live:"));
+  EXPECT_FALSE(Contains(source, "template <>"));
+  EXPECT_TRUE(Contains(header, "  bool Pass_Demo();\n"));
   EXPECT_TRUE(Contains(source, "\"demo/Work/step\"},"));
   EXPECT_TRUE(Contains(out.files().at("demo_glue.cc"), "demo::Behavior behavior;"));
   EXPECT_TRUE(Contains(out.files().at("CMakeLists.txt"), "\"activities/demo_idle.cc\""));
@@ -79,7 +86,7 @@ TEST(CppEmitter, LineDirectivesPointGuardsBackToTheModelWhenTheProfileAsks) {
   DiagnosticSink sink;
   ASSERT_TRUE(NewCppEmitter()->Generate(testing_chart::Demo(), profile, out, sink));
   const std::string& source = out.files().at("demo_behavior.cc");
-  EXPECT_TRUE(Contains(source, "bool Guard_0_3_to_0_3(Blackboard& bb, const Engine& /*k*/) {\n#line 7 \"demo.kse.yaml\"\n"));
+  EXPECT_TRUE(Contains(source, "bool Guard_Work_to_Work(Blackboard& bb, const Engine& /*k*/) {\n#line 7 \"demo.kse.yaml\"\n"));
   // After the function the numbering is the generated file's again: the directive names its own next line.
   const size_t back = source.find("#line", source.find("#line 7") + 1);
   ASSERT_NE(back, std::string::npos);

@@ -6,6 +6,7 @@
 
 #include "model/profile.h"
 #include "model/statechart.h"
+#include "transform/step_plan.h"
 
 namespace kse::testing_chart {
 
@@ -83,6 +84,7 @@ inline Statechart Demo() {
   c.transitions[loop].expr_origin = At("demo.kse.yaml", 7, 3);
   c.variables.push_back(Variable{"count", "int", std::string("0"), "steps taken", At("demo.kse.yaml", 3, 3)});
   c.events.push_back(EventDecl{"go", {}, At("demo.kse.yaml", 4, 3)});
+  c.step_plan = PlanSteps(c);  // as the annotation stage does on a checked chart
   return c;
 }
 

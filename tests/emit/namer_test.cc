@@ -49,5 +49,24 @@ TEST(Namer, CommentTextStaysOnOneLine) {
 
 TEST(Namer, LabelPart) { EXPECT_EQ(Namer::LabelPart("0.3.2.3"), "0_3_2_3"); }
 
+TEST(Namer, StateNamesAreTheShortestUniqueTailOfThePath) {
+  Statechart c;
+  c.name = "wumpie";
+  const StateId root = c.AddState(StateKind::kOr, "wumpie", "0", kNoState, {});
+  c.AddState(StateKind::kStart, "start", "0.1", root, {});
+  const StateId plus = c.AddState(StateKind::kOr, "(Play|NoPlay)+", "0.2", root, {});
+  c.AddState(StateKind::kStart, "start", "0.2.1", plus, {});
+  const StateId choice = c.AddState(StateKind::kOr, "(Play|NoPlay)", "0.2.2", plus, {});
+  c.AddState(StateKind::kStart, "start", "0.2.2.1", choice, {});
+  c.AddState(StateKind::kBasic, "turnLeft", "0.2.2.2", choice, {});
+  c.AddState(StateKind::kBasic, "a#2", "0.2.2.3", choice, {});
+  c.AddState(StateKind::kBasic, "States", "0.2.2.4", choice, {});
+  c.AddState(StateKind::kBasic, "Event_x", "0.2.2.5", choice, {});
+  const std::vector<std::string> names = Namer::StateNames(c, {"kStates"}, {"kEvent_"});
+  EXPECT_EQ(names, (std::vector<std::string>{"Wumpie", "Wumpie_start", "Play_or_NoPlay_plus", "Play_or_NoPlay_plus_start",
+                                             "Play_or_NoPlay", "Play_or_NoPlay_start", "TurnLeft", "A_2",
+                                             "Play_or_NoPlay_States", "Play_or_NoPlay_Event_x"}));
+}
+
 }  // namespace
 }  // namespace kse

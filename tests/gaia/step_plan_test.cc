@@ -82,6 +82,13 @@ TEST(StepPlan, EnteringAnAndEntersEveryRegionAtItsStartInModelOrder) {
   EXPECT_TRUE(p.State("m/(a||b)/a||b").visited_by_pass);
 }
 
+TEST(StepPlan, StartEntersTheRootThenItsStart) {
+  const Planned p = Plan("m = a . (b | c)+\n");
+  ASSERT_EQ(p.plan.start_entry.size(), 2u);
+  EXPECT_EQ(p.plan.start_entry[0], 0);
+  EXPECT_EQ(p.Names({p.plan.start_entry[1]}), "start");
+}
+
 TEST(StepPlan, CandidatesAreGuardedFirstThenModelOrder) {
   Planned p = Plan("m = a . (b | c)\n");
   // Guard the second branch: it moves ahead of the first (rule 8).

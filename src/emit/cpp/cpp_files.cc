@@ -131,7 +131,7 @@ std::string TransitionComment(const Statechart& chart, const Plan& plan, size_t 
 /// One guard or action. With `line` (options.line_directives) its body is attributed to the model
 /// line it came from, and numbering returns to the generated file after it.
 void PrintFunction(Printer& p, const FunctionPlan& f, const char* result, const char* engine, const std::string& comment,
-                   int line, const std::string& model_file, const std::string& generated_file) {
+                   int line, const std::string& model_file, const std::string& generated_file, bool blank_after = true) {
   const std::string bb = f.uses_bb ? "bb" : "/*bb*/";
   const std::string k = f.uses_k ? "k" : "/*k*/";
   p.Print(comment);
@@ -148,7 +148,7 @@ void PrintFunction(Printer& p, const FunctionPlan& f, const char* result, const 
     for (char c : p.text()) lines += c == '\n';
     p.Print({{"n", std::to_string(lines + 2)}, {"file", Namer::StringLiteral(generated_file)}}, "#line $n$ $file$\n");
   }
-  p.Print("\n");
+  if (blank_after) p.Print("\n");
 }
 
 }  // namespace
@@ -224,7 +224,7 @@ std::string PrintBehaviorHeader(const Statechart& chart, const Profile& profile,
     for (const std::string& e : plan.events) p.Print({{"e", e}}, "kEvent_$e$,\n");
   }, "};\n\n");
   const bool compiled = CompilesStep(chart);
-  if (compiled) p.Print({{"model", plan.model}, {"source", plan.behavior_source}},
+  if (compiled) p.Print({{"model", plan.model}, {"source", plan.behavior_source}, {"decls", PrintCompiledStepDeclarations(chart, plan)}},
           "/// $model$'s step generated as straight-line code ($source$): the rules of docs/semantics.md, as the\n"
           "/// table engine kse::rt::Machine<Blackboard> runs them over ChartTable(), at a fraction of the cost.\n"
           "class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {\n"
@@ -240,14 +240,7 @@ std::string PrintBehaviorHeader(const Statechart& chart, const Profile& profile,
           "    return Step();\n"
           "  }\n\n"
           " private:\n"
-          "  // One explicit specialization per region, state, CONDITION or transition row ($source$).\n"
-          "  template <int kRegion>\n  bool Pass();\n"
-          "  template <int kCondition>\n  Try Branches(int depth, bool twice);\n"
-          "  template <int kState>\n  void Enter();\n"
-          "  template <int kState>\n  void EnterDefault();\n"
-          "  template <int kState>\n  void Exit();\n"
-          "  template <int kRow>\n  void Fire();\n"
-          "  void FireChain();\n"
+          "$decls$"
           "};\n\n");
   p.Print("/// The chart's tables: names, paths and origins for both engines.\n"
           "const kse::rt::Chart<Blackboard>& ChartTable();\n\n"
@@ -395,10 +388,13 @@ std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile,
                     0, source, plan.behavior_source);
     }
     if (!plan.guards[i].name.empty()) {
-      PrintFunction(p, plan.guards[i], "bool", "const Engine", comment, line, source, plan.behavior_source);
+      PrintFunction(p, plan.guards[i], "bool", "const Engine", comment, line, source, plan.behavior_source,
+                    plan.actions[i].name.empty());
     }
     if (!plan.actions[i].name.empty()) {
-      PrintFunction(p, plan.actions[i], "void", "Engine", comment, line, source, plan.behavior_source);
+      // A guard's comment names the transition for its action too.
+      PrintFunction(p, plan.actions[i], "void", "Engine", plan.guards[i].name.empty() ? comment : "", line, source,
+                    plan.behavior_source);
     }
   }
 

@@ -24,7 +24,7 @@ struct ActivityPlan {
 
 /// One generated guard or action function.
 struct FunctionPlan {
-  std::string name;  // Guard_0_1_to_0_2, Action_0_1_to_0_2
+  std::string name;  // Guard_Init_to_Play, Action_Init_to_Play
   std::string body;  // C++ statements (guard: a `return` statement)
   bool uses_bb = false;
   bool uses_k = false;
@@ -40,6 +40,8 @@ struct Plan {
   std::vector<ActivityPlan> activities;
   std::map<std::string, size_t> activity_index;  // basic-state name -> activities[i]
   std::vector<int> transition_order;             // transition indices grouped by source, model order inside
+  std::vector<std::string> state_names;          // per state: its identifier (Namer::StateNames), kName is its enumerator
+  std::vector<std::string> transition_names;     // per transition: Source_to_Target, unique (Guard_, Action_, Fire_ + it)
   std::vector<FunctionPlan> guards;              // per transition (empty name = unguarded)
   std::vector<FunctionPlan> actions;             // per transition (empty name = no action)
   std::vector<std::vector<FunctionPlan>> parts;  // per transition: subexpressions nested too deeply, callees first
@@ -70,11 +72,16 @@ std::string PrintActivitiesHeader(const Profile& profile, const Plan& plan);
 std::string PrintSkeleton(const Plan& plan, const ActivityPlan& activity);
 /// NAME::CompiledMachine's definitions (cpp_step.cc): the chart's step as straight-line code.
 std::string PrintCompiledStep(const Statechart& chart, const Plan& plan);
+/// CompiledMachine's private declarations (cpp_step.cc): one line per function PrintCompiledStep defines.
+std::string PrintCompiledStepDeclarations(const Statechart& chart, const Plan& plan);
 /// Charts up to this many states get a compiled step; larger ones run the table engine. g++ -O2
 /// spends about 20 ms per state on the compiled step (a ring of 1000 states: 22 s, W4's bound is 3 s),
 /// against a row of constant data for the table engine (docs/performance.md).
 inline constexpr size_t kMaxCompiledStates = 256;
-inline bool CompilesStep(const Statechart& chart) { return chart.states.size() <= kMaxCompiledStates; }
+/// A chart without a step plan (not through the step-plan pass) runs the table engine too.
+inline bool CompilesStep(const Statechart& chart) {
+  return !chart.step_plan.empty() && chart.states.size() <= kMaxCompiledStates;
+}
 std::string PrintCMakeLists(const Profile& profile, const Plan& plan, const std::vector<std::string>& sources);
 
 }  // namespace kse::cpp

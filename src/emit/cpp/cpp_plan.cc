@@ -13,6 +13,13 @@
 namespace kse::cpp {
 namespace {
 
+/// The k-names the behavior source and the runtime's engine classes already use: no state's
+/// enumerator may hide one of them inside CompiledMachine's functions.
+const std::vector<std::string> kGeneratedConstants = {
+    "kNone",       "kNoEvent",       "kNoPassEvent",   "kChart",      "kStates",   "kTransitions",
+    "kEventNames", "kTimerNames",    "kQueueCapacity", "kOutboxCapacity", "kCapacity", "kMaxMembers",
+    "kMaxDepth",   "kNoState",       "kAnyRole",       "kNoRole"};
+
 /// Translates parsed expressions into C++ over `bb` (the blackboard) and `k` (the engine).
 class ExprWriter {
  public:
@@ -436,18 +443,21 @@ bool BuildPlan(const Statechart& chart, const Profile& profile, const Namer& nam
   plan.transition_event.assign(n, -1);
   plan.transition_source.resize(n);
   plan.transition_line.assign(n, 0);
+  plan.transition_names.resize(n);
+  plan.state_names = Namer::StateNames(chart, kGeneratedConstants, {"kEvent_", "kTimer_", "kRole_"});
   for (size_t i = 0; i < n; ++i) {
     const Transition& t = chart.transitions[i];
     const bool annotated = t.expr_origin.known();
     const SourceRange& where = annotated ? t.expr_origin : t.origin;
     plan.transition_source[i] = BaseName(where.file) + (where.known() ? ":" + std::to_string(where.begin.line) : "");
     plan.transition_line[i] = where.begin.line;
-    if (!t.expr) continue;
-    std::string base = Namer::LabelPart(chart.state(t.source).label) + "_to_" +
-                       Namer::LabelPart(chart.state(t.target).label);
+    std::string base = plan.state_names[static_cast<size_t>(t.source)] + "_to_" +
+                       plan.state_names[static_cast<size_t>(t.target)];
     if (t.index > 0) base += "_" + std::to_string(t.index);
     while (used_names.count(base) != 0) base += "_";
     used_names.insert(base);
+    plan.transition_names[i] = base;
+    if (!t.expr) continue;
     if (t.expr->event) {
       const auto it = std::find(plan.events.begin(), plan.events.end(), t.expr->event->name);
       plan.transition_event[i] = static_cast<int>(it - plan.events.begin());

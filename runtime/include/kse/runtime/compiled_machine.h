@@ -2,7 +2,8 @@
 //
 // The generated class (`NAME::CompiledMachine`, src/emit/cpp/cpp_step.cc) derives from it and
 // implements Start(), Stop() and Step() with one function per region (a `switch` on its active
-// child), per state entry and exit, and per transition, all with the chart's ids as constants. What
+// child), per composite state's exit and per CONDITION, written in the inline pieces below with the
+// chart's ids as constants. What
 // both engines share is in ChartEngine<Bb> (chart_engine.h): the per-state storage the step writes
 // (ConfigurationStore: active flag, active child, the deferral stamps of rule 13), the step's
 // prologue and epilogue, the livelock bound, and the cold paths that read the chart's tables (names,
@@ -79,6 +80,72 @@ class CompiledMachine : public ChartEngine<Bb> {
   }
   /// Step()'s epilogue.
   KSE_RT_STEP_INLINE StepResult EndCompiledStep() { return this->EndRun(); }
+
+  // The pieces the generated code is written in. Their arguments are the chart's constants, so once
+  // inlined each is the few stores or compares it would be if written out.
+
+  /// A state becomes active (rule 10): its flag, its active child slot in `or_parent` (kNoState
+  /// when its parent is an AND or it is the root), then the observer.
+  KSE_RT_STEP_INLINE void Activate(StateId state, StateId or_parent) {
+    this->active_[this->Index(state)] = 1;
+    if (or_parent != kNoState) this->active_child_[this->Index(or_parent)] = state;
+    if (this->observer_ != nullptr) this->observer_->OnEntered(*this, state);
+  }
+  /// Activate, then the entry's stamp, which rule 13 compares for this state.
+  KSE_RT_STEP_INLINE void ActivateMarked(StateId state, StateId or_parent) {
+    Activate(state, or_parent);
+    this->entered_[this->Index(state)] = this->stamp_;
+  }
+  /// A basic state's activity; `region` (its parent) is stamped first when rule 13 compares the
+  /// region's stamp (kNoState: nobody does).
+  KSE_RT_STEP_INLINE void RunActivity(void (*activity)(Bb&, Engine&), StateId region) {
+    if (region != kNoState) this->ran_activity_[this->Index(region)] = this->stamp_;
+    activity(*this->bb_, *this);
+  }
+  /// A state stops being active, after its descendants (Activate's arguments).
+  KSE_RT_STEP_INLINE void Deactivate(StateId state, StateId or_parent) {
+    this->active_[this->Index(state)] = 0;
+    if (or_parent != kNoState) this->active_child_[this->Index(or_parent)] = kNoState;
+    if (this->observer_ != nullptr) this->observer_->OnExited(*this, state);
+  }
+  /// Exits the active child of the OR `region` when that child is a leaf (basic, START or END).
+  KSE_RT_STEP_INLINE void DeactivateChild(StateId region) {
+    const StateId child = this->active_child_[this->Index(region)];
+    if (child != kNoState) Deactivate(child, region);
+  }
+  /// Rule 15 for the transition `row` (not a segment of a compound one), then the observer: false
+  /// when the step's bound stops it.
+  KSE_RT_STEP_INLINE bool Fires(TransitionId row) {
+    if (!this->MayFire(row)) return false;
+    Fired(row);
+    return true;
+  }
+  /// The observer's view of one fired transition or segment.
+  KSE_RT_STEP_INLINE void Fired(TransitionId row) {
+    if (this->observer_ != nullptr) this->observer_->OnTransition(*this, row);
+  }
+  /// A deferred event candidate (rule 13) ends the pass; the event waits for the next step.
+  KSE_RT_STEP_INLINE bool DeferredEvent() {
+    this->DeferEvent();
+    return false;
+  }
+  /// The last segment of a compound transition was found: chain_[0..depth] is the chain, which
+  /// rule 13 defers when `deferred`.
+  KSE_RT_STEP_INLINE Try Branch(int depth, TransitionId row, bool deferred) {
+    chain_[static_cast<std::size_t>(depth)] = row;
+    chain_len_ = depth + 1;
+    return deferred ? Try::kDeferred : Try::kFire;
+  }
+  /// A candidate chain was found: whether it fires (false: deferred, the pass ends). An event
+  /// candidate (`event`) that fires spends the event, one that is deferred keeps it.
+  KSE_RT_STEP_INLINE bool Chosen(Try found, bool event) {
+    if (found == Try::kDeferred) {
+      if (event) this->DeferEvent();
+      return false;
+    }
+    if (event) this->event_fired_in_pass_ = true;
+    return true;
+  }
 
   bool sample_clock_;  // rule 4 needs the step's time only when the chart has timers
   EventId pass_event_ = kNoPassEvent;

@@ -77,192 +77,176 @@ void Act_SpecialAction([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine&
 // ---- Guards and actions: one function per annotated transition part. ----
 
 // Goalie.kse.yaml:23  0.2.2TO0.2.3  choice -> NonPlaying  [!playing]
-bool Guard_0_2_2_to_0_2_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_NonPlaying_or_Playing_choice_to_NonPlaying(Blackboard& bb, const Engine& /*k*/) {
   return !bb.playing;
 }
 
 // Goalie.kse.yaml:30  0.2.3.3.3.1TO0.2.3.3.3.2  start -> GoToPosition  /TimeoutAction.walk.100
-void Action_0_2_3_3_3_1_to_0_2_3_3_3_2(Blackboard& /*bb*/, Engine& k) {
+void Action_NonPlaying_GoToPosition_plus_GoToPosition_plus_start_to_NonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition(Blackboard& /*bb*/, Engine& k) {
   k.TimeoutAction(kTimer_walk, 100);
 }
 
 // Goalie.kse.yaml:31  0.2.3.3.3.2TO0.2.3.3.3.2  GoToPosition -> GoToPosition  [TimeoutCheck(walk) && !atPosition]/TimeoutAction.walk.100
-bool Guard_0_2_3_3_3_2_to_0_2_3_3_3_2(Blackboard& bb, const Engine& k) {
+bool Guard_NonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition_to_NonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition(Blackboard& bb, const Engine& k) {
   return k.TimeoutCheck(kTimer_walk) && !bb.atPosition;
 }
-
-// Goalie.kse.yaml:31  0.2.3.3.3.2TO0.2.3.3.3.2  GoToPosition -> GoToPosition  [TimeoutCheck(walk) && !atPosition]/TimeoutAction.walk.100
-void Action_0_2_3_3_3_2_to_0_2_3_3_3_2(Blackboard& /*bb*/, Engine& k) {
+void Action_NonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition_to_NonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition(Blackboard& /*bb*/, Engine& k) {
   k.TimeoutAction(kTimer_walk, 100);
 }
 
 // Goalie.kse.yaml:32  0.2.3.3.3.2TO0.2.3.3.3.3  GoToPosition -> end  [atPosition]
-bool Guard_0_2_3_3_3_2_to_0_2_3_3_3_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_NonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition_to_NonPlaying_GoToPosition_plus_GoToPosition_plus_end(Blackboard& bb, const Engine& /*k*/) {
   return bb.atPosition;
 }
 
 // Goalie.kse.yaml:35  0.2.3.3.2TO0.2.3.3.3  choice -> GoToPosition+  [ready && !atPosition]
-bool Guard_0_2_3_3_2_to_0_2_3_3_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_NonPlaying_GoToPosition_plus_choice_to_NonPlaying_GoToPosition_plus_GoToPosition_plus(Blackboard& bb, const Engine& /*k*/) {
   return bb.ready && !bb.atPosition;
 }
 
 // Goalie.kse.yaml:42  0.2.4.2.3.1TO0.2.4.2.3.2  start -> Localize  /TimeoutAction.localize.200
-void Action_0_2_4_2_3_1_to_0_2_4_2_3_2(Blackboard& /*bb*/, Engine& k) {
+void Action_Localize_plus_Localize_plus_start_to_Localize(Blackboard& /*bb*/, Engine& k) {
   k.TimeoutAction(kTimer_localize, 200);
 }
 
 // Goalie.kse.yaml:43  0.2.4.2.3.2TO0.2.4.2.3.2  Localize -> Localize  [TimeoutCheck(localize) && !localized]/TimeoutAction.localize.200
-bool Guard_0_2_4_2_3_2_to_0_2_4_2_3_2(Blackboard& bb, const Engine& k) {
+bool Guard_Localize_to_Localize(Blackboard& bb, const Engine& k) {
   return k.TimeoutCheck(kTimer_localize) && !bb.localized;
 }
-
-// Goalie.kse.yaml:43  0.2.4.2.3.2TO0.2.4.2.3.2  Localize -> Localize  [TimeoutCheck(localize) && !localized]/TimeoutAction.localize.200
-void Action_0_2_4_2_3_2_to_0_2_4_2_3_2(Blackboard& /*bb*/, Engine& k) {
+void Action_Localize_to_Localize(Blackboard& /*bb*/, Engine& k) {
   k.TimeoutAction(kTimer_localize, 200);
 }
 
 // Goalie.kse.yaml:44  0.2.4.2.3.2TO0.2.4.2.3.3  Localize -> end  [localized]
-bool Guard_0_2_4_2_3_2_to_0_2_4_2_3_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Localize_to_Localize_plus_Localize_plus_end(Blackboard& bb, const Engine& /*k*/) {
   return bb.localized;
 }
 
 // Goalie.kse.yaml:46  0.2.4.2.2TO0.2.4.2.3  choice -> Localize+  [!localized]
-bool Guard_0_2_4_2_2_to_0_2_4_2_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Localize_plus_choice_to_Localize_plus_Localize_plus(Blackboard& bb, const Engine& /*k*/) {
   return !bb.localized;
 }
 
 // Goalie.kse.yaml:49  0.2.4.3.3.1TO0.2.4.3.3.2  start -> GoToPosition  /TimeoutAction.walk.100
-void Action_0_2_4_3_3_1_to_0_2_4_3_3_2(Blackboard& /*bb*/, Engine& k) {
+void Action_Playing_GoToPosition_plus_GoToPosition_plus_start_to_Playing_GoToPosition_plus_GoToPosition_plus_GoToPosition(Blackboard& /*bb*/, Engine& k) {
   k.TimeoutAction(kTimer_walk, 100);
 }
 
 // Goalie.kse.yaml:50  0.2.4.3.3.2TO0.2.4.3.3.2  GoToPosition -> GoToPosition  [TimeoutCheck(walk) && !atPosition]/TimeoutAction.walk.100
-bool Guard_0_2_4_3_3_2_to_0_2_4_3_3_2(Blackboard& bb, const Engine& k) {
+bool Guard_Playing_GoToPosition_plus_GoToPosition_plus_GoToPosition_to_Playing_GoToPosition_plus_GoToPosition_plus_GoToPosition(Blackboard& bb, const Engine& k) {
   return k.TimeoutCheck(kTimer_walk) && !bb.atPosition;
 }
-
-// Goalie.kse.yaml:50  0.2.4.3.3.2TO0.2.4.3.3.2  GoToPosition -> GoToPosition  [TimeoutCheck(walk) && !atPosition]/TimeoutAction.walk.100
-void Action_0_2_4_3_3_2_to_0_2_4_3_3_2(Blackboard& /*bb*/, Engine& k) {
+void Action_Playing_GoToPosition_plus_GoToPosition_plus_GoToPosition_to_Playing_GoToPosition_plus_GoToPosition_plus_GoToPosition(Blackboard& /*bb*/, Engine& k) {
   k.TimeoutAction(kTimer_walk, 100);
 }
 
 // Goalie.kse.yaml:51  0.2.4.3.3.2TO0.2.4.3.3.3  GoToPosition -> end  [atPosition]
-bool Guard_0_2_4_3_3_2_to_0_2_4_3_3_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Playing_GoToPosition_plus_GoToPosition_plus_GoToPosition_to_Playing_GoToPosition_plus_GoToPosition_plus_end(Blackboard& bb, const Engine& /*k*/) {
   return bb.atPosition;
 }
 
 // Goalie.kse.yaml:53  0.2.4.3.2TO0.2.4.3.3  choice -> GoToPosition+  [!atPosition]
-bool Guard_0_2_4_3_2_to_0_2_4_3_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Playing_GoToPosition_plus_choice_to_Playing_GoToPosition_plus_GoToPosition_plus(Blackboard& bb, const Engine& /*k*/) {
   return !bb.atPosition;
 }
 
 // Goalie.kse.yaml:58  0.2.4.4.2TO0.2.4.4.3  choice -> Scan+  [!ballSeen]
-bool Guard_0_2_4_4_2_to_0_2_4_4_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_MakeAction_choice_to_Scan_plus(Blackboard& bb, const Engine& /*k*/) {
   return !bb.ballSeen;
 }
 
 // Goalie.kse.yaml:59  0.2.4.4.2TO0.2.4.4.4  choice -> ApproachBall+  [ballSeen && ballDistance < 1.0 && ballDistance >= 0.25]
-bool Guard_0_2_4_4_2_to_0_2_4_4_4(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_MakeAction_choice_to_ApproachBall_plus(Blackboard& bb, const Engine& /*k*/) {
   return bb.ballSeen && bb.ballDistance < 1.0 && bb.ballDistance >= 0.25;
 }
 
 // Goalie.kse.yaml:60  0.2.4.4.2TO0.2.4.4.5  choice -> Kick+  [ballSeen && ballDistance < 0.25]/kicks = 0
-bool Guard_0_2_4_4_2_to_0_2_4_4_5(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_MakeAction_choice_to_Kick_plus(Blackboard& bb, const Engine& /*k*/) {
   return bb.ballSeen && bb.ballDistance < 0.25;
 }
-
-// Goalie.kse.yaml:60  0.2.4.4.2TO0.2.4.4.5  choice -> Kick+  [ballSeen && ballDistance < 0.25]/kicks = 0
-void Action_0_2_4_4_2_to_0_2_4_4_5(Blackboard& bb, Engine& /*k*/) {
+void Action_MakeAction_choice_to_Kick_plus(Blackboard& bb, Engine& /*k*/) {
   bb.kicks = 0;
 }
 
 // Goalie.kse.yaml:66  0.2.4.4.3.1TO0.2.4.4.3.2  start -> Scan  /TimeoutAction.scan.250
-void Action_0_2_4_4_3_1_to_0_2_4_4_3_2(Blackboard& /*bb*/, Engine& k) {
+void Action_Scan_plus_start_to_Scan(Blackboard& /*bb*/, Engine& k) {
   k.TimeoutAction(kTimer_scan, 250);
 }
 
 // Goalie.kse.yaml:67  0.2.4.4.3.2TO0.2.4.4.3.2  Scan -> Scan  [TimeoutCheck(scan) && !ballSeen]/TimeoutAction.scan.250
-bool Guard_0_2_4_4_3_2_to_0_2_4_4_3_2(Blackboard& bb, const Engine& k) {
+bool Guard_Scan_to_Scan(Blackboard& bb, const Engine& k) {
   return k.TimeoutCheck(kTimer_scan) && !bb.ballSeen;
 }
-
-// Goalie.kse.yaml:67  0.2.4.4.3.2TO0.2.4.4.3.2  Scan -> Scan  [TimeoutCheck(scan) && !ballSeen]/TimeoutAction.scan.250
-void Action_0_2_4_4_3_2_to_0_2_4_4_3_2(Blackboard& /*bb*/, Engine& k) {
+void Action_Scan_to_Scan(Blackboard& /*bb*/, Engine& k) {
   k.TimeoutAction(kTimer_scan, 250);
 }
 
 // Goalie.kse.yaml:68  0.2.4.4.3.2TO0.2.4.4.3.3  Scan -> end  [ballSeen]
-bool Guard_0_2_4_4_3_2_to_0_2_4_4_3_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Scan_to_Scan_plus_end(Blackboard& bb, const Engine& /*k*/) {
   return bb.ballSeen;
 }
 
 // Goalie.kse.yaml:69  0.2.4.4.4.1TO0.2.4.4.4.2  start -> ApproachBall  /TimeoutAction.approach.100
-void Action_0_2_4_4_4_1_to_0_2_4_4_4_2(Blackboard& /*bb*/, Engine& k) {
+void Action_ApproachBall_plus_start_to_ApproachBall(Blackboard& /*bb*/, Engine& k) {
   k.TimeoutAction(kTimer_approach, 100);
 }
 
 // Goalie.kse.yaml:70  0.2.4.4.4.2TO0.2.4.4.4.2  ApproachBall -> ApproachBall  [TimeoutCheck(approach) && ballSeen && ballDistance >= 0.25]/TimeoutAction.approach.100
-bool Guard_0_2_4_4_4_2_to_0_2_4_4_4_2(Blackboard& bb, const Engine& k) {
+bool Guard_ApproachBall_to_ApproachBall(Blackboard& bb, const Engine& k) {
   return k.TimeoutCheck(kTimer_approach) && bb.ballSeen && bb.ballDistance >= 0.25;
 }
-
-// Goalie.kse.yaml:70  0.2.4.4.4.2TO0.2.4.4.4.2  ApproachBall -> ApproachBall  [TimeoutCheck(approach) && ballSeen && ballDistance >= 0.25]/TimeoutAction.approach.100
-void Action_0_2_4_4_4_2_to_0_2_4_4_4_2(Blackboard& /*bb*/, Engine& k) {
+void Action_ApproachBall_to_ApproachBall(Blackboard& /*bb*/, Engine& k) {
   k.TimeoutAction(kTimer_approach, 100);
 }
 
 // Goalie.kse.yaml:71  0.2.4.4.4.2TO0.2.4.4.4.3  ApproachBall -> end  [!ballSeen || ballDistance < 0.25]
-bool Guard_0_2_4_4_4_2_to_0_2_4_4_4_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_ApproachBall_to_ApproachBall_plus_end(Blackboard& bb, const Engine& /*k*/) {
   return !bb.ballSeen || bb.ballDistance < 0.25;
 }
 
 // Goalie.kse.yaml:72  0.2.4.4.5.1TO0.2.4.4.5.2  start -> Kick  /kicks += 1
-void Action_0_2_4_4_5_1_to_0_2_4_4_5_2(Blackboard& bb, Engine& /*k*/) {
+void Action_Kick_plus_start_to_Kick(Blackboard& bb, Engine& /*k*/) {
   bb.kicks += 1;
 }
 
 // Goalie.kse.yaml:73  0.2.4.4.5.2TO0.2.4.4.5.2  Kick -> Kick  [ballSeen && ballDistance < 0.25 && kicks < 3]/kicks += 1
-bool Guard_0_2_4_4_5_2_to_0_2_4_4_5_2(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Kick_to_Kick(Blackboard& bb, const Engine& /*k*/) {
   return bb.ballSeen && bb.ballDistance < 0.25 && bb.kicks < 3;
 }
-
-// Goalie.kse.yaml:73  0.2.4.4.5.2TO0.2.4.4.5.2  Kick -> Kick  [ballSeen && ballDistance < 0.25 && kicks < 3]/kicks += 1
-void Action_0_2_4_4_5_2_to_0_2_4_4_5_2(Blackboard& bb, Engine& /*k*/) {
+void Action_Kick_to_Kick(Blackboard& bb, Engine& /*k*/) {
   bb.kicks += 1;
 }
 
 // Goalie.kse.yaml:74  0.2.4.4.5.2TO0.2.4.4.5.3  Kick -> end  [!ballSeen || ballDistance >= 0.25 || kicks >= 3]
-bool Guard_0_2_4_4_5_2_to_0_2_4_4_5_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Kick_to_Kick_plus_end(Blackboard& bb, const Engine& /*k*/) {
   return !bb.ballSeen || bb.ballDistance >= 0.25 || bb.kicks >= 3;
 }
 
 // Goalie.kse.yaml:78  0.2.4.4.6.2.1TO0.2.4.4.6.2.2  start -> Stare  /TimeoutAction.stare.100
-void Action_0_2_4_4_6_2_1_to_0_2_4_4_6_2_2(Blackboard& /*bb*/, Engine& k) {
+void Action_Stare_plus_start_to_Stare(Blackboard& /*bb*/, Engine& k) {
   k.TimeoutAction(kTimer_stare, 100);
 }
 
 // Goalie.kse.yaml:79  0.2.4.4.6.2.2TO0.2.4.4.6.2.2  Stare -> Stare  [TimeoutCheck(stare) && ballSeen && !ballApproaching]/TimeoutAction.stare.100
-bool Guard_0_2_4_4_6_2_2_to_0_2_4_4_6_2_2(Blackboard& bb, const Engine& k) {
+bool Guard_Stare_to_Stare(Blackboard& bb, const Engine& k) {
   return k.TimeoutCheck(kTimer_stare) && bb.ballSeen && !bb.ballApproaching;
 }
-
-// Goalie.kse.yaml:79  0.2.4.4.6.2.2TO0.2.4.4.6.2.2  Stare -> Stare  [TimeoutCheck(stare) && ballSeen && !ballApproaching]/TimeoutAction.stare.100
-void Action_0_2_4_4_6_2_2_to_0_2_4_4_6_2_2(Blackboard& /*bb*/, Engine& k) {
+void Action_Stare_to_Stare(Blackboard& /*bb*/, Engine& k) {
   k.TimeoutAction(kTimer_stare, 100);
 }
 
 // Goalie.kse.yaml:80  0.2.4.4.6.2.2TO0.2.4.4.6.2.3  Stare -> end  [!ballSeen || ballApproaching]
-bool Guard_0_2_4_4_6_2_2_to_0_2_4_4_6_2_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Stare_to_Stare_plus_end(Blackboard& bb, const Engine& /*k*/) {
   return !bb.ballSeen || bb.ballApproaching;
 }
 
 // Goalie.kse.yaml:83  0.2.4.4.6.3.2TO0.2.4.4.6.3.3  choice -> SpecialAction  [ballApproaching]
-bool Guard_0_2_4_4_6_3_2_to_0_2_4_4_6_3_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_SpecialAction_choice_to_SpecialAction_SpecialAction(Blackboard& bb, const Engine& /*k*/) {
   return bb.ballApproaching;
 }
 
 // Goalie.kse.yaml:87  0.2TO0.2  (NonPlaying|Playing) -> (NonPlaying|Playing)  [!gameOver]
-bool Guard_0_2_to_0_2(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_NonPlaying_or_Playing_to_NonPlaying_or_Playing(Blackboard& bb, const Engine& /*k*/) {
   return !bb.gameOver;
 }
 
@@ -338,71 +322,71 @@ constexpr kse::rt::State<Blackboard> kStates[] = {
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
-  // source target event     guard                                  action                                  origin
-  {1,       2,     kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:86 0.1TO0.2"},
-  {2,       2,     kNoEvent, &Guard_0_2_to_0_2,                     nullptr,                                "Goalie.kse.yaml:87 0.2TO0.2"},
-  {2,       65,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:88 0.2TO0.3"},
-  {3,       4,     kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:22 0.2.1TO0.2.2"},
-  {4,       5,     kNoEvent, &Guard_0_2_2_to_0_2_3,                 nullptr,                                "Goalie.kse.yaml:23 0.2.2TO0.2.3"},
-  {4,       6,     kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:24 0.2.2TO0.2.4"},
-  {5,       7,     kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:26 0.2.3TO0.2.5"},
-  {6,       7,     kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:25 0.2.4TO0.2.5"},
-  {8,       9,     kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:27 0.2.3.1TO0.2.3.2"},
-  {9,       10,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:28 0.2.3.2TO0.2.3.3"},
-  {10,      11,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:29 0.2.3.3TO0.2.3.4"},
-  {12,      13,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:33 0.2.3.3.1TO0.2.3.3.2"},
-  {13,      14,    kNoEvent, &Guard_0_2_3_3_2_to_0_2_3_3_3,         nullptr,                                "Goalie.kse.yaml:35 0.2.3.3.2TO0.2.3.3.3"},
-  {13,      18,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:36 0.2.3.3.2TO0.2.3.3.4"},
-  {14,      18,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:37 0.2.3.3.3TO0.2.3.3.4"},
-  {15,      16,    kNoEvent, nullptr,                               &Action_0_2_3_3_3_1_to_0_2_3_3_3_2,     "Goalie.kse.yaml:30 0.2.3.3.3.1TO0.2.3.3.3.2"},
-  {16,      16,    kNoEvent, &Guard_0_2_3_3_3_2_to_0_2_3_3_3_2,     &Action_0_2_3_3_3_2_to_0_2_3_3_3_2,     "Goalie.kse.yaml:31 0.2.3.3.3.2TO0.2.3.3.3.2"},
-  {16,      17,    kNoEvent, &Guard_0_2_3_3_3_2_to_0_2_3_3_3_3,     nullptr,                                "Goalie.kse.yaml:32 0.2.3.3.3.2TO0.2.3.3.3.3"},
-  {19,      20,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:38 0.2.4.1TO0.2.4.2"},
-  {20,      21,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:39 0.2.4.2TO0.2.4.3"},
-  {21,      22,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:40 0.2.4.3TO0.2.4.4"},
-  {22,      23,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:41 0.2.4.4TO0.2.4.5"},
-  {24,      25,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:45 0.2.4.2.1TO0.2.4.2.2"},
-  {25,      26,    kNoEvent, &Guard_0_2_4_2_2_to_0_2_4_2_3,         nullptr,                                "Goalie.kse.yaml:46 0.2.4.2.2TO0.2.4.2.3"},
-  {25,      30,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:47 0.2.4.2.2TO0.2.4.2.4"},
-  {26,      30,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:48 0.2.4.2.3TO0.2.4.2.4"},
-  {27,      28,    kNoEvent, nullptr,                               &Action_0_2_4_2_3_1_to_0_2_4_2_3_2,     "Goalie.kse.yaml:42 0.2.4.2.3.1TO0.2.4.2.3.2"},
-  {28,      28,    kNoEvent, &Guard_0_2_4_2_3_2_to_0_2_4_2_3_2,     &Action_0_2_4_2_3_2_to_0_2_4_2_3_2,     "Goalie.kse.yaml:43 0.2.4.2.3.2TO0.2.4.2.3.2"},
-  {28,      29,    kNoEvent, &Guard_0_2_4_2_3_2_to_0_2_4_2_3_3,     nullptr,                                "Goalie.kse.yaml:44 0.2.4.2.3.2TO0.2.4.2.3.3"},
-  {31,      32,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:52 0.2.4.3.1TO0.2.4.3.2"},
-  {32,      33,    kNoEvent, &Guard_0_2_4_3_2_to_0_2_4_3_3,         nullptr,                                "Goalie.kse.yaml:53 0.2.4.3.2TO0.2.4.3.3"},
-  {32,      37,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:54 0.2.4.3.2TO0.2.4.3.4"},
-  {33,      37,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:55 0.2.4.3.3TO0.2.4.3.4"},
-  {34,      35,    kNoEvent, nullptr,                               &Action_0_2_4_3_3_1_to_0_2_4_3_3_2,     "Goalie.kse.yaml:49 0.2.4.3.3.1TO0.2.4.3.3.2"},
-  {35,      35,    kNoEvent, &Guard_0_2_4_3_3_2_to_0_2_4_3_3_2,     &Action_0_2_4_3_3_2_to_0_2_4_3_3_2,     "Goalie.kse.yaml:50 0.2.4.3.3.2TO0.2.4.3.3.2"},
-  {35,      36,    kNoEvent, &Guard_0_2_4_3_3_2_to_0_2_4_3_3_3,     nullptr,                                "Goalie.kse.yaml:51 0.2.4.3.3.2TO0.2.4.3.3.3"},
-  {38,      39,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:56 0.2.4.4.1TO0.2.4.4.2"},
-  {39,      40,    kNoEvent, &Guard_0_2_4_4_2_to_0_2_4_4_3,         nullptr,                                "Goalie.kse.yaml:58 0.2.4.4.2TO0.2.4.4.3"},
-  {39,      41,    kNoEvent, &Guard_0_2_4_4_2_to_0_2_4_4_4,         nullptr,                                "Goalie.kse.yaml:59 0.2.4.4.2TO0.2.4.4.4"},
-  {39,      42,    kNoEvent, &Guard_0_2_4_4_2_to_0_2_4_4_5,         &Action_0_2_4_4_2_to_0_2_4_4_5,         "Goalie.kse.yaml:60 0.2.4.4.2TO0.2.4.4.5"},
-  {39,      43,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:61 0.2.4.4.2TO0.2.4.4.6"},
-  {40,      44,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:65 0.2.4.4.3TO0.2.4.4.7"},
-  {41,      44,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:64 0.2.4.4.4TO0.2.4.4.7"},
-  {42,      44,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:63 0.2.4.4.5TO0.2.4.4.7"},
-  {43,      44,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:62 0.2.4.4.6TO0.2.4.4.7"},
-  {45,      46,    kNoEvent, nullptr,                               &Action_0_2_4_4_3_1_to_0_2_4_4_3_2,     "Goalie.kse.yaml:66 0.2.4.4.3.1TO0.2.4.4.3.2"},
-  {46,      46,    kNoEvent, &Guard_0_2_4_4_3_2_to_0_2_4_4_3_2,     &Action_0_2_4_4_3_2_to_0_2_4_4_3_2,     "Goalie.kse.yaml:67 0.2.4.4.3.2TO0.2.4.4.3.2"},
-  {46,      47,    kNoEvent, &Guard_0_2_4_4_3_2_to_0_2_4_4_3_3,     nullptr,                                "Goalie.kse.yaml:68 0.2.4.4.3.2TO0.2.4.4.3.3"},
-  {48,      49,    kNoEvent, nullptr,                               &Action_0_2_4_4_4_1_to_0_2_4_4_4_2,     "Goalie.kse.yaml:69 0.2.4.4.4.1TO0.2.4.4.4.2"},
-  {49,      49,    kNoEvent, &Guard_0_2_4_4_4_2_to_0_2_4_4_4_2,     &Action_0_2_4_4_4_2_to_0_2_4_4_4_2,     "Goalie.kse.yaml:70 0.2.4.4.4.2TO0.2.4.4.4.2"},
-  {49,      50,    kNoEvent, &Guard_0_2_4_4_4_2_to_0_2_4_4_4_3,     nullptr,                                "Goalie.kse.yaml:71 0.2.4.4.4.2TO0.2.4.4.4.3"},
-  {51,      52,    kNoEvent, nullptr,                               &Action_0_2_4_4_5_1_to_0_2_4_4_5_2,     "Goalie.kse.yaml:72 0.2.4.4.5.1TO0.2.4.4.5.2"},
-  {52,      52,    kNoEvent, &Guard_0_2_4_4_5_2_to_0_2_4_4_5_2,     &Action_0_2_4_4_5_2_to_0_2_4_4_5_2,     "Goalie.kse.yaml:73 0.2.4.4.5.2TO0.2.4.4.5.2"},
-  {52,      53,    kNoEvent, &Guard_0_2_4_4_5_2_to_0_2_4_4_5_3,     nullptr,                                "Goalie.kse.yaml:74 0.2.4.4.5.2TO0.2.4.4.5.3"},
-  {54,      55,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:75 0.2.4.4.6.1TO0.2.4.4.6.2"},
-  {55,      56,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:76 0.2.4.4.6.2TO0.2.4.4.6.3"},
-  {56,      57,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:77 0.2.4.4.6.3TO0.2.4.4.6.4"},
-  {58,      59,    kNoEvent, nullptr,                               &Action_0_2_4_4_6_2_1_to_0_2_4_4_6_2_2, "Goalie.kse.yaml:78 0.2.4.4.6.2.1TO0.2.4.4.6.2.2"},
-  {59,      59,    kNoEvent, &Guard_0_2_4_4_6_2_2_to_0_2_4_4_6_2_2, &Action_0_2_4_4_6_2_2_to_0_2_4_4_6_2_2, "Goalie.kse.yaml:79 0.2.4.4.6.2.2TO0.2.4.4.6.2.2"},
-  {59,      60,    kNoEvent, &Guard_0_2_4_4_6_2_2_to_0_2_4_4_6_2_3, nullptr,                                "Goalie.kse.yaml:80 0.2.4.4.6.2.2TO0.2.4.4.6.2.3"},
-  {61,      62,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:81 0.2.4.4.6.3.1TO0.2.4.4.6.3.2"},
-  {62,      63,    kNoEvent, &Guard_0_2_4_4_6_3_2_to_0_2_4_4_6_3_3, nullptr,                                "Goalie.kse.yaml:83 0.2.4.4.6.3.2TO0.2.4.4.6.3.3"},
-  {62,      64,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:84 0.2.4.4.6.3.2TO0.2.4.4.6.3.4"},
-  {63,      64,    kNoEvent, nullptr,                               nullptr,                                "Goalie.kse.yaml:85 0.2.4.4.6.3.3TO0.2.4.4.6.3.4"},
+  // source target event     guard                                                                                                                              action                                                                                                                              origin
+  {1,       2,     kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:86 0.1TO0.2"},
+  {2,       2,     kNoEvent, &Guard_NonPlaying_or_Playing_to_NonPlaying_or_Playing,                                                                             nullptr,                                                                                                                            "Goalie.kse.yaml:87 0.2TO0.2"},
+  {2,       65,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:88 0.2TO0.3"},
+  {3,       4,     kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:22 0.2.1TO0.2.2"},
+  {4,       5,     kNoEvent, &Guard_NonPlaying_or_Playing_choice_to_NonPlaying,                                                                                 nullptr,                                                                                                                            "Goalie.kse.yaml:23 0.2.2TO0.2.3"},
+  {4,       6,     kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:24 0.2.2TO0.2.4"},
+  {5,       7,     kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:26 0.2.3TO0.2.5"},
+  {6,       7,     kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:25 0.2.4TO0.2.5"},
+  {8,       9,     kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:27 0.2.3.1TO0.2.3.2"},
+  {9,       10,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:28 0.2.3.2TO0.2.3.3"},
+  {10,      11,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:29 0.2.3.3TO0.2.3.4"},
+  {12,      13,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:33 0.2.3.3.1TO0.2.3.3.2"},
+  {13,      14,    kNoEvent, &Guard_NonPlaying_GoToPosition_plus_choice_to_NonPlaying_GoToPosition_plus_GoToPosition_plus,                                      nullptr,                                                                                                                            "Goalie.kse.yaml:35 0.2.3.3.2TO0.2.3.3.3"},
+  {13,      18,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:36 0.2.3.3.2TO0.2.3.3.4"},
+  {14,      18,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:37 0.2.3.3.3TO0.2.3.3.4"},
+  {15,      16,    kNoEvent, nullptr,                                                                                                                           &Action_NonPlaying_GoToPosition_plus_GoToPosition_plus_start_to_NonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition,        "Goalie.kse.yaml:30 0.2.3.3.3.1TO0.2.3.3.3.2"},
+  {16,      16,    kNoEvent, &Guard_NonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition_to_NonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition, &Action_NonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition_to_NonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition, "Goalie.kse.yaml:31 0.2.3.3.3.2TO0.2.3.3.3.2"},
+  {16,      17,    kNoEvent, &Guard_NonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition_to_NonPlaying_GoToPosition_plus_GoToPosition_plus_end,          nullptr,                                                                                                                            "Goalie.kse.yaml:32 0.2.3.3.3.2TO0.2.3.3.3.3"},
+  {19,      20,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:38 0.2.4.1TO0.2.4.2"},
+  {20,      21,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:39 0.2.4.2TO0.2.4.3"},
+  {21,      22,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:40 0.2.4.3TO0.2.4.4"},
+  {22,      23,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:41 0.2.4.4TO0.2.4.5"},
+  {24,      25,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:45 0.2.4.2.1TO0.2.4.2.2"},
+  {25,      26,    kNoEvent, &Guard_Localize_plus_choice_to_Localize_plus_Localize_plus,                                                                        nullptr,                                                                                                                            "Goalie.kse.yaml:46 0.2.4.2.2TO0.2.4.2.3"},
+  {25,      30,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:47 0.2.4.2.2TO0.2.4.2.4"},
+  {26,      30,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:48 0.2.4.2.3TO0.2.4.2.4"},
+  {27,      28,    kNoEvent, nullptr,                                                                                                                           &Action_Localize_plus_Localize_plus_start_to_Localize,                                                                              "Goalie.kse.yaml:42 0.2.4.2.3.1TO0.2.4.2.3.2"},
+  {28,      28,    kNoEvent, &Guard_Localize_to_Localize,                                                                                                       &Action_Localize_to_Localize,                                                                                                       "Goalie.kse.yaml:43 0.2.4.2.3.2TO0.2.4.2.3.2"},
+  {28,      29,    kNoEvent, &Guard_Localize_to_Localize_plus_Localize_plus_end,                                                                                nullptr,                                                                                                                            "Goalie.kse.yaml:44 0.2.4.2.3.2TO0.2.4.2.3.3"},
+  {31,      32,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:52 0.2.4.3.1TO0.2.4.3.2"},
+  {32,      33,    kNoEvent, &Guard_Playing_GoToPosition_plus_choice_to_Playing_GoToPosition_plus_GoToPosition_plus,                                            nullptr,                                                                                                                            "Goalie.kse.yaml:53 0.2.4.3.2TO0.2.4.3.3"},
+  {32,      37,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:54 0.2.4.3.2TO0.2.4.3.4"},
+  {33,      37,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:55 0.2.4.3.3TO0.2.4.3.4"},
+  {34,      35,    kNoEvent, nullptr,                                                                                                                           &Action_Playing_GoToPosition_plus_GoToPosition_plus_start_to_Playing_GoToPosition_plus_GoToPosition_plus_GoToPosition,              "Goalie.kse.yaml:49 0.2.4.3.3.1TO0.2.4.3.3.2"},
+  {35,      35,    kNoEvent, &Guard_Playing_GoToPosition_plus_GoToPosition_plus_GoToPosition_to_Playing_GoToPosition_plus_GoToPosition_plus_GoToPosition,       &Action_Playing_GoToPosition_plus_GoToPosition_plus_GoToPosition_to_Playing_GoToPosition_plus_GoToPosition_plus_GoToPosition,       "Goalie.kse.yaml:50 0.2.4.3.3.2TO0.2.4.3.3.2"},
+  {35,      36,    kNoEvent, &Guard_Playing_GoToPosition_plus_GoToPosition_plus_GoToPosition_to_Playing_GoToPosition_plus_GoToPosition_plus_end,                nullptr,                                                                                                                            "Goalie.kse.yaml:51 0.2.4.3.3.2TO0.2.4.3.3.3"},
+  {38,      39,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:56 0.2.4.4.1TO0.2.4.4.2"},
+  {39,      40,    kNoEvent, &Guard_MakeAction_choice_to_Scan_plus,                                                                                             nullptr,                                                                                                                            "Goalie.kse.yaml:58 0.2.4.4.2TO0.2.4.4.3"},
+  {39,      41,    kNoEvent, &Guard_MakeAction_choice_to_ApproachBall_plus,                                                                                     nullptr,                                                                                                                            "Goalie.kse.yaml:59 0.2.4.4.2TO0.2.4.4.4"},
+  {39,      42,    kNoEvent, &Guard_MakeAction_choice_to_Kick_plus,                                                                                             &Action_MakeAction_choice_to_Kick_plus,                                                                                             "Goalie.kse.yaml:60 0.2.4.4.2TO0.2.4.4.5"},
+  {39,      43,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:61 0.2.4.4.2TO0.2.4.4.6"},
+  {40,      44,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:65 0.2.4.4.3TO0.2.4.4.7"},
+  {41,      44,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:64 0.2.4.4.4TO0.2.4.4.7"},
+  {42,      44,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:63 0.2.4.4.5TO0.2.4.4.7"},
+  {43,      44,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:62 0.2.4.4.6TO0.2.4.4.7"},
+  {45,      46,    kNoEvent, nullptr,                                                                                                                           &Action_Scan_plus_start_to_Scan,                                                                                                    "Goalie.kse.yaml:66 0.2.4.4.3.1TO0.2.4.4.3.2"},
+  {46,      46,    kNoEvent, &Guard_Scan_to_Scan,                                                                                                               &Action_Scan_to_Scan,                                                                                                               "Goalie.kse.yaml:67 0.2.4.4.3.2TO0.2.4.4.3.2"},
+  {46,      47,    kNoEvent, &Guard_Scan_to_Scan_plus_end,                                                                                                      nullptr,                                                                                                                            "Goalie.kse.yaml:68 0.2.4.4.3.2TO0.2.4.4.3.3"},
+  {48,      49,    kNoEvent, nullptr,                                                                                                                           &Action_ApproachBall_plus_start_to_ApproachBall,                                                                                    "Goalie.kse.yaml:69 0.2.4.4.4.1TO0.2.4.4.4.2"},
+  {49,      49,    kNoEvent, &Guard_ApproachBall_to_ApproachBall,                                                                                               &Action_ApproachBall_to_ApproachBall,                                                                                               "Goalie.kse.yaml:70 0.2.4.4.4.2TO0.2.4.4.4.2"},
+  {49,      50,    kNoEvent, &Guard_ApproachBall_to_ApproachBall_plus_end,                                                                                      nullptr,                                                                                                                            "Goalie.kse.yaml:71 0.2.4.4.4.2TO0.2.4.4.4.3"},
+  {51,      52,    kNoEvent, nullptr,                                                                                                                           &Action_Kick_plus_start_to_Kick,                                                                                                    "Goalie.kse.yaml:72 0.2.4.4.5.1TO0.2.4.4.5.2"},
+  {52,      52,    kNoEvent, &Guard_Kick_to_Kick,                                                                                                               &Action_Kick_to_Kick,                                                                                                               "Goalie.kse.yaml:73 0.2.4.4.5.2TO0.2.4.4.5.2"},
+  {52,      53,    kNoEvent, &Guard_Kick_to_Kick_plus_end,                                                                                                      nullptr,                                                                                                                            "Goalie.kse.yaml:74 0.2.4.4.5.2TO0.2.4.4.5.3"},
+  {54,      55,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:75 0.2.4.4.6.1TO0.2.4.4.6.2"},
+  {55,      56,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:76 0.2.4.4.6.2TO0.2.4.4.6.3"},
+  {56,      57,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:77 0.2.4.4.6.3TO0.2.4.4.6.4"},
+  {58,      59,    kNoEvent, nullptr,                                                                                                                           &Action_Stare_plus_start_to_Stare,                                                                                                  "Goalie.kse.yaml:78 0.2.4.4.6.2.1TO0.2.4.4.6.2.2"},
+  {59,      59,    kNoEvent, &Guard_Stare_to_Stare,                                                                                                             &Action_Stare_to_Stare,                                                                                                             "Goalie.kse.yaml:79 0.2.4.4.6.2.2TO0.2.4.4.6.2.2"},
+  {59,      60,    kNoEvent, &Guard_Stare_to_Stare_plus_end,                                                                                                    nullptr,                                                                                                                            "Goalie.kse.yaml:80 0.2.4.4.6.2.2TO0.2.4.4.6.2.3"},
+  {61,      62,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:81 0.2.4.4.6.3.1TO0.2.4.4.6.3.2"},
+  {62,      63,    kNoEvent, &Guard_SpecialAction_choice_to_SpecialAction_SpecialAction,                                                                        nullptr,                                                                                                                            "Goalie.kse.yaml:83 0.2.4.4.6.3.2TO0.2.4.4.6.3.3"},
+  {62,      64,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:84 0.2.4.4.6.3.2TO0.2.4.4.6.3.4"},
+  {63,      64,    kNoEvent, nullptr,                                                                                                                           nullptr,                                                                                                                            "Goalie.kse.yaml:85 0.2.4.4.6.3.3TO0.2.4.4.6.3.4"},
 };
 // clang-format on
 
@@ -500,249 +484,93 @@ std::string GetValue([[maybe_unused]] const Blackboard& bb, [[maybe_unused]] std
   return {};
 }
 
-// ---- The compiled step: the rules of docs/semantics.md as straight-line code. ----
-// The same rules as the table engine kse::rt::Machine<Blackboard> over kChart (tests/step_equivalence
-// compares them); every id below is a row of kStates or kTransitions. The specializations are
-// `inline` so that the compiler folds each region's pass into its parent's (one call per level saved).
+// ---- The compiled step: the chart's step plan (docs/semantics.md) as plain code, the rules of the table
+// engine kse::rt::Machine<Blackboard> (tests/step_equivalence compares them); numbers are kTransitions rows. ----
 
-template <> inline bool CompiledMachine::Pass<0>();
-template <> inline bool CompiledMachine::Pass<2>();
-template <> inline bool CompiledMachine::Pass<5>();
-template <> inline bool CompiledMachine::Pass<6>();
-template <> inline bool CompiledMachine::Pass<10>();
-template <> inline bool CompiledMachine::Pass<14>();
-template <> inline bool CompiledMachine::Pass<20>();
-template <> inline bool CompiledMachine::Pass<21>();
-template <> inline bool CompiledMachine::Pass<22>();
-template <> inline bool CompiledMachine::Pass<26>();
-template <> inline bool CompiledMachine::Pass<33>();
-template <> inline bool CompiledMachine::Pass<40>();
-template <> inline bool CompiledMachine::Pass<41>();
-template <> inline bool CompiledMachine::Pass<42>();
-template <> inline bool CompiledMachine::Pass<43>();
-template <> inline bool CompiledMachine::Pass<55>();
-template <> inline bool CompiledMachine::Pass<56>();
-template <> inline CompiledMachine::Try CompiledMachine::Branches<4>(int, bool);
-template <> inline CompiledMachine::Try CompiledMachine::Branches<13>(int, bool);
-template <> inline CompiledMachine::Try CompiledMachine::Branches<25>(int, bool);
-template <> inline CompiledMachine::Try CompiledMachine::Branches<32>(int, bool);
-template <> inline CompiledMachine::Try CompiledMachine::Branches<39>(int, bool);
-template <> inline CompiledMachine::Try CompiledMachine::Branches<62>(int, bool);
-template <> inline void CompiledMachine::Enter<0>();
-template <> inline void CompiledMachine::EnterDefault<0>();
-template <> inline void CompiledMachine::Exit<0>();
-template <> inline void CompiledMachine::Enter<1>();
-template <> inline void CompiledMachine::Exit<1>();
-template <> inline void CompiledMachine::Enter<2>();
-template <> inline void CompiledMachine::EnterDefault<2>();
-template <> inline void CompiledMachine::Exit<2>();
-template <> inline void CompiledMachine::Enter<3>();
-template <> inline void CompiledMachine::Exit<3>();
-template <> inline void CompiledMachine::Enter<5>();
-template <> inline void CompiledMachine::EnterDefault<5>();
-template <> inline void CompiledMachine::Exit<5>();
-template <> inline void CompiledMachine::Enter<6>();
-template <> inline void CompiledMachine::EnterDefault<6>();
-template <> inline void CompiledMachine::Exit<6>();
-template <> inline void CompiledMachine::Enter<7>();
-template <> inline void CompiledMachine::Exit<7>();
-template <> inline void CompiledMachine::Enter<8>();
-template <> inline void CompiledMachine::Exit<8>();
-template <> inline void CompiledMachine::Enter<9>();
-template <> inline void CompiledMachine::Exit<9>();
-template <> inline void CompiledMachine::Enter<10>();
-template <> inline void CompiledMachine::EnterDefault<10>();
-template <> inline void CompiledMachine::Exit<10>();
-template <> inline void CompiledMachine::Enter<11>();
-template <> inline void CompiledMachine::Exit<11>();
-template <> inline void CompiledMachine::Enter<12>();
-template <> inline void CompiledMachine::Exit<12>();
-template <> inline void CompiledMachine::Enter<14>();
-template <> inline void CompiledMachine::EnterDefault<14>();
-template <> inline void CompiledMachine::Exit<14>();
-template <> inline void CompiledMachine::Enter<15>();
-template <> inline void CompiledMachine::Exit<15>();
-template <> inline void CompiledMachine::Enter<16>();
-template <> inline void CompiledMachine::Exit<16>();
-template <> inline void CompiledMachine::Enter<17>();
-template <> inline void CompiledMachine::Exit<17>();
-template <> inline void CompiledMachine::Enter<18>();
-template <> inline void CompiledMachine::Exit<18>();
-template <> inline void CompiledMachine::Enter<19>();
-template <> inline void CompiledMachine::Exit<19>();
-template <> inline void CompiledMachine::Enter<20>();
-template <> inline void CompiledMachine::EnterDefault<20>();
-template <> inline void CompiledMachine::Exit<20>();
-template <> inline void CompiledMachine::Enter<21>();
-template <> inline void CompiledMachine::EnterDefault<21>();
-template <> inline void CompiledMachine::Exit<21>();
-template <> inline void CompiledMachine::Enter<22>();
-template <> inline void CompiledMachine::EnterDefault<22>();
-template <> inline void CompiledMachine::Exit<22>();
-template <> inline void CompiledMachine::Enter<23>();
-template <> inline void CompiledMachine::Exit<23>();
-template <> inline void CompiledMachine::Enter<24>();
-template <> inline void CompiledMachine::Exit<24>();
-template <> inline void CompiledMachine::Enter<26>();
-template <> inline void CompiledMachine::EnterDefault<26>();
-template <> inline void CompiledMachine::Exit<26>();
-template <> inline void CompiledMachine::Enter<27>();
-template <> inline void CompiledMachine::Exit<27>();
-template <> inline void CompiledMachine::Enter<28>();
-template <> inline void CompiledMachine::Exit<28>();
-template <> inline void CompiledMachine::Enter<29>();
-template <> inline void CompiledMachine::Exit<29>();
-template <> inline void CompiledMachine::Enter<30>();
-template <> inline void CompiledMachine::Exit<30>();
-template <> inline void CompiledMachine::Enter<31>();
-template <> inline void CompiledMachine::Exit<31>();
-template <> inline void CompiledMachine::Enter<33>();
-template <> inline void CompiledMachine::EnterDefault<33>();
-template <> inline void CompiledMachine::Exit<33>();
-template <> inline void CompiledMachine::Enter<34>();
-template <> inline void CompiledMachine::Exit<34>();
-template <> inline void CompiledMachine::Enter<35>();
-template <> inline void CompiledMachine::Exit<35>();
-template <> inline void CompiledMachine::Enter<36>();
-template <> inline void CompiledMachine::Exit<36>();
-template <> inline void CompiledMachine::Enter<37>();
-template <> inline void CompiledMachine::Exit<37>();
-template <> inline void CompiledMachine::Enter<38>();
-template <> inline void CompiledMachine::Exit<38>();
-template <> inline void CompiledMachine::Enter<40>();
-template <> inline void CompiledMachine::EnterDefault<40>();
-template <> inline void CompiledMachine::Exit<40>();
-template <> inline void CompiledMachine::Enter<41>();
-template <> inline void CompiledMachine::EnterDefault<41>();
-template <> inline void CompiledMachine::Exit<41>();
-template <> inline void CompiledMachine::Enter<42>();
-template <> inline void CompiledMachine::EnterDefault<42>();
-template <> inline void CompiledMachine::Exit<42>();
-template <> inline void CompiledMachine::Enter<43>();
-template <> inline void CompiledMachine::EnterDefault<43>();
-template <> inline void CompiledMachine::Exit<43>();
-template <> inline void CompiledMachine::Enter<44>();
-template <> inline void CompiledMachine::Exit<44>();
-template <> inline void CompiledMachine::Enter<45>();
-template <> inline void CompiledMachine::Exit<45>();
-template <> inline void CompiledMachine::Enter<46>();
-template <> inline void CompiledMachine::Exit<46>();
-template <> inline void CompiledMachine::Enter<47>();
-template <> inline void CompiledMachine::Exit<47>();
-template <> inline void CompiledMachine::Enter<48>();
-template <> inline void CompiledMachine::Exit<48>();
-template <> inline void CompiledMachine::Enter<49>();
-template <> inline void CompiledMachine::Exit<49>();
-template <> inline void CompiledMachine::Enter<50>();
-template <> inline void CompiledMachine::Exit<50>();
-template <> inline void CompiledMachine::Enter<51>();
-template <> inline void CompiledMachine::Exit<51>();
-template <> inline void CompiledMachine::Enter<52>();
-template <> inline void CompiledMachine::Exit<52>();
-template <> inline void CompiledMachine::Enter<53>();
-template <> inline void CompiledMachine::Exit<53>();
-template <> inline void CompiledMachine::Enter<54>();
-template <> inline void CompiledMachine::Exit<54>();
-template <> inline void CompiledMachine::Enter<55>();
-template <> inline void CompiledMachine::EnterDefault<55>();
-template <> inline void CompiledMachine::Exit<55>();
-template <> inline void CompiledMachine::Enter<56>();
-template <> inline void CompiledMachine::EnterDefault<56>();
-template <> inline void CompiledMachine::Exit<56>();
-template <> inline void CompiledMachine::Enter<57>();
-template <> inline void CompiledMachine::Exit<57>();
-template <> inline void CompiledMachine::Enter<58>();
-template <> inline void CompiledMachine::Exit<58>();
-template <> inline void CompiledMachine::Enter<59>();
-template <> inline void CompiledMachine::Exit<59>();
-template <> inline void CompiledMachine::Enter<60>();
-template <> inline void CompiledMachine::Exit<60>();
-template <> inline void CompiledMachine::Enter<61>();
-template <> inline void CompiledMachine::Exit<61>();
-template <> inline void CompiledMachine::Enter<63>();
-template <> inline void CompiledMachine::Exit<63>();
-template <> inline void CompiledMachine::Enter<64>();
-template <> inline void CompiledMachine::Exit<64>();
-template <> inline void CompiledMachine::Enter<65>();
-template <> inline void CompiledMachine::Exit<65>();
-template <> inline void CompiledMachine::Fire<0>();
-template <> inline void CompiledMachine::Fire<1>();
-template <> inline void CompiledMachine::Fire<2>();
-template <> inline void CompiledMachine::Fire<3>();
-template <> inline void CompiledMachine::Fire<4>();
-template <> inline void CompiledMachine::Fire<5>();
-template <> inline void CompiledMachine::Fire<6>();
-template <> inline void CompiledMachine::Fire<7>();
-template <> inline void CompiledMachine::Fire<8>();
-template <> inline void CompiledMachine::Fire<9>();
-template <> inline void CompiledMachine::Fire<10>();
-template <> inline void CompiledMachine::Fire<11>();
-template <> inline void CompiledMachine::Fire<12>();
-template <> inline void CompiledMachine::Fire<13>();
-template <> inline void CompiledMachine::Fire<14>();
-template <> inline void CompiledMachine::Fire<15>();
-template <> inline void CompiledMachine::Fire<16>();
-template <> inline void CompiledMachine::Fire<17>();
-template <> inline void CompiledMachine::Fire<18>();
-template <> inline void CompiledMachine::Fire<19>();
-template <> inline void CompiledMachine::Fire<20>();
-template <> inline void CompiledMachine::Fire<21>();
-template <> inline void CompiledMachine::Fire<22>();
-template <> inline void CompiledMachine::Fire<23>();
-template <> inline void CompiledMachine::Fire<24>();
-template <> inline void CompiledMachine::Fire<25>();
-template <> inline void CompiledMachine::Fire<26>();
-template <> inline void CompiledMachine::Fire<27>();
-template <> inline void CompiledMachine::Fire<28>();
-template <> inline void CompiledMachine::Fire<29>();
-template <> inline void CompiledMachine::Fire<30>();
-template <> inline void CompiledMachine::Fire<31>();
-template <> inline void CompiledMachine::Fire<32>();
-template <> inline void CompiledMachine::Fire<33>();
-template <> inline void CompiledMachine::Fire<34>();
-template <> inline void CompiledMachine::Fire<35>();
-template <> inline void CompiledMachine::Fire<36>();
-template <> inline void CompiledMachine::Fire<37>();
-template <> inline void CompiledMachine::Fire<38>();
-template <> inline void CompiledMachine::Fire<39>();
-template <> inline void CompiledMachine::Fire<40>();
-template <> inline void CompiledMachine::Fire<41>();
-template <> inline void CompiledMachine::Fire<42>();
-template <> inline void CompiledMachine::Fire<43>();
-template <> inline void CompiledMachine::Fire<44>();
-template <> inline void CompiledMachine::Fire<45>();
-template <> inline void CompiledMachine::Fire<46>();
-template <> inline void CompiledMachine::Fire<47>();
-template <> inline void CompiledMachine::Fire<48>();
-template <> inline void CompiledMachine::Fire<49>();
-template <> inline void CompiledMachine::Fire<50>();
-template <> inline void CompiledMachine::Fire<51>();
-template <> inline void CompiledMachine::Fire<52>();
-template <> inline void CompiledMachine::Fire<53>();
-template <> inline void CompiledMachine::Fire<54>();
-template <> inline void CompiledMachine::Fire<55>();
-template <> inline void CompiledMachine::Fire<56>();
-template <> inline void CompiledMachine::Fire<57>();
-template <> inline void CompiledMachine::Fire<58>();
-template <> inline void CompiledMachine::Fire<59>();
-template <> inline void CompiledMachine::Fire<60>();
-template <> inline void CompiledMachine::Fire<61>();
-template <> inline void CompiledMachine::Fire<62>();
-template <> inline void CompiledMachine::Fire<63>();
+// The states: rows of kStates.
+enum : kse::rt::StateId {
+  kGoalie = 0,  // Goalie.live:1:1  Goalie
+  kGoalie_start = 1,  // Goalie.live:1:10  Goalie/start
+  kNonPlaying_or_Playing = 2,  // Goalie.live:1:10  Goalie/(NonPlaying|Playing)
+  kNonPlaying_or_Playing_start = 3,  // Goalie.live:1:11  Goalie/(NonPlaying|Playing)/start
+  kNonPlaying_or_Playing_choice = 4,  // Goalie.live:1:11  Goalie/(NonPlaying|Playing)/choice
+  kNonPlaying = 5,  // Goalie.live:1:11  Goalie/(NonPlaying|Playing)/NonPlaying
+  kPlaying = 6,  // Goalie.live:1:24  Goalie/(NonPlaying|Playing)/Playing
+  kNonPlaying_or_Playing_end = 7,  // Goalie.live:1:11  Goalie/(NonPlaying|Playing)/end
+  kNonPlaying_start = 8,  // Goalie.live:2:14  Goalie/(NonPlaying|Playing)/NonPlaying/start
+  kNoPLay = 9,  // Goalie.live:2:14  Goalie/(NonPlaying|Playing)/NonPlaying/NoPLay
+  kNonPlaying_GoToPosition_plus = 10,  // Goalie.live:2:21  Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]
+  kNonPlaying_end = 11,  // Goalie.live:2:14  Goalie/(NonPlaying|Playing)/NonPlaying/end
+  kNonPlaying_GoToPosition_plus_start = 12,  // Goalie.live:2:21  Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/start
+  kNonPlaying_GoToPosition_plus_choice = 13,  // Goalie.live:2:21  Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/choice
+  kNonPlaying_GoToPosition_plus_GoToPosition_plus = 14,  // Goalie.live:2:22  Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+
+  kNonPlaying_GoToPosition_plus_GoToPosition_plus_start = 15,  // Goalie.live:2:22  Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+/start
+  kNonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition = 16,  // Goalie.live:2:22  Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+/GoToPosition
+  kNonPlaying_GoToPosition_plus_GoToPosition_plus_end = 17,  // Goalie.live:2:22  Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+/end
+  kNonPlaying_GoToPosition_plus_end = 18,  // Goalie.live:2:21  Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/end
+  kPlaying_start = 19,  // Goalie.live:3:11  Goalie/(NonPlaying|Playing)/Playing/start
+  kPlaying_Localize_plus = 20,  // Goalie.live:3:11  Goalie/(NonPlaying|Playing)/Playing/[Localize+]
+  kPlaying_GoToPosition_plus = 21,  // Goalie.live:3:23  Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]
+  kMakeAction = 22,  // Goalie.live:3:39  Goalie/(NonPlaying|Playing)/Playing/MakeAction
+  kPlaying_end = 23,  // Goalie.live:3:11  Goalie/(NonPlaying|Playing)/Playing/end
+  kPlaying_Localize_plus_start = 24,  // Goalie.live:3:11  Goalie/(NonPlaying|Playing)/Playing/[Localize+]/start
+  kLocalize_plus_choice = 25,  // Goalie.live:3:11  Goalie/(NonPlaying|Playing)/Playing/[Localize+]/choice
+  kLocalize_plus_Localize_plus = 26,  // Goalie.live:3:12  Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+
+  kLocalize_plus_Localize_plus_start = 27,  // Goalie.live:3:12  Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+/start
+  kLocalize = 28,  // Goalie.live:3:12  Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+/Localize
+  kLocalize_plus_Localize_plus_end = 29,  // Goalie.live:3:12  Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+/end
+  kPlaying_Localize_plus_end = 30,  // Goalie.live:3:11  Goalie/(NonPlaying|Playing)/Playing/[Localize+]/end
+  kPlaying_GoToPosition_plus_start = 31,  // Goalie.live:3:23  Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/start
+  kPlaying_GoToPosition_plus_choice = 32,  // Goalie.live:3:23  Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/choice
+  kPlaying_GoToPosition_plus_GoToPosition_plus = 33,  // Goalie.live:3:24  Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+
+  kPlaying_GoToPosition_plus_GoToPosition_plus_start = 34,  // Goalie.live:3:24  Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+/start
+  kPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition = 35,  // Goalie.live:3:24  Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+/GoToPosition
+  kPlaying_GoToPosition_plus_GoToPosition_plus_end = 36,  // Goalie.live:3:24  Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+/end
+  kPlaying_GoToPosition_plus_end = 37,  // Goalie.live:3:23  Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/end
+  kMakeAction_start = 38,  // Goalie.live:4:14  Goalie/(NonPlaying|Playing)/Playing/MakeAction/start
+  kMakeAction_choice = 39,  // Goalie.live:4:14  Goalie/(NonPlaying|Playing)/Playing/MakeAction/choice
+  kScan_plus = 40,  // Goalie.live:4:14  Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+
+  kApproachBall_plus = 41,  // Goalie.live:4:22  Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+
+  kKick_plus = 42,  // Goalie.live:4:38  Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+
+  kFollowBall = 43,  // Goalie.live:4:46  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall
+  kMakeAction_end = 44,  // Goalie.live:4:14  Goalie/(NonPlaying|Playing)/Playing/MakeAction/end
+  kScan_plus_start = 45,  // Goalie.live:4:14  Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+/start
+  kScan = 46,  // Goalie.live:4:14  Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+/Scan
+  kScan_plus_end = 47,  // Goalie.live:4:14  Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+/end
+  kApproachBall_plus_start = 48,  // Goalie.live:4:22  Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+/start
+  kApproachBall = 49,  // Goalie.live:4:22  Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+/ApproachBall
+  kApproachBall_plus_end = 50,  // Goalie.live:4:22  Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+/end
+  kKick_plus_start = 51,  // Goalie.live:4:38  Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+/start
+  kKick = 52,  // Goalie.live:4:38  Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+/Kick
+  kKick_plus_end = 53,  // Goalie.live:4:38  Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+/end
+  kFollowBall_start = 54,  // Goalie.live:5:14  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/start
+  kStare_plus = 55,  // Goalie.live:5:14  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+
+  kFollowBall_SpecialAction = 56,  // Goalie.live:5:21  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]
+  kFollowBall_end = 57,  // Goalie.live:5:14  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/end
+  kStare_plus_start = 58,  // Goalie.live:5:14  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+/start
+  kStare = 59,  // Goalie.live:5:14  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+/Stare
+  kStare_plus_end = 60,  // Goalie.live:5:14  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+/end
+  kSpecialAction_start = 61,  // Goalie.live:5:21  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/start
+  kSpecialAction_choice = 62,  // Goalie.live:5:21  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/choice
+  kSpecialAction_SpecialAction = 63,  // Goalie.live:5:22  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/SpecialAction
+  kSpecialAction_end = 64,  // Goalie.live:5:21  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/end
+  kGoalie_end = 65,  // Goalie.live:1:10  Goalie/end
+};
 
 CompiledMachine::CompiledMachine(Blackboard& bb, kse::rt::Clock& clock, const kse::rt::Options& options)
     : kse::rt::CompiledMachine<Blackboard>(kChart, bb, clock, options) {}
 
 void CompiledMachine::Start() {
   if (!MayStart()) return;
-  if (active_[0] != 0) Exit<0>();  // a finished run still shows root/END
+  if (active_[kGoalie] != 0) Exit_Goalie();  // a finished run still shows its END
   Started();
-  EnterDefault<0>();
+  Activate(kGoalie, kNone);
+  Activate(kGoalie_start, kGoalie);
 }
 
 void CompiledMachine::Stop() {
   if (!MayStop()) return;
-  if (active_[0] != 0) Exit<0>();
+  if (active_[kGoalie] != 0) Exit_Goalie();
   Stopped();
 }
 
@@ -750,2796 +578,852 @@ void CompiledMachine::Stop() {
 kse::rt::StepResult CompiledMachine::Step() {
   kse::rt::StepResult result;
   if (!BeginCompiledStep(&result)) return result;
-  do {
-    BeginPass();
-  } while (EndPass(Pass<0>()));
+  do BeginPass(); while (EndPass(Pass_Goalie()));
   return EndCompiledStep();
 }
 
-// A compound transition (rule 9): its segments in order, each exit, action and entry.
-void CompiledMachine::FireChain() {
-  if (!MayFire(chain_[0])) return;
-  for (int k = 0; k < chain_len_; ++k) {
+// Rule 6 in Goalie (Goalie.live:1:1): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Goalie() {
+  switch (active_child_[kGoalie]) {
+    case kGoalie_start:  // Goalie.live:1:10
+      // Goalie.kse.yaml:86  start -> (NonPlaying|Playing)
+      if (entered_[kNonPlaying_or_Playing] == stamp_) return false;
+      if (!Fires(0)) return true;  // rule 15 ended the step
+      Deactivate(kGoalie_start, kGoalie);
+      ActivateMarked(kNonPlaying_or_Playing, kGoalie);
+      Activate(kNonPlaying_or_Playing_start, kNonPlaying_or_Playing);
+      return true;
+    case kNonPlaying_or_Playing:  // Goalie.live:1:10
+      if (Pass_NonPlaying_or_Playing()) return true;
+      if (!(active_child_[kNonPlaying_or_Playing] == kNonPlaying_or_Playing_end)) return false;  // not completed (rule 7)
+      // Goalie.kse.yaml:87  (NonPlaying|Playing) -> (NonPlaying|Playing)  [!gameOver]
+      if (Guard_NonPlaying_or_Playing_to_NonPlaying_or_Playing(*bb_, *this)) {
+        if (entered_[kNonPlaying_or_Playing] == stamp_) return false;
+        if (!Fires(1)) return true;  // rule 15 ended the step
+        Exit_NonPlaying_or_Playing();
+        ActivateMarked(kNonPlaying_or_Playing, kGoalie);
+        Activate(kNonPlaying_or_Playing_start, kNonPlaying_or_Playing);
+        return true;
+      }
+      // Goalie.kse.yaml:88  (NonPlaying|Playing) -> end
+      if (entered_[kGoalie_end] == stamp_) return false;
+      if (!Fires(2)) return true;  // rule 15 ended the step
+      Exit_NonPlaying_or_Playing();
+      ActivateMarked(kGoalie_end, kGoalie);
+      Finish();
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in Goalie/(NonPlaying|Playing) (Goalie.live:1:10): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_NonPlaying_or_Playing() {
+  switch (active_child_[kNonPlaying_or_Playing]) {
+    case kNonPlaying_or_Playing_start:  // Goalie.live:1:11
+      // Goalie.kse.yaml:22  start -> choice
+      chain_[0] = 3;
+      if (const Try t = Branches_NonPlaying_or_Playing_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
+      return false;
+    case kNonPlaying:  // Goalie.live:1:11
+      if (Pass_NonPlaying()) return true;
+      if (!(active_child_[kNonPlaying] == kNonPlaying_end)) return false;  // not completed (rule 7)
+      // Goalie.kse.yaml:26  NonPlaying -> end
+      if (entered_[kNonPlaying_or_Playing_end] == stamp_) return false;
+      if (!Fires(6)) return true;  // rule 15 ended the step
+      Exit_NonPlaying();
+      ActivateMarked(kNonPlaying_or_Playing_end, kNonPlaying_or_Playing);
+      return true;
+    case kPlaying:  // Goalie.live:1:24
+      if (Pass_Playing()) return true;
+      if (!(active_child_[kPlaying] == kPlaying_end)) return false;  // not completed (rule 7)
+      // Goalie.kse.yaml:25  Playing -> end
+      if (entered_[kNonPlaying_or_Playing_end] == stamp_) return false;
+      if (!Fires(7)) return true;  // rule 15 ended the step
+      Exit_Playing();
+      ActivateMarked(kNonPlaying_or_Playing_end, kNonPlaying_or_Playing);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in Goalie/(NonPlaying|Playing)/NonPlaying (Goalie.live:1:11): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_NonPlaying() {
+  switch (active_child_[kNonPlaying]) {
+    case kNonPlaying_start:  // Goalie.live:2:14
+      // Goalie.kse.yaml:27  start -> NoPLay
+      if (entered_[kNoPLay] == stamp_ || ran_activity_[kNonPlaying] == stamp_) return false;
+      if (!Fires(8)) return true;  // rule 15 ended the step
+      Deactivate(kNonPlaying_start, kNonPlaying);
+      ActivateMarked(kNoPLay, kNonPlaying);
+      RunActivity(&Act_NoPLay, kNonPlaying);
+      return true;
+    case kNoPLay:  // Goalie.live:2:14
+      // Goalie.kse.yaml:28  NoPLay -> [GoToPosition+]
+      if (entered_[kNonPlaying_GoToPosition_plus] == stamp_) return false;
+      if (!Fires(9)) return true;  // rule 15 ended the step
+      Deactivate(kNoPLay, kNonPlaying);
+      ActivateMarked(kNonPlaying_GoToPosition_plus, kNonPlaying);
+      Activate(kNonPlaying_GoToPosition_plus_start, kNonPlaying_GoToPosition_plus);
+      return true;
+    case kNonPlaying_GoToPosition_plus:  // Goalie.live:2:21
+      if (Pass_NonPlaying_GoToPosition_plus()) return true;
+      if (!(active_child_[kNonPlaying_GoToPosition_plus] == kNonPlaying_GoToPosition_plus_end)) return false;  // not completed (rule 7)
+      // Goalie.kse.yaml:29  [GoToPosition+] -> end
+      if (entered_[kNonPlaying_end] == stamp_) return false;
+      if (!Fires(10)) return true;  // rule 15 ended the step
+      Exit_NonPlaying_GoToPosition_plus();
+      ActivateMarked(kNonPlaying_end, kNonPlaying);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in Goalie/(NonPlaying|Playing)/Playing (Goalie.live:1:24): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Playing() {
+  switch (active_child_[kPlaying]) {
+    case kPlaying_start:  // Goalie.live:3:11
+      // Goalie.kse.yaml:38  start -> [Localize+]
+      if (entered_[kPlaying_Localize_plus] == stamp_) return false;
+      if (!Fires(18)) return true;  // rule 15 ended the step
+      Deactivate(kPlaying_start, kPlaying);
+      ActivateMarked(kPlaying_Localize_plus, kPlaying);
+      Activate(kPlaying_Localize_plus_start, kPlaying_Localize_plus);
+      return true;
+    case kPlaying_Localize_plus:  // Goalie.live:3:11
+      if (Pass_Playing_Localize_plus()) return true;
+      if (!(active_child_[kPlaying_Localize_plus] == kPlaying_Localize_plus_end)) return false;  // not completed (rule 7)
+      // Goalie.kse.yaml:39  [Localize+] -> [GoToPosition+]
+      if (entered_[kPlaying_GoToPosition_plus] == stamp_) return false;
+      if (!Fires(19)) return true;  // rule 15 ended the step
+      Exit_Playing_Localize_plus();
+      ActivateMarked(kPlaying_GoToPosition_plus, kPlaying);
+      Activate(kPlaying_GoToPosition_plus_start, kPlaying_GoToPosition_plus);
+      return true;
+    case kPlaying_GoToPosition_plus:  // Goalie.live:3:23
+      if (Pass_Playing_GoToPosition_plus()) return true;
+      if (!(active_child_[kPlaying_GoToPosition_plus] == kPlaying_GoToPosition_plus_end)) return false;  // not completed (rule 7)
+      // Goalie.kse.yaml:40  [GoToPosition+] -> MakeAction
+      if (entered_[kMakeAction] == stamp_) return false;
+      if (!Fires(20)) return true;  // rule 15 ended the step
+      Exit_Playing_GoToPosition_plus();
+      ActivateMarked(kMakeAction, kPlaying);
+      Activate(kMakeAction_start, kMakeAction);
+      return true;
+    case kMakeAction:  // Goalie.live:3:39
+      if (Pass_MakeAction()) return true;
+      if (!(active_child_[kMakeAction] == kMakeAction_end)) return false;  // not completed (rule 7)
+      // Goalie.kse.yaml:41  MakeAction -> end
+      if (entered_[kPlaying_end] == stamp_) return false;
+      if (!Fires(21)) return true;  // rule 15 ended the step
+      Exit_MakeAction();
+      ActivateMarked(kPlaying_end, kPlaying);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+] (Goalie.live:2:21): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_NonPlaying_GoToPosition_plus() {
+  switch (active_child_[kNonPlaying_GoToPosition_plus]) {
+    case kNonPlaying_GoToPosition_plus_start:  // Goalie.live:2:21
+      // Goalie.kse.yaml:33  start -> choice
+      chain_[0] = 11;
+      if (const Try t = Branches_NonPlaying_GoToPosition_plus_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
+      return false;
+    case kNonPlaying_GoToPosition_plus_GoToPosition_plus:  // Goalie.live:2:22
+      if (Pass_NonPlaying_GoToPosition_plus_GoToPosition_plus()) return true;
+      if (!(active_child_[kNonPlaying_GoToPosition_plus_GoToPosition_plus] == kNonPlaying_GoToPosition_plus_GoToPosition_plus_end)) return false;  // not completed (rule 7)
+      // Goalie.kse.yaml:37  GoToPosition+ -> end
+      if (entered_[kNonPlaying_GoToPosition_plus_end] == stamp_) return false;
+      if (!Fires(14)) return true;  // rule 15 ended the step
+      Exit_NonPlaying_GoToPosition_plus_GoToPosition_plus();
+      ActivateMarked(kNonPlaying_GoToPosition_plus_end, kNonPlaying_GoToPosition_plus);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+ (Goalie.live:2:22): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_NonPlaying_GoToPosition_plus_GoToPosition_plus() {
+  switch (active_child_[kNonPlaying_GoToPosition_plus_GoToPosition_plus]) {
+    case kNonPlaying_GoToPosition_plus_GoToPosition_plus_start:  // Goalie.live:2:22
+      // Goalie.kse.yaml:30  start -> GoToPosition  /TimeoutAction.walk.100
+      if (entered_[kNonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition] == stamp_ || ran_activity_[kNonPlaying_GoToPosition_plus_GoToPosition_plus] == stamp_) return false;
+      if (!Fires(15)) return true;  // rule 15 ended the step
+      Deactivate(kNonPlaying_GoToPosition_plus_GoToPosition_plus_start, kNonPlaying_GoToPosition_plus_GoToPosition_plus);
+      Action_NonPlaying_GoToPosition_plus_GoToPosition_plus_start_to_NonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition(*bb_, *this);
+      ActivateMarked(kNonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition, kNonPlaying_GoToPosition_plus_GoToPosition_plus);
+      RunActivity(&Act_GoToPosition, kNonPlaying_GoToPosition_plus_GoToPosition_plus);
+      return true;
+    case kNonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition:  // Goalie.live:2:22
+      // Goalie.kse.yaml:31  GoToPosition -> GoToPosition  [TimeoutCheck(walk) && !atPosition]/TimeoutAction.walk.100
+      if (Guard_NonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition_to_NonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition(*bb_, *this)) {
+        if (entered_[kNonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition] == stamp_ || ran_activity_[kNonPlaying_GoToPosition_plus_GoToPosition_plus] == stamp_) return false;
+        if (!Fires(16)) return true;  // rule 15 ended the step
+        Deactivate(kNonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition, kNonPlaying_GoToPosition_plus_GoToPosition_plus);
+        Action_NonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition_to_NonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition(*bb_, *this);
+        ActivateMarked(kNonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition, kNonPlaying_GoToPosition_plus_GoToPosition_plus);
+        RunActivity(&Act_GoToPosition, kNonPlaying_GoToPosition_plus_GoToPosition_plus);
+        return true;
+      }
+      // Goalie.kse.yaml:32  GoToPosition -> end  [atPosition]
+      if (Guard_NonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition_to_NonPlaying_GoToPosition_plus_GoToPosition_plus_end(*bb_, *this)) {
+        if (entered_[kNonPlaying_GoToPosition_plus_GoToPosition_plus_end] == stamp_) return false;
+        if (!Fires(17)) return true;  // rule 15 ended the step
+        Deactivate(kNonPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition, kNonPlaying_GoToPosition_plus_GoToPosition_plus);
+        ActivateMarked(kNonPlaying_GoToPosition_plus_GoToPosition_plus_end, kNonPlaying_GoToPosition_plus_GoToPosition_plus);
+        return true;
+      }
+      return false;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in Goalie/(NonPlaying|Playing)/Playing/[Localize+] (Goalie.live:3:11): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Playing_Localize_plus() {
+  switch (active_child_[kPlaying_Localize_plus]) {
+    case kPlaying_Localize_plus_start:  // Goalie.live:3:11
+      // Goalie.kse.yaml:45  start -> choice
+      chain_[0] = 22;
+      if (const Try t = Branches_Localize_plus_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
+      return false;
+    case kLocalize_plus_Localize_plus:  // Goalie.live:3:12
+      if (Pass_Localize_plus_Localize_plus()) return true;
+      if (!(active_child_[kLocalize_plus_Localize_plus] == kLocalize_plus_Localize_plus_end)) return false;  // not completed (rule 7)
+      // Goalie.kse.yaml:48  Localize+ -> end
+      if (entered_[kPlaying_Localize_plus_end] == stamp_) return false;
+      if (!Fires(25)) return true;  // rule 15 ended the step
+      Exit_Localize_plus_Localize_plus();
+      ActivateMarked(kPlaying_Localize_plus_end, kPlaying_Localize_plus);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+] (Goalie.live:3:23): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Playing_GoToPosition_plus() {
+  switch (active_child_[kPlaying_GoToPosition_plus]) {
+    case kPlaying_GoToPosition_plus_start:  // Goalie.live:3:23
+      // Goalie.kse.yaml:52  start -> choice
+      chain_[0] = 29;
+      if (const Try t = Branches_Playing_GoToPosition_plus_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
+      return false;
+    case kPlaying_GoToPosition_plus_GoToPosition_plus:  // Goalie.live:3:24
+      if (Pass_Playing_GoToPosition_plus_GoToPosition_plus()) return true;
+      if (!(active_child_[kPlaying_GoToPosition_plus_GoToPosition_plus] == kPlaying_GoToPosition_plus_GoToPosition_plus_end)) return false;  // not completed (rule 7)
+      // Goalie.kse.yaml:55  GoToPosition+ -> end
+      if (entered_[kPlaying_GoToPosition_plus_end] == stamp_) return false;
+      if (!Fires(32)) return true;  // rule 15 ended the step
+      Exit_Playing_GoToPosition_plus_GoToPosition_plus();
+      ActivateMarked(kPlaying_GoToPosition_plus_end, kPlaying_GoToPosition_plus);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in Goalie/(NonPlaying|Playing)/Playing/MakeAction (Goalie.live:3:39): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_MakeAction() {
+  switch (active_child_[kMakeAction]) {
+    case kMakeAction_start:  // Goalie.live:4:14
+      // Goalie.kse.yaml:56  start -> choice
+      chain_[0] = 36;
+      if (const Try t = Branches_MakeAction_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
+      return false;
+    case kScan_plus:  // Goalie.live:4:14
+      if (Pass_Scan_plus()) return true;
+      if (!(active_child_[kScan_plus] == kScan_plus_end)) return false;  // not completed (rule 7)
+      // Goalie.kse.yaml:65  Scan+ -> end
+      if (entered_[kMakeAction_end] == stamp_) return false;
+      if (!Fires(41)) return true;  // rule 15 ended the step
+      Exit_Scan_plus();
+      ActivateMarked(kMakeAction_end, kMakeAction);
+      return true;
+    case kApproachBall_plus:  // Goalie.live:4:22
+      if (Pass_ApproachBall_plus()) return true;
+      if (!(active_child_[kApproachBall_plus] == kApproachBall_plus_end)) return false;  // not completed (rule 7)
+      // Goalie.kse.yaml:64  ApproachBall+ -> end
+      if (entered_[kMakeAction_end] == stamp_) return false;
+      if (!Fires(42)) return true;  // rule 15 ended the step
+      Exit_ApproachBall_plus();
+      ActivateMarked(kMakeAction_end, kMakeAction);
+      return true;
+    case kKick_plus:  // Goalie.live:4:38
+      if (Pass_Kick_plus()) return true;
+      if (!(active_child_[kKick_plus] == kKick_plus_end)) return false;  // not completed (rule 7)
+      // Goalie.kse.yaml:63  Kick+ -> end
+      if (entered_[kMakeAction_end] == stamp_) return false;
+      if (!Fires(43)) return true;  // rule 15 ended the step
+      Exit_Kick_plus();
+      ActivateMarked(kMakeAction_end, kMakeAction);
+      return true;
+    case kFollowBall:  // Goalie.live:4:46
+      if (Pass_FollowBall()) return true;
+      if (!(active_child_[kFollowBall] == kFollowBall_end)) return false;  // not completed (rule 7)
+      // Goalie.kse.yaml:62  FollowBall -> end
+      if (entered_[kMakeAction_end] == stamp_) return false;
+      if (!Fires(44)) return true;  // rule 15 ended the step
+      Exit_FollowBall();
+      ActivateMarked(kMakeAction_end, kMakeAction);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+ (Goalie.live:3:12): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Localize_plus_Localize_plus() {
+  switch (active_child_[kLocalize_plus_Localize_plus]) {
+    case kLocalize_plus_Localize_plus_start:  // Goalie.live:3:12
+      // Goalie.kse.yaml:42  start -> Localize  /TimeoutAction.localize.200
+      if (entered_[kLocalize] == stamp_ || ran_activity_[kLocalize_plus_Localize_plus] == stamp_) return false;
+      if (!Fires(26)) return true;  // rule 15 ended the step
+      Deactivate(kLocalize_plus_Localize_plus_start, kLocalize_plus_Localize_plus);
+      Action_Localize_plus_Localize_plus_start_to_Localize(*bb_, *this);
+      ActivateMarked(kLocalize, kLocalize_plus_Localize_plus);
+      RunActivity(&Act_Localize, kLocalize_plus_Localize_plus);
+      return true;
+    case kLocalize:  // Goalie.live:3:12
+      // Goalie.kse.yaml:43  Localize -> Localize  [TimeoutCheck(localize) && !localized]/TimeoutAction.localize.200
+      if (Guard_Localize_to_Localize(*bb_, *this)) {
+        if (entered_[kLocalize] == stamp_ || ran_activity_[kLocalize_plus_Localize_plus] == stamp_) return false;
+        if (!Fires(27)) return true;  // rule 15 ended the step
+        Deactivate(kLocalize, kLocalize_plus_Localize_plus);
+        Action_Localize_to_Localize(*bb_, *this);
+        ActivateMarked(kLocalize, kLocalize_plus_Localize_plus);
+        RunActivity(&Act_Localize, kLocalize_plus_Localize_plus);
+        return true;
+      }
+      // Goalie.kse.yaml:44  Localize -> end  [localized]
+      if (Guard_Localize_to_Localize_plus_Localize_plus_end(*bb_, *this)) {
+        if (entered_[kLocalize_plus_Localize_plus_end] == stamp_) return false;
+        if (!Fires(28)) return true;  // rule 15 ended the step
+        Deactivate(kLocalize, kLocalize_plus_Localize_plus);
+        ActivateMarked(kLocalize_plus_Localize_plus_end, kLocalize_plus_Localize_plus);
+        return true;
+      }
+      return false;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+ (Goalie.live:3:24): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Playing_GoToPosition_plus_GoToPosition_plus() {
+  switch (active_child_[kPlaying_GoToPosition_plus_GoToPosition_plus]) {
+    case kPlaying_GoToPosition_plus_GoToPosition_plus_start:  // Goalie.live:3:24
+      // Goalie.kse.yaml:49  start -> GoToPosition  /TimeoutAction.walk.100
+      if (entered_[kPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition] == stamp_ || ran_activity_[kPlaying_GoToPosition_plus_GoToPosition_plus] == stamp_) return false;
+      if (!Fires(33)) return true;  // rule 15 ended the step
+      Deactivate(kPlaying_GoToPosition_plus_GoToPosition_plus_start, kPlaying_GoToPosition_plus_GoToPosition_plus);
+      Action_Playing_GoToPosition_plus_GoToPosition_plus_start_to_Playing_GoToPosition_plus_GoToPosition_plus_GoToPosition(*bb_, *this);
+      ActivateMarked(kPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition, kPlaying_GoToPosition_plus_GoToPosition_plus);
+      RunActivity(&Act_GoToPosition, kPlaying_GoToPosition_plus_GoToPosition_plus);
+      return true;
+    case kPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition:  // Goalie.live:3:24
+      // Goalie.kse.yaml:50  GoToPosition -> GoToPosition  [TimeoutCheck(walk) && !atPosition]/TimeoutAction.walk.100
+      if (Guard_Playing_GoToPosition_plus_GoToPosition_plus_GoToPosition_to_Playing_GoToPosition_plus_GoToPosition_plus_GoToPosition(*bb_, *this)) {
+        if (entered_[kPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition] == stamp_ || ran_activity_[kPlaying_GoToPosition_plus_GoToPosition_plus] == stamp_) return false;
+        if (!Fires(34)) return true;  // rule 15 ended the step
+        Deactivate(kPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition, kPlaying_GoToPosition_plus_GoToPosition_plus);
+        Action_Playing_GoToPosition_plus_GoToPosition_plus_GoToPosition_to_Playing_GoToPosition_plus_GoToPosition_plus_GoToPosition(*bb_, *this);
+        ActivateMarked(kPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition, kPlaying_GoToPosition_plus_GoToPosition_plus);
+        RunActivity(&Act_GoToPosition, kPlaying_GoToPosition_plus_GoToPosition_plus);
+        return true;
+      }
+      // Goalie.kse.yaml:51  GoToPosition -> end  [atPosition]
+      if (Guard_Playing_GoToPosition_plus_GoToPosition_plus_GoToPosition_to_Playing_GoToPosition_plus_GoToPosition_plus_end(*bb_, *this)) {
+        if (entered_[kPlaying_GoToPosition_plus_GoToPosition_plus_end] == stamp_) return false;
+        if (!Fires(35)) return true;  // rule 15 ended the step
+        Deactivate(kPlaying_GoToPosition_plus_GoToPosition_plus_GoToPosition, kPlaying_GoToPosition_plus_GoToPosition_plus);
+        ActivateMarked(kPlaying_GoToPosition_plus_GoToPosition_plus_end, kPlaying_GoToPosition_plus_GoToPosition_plus);
+        return true;
+      }
+      return false;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+ (Goalie.live:4:14): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Scan_plus() {
+  switch (active_child_[kScan_plus]) {
+    case kScan_plus_start:  // Goalie.live:4:14
+      // Goalie.kse.yaml:66  start -> Scan  /TimeoutAction.scan.250
+      if (entered_[kScan] == stamp_ || ran_activity_[kScan_plus] == stamp_) return false;
+      if (!Fires(45)) return true;  // rule 15 ended the step
+      Deactivate(kScan_plus_start, kScan_plus);
+      Action_Scan_plus_start_to_Scan(*bb_, *this);
+      ActivateMarked(kScan, kScan_plus);
+      RunActivity(&Act_Scan, kScan_plus);
+      return true;
+    case kScan:  // Goalie.live:4:14
+      // Goalie.kse.yaml:67  Scan -> Scan  [TimeoutCheck(scan) && !ballSeen]/TimeoutAction.scan.250
+      if (Guard_Scan_to_Scan(*bb_, *this)) {
+        if (entered_[kScan] == stamp_ || ran_activity_[kScan_plus] == stamp_) return false;
+        if (!Fires(46)) return true;  // rule 15 ended the step
+        Deactivate(kScan, kScan_plus);
+        Action_Scan_to_Scan(*bb_, *this);
+        ActivateMarked(kScan, kScan_plus);
+        RunActivity(&Act_Scan, kScan_plus);
+        return true;
+      }
+      // Goalie.kse.yaml:68  Scan -> end  [ballSeen]
+      if (Guard_Scan_to_Scan_plus_end(*bb_, *this)) {
+        if (entered_[kScan_plus_end] == stamp_) return false;
+        if (!Fires(47)) return true;  // rule 15 ended the step
+        Deactivate(kScan, kScan_plus);
+        ActivateMarked(kScan_plus_end, kScan_plus);
+        return true;
+      }
+      return false;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+ (Goalie.live:4:22): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_ApproachBall_plus() {
+  switch (active_child_[kApproachBall_plus]) {
+    case kApproachBall_plus_start:  // Goalie.live:4:22
+      // Goalie.kse.yaml:69  start -> ApproachBall  /TimeoutAction.approach.100
+      if (entered_[kApproachBall] == stamp_ || ran_activity_[kApproachBall_plus] == stamp_) return false;
+      if (!Fires(48)) return true;  // rule 15 ended the step
+      Deactivate(kApproachBall_plus_start, kApproachBall_plus);
+      Action_ApproachBall_plus_start_to_ApproachBall(*bb_, *this);
+      ActivateMarked(kApproachBall, kApproachBall_plus);
+      RunActivity(&Act_ApproachBall, kApproachBall_plus);
+      return true;
+    case kApproachBall:  // Goalie.live:4:22
+      // Goalie.kse.yaml:70  ApproachBall -> ApproachBall  [TimeoutCheck(approach) && ballSeen && ballDistance >= 0.25]/TimeoutAction.approach.100
+      if (Guard_ApproachBall_to_ApproachBall(*bb_, *this)) {
+        if (entered_[kApproachBall] == stamp_ || ran_activity_[kApproachBall_plus] == stamp_) return false;
+        if (!Fires(49)) return true;  // rule 15 ended the step
+        Deactivate(kApproachBall, kApproachBall_plus);
+        Action_ApproachBall_to_ApproachBall(*bb_, *this);
+        ActivateMarked(kApproachBall, kApproachBall_plus);
+        RunActivity(&Act_ApproachBall, kApproachBall_plus);
+        return true;
+      }
+      // Goalie.kse.yaml:71  ApproachBall -> end  [!ballSeen || ballDistance < 0.25]
+      if (Guard_ApproachBall_to_ApproachBall_plus_end(*bb_, *this)) {
+        if (entered_[kApproachBall_plus_end] == stamp_) return false;
+        if (!Fires(50)) return true;  // rule 15 ended the step
+        Deactivate(kApproachBall, kApproachBall_plus);
+        ActivateMarked(kApproachBall_plus_end, kApproachBall_plus);
+        return true;
+      }
+      return false;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+ (Goalie.live:4:38): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Kick_plus() {
+  switch (active_child_[kKick_plus]) {
+    case kKick_plus_start:  // Goalie.live:4:38
+      // Goalie.kse.yaml:72  start -> Kick  /kicks += 1
+      if (entered_[kKick] == stamp_ || ran_activity_[kKick_plus] == stamp_) return false;
+      if (!Fires(51)) return true;  // rule 15 ended the step
+      Deactivate(kKick_plus_start, kKick_plus);
+      Action_Kick_plus_start_to_Kick(*bb_, *this);
+      ActivateMarked(kKick, kKick_plus);
+      RunActivity(&Act_Kick, kKick_plus);
+      return true;
+    case kKick:  // Goalie.live:4:38
+      // Goalie.kse.yaml:73  Kick -> Kick  [ballSeen && ballDistance < 0.25 && kicks < 3]/kicks += 1
+      if (Guard_Kick_to_Kick(*bb_, *this)) {
+        if (entered_[kKick] == stamp_ || ran_activity_[kKick_plus] == stamp_) return false;
+        if (!Fires(52)) return true;  // rule 15 ended the step
+        Deactivate(kKick, kKick_plus);
+        Action_Kick_to_Kick(*bb_, *this);
+        ActivateMarked(kKick, kKick_plus);
+        RunActivity(&Act_Kick, kKick_plus);
+        return true;
+      }
+      // Goalie.kse.yaml:74  Kick -> end  [!ballSeen || ballDistance >= 0.25 || kicks >= 3]
+      if (Guard_Kick_to_Kick_plus_end(*bb_, *this)) {
+        if (entered_[kKick_plus_end] == stamp_) return false;
+        if (!Fires(53)) return true;  // rule 15 ended the step
+        Deactivate(kKick, kKick_plus);
+        ActivateMarked(kKick_plus_end, kKick_plus);
+        return true;
+      }
+      return false;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall (Goalie.live:4:46): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_FollowBall() {
+  switch (active_child_[kFollowBall]) {
+    case kFollowBall_start:  // Goalie.live:5:14
+      // Goalie.kse.yaml:75  start -> Stare+
+      if (entered_[kStare_plus] == stamp_) return false;
+      if (!Fires(54)) return true;  // rule 15 ended the step
+      Deactivate(kFollowBall_start, kFollowBall);
+      ActivateMarked(kStare_plus, kFollowBall);
+      Activate(kStare_plus_start, kStare_plus);
+      return true;
+    case kStare_plus:  // Goalie.live:5:14
+      if (Pass_Stare_plus()) return true;
+      if (!(active_child_[kStare_plus] == kStare_plus_end)) return false;  // not completed (rule 7)
+      // Goalie.kse.yaml:76  Stare+ -> [SpecialAction]
+      if (entered_[kFollowBall_SpecialAction] == stamp_) return false;
+      if (!Fires(55)) return true;  // rule 15 ended the step
+      Exit_Stare_plus();
+      ActivateMarked(kFollowBall_SpecialAction, kFollowBall);
+      Activate(kSpecialAction_start, kFollowBall_SpecialAction);
+      return true;
+    case kFollowBall_SpecialAction:  // Goalie.live:5:21
+      if (Pass_FollowBall_SpecialAction()) return true;
+      if (!(active_child_[kFollowBall_SpecialAction] == kSpecialAction_end)) return false;  // not completed (rule 7)
+      // Goalie.kse.yaml:77  [SpecialAction] -> end
+      if (entered_[kFollowBall_end] == stamp_) return false;
+      if (!Fires(56)) return true;  // rule 15 ended the step
+      Exit_FollowBall_SpecialAction();
+      ActivateMarked(kFollowBall_end, kFollowBall);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+ (Goalie.live:5:14): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Stare_plus() {
+  switch (active_child_[kStare_plus]) {
+    case kStare_plus_start:  // Goalie.live:5:14
+      // Goalie.kse.yaml:78  start -> Stare  /TimeoutAction.stare.100
+      if (entered_[kStare] == stamp_ || ran_activity_[kStare_plus] == stamp_) return false;
+      if (!Fires(57)) return true;  // rule 15 ended the step
+      Deactivate(kStare_plus_start, kStare_plus);
+      Action_Stare_plus_start_to_Stare(*bb_, *this);
+      ActivateMarked(kStare, kStare_plus);
+      RunActivity(&Act_Stare, kStare_plus);
+      return true;
+    case kStare:  // Goalie.live:5:14
+      // Goalie.kse.yaml:79  Stare -> Stare  [TimeoutCheck(stare) && ballSeen && !ballApproaching]/TimeoutAction.stare.100
+      if (Guard_Stare_to_Stare(*bb_, *this)) {
+        if (entered_[kStare] == stamp_ || ran_activity_[kStare_plus] == stamp_) return false;
+        if (!Fires(58)) return true;  // rule 15 ended the step
+        Deactivate(kStare, kStare_plus);
+        Action_Stare_to_Stare(*bb_, *this);
+        ActivateMarked(kStare, kStare_plus);
+        RunActivity(&Act_Stare, kStare_plus);
+        return true;
+      }
+      // Goalie.kse.yaml:80  Stare -> end  [!ballSeen || ballApproaching]
+      if (Guard_Stare_to_Stare_plus_end(*bb_, *this)) {
+        if (entered_[kStare_plus_end] == stamp_) return false;
+        if (!Fires(59)) return true;  // rule 15 ended the step
+        Deactivate(kStare, kStare_plus);
+        ActivateMarked(kStare_plus_end, kStare_plus);
+        return true;
+      }
+      return false;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction] (Goalie.live:5:21): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_FollowBall_SpecialAction() {
+  switch (active_child_[kFollowBall_SpecialAction]) {
+    case kSpecialAction_start:  // Goalie.live:5:21
+      // Goalie.kse.yaml:81  start -> choice
+      chain_[0] = 60;
+      if (const Try t = Branches_SpecialAction_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
+      return false;
+    case kSpecialAction_SpecialAction:  // Goalie.live:5:22
+      // Goalie.kse.yaml:85  SpecialAction -> end
+      if (entered_[kSpecialAction_end] == stamp_) return false;
+      if (!Fires(63)) return true;  // rule 15 ended the step
+      Deactivate(kSpecialAction_SpecialAction, kFollowBall_SpecialAction);
+      ActivateMarked(kSpecialAction_end, kFollowBall_SpecialAction);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// The branches of Goalie/(NonPlaying|Playing)/choice (Goalie.live:1:11), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_NonPlaying_or_Playing_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // Goalie.kse.yaml:23  choice -> NonPlaying  [!playing]
+  if (Guard_NonPlaying_or_Playing_choice_to_NonPlaying(*bb_, *this)) return Branch(depth, 4, twice || entered_[kNonPlaying] == stamp_);
+  // Goalie.kse.yaml:24  choice -> Playing
+  return Branch(depth, 5, twice || entered_[kPlaying] == stamp_);
+}
+
+// The branches of Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/choice (Goalie.live:2:21), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_NonPlaying_GoToPosition_plus_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // Goalie.kse.yaml:35  choice -> GoToPosition+  [ready && !atPosition]
+  if (Guard_NonPlaying_GoToPosition_plus_choice_to_NonPlaying_GoToPosition_plus_GoToPosition_plus(*bb_, *this)) return Branch(depth, 12, twice || entered_[kNonPlaying_GoToPosition_plus_GoToPosition_plus] == stamp_);
+  // Goalie.kse.yaml:36  choice -> end
+  return Branch(depth, 13, twice || entered_[kNonPlaying_GoToPosition_plus_end] == stamp_);
+}
+
+// The branches of Goalie/(NonPlaying|Playing)/Playing/[Localize+]/choice (Goalie.live:3:11), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_Localize_plus_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // Goalie.kse.yaml:46  choice -> Localize+  [!localized]
+  if (Guard_Localize_plus_choice_to_Localize_plus_Localize_plus(*bb_, *this)) return Branch(depth, 23, twice || entered_[kLocalize_plus_Localize_plus] == stamp_);
+  // Goalie.kse.yaml:47  choice -> end
+  return Branch(depth, 24, twice || entered_[kPlaying_Localize_plus_end] == stamp_);
+}
+
+// The branches of Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/choice (Goalie.live:3:23), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_Playing_GoToPosition_plus_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // Goalie.kse.yaml:53  choice -> GoToPosition+  [!atPosition]
+  if (Guard_Playing_GoToPosition_plus_choice_to_Playing_GoToPosition_plus_GoToPosition_plus(*bb_, *this)) return Branch(depth, 30, twice || entered_[kPlaying_GoToPosition_plus_GoToPosition_plus] == stamp_);
+  // Goalie.kse.yaml:54  choice -> end
+  return Branch(depth, 31, twice || entered_[kPlaying_GoToPosition_plus_end] == stamp_);
+}
+
+// The branches of Goalie/(NonPlaying|Playing)/Playing/MakeAction/choice (Goalie.live:4:14), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_MakeAction_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // Goalie.kse.yaml:58  choice -> Scan+  [!ballSeen]
+  if (Guard_MakeAction_choice_to_Scan_plus(*bb_, *this)) return Branch(depth, 37, twice || entered_[kScan_plus] == stamp_);
+  // Goalie.kse.yaml:59  choice -> ApproachBall+  [ballSeen && ballDistance < 1.0 && ballDistance >= 0.25]
+  if (Guard_MakeAction_choice_to_ApproachBall_plus(*bb_, *this)) return Branch(depth, 38, twice || entered_[kApproachBall_plus] == stamp_);
+  // Goalie.kse.yaml:60  choice -> Kick+  [ballSeen && ballDistance < 0.25]/kicks = 0
+  if (Guard_MakeAction_choice_to_Kick_plus(*bb_, *this)) return Branch(depth, 39, twice || entered_[kKick_plus] == stamp_);
+  // Goalie.kse.yaml:61  choice -> FollowBall
+  return Branch(depth, 40, twice || entered_[kFollowBall] == stamp_);
+}
+
+// The branches of Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/choice (Goalie.live:5:21), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_SpecialAction_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // Goalie.kse.yaml:83  choice -> SpecialAction  [ballApproaching]
+  if (Guard_SpecialAction_choice_to_SpecialAction_SpecialAction(*bb_, *this)) return Branch(depth, 61, twice || entered_[kSpecialAction_SpecialAction] == stamp_ || ran_activity_[kFollowBall_SpecialAction] == stamp_);
+  // Goalie.kse.yaml:84  choice -> end
+  return Branch(depth, 62, twice || entered_[kSpecialAction_end] == stamp_);
+}
+
+// A compound transition (rule 9): its segments in order. True: the pass progressed.
+bool CompiledMachine::FireChain() {
+  if (!MayFire(chain_[0])) return true;
+  for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
+    Fired(chain_[k]);
     switch (chain_[k]) {
-      case 3:
-        Fire<3>();
+      case 3:  // Goalie.kse.yaml:22  start -> choice
+        Deactivate(kNonPlaying_or_Playing_start, kNonPlaying_or_Playing);
         break;
-      case 4:
-        Fire<4>();
+      case 4:  // Goalie.kse.yaml:23  choice -> NonPlaying  [!playing]
+        ActivateMarked(kNonPlaying, kNonPlaying_or_Playing);
+        Activate(kNonPlaying_start, kNonPlaying);
         break;
-      case 5:
-        Fire<5>();
+      case 5:  // Goalie.kse.yaml:24  choice -> Playing
+        ActivateMarked(kPlaying, kNonPlaying_or_Playing);
+        Activate(kPlaying_start, kPlaying);
         break;
-      case 11:
-        Fire<11>();
+      case 11:  // Goalie.kse.yaml:33  start -> choice
+        Deactivate(kNonPlaying_GoToPosition_plus_start, kNonPlaying_GoToPosition_plus);
         break;
-      case 12:
-        Fire<12>();
+      case 12:  // Goalie.kse.yaml:35  choice -> GoToPosition+  [ready && !atPosition]
+        ActivateMarked(kNonPlaying_GoToPosition_plus_GoToPosition_plus, kNonPlaying_GoToPosition_plus);
+        Activate(kNonPlaying_GoToPosition_plus_GoToPosition_plus_start, kNonPlaying_GoToPosition_plus_GoToPosition_plus);
         break;
-      case 13:
-        Fire<13>();
+      case 13:  // Goalie.kse.yaml:36  choice -> end
+        ActivateMarked(kNonPlaying_GoToPosition_plus_end, kNonPlaying_GoToPosition_plus);
         break;
-      case 22:
-        Fire<22>();
+      case 22:  // Goalie.kse.yaml:45  start -> choice
+        Deactivate(kPlaying_Localize_plus_start, kPlaying_Localize_plus);
         break;
-      case 23:
-        Fire<23>();
+      case 23:  // Goalie.kse.yaml:46  choice -> Localize+  [!localized]
+        ActivateMarked(kLocalize_plus_Localize_plus, kPlaying_Localize_plus);
+        Activate(kLocalize_plus_Localize_plus_start, kLocalize_plus_Localize_plus);
         break;
-      case 24:
-        Fire<24>();
+      case 24:  // Goalie.kse.yaml:47  choice -> end
+        ActivateMarked(kPlaying_Localize_plus_end, kPlaying_Localize_plus);
         break;
-      case 29:
-        Fire<29>();
+      case 29:  // Goalie.kse.yaml:52  start -> choice
+        Deactivate(kPlaying_GoToPosition_plus_start, kPlaying_GoToPosition_plus);
         break;
-      case 30:
-        Fire<30>();
+      case 30:  // Goalie.kse.yaml:53  choice -> GoToPosition+  [!atPosition]
+        ActivateMarked(kPlaying_GoToPosition_plus_GoToPosition_plus, kPlaying_GoToPosition_plus);
+        Activate(kPlaying_GoToPosition_plus_GoToPosition_plus_start, kPlaying_GoToPosition_plus_GoToPosition_plus);
         break;
-      case 31:
-        Fire<31>();
+      case 31:  // Goalie.kse.yaml:54  choice -> end
+        ActivateMarked(kPlaying_GoToPosition_plus_end, kPlaying_GoToPosition_plus);
         break;
-      case 36:
-        Fire<36>();
+      case 36:  // Goalie.kse.yaml:56  start -> choice
+        Deactivate(kMakeAction_start, kMakeAction);
         break;
-      case 37:
-        Fire<37>();
+      case 37:  // Goalie.kse.yaml:58  choice -> Scan+  [!ballSeen]
+        ActivateMarked(kScan_plus, kMakeAction);
+        Activate(kScan_plus_start, kScan_plus);
         break;
-      case 38:
-        Fire<38>();
+      case 38:  // Goalie.kse.yaml:59  choice -> ApproachBall+  [ballSeen && ballDistance < 1.0 && ballDistance >= 0.25]
+        ActivateMarked(kApproachBall_plus, kMakeAction);
+        Activate(kApproachBall_plus_start, kApproachBall_plus);
         break;
-      case 39:
-        Fire<39>();
+      case 39:  // Goalie.kse.yaml:60  choice -> Kick+  [ballSeen && ballDistance < 0.25]/kicks = 0
+        Action_MakeAction_choice_to_Kick_plus(*bb_, *this);
+        ActivateMarked(kKick_plus, kMakeAction);
+        Activate(kKick_plus_start, kKick_plus);
         break;
-      case 40:
-        Fire<40>();
+      case 40:  // Goalie.kse.yaml:61  choice -> FollowBall
+        ActivateMarked(kFollowBall, kMakeAction);
+        Activate(kFollowBall_start, kFollowBall);
         break;
-      case 60:
-        Fire<60>();
+      case 60:  // Goalie.kse.yaml:81  start -> choice
+        Deactivate(kSpecialAction_start, kFollowBall_SpecialAction);
         break;
-      case 61:
-        Fire<61>();
+      case 61:  // Goalie.kse.yaml:83  choice -> SpecialAction  [ballApproaching]
+        ActivateMarked(kSpecialAction_SpecialAction, kFollowBall_SpecialAction);
+        RunActivity(&Act_SpecialAction, kFollowBall_SpecialAction);
         break;
-      case 62:
-        Fire<62>();
+      case 62:  // Goalie.kse.yaml:84  choice -> end
+        ActivateMarked(kSpecialAction_end, kFollowBall_SpecialAction);
         break;
-      default:
-        break;
+      default: break;
     }
-    if (!running_) return;  // the root reached its END
   }
+  return true;
 }
 
-// Rule 6 in region Goalie: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<0>() {
-  switch (active_child_[0]) {
-    case 1: {  // Goalie/start
-      // row 0: start -> (NonPlaying|Playing)
-      if (entered_[2] == stamp_) {
-        return false;
-      }
-      if (MayFire(0)) Fire<0>();
-      return true;
-    }
-    case 2: {  // Goalie/(NonPlaying|Playing)
-      if (Pass<2>()) return true;
-      if (active_child_[2] == 7) {
-        // row 1: (NonPlaying|Playing) -> (NonPlaying|Playing)  [!gameOver]
-        if (Guard_0_2_to_0_2(*bb_, *this)) {
-          if (entered_[2] == stamp_) {
-            return false;
-          }
-          if (MayFire(1)) Fire<1>();
-          return true;
-        }
-        // row 2: (NonPlaying|Playing) -> end
-        if (entered_[65] == stamp_) {
-          return false;
-        }
-        if (MayFire(2)) Fire<2>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
+void CompiledMachine::Exit_Goalie() {  // Goalie.live:1:1  Goalie
+  if (active_child_[kGoalie] == kNonPlaying_or_Playing) Exit_NonPlaying_or_Playing(); else DeactivateChild(kGoalie);
+  Deactivate(kGoalie, kNone);
 }
 
-// Rule 6 in region Goalie/(NonPlaying|Playing): per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<2>() {
-  switch (active_child_[2]) {
-    case 3: {  // Goalie/(NonPlaying|Playing)/start
-      // row 3: start -> choice
-      {
-        chain_[0] = 3;
-        const Try t = Branches<4>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
-      return false;
-    }
-    case 5: {  // Goalie/(NonPlaying|Playing)/NonPlaying
-      if (Pass<5>()) return true;
-      if (active_child_[5] == 11) {
-        // row 6: NonPlaying -> end
-        if (entered_[7] == stamp_) {
-          return false;
-        }
-        if (MayFire(6)) Fire<6>();
-        return true;
-      }
-      return false;
-    }
-    case 6: {  // Goalie/(NonPlaying|Playing)/Playing
-      if (Pass<6>()) return true;
-      if (active_child_[6] == 23) {
-        // row 7: Playing -> end
-        if (entered_[7] == stamp_) {
-          return false;
-        }
-        if (MayFire(7)) Fire<7>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region Goalie/(NonPlaying|Playing)/NonPlaying: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<5>() {
-  switch (active_child_[5]) {
-    case 8: {  // Goalie/(NonPlaying|Playing)/NonPlaying/start
-      // row 8: start -> NoPLay
-      if (entered_[9] == stamp_ || ran_activity_[5] == stamp_) {
-        return false;
-      }
-      if (MayFire(8)) Fire<8>();
-      return true;
-    }
-    case 9: {  // Goalie/(NonPlaying|Playing)/NonPlaying/NoPLay
-      // row 9: NoPLay -> [GoToPosition+]
-      if (entered_[10] == stamp_) {
-        return false;
-      }
-      if (MayFire(9)) Fire<9>();
-      return true;
-    }
-    case 10: {  // Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]
-      if (Pass<10>()) return true;
-      if (active_child_[10] == 18) {
-        // row 10: [GoToPosition+] -> end
-        if (entered_[11] == stamp_) {
-          return false;
-        }
-        if (MayFire(10)) Fire<10>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region Goalie/(NonPlaying|Playing)/Playing: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<6>() {
-  switch (active_child_[6]) {
-    case 19: {  // Goalie/(NonPlaying|Playing)/Playing/start
-      // row 18: start -> [Localize+]
-      if (entered_[20] == stamp_) {
-        return false;
-      }
-      if (MayFire(18)) Fire<18>();
-      return true;
-    }
-    case 20: {  // Goalie/(NonPlaying|Playing)/Playing/[Localize+]
-      if (Pass<20>()) return true;
-      if (active_child_[20] == 30) {
-        // row 19: [Localize+] -> [GoToPosition+]
-        if (entered_[21] == stamp_) {
-          return false;
-        }
-        if (MayFire(19)) Fire<19>();
-        return true;
-      }
-      return false;
-    }
-    case 21: {  // Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]
-      if (Pass<21>()) return true;
-      if (active_child_[21] == 37) {
-        // row 20: [GoToPosition+] -> MakeAction
-        if (entered_[22] == stamp_) {
-          return false;
-        }
-        if (MayFire(20)) Fire<20>();
-        return true;
-      }
-      return false;
-    }
-    case 22: {  // Goalie/(NonPlaying|Playing)/Playing/MakeAction
-      if (Pass<22>()) return true;
-      if (active_child_[22] == 44) {
-        // row 21: MakeAction -> end
-        if (entered_[23] == stamp_) {
-          return false;
-        }
-        if (MayFire(21)) Fire<21>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<10>() {
-  switch (active_child_[10]) {
-    case 12: {  // Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/start
-      // row 11: start -> choice
-      {
-        chain_[0] = 11;
-        const Try t = Branches<13>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
-      return false;
-    }
-    case 14: {  // Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+
-      if (Pass<14>()) return true;
-      if (active_child_[14] == 17) {
-        // row 14: GoToPosition+ -> end
-        if (entered_[18] == stamp_) {
-          return false;
-        }
-        if (MayFire(14)) Fire<14>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<14>() {
-  switch (active_child_[14]) {
-    case 15: {  // Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+/start
-      // row 15: start -> GoToPosition  /TimeoutAction.walk.100
-      if (entered_[16] == stamp_ || ran_activity_[14] == stamp_) {
-        return false;
-      }
-      if (MayFire(15)) Fire<15>();
-      return true;
-    }
-    case 16: {  // Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+/GoToPosition
-      // row 16: GoToPosition -> GoToPosition  [TimeoutCheck(walk) && !atPosition]/TimeoutAction.walk.100
-      if (Guard_0_2_3_3_3_2_to_0_2_3_3_3_2(*bb_, *this)) {
-        if (entered_[16] == stamp_ || ran_activity_[14] == stamp_) {
-          return false;
-        }
-        if (MayFire(16)) Fire<16>();
-        return true;
-      }
-      // row 17: GoToPosition -> end  [atPosition]
-      if (Guard_0_2_3_3_3_2_to_0_2_3_3_3_3(*bb_, *this)) {
-        if (entered_[17] == stamp_) {
-          return false;
-        }
-        if (MayFire(17)) Fire<17>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region Goalie/(NonPlaying|Playing)/Playing/[Localize+]: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<20>() {
-  switch (active_child_[20]) {
-    case 24: {  // Goalie/(NonPlaying|Playing)/Playing/[Localize+]/start
-      // row 22: start -> choice
-      {
-        chain_[0] = 22;
-        const Try t = Branches<25>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
-      return false;
-    }
-    case 26: {  // Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+
-      if (Pass<26>()) return true;
-      if (active_child_[26] == 29) {
-        // row 25: Localize+ -> end
-        if (entered_[30] == stamp_) {
-          return false;
-        }
-        if (MayFire(25)) Fire<25>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<21>() {
-  switch (active_child_[21]) {
-    case 31: {  // Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/start
-      // row 29: start -> choice
-      {
-        chain_[0] = 29;
-        const Try t = Branches<32>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
-      return false;
-    }
-    case 33: {  // Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+
-      if (Pass<33>()) return true;
-      if (active_child_[33] == 36) {
-        // row 32: GoToPosition+ -> end
-        if (entered_[37] == stamp_) {
-          return false;
-        }
-        if (MayFire(32)) Fire<32>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region Goalie/(NonPlaying|Playing)/Playing/MakeAction: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<22>() {
-  switch (active_child_[22]) {
-    case 38: {  // Goalie/(NonPlaying|Playing)/Playing/MakeAction/start
-      // row 36: start -> choice
-      {
-        chain_[0] = 36;
-        const Try t = Branches<39>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
-      return false;
-    }
-    case 40: {  // Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+
-      if (Pass<40>()) return true;
-      if (active_child_[40] == 47) {
-        // row 41: Scan+ -> end
-        if (entered_[44] == stamp_) {
-          return false;
-        }
-        if (MayFire(41)) Fire<41>();
-        return true;
-      }
-      return false;
-    }
-    case 41: {  // Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+
-      if (Pass<41>()) return true;
-      if (active_child_[41] == 50) {
-        // row 42: ApproachBall+ -> end
-        if (entered_[44] == stamp_) {
-          return false;
-        }
-        if (MayFire(42)) Fire<42>();
-        return true;
-      }
-      return false;
-    }
-    case 42: {  // Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+
-      if (Pass<42>()) return true;
-      if (active_child_[42] == 53) {
-        // row 43: Kick+ -> end
-        if (entered_[44] == stamp_) {
-          return false;
-        }
-        if (MayFire(43)) Fire<43>();
-        return true;
-      }
-      return false;
-    }
-    case 43: {  // Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall
-      if (Pass<43>()) return true;
-      if (active_child_[43] == 57) {
-        // row 44: FollowBall -> end
-        if (entered_[44] == stamp_) {
-          return false;
-        }
-        if (MayFire(44)) Fire<44>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<26>() {
-  switch (active_child_[26]) {
-    case 27: {  // Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+/start
-      // row 26: start -> Localize  /TimeoutAction.localize.200
-      if (entered_[28] == stamp_ || ran_activity_[26] == stamp_) {
-        return false;
-      }
-      if (MayFire(26)) Fire<26>();
-      return true;
-    }
-    case 28: {  // Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+/Localize
-      // row 27: Localize -> Localize  [TimeoutCheck(localize) && !localized]/TimeoutAction.localize.200
-      if (Guard_0_2_4_2_3_2_to_0_2_4_2_3_2(*bb_, *this)) {
-        if (entered_[28] == stamp_ || ran_activity_[26] == stamp_) {
-          return false;
-        }
-        if (MayFire(27)) Fire<27>();
-        return true;
-      }
-      // row 28: Localize -> end  [localized]
-      if (Guard_0_2_4_2_3_2_to_0_2_4_2_3_3(*bb_, *this)) {
-        if (entered_[29] == stamp_) {
-          return false;
-        }
-        if (MayFire(28)) Fire<28>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<33>() {
-  switch (active_child_[33]) {
-    case 34: {  // Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+/start
-      // row 33: start -> GoToPosition  /TimeoutAction.walk.100
-      if (entered_[35] == stamp_ || ran_activity_[33] == stamp_) {
-        return false;
-      }
-      if (MayFire(33)) Fire<33>();
-      return true;
-    }
-    case 35: {  // Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+/GoToPosition
-      // row 34: GoToPosition -> GoToPosition  [TimeoutCheck(walk) && !atPosition]/TimeoutAction.walk.100
-      if (Guard_0_2_4_3_3_2_to_0_2_4_3_3_2(*bb_, *this)) {
-        if (entered_[35] == stamp_ || ran_activity_[33] == stamp_) {
-          return false;
-        }
-        if (MayFire(34)) Fire<34>();
-        return true;
-      }
-      // row 35: GoToPosition -> end  [atPosition]
-      if (Guard_0_2_4_3_3_2_to_0_2_4_3_3_3(*bb_, *this)) {
-        if (entered_[36] == stamp_) {
-          return false;
-        }
-        if (MayFire(35)) Fire<35>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<40>() {
-  switch (active_child_[40]) {
-    case 45: {  // Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+/start
-      // row 45: start -> Scan  /TimeoutAction.scan.250
-      if (entered_[46] == stamp_ || ran_activity_[40] == stamp_) {
-        return false;
-      }
-      if (MayFire(45)) Fire<45>();
-      return true;
-    }
-    case 46: {  // Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+/Scan
-      // row 46: Scan -> Scan  [TimeoutCheck(scan) && !ballSeen]/TimeoutAction.scan.250
-      if (Guard_0_2_4_4_3_2_to_0_2_4_4_3_2(*bb_, *this)) {
-        if (entered_[46] == stamp_ || ran_activity_[40] == stamp_) {
-          return false;
-        }
-        if (MayFire(46)) Fire<46>();
-        return true;
-      }
-      // row 47: Scan -> end  [ballSeen]
-      if (Guard_0_2_4_4_3_2_to_0_2_4_4_3_3(*bb_, *this)) {
-        if (entered_[47] == stamp_) {
-          return false;
-        }
-        if (MayFire(47)) Fire<47>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<41>() {
-  switch (active_child_[41]) {
-    case 48: {  // Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+/start
-      // row 48: start -> ApproachBall  /TimeoutAction.approach.100
-      if (entered_[49] == stamp_ || ran_activity_[41] == stamp_) {
-        return false;
-      }
-      if (MayFire(48)) Fire<48>();
-      return true;
-    }
-    case 49: {  // Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+/ApproachBall
-      // row 49: ApproachBall -> ApproachBall  [TimeoutCheck(approach) && ballSeen && ballDistance >= 0.25]/TimeoutAction.approach.100
-      if (Guard_0_2_4_4_4_2_to_0_2_4_4_4_2(*bb_, *this)) {
-        if (entered_[49] == stamp_ || ran_activity_[41] == stamp_) {
-          return false;
-        }
-        if (MayFire(49)) Fire<49>();
-        return true;
-      }
-      // row 50: ApproachBall -> end  [!ballSeen || ballDistance < 0.25]
-      if (Guard_0_2_4_4_4_2_to_0_2_4_4_4_3(*bb_, *this)) {
-        if (entered_[50] == stamp_) {
-          return false;
-        }
-        if (MayFire(50)) Fire<50>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<42>() {
-  switch (active_child_[42]) {
-    case 51: {  // Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+/start
-      // row 51: start -> Kick  /kicks += 1
-      if (entered_[52] == stamp_ || ran_activity_[42] == stamp_) {
-        return false;
-      }
-      if (MayFire(51)) Fire<51>();
-      return true;
-    }
-    case 52: {  // Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+/Kick
-      // row 52: Kick -> Kick  [ballSeen && ballDistance < 0.25 && kicks < 3]/kicks += 1
-      if (Guard_0_2_4_4_5_2_to_0_2_4_4_5_2(*bb_, *this)) {
-        if (entered_[52] == stamp_ || ran_activity_[42] == stamp_) {
-          return false;
-        }
-        if (MayFire(52)) Fire<52>();
-        return true;
-      }
-      // row 53: Kick -> end  [!ballSeen || ballDistance >= 0.25 || kicks >= 3]
-      if (Guard_0_2_4_4_5_2_to_0_2_4_4_5_3(*bb_, *this)) {
-        if (entered_[53] == stamp_) {
-          return false;
-        }
-        if (MayFire(53)) Fire<53>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<43>() {
-  switch (active_child_[43]) {
-    case 54: {  // Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/start
-      // row 54: start -> Stare+
-      if (entered_[55] == stamp_) {
-        return false;
-      }
-      if (MayFire(54)) Fire<54>();
-      return true;
-    }
-    case 55: {  // Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+
-      if (Pass<55>()) return true;
-      if (active_child_[55] == 60) {
-        // row 55: Stare+ -> [SpecialAction]
-        if (entered_[56] == stamp_) {
-          return false;
-        }
-        if (MayFire(55)) Fire<55>();
-        return true;
-      }
-      return false;
-    }
-    case 56: {  // Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]
-      if (Pass<56>()) return true;
-      if (active_child_[56] == 64) {
-        // row 56: [SpecialAction] -> end
-        if (entered_[57] == stamp_) {
-          return false;
-        }
-        if (MayFire(56)) Fire<56>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<55>() {
-  switch (active_child_[55]) {
-    case 58: {  // Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+/start
-      // row 57: start -> Stare  /TimeoutAction.stare.100
-      if (entered_[59] == stamp_ || ran_activity_[55] == stamp_) {
-        return false;
-      }
-      if (MayFire(57)) Fire<57>();
-      return true;
-    }
-    case 59: {  // Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+/Stare
-      // row 58: Stare -> Stare  [TimeoutCheck(stare) && ballSeen && !ballApproaching]/TimeoutAction.stare.100
-      if (Guard_0_2_4_4_6_2_2_to_0_2_4_4_6_2_2(*bb_, *this)) {
-        if (entered_[59] == stamp_ || ran_activity_[55] == stamp_) {
-          return false;
-        }
-        if (MayFire(58)) Fire<58>();
-        return true;
-      }
-      // row 59: Stare -> end  [!ballSeen || ballApproaching]
-      if (Guard_0_2_4_4_6_2_2_to_0_2_4_4_6_2_3(*bb_, *this)) {
-        if (entered_[60] == stamp_) {
-          return false;
-        }
-        if (MayFire(59)) Fire<59>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<56>() {
-  switch (active_child_[56]) {
-    case 61: {  // Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/start
-      // row 60: start -> choice
-      {
-        chain_[0] = 60;
-        const Try t = Branches<62>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
-      return false;
-    }
-    case 63: {  // Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/SpecialAction
-      // row 63: SpecialAction -> end
-      if (entered_[64] == stamp_) {
-        return false;
-      }
-      if (MayFire(63)) Fire<63>();
-      return true;
-    }
-    default:
-      return false;
-  }
-}
-
-// The branches of Goalie/(NonPlaying|Playing)/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<4>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 4: choice -> NonPlaying  [!playing]
-  if (Guard_0_2_2_to_0_2_3(*bb_, *this)) {
-    chain_[depth] = 4;
-    chain_len_ = depth + 1;
-    return twice || entered_[5] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 5: choice -> Playing
-  {
-    chain_[depth] = 5;
-    chain_len_ = depth + 1;
-    return twice || entered_[6] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
-}
-
-// The branches of Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<13>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 12: choice -> GoToPosition+  [ready && !atPosition]
-  if (Guard_0_2_3_3_2_to_0_2_3_3_3(*bb_, *this)) {
-    chain_[depth] = 12;
-    chain_len_ = depth + 1;
-    return twice || entered_[14] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 13: choice -> end
-  {
-    chain_[depth] = 13;
-    chain_len_ = depth + 1;
-    return twice || entered_[18] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
-}
-
-// The branches of Goalie/(NonPlaying|Playing)/Playing/[Localize+]/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<25>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 23: choice -> Localize+  [!localized]
-  if (Guard_0_2_4_2_2_to_0_2_4_2_3(*bb_, *this)) {
-    chain_[depth] = 23;
-    chain_len_ = depth + 1;
-    return twice || entered_[26] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 24: choice -> end
-  {
-    chain_[depth] = 24;
-    chain_len_ = depth + 1;
-    return twice || entered_[30] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
-}
-
-// The branches of Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<32>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 30: choice -> GoToPosition+  [!atPosition]
-  if (Guard_0_2_4_3_2_to_0_2_4_3_3(*bb_, *this)) {
-    chain_[depth] = 30;
-    chain_len_ = depth + 1;
-    return twice || entered_[33] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 31: choice -> end
-  {
-    chain_[depth] = 31;
-    chain_len_ = depth + 1;
-    return twice || entered_[37] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
-}
-
-// The branches of Goalie/(NonPlaying|Playing)/Playing/MakeAction/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<39>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 37: choice -> Scan+  [!ballSeen]
-  if (Guard_0_2_4_4_2_to_0_2_4_4_3(*bb_, *this)) {
-    chain_[depth] = 37;
-    chain_len_ = depth + 1;
-    return twice || entered_[40] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 38: choice -> ApproachBall+  [ballSeen && ballDistance < 1.0 && ballDistance >= 0.25]
-  if (Guard_0_2_4_4_2_to_0_2_4_4_4(*bb_, *this)) {
-    chain_[depth] = 38;
-    chain_len_ = depth + 1;
-    return twice || entered_[41] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 39: choice -> Kick+  [ballSeen && ballDistance < 0.25]/kicks = 0
-  if (Guard_0_2_4_4_2_to_0_2_4_4_5(*bb_, *this)) {
-    chain_[depth] = 39;
-    chain_len_ = depth + 1;
-    return twice || entered_[42] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 40: choice -> FollowBall
-  {
-    chain_[depth] = 40;
-    chain_len_ = depth + 1;
-    return twice || entered_[43] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
-}
-
-// The branches of Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<62>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 61: choice -> SpecialAction  [ballApproaching]
-  if (Guard_0_2_4_4_6_3_2_to_0_2_4_4_6_3_3(*bb_, *this)) {
-    chain_[depth] = 61;
-    chain_len_ = depth + 1;
-    return twice || entered_[63] == stamp_ || ran_activity_[56] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 62: choice -> end
-  {
-    chain_[depth] = 62;
-    chain_len_ = depth + 1;
-    return twice || entered_[64] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
-}
-
-// row 0: start -> (NonPlaying|Playing)
-template <>
-inline void CompiledMachine::Fire<0>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 0);
-  Exit<1>();
-  Enter<2>();
-  Enter<3>();
-}
-
-// row 1: (NonPlaying|Playing) -> (NonPlaying|Playing)  [!gameOver]
-template <>
-inline void CompiledMachine::Fire<1>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 1);
-  Exit<2>();
-  Enter<2>();
-  Enter<3>();
-}
-
-// row 2: (NonPlaying|Playing) -> end
-template <>
-inline void CompiledMachine::Fire<2>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 2);
-  Exit<2>();
-  Enter<65>();
-}
-
-// row 3: start -> choice
-template <>
-inline void CompiledMachine::Fire<3>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 3);
-  Exit<3>();
-}
-
-// row 4: choice -> NonPlaying  [!playing]
-template <>
-inline void CompiledMachine::Fire<4>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 4);
-  Enter<5>();
-  Enter<8>();
-}
-
-// row 5: choice -> Playing
-template <>
-inline void CompiledMachine::Fire<5>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 5);
-  Enter<6>();
-  Enter<19>();
-}
-
-// row 6: NonPlaying -> end
-template <>
-inline void CompiledMachine::Fire<6>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 6);
-  Exit<5>();
-  Enter<7>();
-}
-
-// row 7: Playing -> end
-template <>
-inline void CompiledMachine::Fire<7>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 7);
-  Exit<6>();
-  Enter<7>();
-}
-
-// row 8: start -> NoPLay
-template <>
-inline void CompiledMachine::Fire<8>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 8);
-  Exit<8>();
-  Enter<9>();
-}
-
-// row 9: NoPLay -> [GoToPosition+]
-template <>
-inline void CompiledMachine::Fire<9>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 9);
-  Exit<9>();
-  Enter<10>();
-  Enter<12>();
-}
-
-// row 10: [GoToPosition+] -> end
-template <>
-inline void CompiledMachine::Fire<10>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 10);
-  Exit<10>();
-  Enter<11>();
-}
-
-// row 11: start -> choice
-template <>
-inline void CompiledMachine::Fire<11>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 11);
-  Exit<12>();
-}
-
-// row 12: choice -> GoToPosition+  [ready && !atPosition]
-template <>
-inline void CompiledMachine::Fire<12>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 12);
-  Enter<14>();
-  Enter<15>();
-}
-
-// row 13: choice -> end
-template <>
-inline void CompiledMachine::Fire<13>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 13);
-  Enter<18>();
-}
-
-// row 14: GoToPosition+ -> end
-template <>
-inline void CompiledMachine::Fire<14>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 14);
-  Exit<14>();
-  Enter<18>();
-}
-
-// row 15: start -> GoToPosition  /TimeoutAction.walk.100
-template <>
-inline void CompiledMachine::Fire<15>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 15);
-  Exit<15>();
-  Action_0_2_3_3_3_1_to_0_2_3_3_3_2(*bb_, *this);
-  Enter<16>();
-}
-
-// row 16: GoToPosition -> GoToPosition  [TimeoutCheck(walk) && !atPosition]/TimeoutAction.walk.100
-template <>
-inline void CompiledMachine::Fire<16>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 16);
-  Exit<16>();
-  Action_0_2_3_3_3_2_to_0_2_3_3_3_2(*bb_, *this);
-  Enter<16>();
-}
-
-// row 17: GoToPosition -> end  [atPosition]
-template <>
-inline void CompiledMachine::Fire<17>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 17);
-  Exit<16>();
-  Enter<17>();
-}
-
-// row 18: start -> [Localize+]
-template <>
-inline void CompiledMachine::Fire<18>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 18);
-  Exit<19>();
-  Enter<20>();
-  Enter<24>();
-}
-
-// row 19: [Localize+] -> [GoToPosition+]
-template <>
-inline void CompiledMachine::Fire<19>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 19);
-  Exit<20>();
-  Enter<21>();
-  Enter<31>();
-}
-
-// row 20: [GoToPosition+] -> MakeAction
-template <>
-inline void CompiledMachine::Fire<20>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 20);
-  Exit<21>();
-  Enter<22>();
-  Enter<38>();
-}
-
-// row 21: MakeAction -> end
-template <>
-inline void CompiledMachine::Fire<21>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 21);
-  Exit<22>();
-  Enter<23>();
-}
-
-// row 22: start -> choice
-template <>
-inline void CompiledMachine::Fire<22>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 22);
-  Exit<24>();
-}
-
-// row 23: choice -> Localize+  [!localized]
-template <>
-inline void CompiledMachine::Fire<23>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 23);
-  Enter<26>();
-  Enter<27>();
-}
-
-// row 24: choice -> end
-template <>
-inline void CompiledMachine::Fire<24>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 24);
-  Enter<30>();
-}
-
-// row 25: Localize+ -> end
-template <>
-inline void CompiledMachine::Fire<25>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 25);
-  Exit<26>();
-  Enter<30>();
-}
-
-// row 26: start -> Localize  /TimeoutAction.localize.200
-template <>
-inline void CompiledMachine::Fire<26>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 26);
-  Exit<27>();
-  Action_0_2_4_2_3_1_to_0_2_4_2_3_2(*bb_, *this);
-  Enter<28>();
-}
-
-// row 27: Localize -> Localize  [TimeoutCheck(localize) && !localized]/TimeoutAction.localize.200
-template <>
-inline void CompiledMachine::Fire<27>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 27);
-  Exit<28>();
-  Action_0_2_4_2_3_2_to_0_2_4_2_3_2(*bb_, *this);
-  Enter<28>();
-}
-
-// row 28: Localize -> end  [localized]
-template <>
-inline void CompiledMachine::Fire<28>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 28);
-  Exit<28>();
-  Enter<29>();
-}
-
-// row 29: start -> choice
-template <>
-inline void CompiledMachine::Fire<29>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 29);
-  Exit<31>();
-}
-
-// row 30: choice -> GoToPosition+  [!atPosition]
-template <>
-inline void CompiledMachine::Fire<30>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 30);
-  Enter<33>();
-  Enter<34>();
-}
-
-// row 31: choice -> end
-template <>
-inline void CompiledMachine::Fire<31>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 31);
-  Enter<37>();
-}
-
-// row 32: GoToPosition+ -> end
-template <>
-inline void CompiledMachine::Fire<32>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 32);
-  Exit<33>();
-  Enter<37>();
-}
-
-// row 33: start -> GoToPosition  /TimeoutAction.walk.100
-template <>
-inline void CompiledMachine::Fire<33>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 33);
-  Exit<34>();
-  Action_0_2_4_3_3_1_to_0_2_4_3_3_2(*bb_, *this);
-  Enter<35>();
-}
-
-// row 34: GoToPosition -> GoToPosition  [TimeoutCheck(walk) && !atPosition]/TimeoutAction.walk.100
-template <>
-inline void CompiledMachine::Fire<34>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 34);
-  Exit<35>();
-  Action_0_2_4_3_3_2_to_0_2_4_3_3_2(*bb_, *this);
-  Enter<35>();
-}
-
-// row 35: GoToPosition -> end  [atPosition]
-template <>
-inline void CompiledMachine::Fire<35>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 35);
-  Exit<35>();
-  Enter<36>();
-}
-
-// row 36: start -> choice
-template <>
-inline void CompiledMachine::Fire<36>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 36);
-  Exit<38>();
-}
-
-// row 37: choice -> Scan+  [!ballSeen]
-template <>
-inline void CompiledMachine::Fire<37>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 37);
-  Enter<40>();
-  Enter<45>();
-}
-
-// row 38: choice -> ApproachBall+  [ballSeen && ballDistance < 1.0 && ballDistance >= 0.25]
-template <>
-inline void CompiledMachine::Fire<38>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 38);
-  Enter<41>();
-  Enter<48>();
-}
-
-// row 39: choice -> Kick+  [ballSeen && ballDistance < 0.25]/kicks = 0
-template <>
-inline void CompiledMachine::Fire<39>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 39);
-  Action_0_2_4_4_2_to_0_2_4_4_5(*bb_, *this);
-  Enter<42>();
-  Enter<51>();
-}
-
-// row 40: choice -> FollowBall
-template <>
-inline void CompiledMachine::Fire<40>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 40);
-  Enter<43>();
-  Enter<54>();
-}
-
-// row 41: Scan+ -> end
-template <>
-inline void CompiledMachine::Fire<41>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 41);
-  Exit<40>();
-  Enter<44>();
-}
-
-// row 42: ApproachBall+ -> end
-template <>
-inline void CompiledMachine::Fire<42>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 42);
-  Exit<41>();
-  Enter<44>();
-}
-
-// row 43: Kick+ -> end
-template <>
-inline void CompiledMachine::Fire<43>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 43);
-  Exit<42>();
-  Enter<44>();
-}
-
-// row 44: FollowBall -> end
-template <>
-inline void CompiledMachine::Fire<44>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 44);
-  Exit<43>();
-  Enter<44>();
-}
-
-// row 45: start -> Scan  /TimeoutAction.scan.250
-template <>
-inline void CompiledMachine::Fire<45>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 45);
-  Exit<45>();
-  Action_0_2_4_4_3_1_to_0_2_4_4_3_2(*bb_, *this);
-  Enter<46>();
-}
-
-// row 46: Scan -> Scan  [TimeoutCheck(scan) && !ballSeen]/TimeoutAction.scan.250
-template <>
-inline void CompiledMachine::Fire<46>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 46);
-  Exit<46>();
-  Action_0_2_4_4_3_2_to_0_2_4_4_3_2(*bb_, *this);
-  Enter<46>();
-}
-
-// row 47: Scan -> end  [ballSeen]
-template <>
-inline void CompiledMachine::Fire<47>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 47);
-  Exit<46>();
-  Enter<47>();
-}
-
-// row 48: start -> ApproachBall  /TimeoutAction.approach.100
-template <>
-inline void CompiledMachine::Fire<48>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 48);
-  Exit<48>();
-  Action_0_2_4_4_4_1_to_0_2_4_4_4_2(*bb_, *this);
-  Enter<49>();
-}
-
-// row 49: ApproachBall -> ApproachBall  [TimeoutCheck(approach) && ballSeen && ballDistance >= 0.25]/TimeoutAction.approach.100
-template <>
-inline void CompiledMachine::Fire<49>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 49);
-  Exit<49>();
-  Action_0_2_4_4_4_2_to_0_2_4_4_4_2(*bb_, *this);
-  Enter<49>();
-}
-
-// row 50: ApproachBall -> end  [!ballSeen || ballDistance < 0.25]
-template <>
-inline void CompiledMachine::Fire<50>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 50);
-  Exit<49>();
-  Enter<50>();
-}
-
-// row 51: start -> Kick  /kicks += 1
-template <>
-inline void CompiledMachine::Fire<51>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 51);
-  Exit<51>();
-  Action_0_2_4_4_5_1_to_0_2_4_4_5_2(*bb_, *this);
-  Enter<52>();
-}
-
-// row 52: Kick -> Kick  [ballSeen && ballDistance < 0.25 && kicks < 3]/kicks += 1
-template <>
-inline void CompiledMachine::Fire<52>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 52);
-  Exit<52>();
-  Action_0_2_4_4_5_2_to_0_2_4_4_5_2(*bb_, *this);
-  Enter<52>();
-}
-
-// row 53: Kick -> end  [!ballSeen || ballDistance >= 0.25 || kicks >= 3]
-template <>
-inline void CompiledMachine::Fire<53>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 53);
-  Exit<52>();
-  Enter<53>();
-}
-
-// row 54: start -> Stare+
-template <>
-inline void CompiledMachine::Fire<54>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 54);
-  Exit<54>();
-  Enter<55>();
-  Enter<58>();
-}
-
-// row 55: Stare+ -> [SpecialAction]
-template <>
-inline void CompiledMachine::Fire<55>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 55);
-  Exit<55>();
-  Enter<56>();
-  Enter<61>();
-}
-
-// row 56: [SpecialAction] -> end
-template <>
-inline void CompiledMachine::Fire<56>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 56);
-  Exit<56>();
-  Enter<57>();
-}
-
-// row 57: start -> Stare  /TimeoutAction.stare.100
-template <>
-inline void CompiledMachine::Fire<57>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 57);
-  Exit<58>();
-  Action_0_2_4_4_6_2_1_to_0_2_4_4_6_2_2(*bb_, *this);
-  Enter<59>();
-}
-
-// row 58: Stare -> Stare  [TimeoutCheck(stare) && ballSeen && !ballApproaching]/TimeoutAction.stare.100
-template <>
-inline void CompiledMachine::Fire<58>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 58);
-  Exit<59>();
-  Action_0_2_4_4_6_2_2_to_0_2_4_4_6_2_2(*bb_, *this);
-  Enter<59>();
-}
-
-// row 59: Stare -> end  [!ballSeen || ballApproaching]
-template <>
-inline void CompiledMachine::Fire<59>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 59);
-  Exit<59>();
-  Enter<60>();
-}
-
-// row 60: start -> choice
-template <>
-inline void CompiledMachine::Fire<60>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 60);
-  Exit<61>();
-}
-
-// row 61: choice -> SpecialAction  [ballApproaching]
-template <>
-inline void CompiledMachine::Fire<61>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 61);
-  Enter<63>();
-}
-
-// row 62: choice -> end
-template <>
-inline void CompiledMachine::Fire<62>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 62);
-  Enter<64>();
-}
-
-// row 63: SpecialAction -> end
-template <>
-inline void CompiledMachine::Fire<63>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 63);
-  Exit<63>();
-  Enter<64>();
-}
-
-// Entering Goalie.
-template <>
-inline void CompiledMachine::Enter<0>() {
-  active_[0] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 0);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<0>() {
-  Enter<0>();
-  Enter<1>();
-}
-
-// Exiting Goalie, inner to outer.
-template <>
-inline void CompiledMachine::Exit<0>() {
-  switch (active_child_[0]) {
-    case 1:
-      Exit<1>();
+void CompiledMachine::Exit_NonPlaying_or_Playing() {  // Goalie.live:1:10  Goalie/(NonPlaying|Playing)
+  switch (active_child_[kNonPlaying_or_Playing]) {
+    case kNonPlaying:
+      Exit_NonPlaying();
       break;
-    case 2:
-      Exit<2>();
-      break;
-    case 65:
-      Exit<65>();
+    case kPlaying:
+      Exit_Playing();
       break;
     default:
-      break;
+      DeactivateChild(kNonPlaying_or_Playing);  // a leaf
   }
-  active_[0] = 0;
-  if (observer_ != nullptr) observer_->OnExited(*this, 0);
+  Deactivate(kNonPlaying_or_Playing, kGoalie);
 }
 
-// Entering Goalie/start.
-template <>
-inline void CompiledMachine::Enter<1>() {
-  active_[1] = 1;
-  active_child_[0] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 1);
+void CompiledMachine::Exit_NonPlaying() {  // Goalie.live:1:11  Goalie/(NonPlaying|Playing)/NonPlaying
+  if (active_child_[kNonPlaying] == kNonPlaying_GoToPosition_plus) Exit_NonPlaying_GoToPosition_plus(); else DeactivateChild(kNonPlaying);
+  Deactivate(kNonPlaying, kNonPlaying_or_Playing);
 }
 
-// Exiting Goalie/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<1>() {
-  active_[1] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 1);
-}
-
-// Entering Goalie/(NonPlaying|Playing).
-template <>
-inline void CompiledMachine::Enter<2>() {
-  active_[2] = 1;
-  entered_[2] = stamp_;
-  active_child_[0] = 2;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 2);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<2>() {
-  Enter<2>();
-  Enter<3>();
-}
-
-// Exiting Goalie/(NonPlaying|Playing), inner to outer.
-template <>
-inline void CompiledMachine::Exit<2>() {
-  switch (active_child_[2]) {
-    case 3:
-      Exit<3>();
+void CompiledMachine::Exit_Playing() {  // Goalie.live:1:24  Goalie/(NonPlaying|Playing)/Playing
+  switch (active_child_[kPlaying]) {
+    case kPlaying_Localize_plus:
+      Exit_Playing_Localize_plus();
       break;
-    case 5:
-      Exit<5>();
+    case kPlaying_GoToPosition_plus:
+      Exit_Playing_GoToPosition_plus();
       break;
-    case 6:
-      Exit<6>();
-      break;
-    case 7:
-      Exit<7>();
+    case kMakeAction:
+      Exit_MakeAction();
       break;
     default:
-      break;
+      DeactivateChild(kPlaying);  // a leaf
   }
-  active_[2] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 2);
+  Deactivate(kPlaying, kNonPlaying_or_Playing);
 }
 
-// Entering Goalie/(NonPlaying|Playing)/start.
-template <>
-inline void CompiledMachine::Enter<3>() {
-  active_[3] = 1;
-  active_child_[2] = 3;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 3);
+void CompiledMachine::Exit_NonPlaying_GoToPosition_plus() {  // Goalie.live:2:21  Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]
+  if (active_child_[kNonPlaying_GoToPosition_plus] == kNonPlaying_GoToPosition_plus_GoToPosition_plus) Exit_NonPlaying_GoToPosition_plus_GoToPosition_plus(); else DeactivateChild(kNonPlaying_GoToPosition_plus);
+  Deactivate(kNonPlaying_GoToPosition_plus, kNonPlaying);
 }
 
-// Exiting Goalie/(NonPlaying|Playing)/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<3>() {
-  active_[3] = 0;
-  active_child_[2] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 3);
+void CompiledMachine::Exit_NonPlaying_GoToPosition_plus_GoToPosition_plus() {  // Goalie.live:2:22  Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+
+  DeactivateChild(kNonPlaying_GoToPosition_plus_GoToPosition_plus);
+  Deactivate(kNonPlaying_GoToPosition_plus_GoToPosition_plus, kNonPlaying_GoToPosition_plus);
 }
 
-// Entering Goalie/(NonPlaying|Playing)/NonPlaying.
-template <>
-inline void CompiledMachine::Enter<5>() {
-  active_[5] = 1;
-  entered_[5] = stamp_;
-  active_child_[2] = 5;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 5);
+void CompiledMachine::Exit_Playing_Localize_plus() {  // Goalie.live:3:11  Goalie/(NonPlaying|Playing)/Playing/[Localize+]
+  if (active_child_[kPlaying_Localize_plus] == kLocalize_plus_Localize_plus) Exit_Localize_plus_Localize_plus(); else DeactivateChild(kPlaying_Localize_plus);
+  Deactivate(kPlaying_Localize_plus, kPlaying);
 }
 
-template <>
-inline void CompiledMachine::EnterDefault<5>() {
-  Enter<5>();
-  Enter<8>();
+void CompiledMachine::Exit_Playing_GoToPosition_plus() {  // Goalie.live:3:23  Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]
+  if (active_child_[kPlaying_GoToPosition_plus] == kPlaying_GoToPosition_plus_GoToPosition_plus) Exit_Playing_GoToPosition_plus_GoToPosition_plus(); else DeactivateChild(kPlaying_GoToPosition_plus);
+  Deactivate(kPlaying_GoToPosition_plus, kPlaying);
 }
 
-// Exiting Goalie/(NonPlaying|Playing)/NonPlaying, inner to outer.
-template <>
-inline void CompiledMachine::Exit<5>() {
-  switch (active_child_[5]) {
-    case 8:
-      Exit<8>();
+void CompiledMachine::Exit_MakeAction() {  // Goalie.live:3:39  Goalie/(NonPlaying|Playing)/Playing/MakeAction
+  switch (active_child_[kMakeAction]) {
+    case kScan_plus:
+      Exit_Scan_plus();
       break;
-    case 9:
-      Exit<9>();
+    case kApproachBall_plus:
+      Exit_ApproachBall_plus();
       break;
-    case 10:
-      Exit<10>();
+    case kKick_plus:
+      Exit_Kick_plus();
       break;
-    case 11:
-      Exit<11>();
+    case kFollowBall:
+      Exit_FollowBall();
       break;
     default:
-      break;
+      DeactivateChild(kMakeAction);  // a leaf
   }
-  active_[5] = 0;
-  active_child_[2] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 5);
+  Deactivate(kMakeAction, kPlaying);
 }
 
-// Entering Goalie/(NonPlaying|Playing)/Playing.
-template <>
-inline void CompiledMachine::Enter<6>() {
-  active_[6] = 1;
-  entered_[6] = stamp_;
-  active_child_[2] = 6;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 6);
+void CompiledMachine::Exit_Localize_plus_Localize_plus() {  // Goalie.live:3:12  Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+
+  DeactivateChild(kLocalize_plus_Localize_plus);
+  Deactivate(kLocalize_plus_Localize_plus, kPlaying_Localize_plus);
 }
 
-template <>
-inline void CompiledMachine::EnterDefault<6>() {
-  Enter<6>();
-  Enter<19>();
+void CompiledMachine::Exit_Playing_GoToPosition_plus_GoToPosition_plus() {  // Goalie.live:3:24  Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+
+  DeactivateChild(kPlaying_GoToPosition_plus_GoToPosition_plus);
+  Deactivate(kPlaying_GoToPosition_plus_GoToPosition_plus, kPlaying_GoToPosition_plus);
 }
 
-// Exiting Goalie/(NonPlaying|Playing)/Playing, inner to outer.
-template <>
-inline void CompiledMachine::Exit<6>() {
-  switch (active_child_[6]) {
-    case 19:
-      Exit<19>();
+void CompiledMachine::Exit_Scan_plus() {  // Goalie.live:4:14  Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+
+  DeactivateChild(kScan_plus);
+  Deactivate(kScan_plus, kMakeAction);
+}
+
+void CompiledMachine::Exit_ApproachBall_plus() {  // Goalie.live:4:22  Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+
+  DeactivateChild(kApproachBall_plus);
+  Deactivate(kApproachBall_plus, kMakeAction);
+}
+
+void CompiledMachine::Exit_Kick_plus() {  // Goalie.live:4:38  Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+
+  DeactivateChild(kKick_plus);
+  Deactivate(kKick_plus, kMakeAction);
+}
+
+void CompiledMachine::Exit_FollowBall() {  // Goalie.live:4:46  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall
+  switch (active_child_[kFollowBall]) {
+    case kStare_plus:
+      Exit_Stare_plus();
       break;
-    case 20:
-      Exit<20>();
-      break;
-    case 21:
-      Exit<21>();
-      break;
-    case 22:
-      Exit<22>();
-      break;
-    case 23:
-      Exit<23>();
+    case kFollowBall_SpecialAction:
+      Exit_FollowBall_SpecialAction();
       break;
     default:
-      break;
+      DeactivateChild(kFollowBall);  // a leaf
   }
-  active_[6] = 0;
-  active_child_[2] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 6);
+  Deactivate(kFollowBall, kMakeAction);
 }
 
-// Entering Goalie/(NonPlaying|Playing)/end.
-template <>
-inline void CompiledMachine::Enter<7>() {
-  active_[7] = 1;
-  entered_[7] = stamp_;
-  active_child_[2] = 7;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 7);
+void CompiledMachine::Exit_Stare_plus() {  // Goalie.live:5:14  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+
+  DeactivateChild(kStare_plus);
+  Deactivate(kStare_plus, kFollowBall);
 }
 
-// Exiting Goalie/(NonPlaying|Playing)/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<7>() {
-  active_[7] = 0;
-  active_child_[2] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 7);
+void CompiledMachine::Exit_FollowBall_SpecialAction() {  // Goalie.live:5:21  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]
+  DeactivateChild(kFollowBall_SpecialAction);
+  Deactivate(kFollowBall_SpecialAction, kFollowBall);
 }
-
-// Entering Goalie/(NonPlaying|Playing)/NonPlaying/start.
-template <>
-inline void CompiledMachine::Enter<8>() {
-  active_[8] = 1;
-  active_child_[5] = 8;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 8);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/NonPlaying/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<8>() {
-  active_[8] = 0;
-  active_child_[5] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 8);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/NonPlaying/NoPLay.
-template <>
-inline void CompiledMachine::Enter<9>() {
-  active_[9] = 1;
-  entered_[9] = stamp_;
-  active_child_[5] = 9;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 9);
-  ran_activity_[5] = stamp_;
-  Act_NoPLay(*bb_, *this);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/NonPlaying/NoPLay, inner to outer.
-template <>
-inline void CompiledMachine::Exit<9>() {
-  active_[9] = 0;
-  active_child_[5] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 9);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+].
-template <>
-inline void CompiledMachine::Enter<10>() {
-  active_[10] = 1;
-  entered_[10] = stamp_;
-  active_child_[5] = 10;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 10);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<10>() {
-  Enter<10>();
-  Enter<12>();
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+], inner to outer.
-template <>
-inline void CompiledMachine::Exit<10>() {
-  switch (active_child_[10]) {
-    case 12:
-      Exit<12>();
-      break;
-    case 14:
-      Exit<14>();
-      break;
-    case 18:
-      Exit<18>();
-      break;
-    default:
-      break;
-  }
-  active_[10] = 0;
-  active_child_[5] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 10);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/NonPlaying/end.
-template <>
-inline void CompiledMachine::Enter<11>() {
-  active_[11] = 1;
-  entered_[11] = stamp_;
-  active_child_[5] = 11;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 11);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/NonPlaying/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<11>() {
-  active_[11] = 0;
-  active_child_[5] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 11);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/start.
-template <>
-inline void CompiledMachine::Enter<12>() {
-  active_[12] = 1;
-  active_child_[10] = 12;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 12);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<12>() {
-  active_[12] = 0;
-  active_child_[10] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 12);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+.
-template <>
-inline void CompiledMachine::Enter<14>() {
-  active_[14] = 1;
-  entered_[14] = stamp_;
-  active_child_[10] = 14;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 14);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<14>() {
-  Enter<14>();
-  Enter<15>();
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+, inner to outer.
-template <>
-inline void CompiledMachine::Exit<14>() {
-  switch (active_child_[14]) {
-    case 15:
-      Exit<15>();
-      break;
-    case 16:
-      Exit<16>();
-      break;
-    case 17:
-      Exit<17>();
-      break;
-    default:
-      break;
-  }
-  active_[14] = 0;
-  active_child_[10] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 14);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+/start.
-template <>
-inline void CompiledMachine::Enter<15>() {
-  active_[15] = 1;
-  active_child_[14] = 15;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 15);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<15>() {
-  active_[15] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 15);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+/GoToPosition.
-template <>
-inline void CompiledMachine::Enter<16>() {
-  active_[16] = 1;
-  entered_[16] = stamp_;
-  active_child_[14] = 16;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 16);
-  ran_activity_[14] = stamp_;
-  Act_GoToPosition(*bb_, *this);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+/GoToPosition, inner to outer.
-template <>
-inline void CompiledMachine::Exit<16>() {
-  active_[16] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 16);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+/end.
-template <>
-inline void CompiledMachine::Enter<17>() {
-  active_[17] = 1;
-  entered_[17] = stamp_;
-  active_child_[14] = 17;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 17);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<17>() {
-  active_[17] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 17);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/end.
-template <>
-inline void CompiledMachine::Enter<18>() {
-  active_[18] = 1;
-  entered_[18] = stamp_;
-  active_child_[10] = 18;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 18);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<18>() {
-  active_[18] = 0;
-  active_child_[10] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 18);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/start.
-template <>
-inline void CompiledMachine::Enter<19>() {
-  active_[19] = 1;
-  active_child_[6] = 19;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 19);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<19>() {
-  active_[19] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 19);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/[Localize+].
-template <>
-inline void CompiledMachine::Enter<20>() {
-  active_[20] = 1;
-  entered_[20] = stamp_;
-  active_child_[6] = 20;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 20);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<20>() {
-  Enter<20>();
-  Enter<24>();
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/[Localize+], inner to outer.
-template <>
-inline void CompiledMachine::Exit<20>() {
-  switch (active_child_[20]) {
-    case 24:
-      Exit<24>();
-      break;
-    case 26:
-      Exit<26>();
-      break;
-    case 30:
-      Exit<30>();
-      break;
-    default:
-      break;
-  }
-  active_[20] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 20);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+].
-template <>
-inline void CompiledMachine::Enter<21>() {
-  active_[21] = 1;
-  entered_[21] = stamp_;
-  active_child_[6] = 21;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 21);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<21>() {
-  Enter<21>();
-  Enter<31>();
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+], inner to outer.
-template <>
-inline void CompiledMachine::Exit<21>() {
-  switch (active_child_[21]) {
-    case 31:
-      Exit<31>();
-      break;
-    case 33:
-      Exit<33>();
-      break;
-    case 37:
-      Exit<37>();
-      break;
-    default:
-      break;
-  }
-  active_[21] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 21);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction.
-template <>
-inline void CompiledMachine::Enter<22>() {
-  active_[22] = 1;
-  entered_[22] = stamp_;
-  active_child_[6] = 22;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 22);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<22>() {
-  Enter<22>();
-  Enter<38>();
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction, inner to outer.
-template <>
-inline void CompiledMachine::Exit<22>() {
-  switch (active_child_[22]) {
-    case 38:
-      Exit<38>();
-      break;
-    case 40:
-      Exit<40>();
-      break;
-    case 41:
-      Exit<41>();
-      break;
-    case 42:
-      Exit<42>();
-      break;
-    case 43:
-      Exit<43>();
-      break;
-    case 44:
-      Exit<44>();
-      break;
-    default:
-      break;
-  }
-  active_[22] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 22);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/end.
-template <>
-inline void CompiledMachine::Enter<23>() {
-  active_[23] = 1;
-  entered_[23] = stamp_;
-  active_child_[6] = 23;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 23);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<23>() {
-  active_[23] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 23);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/[Localize+]/start.
-template <>
-inline void CompiledMachine::Enter<24>() {
-  active_[24] = 1;
-  active_child_[20] = 24;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 24);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/[Localize+]/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<24>() {
-  active_[24] = 0;
-  active_child_[20] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 24);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+.
-template <>
-inline void CompiledMachine::Enter<26>() {
-  active_[26] = 1;
-  entered_[26] = stamp_;
-  active_child_[20] = 26;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 26);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<26>() {
-  Enter<26>();
-  Enter<27>();
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+, inner to outer.
-template <>
-inline void CompiledMachine::Exit<26>() {
-  switch (active_child_[26]) {
-    case 27:
-      Exit<27>();
-      break;
-    case 28:
-      Exit<28>();
-      break;
-    case 29:
-      Exit<29>();
-      break;
-    default:
-      break;
-  }
-  active_[26] = 0;
-  active_child_[20] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 26);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+/start.
-template <>
-inline void CompiledMachine::Enter<27>() {
-  active_[27] = 1;
-  active_child_[26] = 27;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 27);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<27>() {
-  active_[27] = 0;
-  active_child_[26] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 27);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+/Localize.
-template <>
-inline void CompiledMachine::Enter<28>() {
-  active_[28] = 1;
-  entered_[28] = stamp_;
-  active_child_[26] = 28;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 28);
-  ran_activity_[26] = stamp_;
-  Act_Localize(*bb_, *this);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+/Localize, inner to outer.
-template <>
-inline void CompiledMachine::Exit<28>() {
-  active_[28] = 0;
-  active_child_[26] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 28);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+/end.
-template <>
-inline void CompiledMachine::Enter<29>() {
-  active_[29] = 1;
-  entered_[29] = stamp_;
-  active_child_[26] = 29;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 29);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<29>() {
-  active_[29] = 0;
-  active_child_[26] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 29);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/[Localize+]/end.
-template <>
-inline void CompiledMachine::Enter<30>() {
-  active_[30] = 1;
-  entered_[30] = stamp_;
-  active_child_[20] = 30;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 30);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/[Localize+]/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<30>() {
-  active_[30] = 0;
-  active_child_[20] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 30);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/start.
-template <>
-inline void CompiledMachine::Enter<31>() {
-  active_[31] = 1;
-  active_child_[21] = 31;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 31);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<31>() {
-  active_[31] = 0;
-  active_child_[21] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 31);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+.
-template <>
-inline void CompiledMachine::Enter<33>() {
-  active_[33] = 1;
-  entered_[33] = stamp_;
-  active_child_[21] = 33;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 33);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<33>() {
-  Enter<33>();
-  Enter<34>();
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+, inner to outer.
-template <>
-inline void CompiledMachine::Exit<33>() {
-  switch (active_child_[33]) {
-    case 34:
-      Exit<34>();
-      break;
-    case 35:
-      Exit<35>();
-      break;
-    case 36:
-      Exit<36>();
-      break;
-    default:
-      break;
-  }
-  active_[33] = 0;
-  active_child_[21] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 33);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+/start.
-template <>
-inline void CompiledMachine::Enter<34>() {
-  active_[34] = 1;
-  active_child_[33] = 34;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 34);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<34>() {
-  active_[34] = 0;
-  active_child_[33] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 34);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+/GoToPosition.
-template <>
-inline void CompiledMachine::Enter<35>() {
-  active_[35] = 1;
-  entered_[35] = stamp_;
-  active_child_[33] = 35;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 35);
-  ran_activity_[33] = stamp_;
-  Act_GoToPosition(*bb_, *this);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+/GoToPosition, inner to outer.
-template <>
-inline void CompiledMachine::Exit<35>() {
-  active_[35] = 0;
-  active_child_[33] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 35);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+/end.
-template <>
-inline void CompiledMachine::Enter<36>() {
-  active_[36] = 1;
-  entered_[36] = stamp_;
-  active_child_[33] = 36;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 36);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<36>() {
-  active_[36] = 0;
-  active_child_[33] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 36);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/end.
-template <>
-inline void CompiledMachine::Enter<37>() {
-  active_[37] = 1;
-  entered_[37] = stamp_;
-  active_child_[21] = 37;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 37);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<37>() {
-  active_[37] = 0;
-  active_child_[21] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 37);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/start.
-template <>
-inline void CompiledMachine::Enter<38>() {
-  active_[38] = 1;
-  active_child_[22] = 38;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 38);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<38>() {
-  active_[38] = 0;
-  active_child_[22] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 38);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+.
-template <>
-inline void CompiledMachine::Enter<40>() {
-  active_[40] = 1;
-  entered_[40] = stamp_;
-  active_child_[22] = 40;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 40);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<40>() {
-  Enter<40>();
-  Enter<45>();
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+, inner to outer.
-template <>
-inline void CompiledMachine::Exit<40>() {
-  switch (active_child_[40]) {
-    case 45:
-      Exit<45>();
-      break;
-    case 46:
-      Exit<46>();
-      break;
-    case 47:
-      Exit<47>();
-      break;
-    default:
-      break;
-  }
-  active_[40] = 0;
-  active_child_[22] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 40);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+.
-template <>
-inline void CompiledMachine::Enter<41>() {
-  active_[41] = 1;
-  entered_[41] = stamp_;
-  active_child_[22] = 41;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 41);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<41>() {
-  Enter<41>();
-  Enter<48>();
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+, inner to outer.
-template <>
-inline void CompiledMachine::Exit<41>() {
-  switch (active_child_[41]) {
-    case 48:
-      Exit<48>();
-      break;
-    case 49:
-      Exit<49>();
-      break;
-    case 50:
-      Exit<50>();
-      break;
-    default:
-      break;
-  }
-  active_[41] = 0;
-  active_child_[22] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 41);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+.
-template <>
-inline void CompiledMachine::Enter<42>() {
-  active_[42] = 1;
-  entered_[42] = stamp_;
-  active_child_[22] = 42;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 42);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<42>() {
-  Enter<42>();
-  Enter<51>();
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+, inner to outer.
-template <>
-inline void CompiledMachine::Exit<42>() {
-  switch (active_child_[42]) {
-    case 51:
-      Exit<51>();
-      break;
-    case 52:
-      Exit<52>();
-      break;
-    case 53:
-      Exit<53>();
-      break;
-    default:
-      break;
-  }
-  active_[42] = 0;
-  active_child_[22] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 42);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall.
-template <>
-inline void CompiledMachine::Enter<43>() {
-  active_[43] = 1;
-  entered_[43] = stamp_;
-  active_child_[22] = 43;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 43);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<43>() {
-  Enter<43>();
-  Enter<54>();
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall, inner to outer.
-template <>
-inline void CompiledMachine::Exit<43>() {
-  switch (active_child_[43]) {
-    case 54:
-      Exit<54>();
-      break;
-    case 55:
-      Exit<55>();
-      break;
-    case 56:
-      Exit<56>();
-      break;
-    case 57:
-      Exit<57>();
-      break;
-    default:
-      break;
-  }
-  active_[43] = 0;
-  active_child_[22] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 43);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/end.
-template <>
-inline void CompiledMachine::Enter<44>() {
-  active_[44] = 1;
-  entered_[44] = stamp_;
-  active_child_[22] = 44;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 44);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<44>() {
-  active_[44] = 0;
-  active_child_[22] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 44);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+/start.
-template <>
-inline void CompiledMachine::Enter<45>() {
-  active_[45] = 1;
-  active_child_[40] = 45;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 45);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<45>() {
-  active_[45] = 0;
-  active_child_[40] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 45);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+/Scan.
-template <>
-inline void CompiledMachine::Enter<46>() {
-  active_[46] = 1;
-  entered_[46] = stamp_;
-  active_child_[40] = 46;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 46);
-  ran_activity_[40] = stamp_;
-  Act_Scan(*bb_, *this);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+/Scan, inner to outer.
-template <>
-inline void CompiledMachine::Exit<46>() {
-  active_[46] = 0;
-  active_child_[40] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 46);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+/end.
-template <>
-inline void CompiledMachine::Enter<47>() {
-  active_[47] = 1;
-  entered_[47] = stamp_;
-  active_child_[40] = 47;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 47);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<47>() {
-  active_[47] = 0;
-  active_child_[40] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 47);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+/start.
-template <>
-inline void CompiledMachine::Enter<48>() {
-  active_[48] = 1;
-  active_child_[41] = 48;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 48);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<48>() {
-  active_[48] = 0;
-  active_child_[41] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 48);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+/ApproachBall.
-template <>
-inline void CompiledMachine::Enter<49>() {
-  active_[49] = 1;
-  entered_[49] = stamp_;
-  active_child_[41] = 49;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 49);
-  ran_activity_[41] = stamp_;
-  Act_ApproachBall(*bb_, *this);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+/ApproachBall, inner to outer.
-template <>
-inline void CompiledMachine::Exit<49>() {
-  active_[49] = 0;
-  active_child_[41] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 49);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+/end.
-template <>
-inline void CompiledMachine::Enter<50>() {
-  active_[50] = 1;
-  entered_[50] = stamp_;
-  active_child_[41] = 50;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 50);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<50>() {
-  active_[50] = 0;
-  active_child_[41] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 50);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+/start.
-template <>
-inline void CompiledMachine::Enter<51>() {
-  active_[51] = 1;
-  active_child_[42] = 51;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 51);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<51>() {
-  active_[51] = 0;
-  active_child_[42] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 51);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+/Kick.
-template <>
-inline void CompiledMachine::Enter<52>() {
-  active_[52] = 1;
-  entered_[52] = stamp_;
-  active_child_[42] = 52;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 52);
-  ran_activity_[42] = stamp_;
-  Act_Kick(*bb_, *this);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+/Kick, inner to outer.
-template <>
-inline void CompiledMachine::Exit<52>() {
-  active_[52] = 0;
-  active_child_[42] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 52);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+/end.
-template <>
-inline void CompiledMachine::Enter<53>() {
-  active_[53] = 1;
-  entered_[53] = stamp_;
-  active_child_[42] = 53;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 53);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<53>() {
-  active_[53] = 0;
-  active_child_[42] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 53);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/start.
-template <>
-inline void CompiledMachine::Enter<54>() {
-  active_[54] = 1;
-  active_child_[43] = 54;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 54);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<54>() {
-  active_[54] = 0;
-  active_child_[43] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 54);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+.
-template <>
-inline void CompiledMachine::Enter<55>() {
-  active_[55] = 1;
-  entered_[55] = stamp_;
-  active_child_[43] = 55;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 55);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<55>() {
-  Enter<55>();
-  Enter<58>();
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+, inner to outer.
-template <>
-inline void CompiledMachine::Exit<55>() {
-  switch (active_child_[55]) {
-    case 58:
-      Exit<58>();
-      break;
-    case 59:
-      Exit<59>();
-      break;
-    case 60:
-      Exit<60>();
-      break;
-    default:
-      break;
-  }
-  active_[55] = 0;
-  active_child_[43] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 55);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction].
-template <>
-inline void CompiledMachine::Enter<56>() {
-  active_[56] = 1;
-  entered_[56] = stamp_;
-  active_child_[43] = 56;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 56);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<56>() {
-  Enter<56>();
-  Enter<61>();
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction], inner to outer.
-template <>
-inline void CompiledMachine::Exit<56>() {
-  switch (active_child_[56]) {
-    case 61:
-      Exit<61>();
-      break;
-    case 63:
-      Exit<63>();
-      break;
-    case 64:
-      Exit<64>();
-      break;
-    default:
-      break;
-  }
-  active_[56] = 0;
-  active_child_[43] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 56);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/end.
-template <>
-inline void CompiledMachine::Enter<57>() {
-  active_[57] = 1;
-  entered_[57] = stamp_;
-  active_child_[43] = 57;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 57);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<57>() {
-  active_[57] = 0;
-  active_child_[43] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 57);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+/start.
-template <>
-inline void CompiledMachine::Enter<58>() {
-  active_[58] = 1;
-  active_child_[55] = 58;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 58);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<58>() {
-  active_[58] = 0;
-  active_child_[55] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 58);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+/Stare.
-template <>
-inline void CompiledMachine::Enter<59>() {
-  active_[59] = 1;
-  entered_[59] = stamp_;
-  active_child_[55] = 59;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 59);
-  ran_activity_[55] = stamp_;
-  Act_Stare(*bb_, *this);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+/Stare, inner to outer.
-template <>
-inline void CompiledMachine::Exit<59>() {
-  active_[59] = 0;
-  active_child_[55] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 59);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+/end.
-template <>
-inline void CompiledMachine::Enter<60>() {
-  active_[60] = 1;
-  entered_[60] = stamp_;
-  active_child_[55] = 60;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 60);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<60>() {
-  active_[60] = 0;
-  active_child_[55] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 60);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/start.
-template <>
-inline void CompiledMachine::Enter<61>() {
-  active_[61] = 1;
-  active_child_[56] = 61;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 61);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<61>() {
-  active_[61] = 0;
-  active_child_[56] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 61);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/SpecialAction.
-template <>
-inline void CompiledMachine::Enter<63>() {
-  active_[63] = 1;
-  entered_[63] = stamp_;
-  active_child_[56] = 63;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 63);
-  ran_activity_[56] = stamp_;
-  Act_SpecialAction(*bb_, *this);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/SpecialAction, inner to outer.
-template <>
-inline void CompiledMachine::Exit<63>() {
-  active_[63] = 0;
-  active_child_[56] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 63);
-}
-
-// Entering Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/end.
-template <>
-inline void CompiledMachine::Enter<64>() {
-  active_[64] = 1;
-  entered_[64] = stamp_;
-  active_child_[56] = 64;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 64);
-}
-
-// Exiting Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<64>() {
-  active_[64] = 0;
-  active_child_[56] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 64);
-}
-
-// Entering Goalie/end.
-template <>
-inline void CompiledMachine::Enter<65>() {
-  active_[65] = 1;
-  entered_[65] = stamp_;
-  active_child_[0] = 65;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 65);
-  Finish();
-}
-
-// Exiting Goalie/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<65>() {
-  active_[65] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 65);
-}
-
 
 }  // namespace Goalie

@@ -65,20 +65,49 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
   }
 
  private:
-  // One explicit specialization per region, state, CONDITION or transition row (Goalie_behavior.cc).
-  template <int kRegion>
-  bool Pass();
-  template <int kCondition>
-  Try Branches(int depth, bool twice);
-  template <int kState>
-  void Enter();
-  template <int kState>
-  void EnterDefault();
-  template <int kState>
-  void Exit();
-  template <int kRow>
-  void Fire();
-  void FireChain();
+  // The step's pieces (Goalie_behavior.cc): per region its pass, per CONDITION its branches,
+  // per composite state its exit.
+  bool Pass_Goalie();
+  bool Pass_NonPlaying_or_Playing();
+  bool Pass_NonPlaying();
+  bool Pass_Playing();
+  bool Pass_NonPlaying_GoToPosition_plus();
+  bool Pass_NonPlaying_GoToPosition_plus_GoToPosition_plus();
+  bool Pass_Playing_Localize_plus();
+  bool Pass_Playing_GoToPosition_plus();
+  bool Pass_MakeAction();
+  bool Pass_Localize_plus_Localize_plus();
+  bool Pass_Playing_GoToPosition_plus_GoToPosition_plus();
+  bool Pass_Scan_plus();
+  bool Pass_ApproachBall_plus();
+  bool Pass_Kick_plus();
+  bool Pass_FollowBall();
+  bool Pass_Stare_plus();
+  bool Pass_FollowBall_SpecialAction();
+  Try Branches_NonPlaying_or_Playing_choice(int depth, bool twice);
+  Try Branches_NonPlaying_GoToPosition_plus_choice(int depth, bool twice);
+  Try Branches_Localize_plus_choice(int depth, bool twice);
+  Try Branches_Playing_GoToPosition_plus_choice(int depth, bool twice);
+  Try Branches_MakeAction_choice(int depth, bool twice);
+  Try Branches_SpecialAction_choice(int depth, bool twice);
+  void Exit_Goalie();
+  void Exit_NonPlaying_or_Playing();
+  void Exit_NonPlaying();
+  void Exit_Playing();
+  void Exit_NonPlaying_GoToPosition_plus();
+  void Exit_NonPlaying_GoToPosition_plus_GoToPosition_plus();
+  void Exit_Playing_Localize_plus();
+  void Exit_Playing_GoToPosition_plus();
+  void Exit_MakeAction();
+  void Exit_Localize_plus_Localize_plus();
+  void Exit_Playing_GoToPosition_plus_GoToPosition_plus();
+  void Exit_Scan_plus();
+  void Exit_ApproachBall_plus();
+  void Exit_Kick_plus();
+  void Exit_FollowBall();
+  void Exit_Stare_plus();
+  void Exit_FollowBall_SpecialAction();
+  bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

@@ -42,32 +42,30 @@ void Act_Scan([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
 // ---- Guards and actions: one function per annotated transition part. ----
 
 // behavior.kse.yaml:15  0.2.2TO0.2.3  choice -> play  [playing]
-bool Guard_0_2_2_to_0_2_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Play_or_NoPlay_choice_to_Play(Blackboard& bb, const Engine& /*k*/) {
   return bb.playing;
 }
 
 // behavior.kse.yaml:21  0.2.3.2TO0.2.3.3  choice -> SitDown  [!ballSeen]
-bool Guard_0_2_3_2_to_0_2_3_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Play_choice_to_SitDown(Blackboard& bb, const Engine& /*k*/) {
   return !bb.ballSeen;
 }
 
 // behavior.kse.yaml:26  0.1TO0.2  start -> (play|NoPlay)  /TimeoutAction.behavior.250
-void Action_0_1_to_0_2(Blackboard& /*bb*/, Engine& k) {
+void Action_Behavior_start_to_Play_or_NoPlay(Blackboard& /*bb*/, Engine& k) {
   k.TimeoutAction(kTimer_behavior, 250);
 }
 
 // behavior.kse.yaml:27  0.2TO0.2  (play|NoPlay) -> (play|NoPlay)  [TimeoutCheck(behavior) && !done]/TimeoutAction.behavior.250
-bool Guard_0_2_to_0_2(Blackboard& bb, const Engine& k) {
+bool Guard_Play_or_NoPlay_to_Play_or_NoPlay(Blackboard& bb, const Engine& k) {
   return k.TimeoutCheck(kTimer_behavior) && !bb.done;
 }
-
-// behavior.kse.yaml:27  0.2TO0.2  (play|NoPlay) -> (play|NoPlay)  [TimeoutCheck(behavior) && !done]/TimeoutAction.behavior.250
-void Action_0_2_to_0_2(Blackboard& /*bb*/, Engine& k) {
+void Action_Play_or_NoPlay_to_Play_or_NoPlay(Blackboard& /*bb*/, Engine& k) {
   k.TimeoutAction(kTimer_behavior, 250);
 }
 
 // behavior.kse.yaml:28  0.2TO0.3  (play|NoPlay) -> end  [done]
-bool Guard_0_2_to_0_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Play_or_NoPlay_to_Behavior_end(Blackboard& bb, const Engine& /*k*/) {
   return bb.done;
 }
 
@@ -91,20 +89,20 @@ constexpr kse::rt::State<Blackboard> kStates[] = {
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
-  // source target event     guard                      action              origin
-  {1,       2,     kNoEvent, nullptr,                   &Action_0_1_to_0_2, "behavior.kse.yaml:26 0.1TO0.2"},
-  {2,       2,     kNoEvent, &Guard_0_2_to_0_2,         &Action_0_2_to_0_2, "behavior.kse.yaml:27 0.2TO0.2"},
-  {2,       13,    kNoEvent, &Guard_0_2_to_0_3,         nullptr,            "behavior.kse.yaml:28 0.2TO0.3"},
-  {3,       4,     kNoEvent, nullptr,                   nullptr,            "behavior.kse.yaml:14 0.2.1TO0.2.2"},
-  {4,       5,     kNoEvent, &Guard_0_2_2_to_0_2_3,     nullptr,            "behavior.kse.yaml:15 0.2.2TO0.2.3"},
-  {4,       6,     kNoEvent, nullptr,                   nullptr,            "behavior.kse.yaml:16 0.2.2TO0.2.4"},
-  {5,       7,     kNoEvent, nullptr,                   nullptr,            "behavior.kse.yaml:18 0.2.3TO0.2.5"},
-  {6,       7,     kNoEvent, nullptr,                   nullptr,            "behavior.kse.yaml:17 0.2.4TO0.2.5"},
-  {8,       9,     kNoEvent, nullptr,                   nullptr,            "behavior.kse.yaml:19 0.2.3.1TO0.2.3.2"},
-  {9,       10,    kNoEvent, &Guard_0_2_3_2_to_0_2_3_3, nullptr,            "behavior.kse.yaml:21 0.2.3.2TO0.2.3.3"},
-  {9,       11,    kNoEvent, nullptr,                   nullptr,            "behavior.kse.yaml:22 0.2.3.2TO0.2.3.4"},
-  {10,      12,    kNoEvent, nullptr,                   nullptr,            "behavior.kse.yaml:24 0.2.3.3TO0.2.3.5"},
-  {11,      12,    kNoEvent, nullptr,                   nullptr,            "behavior.kse.yaml:23 0.2.3.4TO0.2.3.5"},
+  // source target event     guard                                    action                                    origin
+  {1,       2,     kNoEvent, nullptr,                                 &Action_Behavior_start_to_Play_or_NoPlay, "behavior.kse.yaml:26 0.1TO0.2"},
+  {2,       2,     kNoEvent, &Guard_Play_or_NoPlay_to_Play_or_NoPlay, &Action_Play_or_NoPlay_to_Play_or_NoPlay, "behavior.kse.yaml:27 0.2TO0.2"},
+  {2,       13,    kNoEvent, &Guard_Play_or_NoPlay_to_Behavior_end,   nullptr,                                  "behavior.kse.yaml:28 0.2TO0.3"},
+  {3,       4,     kNoEvent, nullptr,                                 nullptr,                                  "behavior.kse.yaml:14 0.2.1TO0.2.2"},
+  {4,       5,     kNoEvent, &Guard_Play_or_NoPlay_choice_to_Play,    nullptr,                                  "behavior.kse.yaml:15 0.2.2TO0.2.3"},
+  {4,       6,     kNoEvent, nullptr,                                 nullptr,                                  "behavior.kse.yaml:16 0.2.2TO0.2.4"},
+  {5,       7,     kNoEvent, nullptr,                                 nullptr,                                  "behavior.kse.yaml:18 0.2.3TO0.2.5"},
+  {6,       7,     kNoEvent, nullptr,                                 nullptr,                                  "behavior.kse.yaml:17 0.2.4TO0.2.5"},
+  {8,       9,     kNoEvent, nullptr,                                 nullptr,                                  "behavior.kse.yaml:19 0.2.3.1TO0.2.3.2"},
+  {9,       10,    kNoEvent, &Guard_Play_choice_to_SitDown,           nullptr,                                  "behavior.kse.yaml:21 0.2.3.2TO0.2.3.3"},
+  {9,       11,    kNoEvent, nullptr,                                 nullptr,                                  "behavior.kse.yaml:22 0.2.3.2TO0.2.3.4"},
+  {10,      12,    kNoEvent, nullptr,                                 nullptr,                                  "behavior.kse.yaml:24 0.2.3.3TO0.2.3.5"},
+  {11,      12,    kNoEvent, nullptr,                                 nullptr,                                  "behavior.kse.yaml:23 0.2.3.4TO0.2.3.5"},
 };
 // clang-format on
 
@@ -160,70 +158,41 @@ std::string GetValue([[maybe_unused]] const Blackboard& bb, [[maybe_unused]] std
   return {};
 }
 
-// ---- The compiled step: the rules of docs/semantics.md as straight-line code. ----
-// The same rules as the table engine kse::rt::Machine<Blackboard> over kChart (tests/step_equivalence
-// compares them); every id below is a row of kStates or kTransitions. The specializations are
-// `inline` so that the compiler folds each region's pass into its parent's (one call per level saved).
+// ---- The compiled step: the chart's step plan (docs/semantics.md) as plain code, the rules of the table
+// engine kse::rt::Machine<Blackboard> (tests/step_equivalence compares them); numbers are kTransitions rows. ----
 
-template <> inline bool CompiledMachine::Pass<0>();
-template <> inline bool CompiledMachine::Pass<2>();
-template <> inline bool CompiledMachine::Pass<5>();
-template <> inline CompiledMachine::Try CompiledMachine::Branches<4>(int, bool);
-template <> inline CompiledMachine::Try CompiledMachine::Branches<9>(int, bool);
-template <> inline void CompiledMachine::Enter<0>();
-template <> inline void CompiledMachine::EnterDefault<0>();
-template <> inline void CompiledMachine::Exit<0>();
-template <> inline void CompiledMachine::Enter<1>();
-template <> inline void CompiledMachine::Exit<1>();
-template <> inline void CompiledMachine::Enter<2>();
-template <> inline void CompiledMachine::EnterDefault<2>();
-template <> inline void CompiledMachine::Exit<2>();
-template <> inline void CompiledMachine::Enter<3>();
-template <> inline void CompiledMachine::Exit<3>();
-template <> inline void CompiledMachine::Enter<5>();
-template <> inline void CompiledMachine::EnterDefault<5>();
-template <> inline void CompiledMachine::Exit<5>();
-template <> inline void CompiledMachine::Enter<6>();
-template <> inline void CompiledMachine::Exit<6>();
-template <> inline void CompiledMachine::Enter<7>();
-template <> inline void CompiledMachine::Exit<7>();
-template <> inline void CompiledMachine::Enter<8>();
-template <> inline void CompiledMachine::Exit<8>();
-template <> inline void CompiledMachine::Enter<10>();
-template <> inline void CompiledMachine::Exit<10>();
-template <> inline void CompiledMachine::Enter<11>();
-template <> inline void CompiledMachine::Exit<11>();
-template <> inline void CompiledMachine::Enter<12>();
-template <> inline void CompiledMachine::Exit<12>();
-template <> inline void CompiledMachine::Enter<13>();
-template <> inline void CompiledMachine::Exit<13>();
-template <> inline void CompiledMachine::Fire<0>();
-template <> inline void CompiledMachine::Fire<1>();
-template <> inline void CompiledMachine::Fire<2>();
-template <> inline void CompiledMachine::Fire<3>();
-template <> inline void CompiledMachine::Fire<4>();
-template <> inline void CompiledMachine::Fire<5>();
-template <> inline void CompiledMachine::Fire<6>();
-template <> inline void CompiledMachine::Fire<7>();
-template <> inline void CompiledMachine::Fire<8>();
-template <> inline void CompiledMachine::Fire<9>();
-template <> inline void CompiledMachine::Fire<10>();
-template <> inline void CompiledMachine::Fire<11>();
-template <> inline void CompiledMachine::Fire<12>();
+// The states: rows of kStates.
+enum : kse::rt::StateId {
+  kBehavior = 0,  // behavior.live:1:1  behavior
+  kBehavior_start = 1,  // behavior.live:1:12  behavior/start
+  kPlay_or_NoPlay = 2,  // behavior.live:1:12  behavior/(play|NoPlay)
+  kPlay_or_NoPlay_start = 3,  // behavior.live:1:13  behavior/(play|NoPlay)/start
+  kPlay_or_NoPlay_choice = 4,  // behavior.live:1:13  behavior/(play|NoPlay)/choice
+  kPlay = 5,  // behavior.live:1:13  behavior/(play|NoPlay)/play
+  kNoPlay = 6,  // behavior.live:1:20  behavior/(play|NoPlay)/NoPlay
+  kPlay_or_NoPlay_end = 7,  // behavior.live:1:13  behavior/(play|NoPlay)/end
+  kPlay_start = 8,  // behavior.live:2:8  behavior/(play|NoPlay)/play/start
+  kPlay_choice = 9,  // behavior.live:2:8  behavior/(play|NoPlay)/play/choice
+  kSitDown = 10,  // behavior.live:2:8  behavior/(play|NoPlay)/play/SitDown
+  kScan = 11,  // behavior.live:2:18  behavior/(play|NoPlay)/play/Scan
+  kPlay_end = 12,  // behavior.live:2:8  behavior/(play|NoPlay)/play/end
+  kBehavior_end = 13,  // behavior.live:1:12  behavior/end
+};
 
 CompiledMachine::CompiledMachine(Blackboard& bb, kse::rt::Clock& clock, const kse::rt::Options& options)
     : kse::rt::CompiledMachine<Blackboard>(kChart, bb, clock, options) {}
 
 void CompiledMachine::Start() {
   if (!MayStart()) return;
-  if (active_[0] != 0) Exit<0>();  // a finished run still shows root/END
+  if (active_[kBehavior] != 0) Exit_Behavior();  // a finished run still shows its END
   Started();
-  EnterDefault<0>();
+  Activate(kBehavior, kNone);
+  Activate(kBehavior_start, kBehavior);
 }
 
 void CompiledMachine::Stop() {
   if (!MayStop()) return;
-  if (active_[0] != 0) Exit<0>();
+  if (active_[kBehavior] != 0) Exit_Behavior();
   Stopped();
 }
 
@@ -231,576 +200,171 @@ void CompiledMachine::Stop() {
 kse::rt::StepResult CompiledMachine::Step() {
   kse::rt::StepResult result;
   if (!BeginCompiledStep(&result)) return result;
-  do {
-    BeginPass();
-  } while (EndPass(Pass<0>()));
+  do BeginPass(); while (EndPass(Pass_Behavior()));
   return EndCompiledStep();
 }
 
-// A compound transition (rule 9): its segments in order, each exit, action and entry.
-void CompiledMachine::FireChain() {
-  if (!MayFire(chain_[0])) return;
-  for (int k = 0; k < chain_len_; ++k) {
-    switch (chain_[k]) {
-      case 3:
-        Fire<3>();
-        break;
-      case 4:
-        Fire<4>();
-        break;
-      case 5:
-        Fire<5>();
-        break;
-      case 8:
-        Fire<8>();
-        break;
-      case 9:
-        Fire<9>();
-        break;
-      case 10:
-        Fire<10>();
-        break;
-      default:
-        break;
-    }
-    if (!running_) return;  // the root reached its END
-  }
-}
-
-// Rule 6 in region behavior: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<0>() {
-  switch (active_child_[0]) {
-    case 1: {  // behavior/start
-      // row 0: start -> (play|NoPlay)  /TimeoutAction.behavior.250
-      if (entered_[2] == stamp_) {
-        return false;
-      }
-      if (MayFire(0)) Fire<0>();
+// Rule 6 in behavior (behavior.live:1:1): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Behavior() {
+  switch (active_child_[kBehavior]) {
+    case kBehavior_start:  // behavior.live:1:12
+      // behavior.kse.yaml:26  start -> (play|NoPlay)  /TimeoutAction.behavior.250
+      if (entered_[kPlay_or_NoPlay] == stamp_) return false;
+      if (!Fires(0)) return true;  // rule 15 ended the step
+      Deactivate(kBehavior_start, kBehavior);
+      Action_Behavior_start_to_Play_or_NoPlay(*bb_, *this);
+      ActivateMarked(kPlay_or_NoPlay, kBehavior);
+      Activate(kPlay_or_NoPlay_start, kPlay_or_NoPlay);
       return true;
-    }
-    case 2: {  // behavior/(play|NoPlay)
-      if (Pass<2>()) return true;
-      if (active_child_[2] == 7) {
-        // row 1: (play|NoPlay) -> (play|NoPlay)  [TimeoutCheck(behavior) && !done]/TimeoutAction.behavior.250
-        if (Guard_0_2_to_0_2(*bb_, *this)) {
-          if (entered_[2] == stamp_) {
-            return false;
-          }
-          if (MayFire(1)) Fire<1>();
-          return true;
-        }
-        // row 2: (play|NoPlay) -> end  [done]
-        if (Guard_0_2_to_0_3(*bb_, *this)) {
-          if (entered_[13] == stamp_) {
-            return false;
-          }
-          if (MayFire(2)) Fire<2>();
-          return true;
-        }
+    case kPlay_or_NoPlay:  // behavior.live:1:12
+      if (Pass_Play_or_NoPlay()) return true;
+      if (!(active_child_[kPlay_or_NoPlay] == kPlay_or_NoPlay_end)) return false;  // not completed (rule 7)
+      // behavior.kse.yaml:27  (play|NoPlay) -> (play|NoPlay)  [TimeoutCheck(behavior) && !done]/TimeoutAction.behavior.250
+      if (Guard_Play_or_NoPlay_to_Play_or_NoPlay(*bb_, *this)) {
+        if (entered_[kPlay_or_NoPlay] == stamp_) return false;
+        if (!Fires(1)) return true;  // rule 15 ended the step
+        Exit_Play_or_NoPlay();
+        Action_Play_or_NoPlay_to_Play_or_NoPlay(*bb_, *this);
+        ActivateMarked(kPlay_or_NoPlay, kBehavior);
+        Activate(kPlay_or_NoPlay_start, kPlay_or_NoPlay);
+        return true;
       }
-      return false;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region behavior/(play|NoPlay): per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<2>() {
-  switch (active_child_[2]) {
-    case 3: {  // behavior/(play|NoPlay)/start
-      // row 3: start -> choice
-      {
-        chain_[0] = 3;
-        const Try t = Branches<4>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
-      return false;
-    }
-    case 5: {  // behavior/(play|NoPlay)/play
-      if (Pass<5>()) return true;
-      if (active_child_[5] == 12) {
-        // row 6: play -> end
-        if (entered_[7] == stamp_) {
-          return false;
-        }
-        if (MayFire(6)) Fire<6>();
+      // behavior.kse.yaml:28  (play|NoPlay) -> end  [done]
+      if (Guard_Play_or_NoPlay_to_Behavior_end(*bb_, *this)) {
+        if (entered_[kBehavior_end] == stamp_) return false;
+        if (!Fires(2)) return true;  // rule 15 ended the step
+        Exit_Play_or_NoPlay();
+        ActivateMarked(kBehavior_end, kBehavior);
+        Finish();
         return true;
       }
       return false;
-    }
-    case 6: {  // behavior/(play|NoPlay)/NoPlay
-      // row 7: NoPlay -> end
-      if (entered_[7] == stamp_) {
-        return false;
-      }
-      if (MayFire(7)) Fire<7>();
-      return true;
-    }
     default:
       return false;
   }
 }
 
-// Rule 6 in region behavior/(play|NoPlay)/play: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<5>() {
-  switch (active_child_[5]) {
-    case 8: {  // behavior/(play|NoPlay)/play/start
-      // row 8: start -> choice
-      {
-        chain_[0] = 8;
-        const Try t = Branches<9>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
+// Rule 6 in behavior/(play|NoPlay) (behavior.live:1:12): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Play_or_NoPlay() {
+  switch (active_child_[kPlay_or_NoPlay]) {
+    case kPlay_or_NoPlay_start:  // behavior.live:1:13
+      // behavior.kse.yaml:14  start -> choice
+      chain_[0] = 3;
+      if (const Try t = Branches_Play_or_NoPlay_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
       return false;
-    }
-    case 10: {  // behavior/(play|NoPlay)/play/SitDown
-      // row 11: SitDown -> end
-      if (entered_[12] == stamp_) {
-        return false;
-      }
-      if (MayFire(11)) Fire<11>();
+    case kPlay:  // behavior.live:1:13
+      if (Pass_Play()) return true;
+      if (!(active_child_[kPlay] == kPlay_end)) return false;  // not completed (rule 7)
+      // behavior.kse.yaml:18  play -> end
+      if (entered_[kPlay_or_NoPlay_end] == stamp_) return false;
+      if (!Fires(6)) return true;  // rule 15 ended the step
+      Exit_Play();
+      ActivateMarked(kPlay_or_NoPlay_end, kPlay_or_NoPlay);
       return true;
-    }
-    case 11: {  // behavior/(play|NoPlay)/play/Scan
-      // row 12: Scan -> end
-      if (entered_[12] == stamp_) {
-        return false;
-      }
-      if (MayFire(12)) Fire<12>();
+    case kNoPlay:  // behavior.live:1:20
+      // behavior.kse.yaml:17  NoPlay -> end
+      if (entered_[kPlay_or_NoPlay_end] == stamp_) return false;
+      if (!Fires(7)) return true;  // rule 15 ended the step
+      Deactivate(kNoPlay, kPlay_or_NoPlay);
+      ActivateMarked(kPlay_or_NoPlay_end, kPlay_or_NoPlay);
       return true;
-    }
     default:
       return false;
   }
 }
 
-// The branches of behavior/(play|NoPlay)/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<4>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 4: choice -> play  [playing]
-  if (Guard_0_2_2_to_0_2_3(*bb_, *this)) {
-    chain_[depth] = 4;
-    chain_len_ = depth + 1;
-    return twice || entered_[5] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 5: choice -> NoPlay
-  {
-    chain_[depth] = 5;
-    chain_len_ = depth + 1;
-    return twice || entered_[6] == stamp_ || ran_activity_[2] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
-}
-
-// The branches of behavior/(play|NoPlay)/play/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<9>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 9: choice -> SitDown  [!ballSeen]
-  if (Guard_0_2_3_2_to_0_2_3_3(*bb_, *this)) {
-    chain_[depth] = 9;
-    chain_len_ = depth + 1;
-    return twice || entered_[10] == stamp_ || ran_activity_[5] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 10: choice -> Scan
-  {
-    chain_[depth] = 10;
-    chain_len_ = depth + 1;
-    return twice || entered_[11] == stamp_ || ran_activity_[5] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
-}
-
-// row 0: start -> (play|NoPlay)  /TimeoutAction.behavior.250
-template <>
-inline void CompiledMachine::Fire<0>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 0);
-  Exit<1>();
-  Action_0_1_to_0_2(*bb_, *this);
-  Enter<2>();
-  Enter<3>();
-}
-
-// row 1: (play|NoPlay) -> (play|NoPlay)  [TimeoutCheck(behavior) && !done]/TimeoutAction.behavior.250
-template <>
-inline void CompiledMachine::Fire<1>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 1);
-  Exit<2>();
-  Action_0_2_to_0_2(*bb_, *this);
-  Enter<2>();
-  Enter<3>();
-}
-
-// row 2: (play|NoPlay) -> end  [done]
-template <>
-inline void CompiledMachine::Fire<2>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 2);
-  Exit<2>();
-  Enter<13>();
-}
-
-// row 3: start -> choice
-template <>
-inline void CompiledMachine::Fire<3>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 3);
-  Exit<3>();
-}
-
-// row 4: choice -> play  [playing]
-template <>
-inline void CompiledMachine::Fire<4>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 4);
-  Enter<5>();
-  Enter<8>();
-}
-
-// row 5: choice -> NoPlay
-template <>
-inline void CompiledMachine::Fire<5>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 5);
-  Enter<6>();
-}
-
-// row 6: play -> end
-template <>
-inline void CompiledMachine::Fire<6>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 6);
-  Exit<5>();
-  Enter<7>();
-}
-
-// row 7: NoPlay -> end
-template <>
-inline void CompiledMachine::Fire<7>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 7);
-  Exit<6>();
-  Enter<7>();
-}
-
-// row 8: start -> choice
-template <>
-inline void CompiledMachine::Fire<8>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 8);
-  Exit<8>();
-}
-
-// row 9: choice -> SitDown  [!ballSeen]
-template <>
-inline void CompiledMachine::Fire<9>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 9);
-  Enter<10>();
-}
-
-// row 10: choice -> Scan
-template <>
-inline void CompiledMachine::Fire<10>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 10);
-  Enter<11>();
-}
-
-// row 11: SitDown -> end
-template <>
-inline void CompiledMachine::Fire<11>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 11);
-  Exit<10>();
-  Enter<12>();
-}
-
-// row 12: Scan -> end
-template <>
-inline void CompiledMachine::Fire<12>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 12);
-  Exit<11>();
-  Enter<12>();
-}
-
-// Entering behavior.
-template <>
-inline void CompiledMachine::Enter<0>() {
-  active_[0] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 0);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<0>() {
-  Enter<0>();
-  Enter<1>();
-}
-
-// Exiting behavior, inner to outer.
-template <>
-inline void CompiledMachine::Exit<0>() {
-  switch (active_child_[0]) {
-    case 1:
-      Exit<1>();
-      break;
-    case 2:
-      Exit<2>();
-      break;
-    case 13:
-      Exit<13>();
-      break;
+// Rule 6 in behavior/(play|NoPlay)/play (behavior.live:1:13): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Play() {
+  switch (active_child_[kPlay]) {
+    case kPlay_start:  // behavior.live:2:8
+      // behavior.kse.yaml:19  start -> choice
+      chain_[0] = 8;
+      if (const Try t = Branches_Play_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
+      return false;
+    case kSitDown:  // behavior.live:2:8
+      // behavior.kse.yaml:24  SitDown -> end
+      if (entered_[kPlay_end] == stamp_) return false;
+      if (!Fires(11)) return true;  // rule 15 ended the step
+      Deactivate(kSitDown, kPlay);
+      ActivateMarked(kPlay_end, kPlay);
+      return true;
+    case kScan:  // behavior.live:2:18
+      // behavior.kse.yaml:23  Scan -> end
+      if (entered_[kPlay_end] == stamp_) return false;
+      if (!Fires(12)) return true;  // rule 15 ended the step
+      Deactivate(kScan, kPlay);
+      ActivateMarked(kPlay_end, kPlay);
+      return true;
     default:
-      break;
+      return false;
   }
-  active_[0] = 0;
-  if (observer_ != nullptr) observer_->OnExited(*this, 0);
 }
 
-// Entering behavior/start.
-template <>
-inline void CompiledMachine::Enter<1>() {
-  active_[1] = 1;
-  active_child_[0] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 1);
+// The branches of behavior/(play|NoPlay)/choice (behavior.live:1:13), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // behavior.kse.yaml:15  choice -> play  [playing]
+  if (Guard_Play_or_NoPlay_choice_to_Play(*bb_, *this)) return Branch(depth, 4, twice || entered_[kPlay] == stamp_);
+  // behavior.kse.yaml:16  choice -> NoPlay
+  return Branch(depth, 5, twice || entered_[kNoPlay] == stamp_ || ran_activity_[kPlay_or_NoPlay] == stamp_);
 }
 
-// Exiting behavior/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<1>() {
-  active_[1] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 1);
+// The branches of behavior/(play|NoPlay)/play/choice (behavior.live:2:8), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_Play_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // behavior.kse.yaml:21  choice -> SitDown  [!ballSeen]
+  if (Guard_Play_choice_to_SitDown(*bb_, *this)) return Branch(depth, 9, twice || entered_[kSitDown] == stamp_ || ran_activity_[kPlay] == stamp_);
+  // behavior.kse.yaml:22  choice -> Scan
+  return Branch(depth, 10, twice || entered_[kScan] == stamp_ || ran_activity_[kPlay] == stamp_);
 }
 
-// Entering behavior/(play|NoPlay).
-template <>
-inline void CompiledMachine::Enter<2>() {
-  active_[2] = 1;
-  entered_[2] = stamp_;
-  active_child_[0] = 2;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 2);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<2>() {
-  Enter<2>();
-  Enter<3>();
-}
-
-// Exiting behavior/(play|NoPlay), inner to outer.
-template <>
-inline void CompiledMachine::Exit<2>() {
-  switch (active_child_[2]) {
-    case 3:
-      Exit<3>();
-      break;
-    case 5:
-      Exit<5>();
-      break;
-    case 6:
-      Exit<6>();
-      break;
-    case 7:
-      Exit<7>();
-      break;
-    default:
-      break;
+// A compound transition (rule 9): its segments in order. True: the pass progressed.
+bool CompiledMachine::FireChain() {
+  if (!MayFire(chain_[0])) return true;
+  for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
+    Fired(chain_[k]);
+    switch (chain_[k]) {
+      case 3:  // behavior.kse.yaml:14  start -> choice
+        Deactivate(kPlay_or_NoPlay_start, kPlay_or_NoPlay);
+        break;
+      case 4:  // behavior.kse.yaml:15  choice -> play  [playing]
+        ActivateMarked(kPlay, kPlay_or_NoPlay);
+        Activate(kPlay_start, kPlay);
+        break;
+      case 5:  // behavior.kse.yaml:16  choice -> NoPlay
+        ActivateMarked(kNoPlay, kPlay_or_NoPlay);
+        RunActivity(&Act_NoPlay, kPlay_or_NoPlay);
+        break;
+      case 8:  // behavior.kse.yaml:19  start -> choice
+        Deactivate(kPlay_start, kPlay);
+        break;
+      case 9:  // behavior.kse.yaml:21  choice -> SitDown  [!ballSeen]
+        ActivateMarked(kSitDown, kPlay);
+        RunActivity(&Act_SitDown, kPlay);
+        break;
+      case 10:  // behavior.kse.yaml:22  choice -> Scan
+        ActivateMarked(kScan, kPlay);
+        RunActivity(&Act_Scan, kPlay);
+        break;
+      default: break;
+    }
   }
-  active_[2] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 2);
+  return true;
 }
 
-// Entering behavior/(play|NoPlay)/start.
-template <>
-inline void CompiledMachine::Enter<3>() {
-  active_[3] = 1;
-  active_child_[2] = 3;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 3);
+void CompiledMachine::Exit_Behavior() {  // behavior.live:1:1  behavior
+  if (active_child_[kBehavior] == kPlay_or_NoPlay) Exit_Play_or_NoPlay(); else DeactivateChild(kBehavior);
+  Deactivate(kBehavior, kNone);
 }
 
-// Exiting behavior/(play|NoPlay)/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<3>() {
-  active_[3] = 0;
-  active_child_[2] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 3);
+void CompiledMachine::Exit_Play_or_NoPlay() {  // behavior.live:1:12  behavior/(play|NoPlay)
+  if (active_child_[kPlay_or_NoPlay] == kPlay) Exit_Play(); else DeactivateChild(kPlay_or_NoPlay);
+  Deactivate(kPlay_or_NoPlay, kBehavior);
 }
 
-// Entering behavior/(play|NoPlay)/play.
-template <>
-inline void CompiledMachine::Enter<5>() {
-  active_[5] = 1;
-  entered_[5] = stamp_;
-  active_child_[2] = 5;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 5);
+void CompiledMachine::Exit_Play() {  // behavior.live:1:13  behavior/(play|NoPlay)/play
+  DeactivateChild(kPlay);
+  Deactivate(kPlay, kPlay_or_NoPlay);
 }
-
-template <>
-inline void CompiledMachine::EnterDefault<5>() {
-  Enter<5>();
-  Enter<8>();
-}
-
-// Exiting behavior/(play|NoPlay)/play, inner to outer.
-template <>
-inline void CompiledMachine::Exit<5>() {
-  switch (active_child_[5]) {
-    case 8:
-      Exit<8>();
-      break;
-    case 10:
-      Exit<10>();
-      break;
-    case 11:
-      Exit<11>();
-      break;
-    case 12:
-      Exit<12>();
-      break;
-    default:
-      break;
-  }
-  active_[5] = 0;
-  active_child_[2] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 5);
-}
-
-// Entering behavior/(play|NoPlay)/NoPlay.
-template <>
-inline void CompiledMachine::Enter<6>() {
-  active_[6] = 1;
-  entered_[6] = stamp_;
-  active_child_[2] = 6;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 6);
-  ran_activity_[2] = stamp_;
-  Act_NoPlay(*bb_, *this);
-}
-
-// Exiting behavior/(play|NoPlay)/NoPlay, inner to outer.
-template <>
-inline void CompiledMachine::Exit<6>() {
-  active_[6] = 0;
-  active_child_[2] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 6);
-}
-
-// Entering behavior/(play|NoPlay)/end.
-template <>
-inline void CompiledMachine::Enter<7>() {
-  active_[7] = 1;
-  entered_[7] = stamp_;
-  active_child_[2] = 7;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 7);
-}
-
-// Exiting behavior/(play|NoPlay)/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<7>() {
-  active_[7] = 0;
-  active_child_[2] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 7);
-}
-
-// Entering behavior/(play|NoPlay)/play/start.
-template <>
-inline void CompiledMachine::Enter<8>() {
-  active_[8] = 1;
-  active_child_[5] = 8;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 8);
-}
-
-// Exiting behavior/(play|NoPlay)/play/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<8>() {
-  active_[8] = 0;
-  active_child_[5] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 8);
-}
-
-// Entering behavior/(play|NoPlay)/play/SitDown.
-template <>
-inline void CompiledMachine::Enter<10>() {
-  active_[10] = 1;
-  entered_[10] = stamp_;
-  active_child_[5] = 10;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 10);
-  ran_activity_[5] = stamp_;
-  Act_SitDown(*bb_, *this);
-}
-
-// Exiting behavior/(play|NoPlay)/play/SitDown, inner to outer.
-template <>
-inline void CompiledMachine::Exit<10>() {
-  active_[10] = 0;
-  active_child_[5] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 10);
-}
-
-// Entering behavior/(play|NoPlay)/play/Scan.
-template <>
-inline void CompiledMachine::Enter<11>() {
-  active_[11] = 1;
-  entered_[11] = stamp_;
-  active_child_[5] = 11;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 11);
-  ran_activity_[5] = stamp_;
-  Act_Scan(*bb_, *this);
-}
-
-// Exiting behavior/(play|NoPlay)/play/Scan, inner to outer.
-template <>
-inline void CompiledMachine::Exit<11>() {
-  active_[11] = 0;
-  active_child_[5] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 11);
-}
-
-// Entering behavior/(play|NoPlay)/play/end.
-template <>
-inline void CompiledMachine::Enter<12>() {
-  active_[12] = 1;
-  entered_[12] = stamp_;
-  active_child_[5] = 12;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 12);
-}
-
-// Exiting behavior/(play|NoPlay)/play/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<12>() {
-  active_[12] = 0;
-  active_child_[5] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 12);
-}
-
-// Entering behavior/end.
-template <>
-inline void CompiledMachine::Enter<13>() {
-  active_[13] = 1;
-  entered_[13] = stamp_;
-  active_child_[0] = 13;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 13);
-  Finish();
-}
-
-// Exiting behavior/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<13>() {
-  active_[13] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 13);
-}
-
 
 }  // namespace behavior

@@ -76,47 +76,43 @@ void Act_skipSupply([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k)
 // ---- Guards and actions: one function per annotated transition part. ----
 
 // macro_bot.kse.yaml:24  0.2.1.2.2TO0.2.1.2.2  gatherIdleWorkers -> gatherIdleWorkers  [idleWorkers() > 0]
-bool Guard_0_2_1_2_2_to_0_2_1_2_2(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_GatherIdleWorkers_to_GatherIdleWorkers(Blackboard& bb, const Engine& /*k*/) {
   return (bb.stubs.idleWorkers) > 0;
 }
 
 // macro_bot.kse.yaml:26  0.2.2.2.2.2TO0.2.2.2.2.3  choice -> trainWorker  [workers() + workersInTraining() < targetWorkers && !(supplyLeft() + pendingSupply() <= supplyMargin && pendingSupply() == 0 && minerals() < 150)]
-bool Guard_0_2_2_2_2_2_to_0_2_2_2_2_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Produce_choice_to_TrainWorker(Blackboard& bb, const Engine& /*k*/) {
   return (bb.stubs.workers) + (bb.stubs.workersInTraining) < bb.targetWorkers && !((bb.stubs.supplyLeft) + (bb.stubs.pendingSupply) <= bb.supplyMargin && (bb.stubs.pendingSupply) == 0 && (bb.stubs.minerals) < 150);
 }
 
 // macro_bot.kse.yaml:30  0.2.2.2.1TO0.2.2.2.2  start -> Produce  /TimeoutAction.produce.336
-void Action_0_2_2_2_1_to_0_2_2_2_2(Blackboard& /*bb*/, Engine& k) {
+void Action_Produce_forever_start_to_Produce(Blackboard& /*bb*/, Engine& k) {
   k.TimeoutAction(kTimer_produce, 336);
 }
 
 // macro_bot.kse.yaml:31  0.2.2.2.2TO0.2.2.2.2  Produce -> Produce  [TimeoutCheck(produce)]/TimeoutAction.produce.336
-bool Guard_0_2_2_2_2_to_0_2_2_2_2(Blackboard& /*bb*/, const Engine& k) {
+bool Guard_Produce_to_Produce(Blackboard& /*bb*/, const Engine& k) {
   return k.TimeoutCheck(kTimer_produce);
 }
-
-// macro_bot.kse.yaml:31  0.2.2.2.2TO0.2.2.2.2  Produce -> Produce  [TimeoutCheck(produce)]/TimeoutAction.produce.336
-void Action_0_2_2_2_2_to_0_2_2_2_2(Blackboard& /*bb*/, Engine& k) {
+void Action_Produce_to_Produce(Blackboard& /*bb*/, Engine& k) {
   k.TimeoutAction(kTimer_produce, 336);
 }
 
 // macro_bot.kse.yaml:33  0.2.3.2.2.2TO0.2.3.2.2.3  choice -> buildSupply  [supplyTotal() < 200 && supplyLeft() + pendingSupply() <= supplyMargin && minerals() >= 100]
-bool Guard_0_2_3_2_2_2_to_0_2_3_2_2_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Supply_choice_to_BuildSupply(Blackboard& bb, const Engine& /*k*/) {
   return (bb.stubs.supplyTotal) < 200 && (bb.stubs.supplyLeft) + (bb.stubs.pendingSupply) <= bb.supplyMargin && (bb.stubs.minerals) >= 100;
 }
 
 // macro_bot.kse.yaml:37  0.2.3.2.1TO0.2.3.2.2  start -> Supply  /TimeoutAction.supply.336
-void Action_0_2_3_2_1_to_0_2_3_2_2(Blackboard& /*bb*/, Engine& k) {
+void Action_Supply_forever_start_to_Supply(Blackboard& /*bb*/, Engine& k) {
   k.TimeoutAction(kTimer_supply, 336);
 }
 
 // macro_bot.kse.yaml:38  0.2.3.2.2TO0.2.3.2.2  Supply -> Supply  [TimeoutCheck(supply)]/TimeoutAction.supply.336
-bool Guard_0_2_3_2_2_to_0_2_3_2_2(Blackboard& /*bb*/, const Engine& k) {
+bool Guard_Supply_to_Supply(Blackboard& /*bb*/, const Engine& k) {
   return k.TimeoutCheck(kTimer_supply);
 }
-
-// macro_bot.kse.yaml:38  0.2.3.2.2TO0.2.3.2.2  Supply -> Supply  [TimeoutCheck(supply)]/TimeoutAction.supply.336
-void Action_0_2_3_2_2_to_0_2_3_2_2(Blackboard& /*bb*/, Engine& k) {
+void Action_Supply_to_Supply(Blackboard& /*bb*/, Engine& k) {
   k.TimeoutAction(kTimer_supply, 336);
 }
 
@@ -158,31 +154,31 @@ constexpr kse::rt::State<Blackboard> kStates[] = {
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
-  // source target event     guard                              action                          origin
-  {1,       2,     kNoEvent, nullptr,                           nullptr,                        "macro_bot.kse.yaml:15 0.1TO0.2"},
-  {2,       3,     kNoEvent, nullptr,                           nullptr,                        "macro_bot.kse.yaml:16 0.2TO0.3"},
-  {5,       6,     kNoEvent, nullptr,                           nullptr,                        "macro_bot.kse.yaml:17 0.2.1.1TO0.2.1.2"},
-  {6,       7,     kNoEvent, nullptr,                           nullptr,                        "macro_bot.kse.yaml:18 0.2.1.2TO0.2.1.3"},
-  {9,       10,    kNoEvent, nullptr,                           nullptr,                        "macro_bot.kse.yaml:19 0.2.2.1TO0.2.2.2"},
-  {10,      11,    kNoEvent, nullptr,                           nullptr,                        "macro_bot.kse.yaml:20 0.2.2.2TO0.2.2.3"},
-  {13,      14,    kNoEvent, nullptr,                           nullptr,                        "macro_bot.kse.yaml:21 0.2.3.1TO0.2.3.2"},
-  {14,      15,    kNoEvent, nullptr,                           nullptr,                        "macro_bot.kse.yaml:22 0.2.3.2TO0.2.3.3"},
-  {16,      17,    kNoEvent, nullptr,                           nullptr,                        "macro_bot.kse.yaml:23 0.2.1.2.1TO0.2.1.2.2"},
-  {17,      17,    kNoEvent, &Guard_0_2_1_2_2_to_0_2_1_2_2,     nullptr,                        "macro_bot.kse.yaml:24 0.2.1.2.2TO0.2.1.2.2"},
-  {18,      19,    kNoEvent, nullptr,                           &Action_0_2_2_2_1_to_0_2_2_2_2, "macro_bot.kse.yaml:30 0.2.2.2.1TO0.2.2.2.2"},
-  {19,      19,    kNoEvent, &Guard_0_2_2_2_2_to_0_2_2_2_2,     &Action_0_2_2_2_2_to_0_2_2_2_2, "macro_bot.kse.yaml:31 0.2.2.2.2TO0.2.2.2.2"},
-  {20,      21,    kNoEvent, nullptr,                           nullptr,                        "macro_bot.kse.yaml:25 0.2.2.2.2.1TO0.2.2.2.2.2"},
-  {21,      22,    kNoEvent, &Guard_0_2_2_2_2_2_to_0_2_2_2_2_3, nullptr,                        "macro_bot.kse.yaml:26 0.2.2.2.2.2TO0.2.2.2.2.3"},
-  {21,      23,    kNoEvent, nullptr,                           nullptr,                        "macro_bot.kse.yaml:27 0.2.2.2.2.2TO0.2.2.2.2.4"},
-  {22,      24,    kNoEvent, nullptr,                           nullptr,                        "macro_bot.kse.yaml:29 0.2.2.2.2.3TO0.2.2.2.2.5"},
-  {23,      24,    kNoEvent, nullptr,                           nullptr,                        "macro_bot.kse.yaml:28 0.2.2.2.2.4TO0.2.2.2.2.5"},
-  {25,      26,    kNoEvent, nullptr,                           &Action_0_2_3_2_1_to_0_2_3_2_2, "macro_bot.kse.yaml:37 0.2.3.2.1TO0.2.3.2.2"},
-  {26,      26,    kNoEvent, &Guard_0_2_3_2_2_to_0_2_3_2_2,     &Action_0_2_3_2_2_to_0_2_3_2_2, "macro_bot.kse.yaml:38 0.2.3.2.2TO0.2.3.2.2"},
-  {27,      28,    kNoEvent, nullptr,                           nullptr,                        "macro_bot.kse.yaml:32 0.2.3.2.2.1TO0.2.3.2.2.2"},
-  {28,      29,    kNoEvent, &Guard_0_2_3_2_2_2_to_0_2_3_2_2_3, nullptr,                        "macro_bot.kse.yaml:33 0.2.3.2.2.2TO0.2.3.2.2.3"},
-  {28,      30,    kNoEvent, nullptr,                           nullptr,                        "macro_bot.kse.yaml:34 0.2.3.2.2.2TO0.2.3.2.2.4"},
-  {29,      31,    kNoEvent, nullptr,                           nullptr,                        "macro_bot.kse.yaml:36 0.2.3.2.2.3TO0.2.3.2.2.5"},
-  {30,      31,    kNoEvent, nullptr,                           nullptr,                        "macro_bot.kse.yaml:35 0.2.3.2.2.4TO0.2.3.2.2.5"},
+  // source target event     guard                                          action                                    origin
+  {1,       2,     kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:15 0.1TO0.2"},
+  {2,       3,     kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:16 0.2TO0.3"},
+  {5,       6,     kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:17 0.2.1.1TO0.2.1.2"},
+  {6,       7,     kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:18 0.2.1.2TO0.2.1.3"},
+  {9,       10,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:19 0.2.2.1TO0.2.2.2"},
+  {10,      11,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:20 0.2.2.2TO0.2.2.3"},
+  {13,      14,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:21 0.2.3.1TO0.2.3.2"},
+  {14,      15,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:22 0.2.3.2TO0.2.3.3"},
+  {16,      17,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:23 0.2.1.2.1TO0.2.1.2.2"},
+  {17,      17,    kNoEvent, &Guard_GatherIdleWorkers_to_GatherIdleWorkers, nullptr,                                  "macro_bot.kse.yaml:24 0.2.1.2.2TO0.2.1.2.2"},
+  {18,      19,    kNoEvent, nullptr,                                       &Action_Produce_forever_start_to_Produce, "macro_bot.kse.yaml:30 0.2.2.2.1TO0.2.2.2.2"},
+  {19,      19,    kNoEvent, &Guard_Produce_to_Produce,                     &Action_Produce_to_Produce,               "macro_bot.kse.yaml:31 0.2.2.2.2TO0.2.2.2.2"},
+  {20,      21,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:25 0.2.2.2.2.1TO0.2.2.2.2.2"},
+  {21,      22,    kNoEvent, &Guard_Produce_choice_to_TrainWorker,          nullptr,                                  "macro_bot.kse.yaml:26 0.2.2.2.2.2TO0.2.2.2.2.3"},
+  {21,      23,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:27 0.2.2.2.2.2TO0.2.2.2.2.4"},
+  {22,      24,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:29 0.2.2.2.2.3TO0.2.2.2.2.5"},
+  {23,      24,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:28 0.2.2.2.2.4TO0.2.2.2.2.5"},
+  {25,      26,    kNoEvent, nullptr,                                       &Action_Supply_forever_start_to_Supply,   "macro_bot.kse.yaml:37 0.2.3.2.1TO0.2.3.2.2"},
+  {26,      26,    kNoEvent, &Guard_Supply_to_Supply,                       &Action_Supply_to_Supply,                 "macro_bot.kse.yaml:38 0.2.3.2.2TO0.2.3.2.2"},
+  {27,      28,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:32 0.2.3.2.2.1TO0.2.3.2.2.2"},
+  {28,      29,    kNoEvent, &Guard_Supply_choice_to_BuildSupply,           nullptr,                                  "macro_bot.kse.yaml:33 0.2.3.2.2.2TO0.2.3.2.2.3"},
+  {28,      30,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:34 0.2.3.2.2.2TO0.2.3.2.2.4"},
+  {29,      31,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:36 0.2.3.2.2.3TO0.2.3.2.2.5"},
+  {30,      31,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:35 0.2.3.2.2.4TO0.2.3.2.2.5"},
 };
 // clang-format on
 
@@ -322,130 +318,59 @@ std::string GetValue([[maybe_unused]] const Blackboard& bb, [[maybe_unused]] std
   return {};
 }
 
-// ---- The compiled step: the rules of docs/semantics.md as straight-line code. ----
-// The same rules as the table engine kse::rt::Machine<Blackboard> over kChart (tests/step_equivalence
-// compares them); every id below is a row of kStates or kTransitions. The specializations are
-// `inline` so that the compiler folds each region's pass into its parent's (one call per level saved).
+// ---- The compiled step: the chart's step plan (docs/semantics.md) as plain code, the rules of the table
+// engine kse::rt::Machine<Blackboard> (tests/step_equivalence compares them); numbers are kTransitions rows. ----
 
-template <> inline bool CompiledMachine::Pass<0>();
-template <> inline bool CompiledMachine::Pass<4>();
-template <> inline bool CompiledMachine::Pass<6>();
-template <> inline bool CompiledMachine::Pass<8>();
-template <> inline bool CompiledMachine::Pass<10>();
-template <> inline bool CompiledMachine::Pass<12>();
-template <> inline bool CompiledMachine::Pass<14>();
-template <> inline bool CompiledMachine::Pass<19>();
-template <> inline bool CompiledMachine::Pass<26>();
-template <> inline CompiledMachine::Try CompiledMachine::Branches<21>(int, bool);
-template <> inline CompiledMachine::Try CompiledMachine::Branches<28>(int, bool);
-template <> inline void CompiledMachine::Enter<0>();
-template <> inline void CompiledMachine::EnterDefault<0>();
-template <> inline void CompiledMachine::Exit<0>();
-template <> inline void CompiledMachine::Enter<1>();
-template <> inline void CompiledMachine::Exit<1>();
-template <> inline void CompiledMachine::Enter<2>();
-template <> inline void CompiledMachine::EnterDefault<2>();
-template <> inline void CompiledMachine::Exit<2>();
-template <> inline void CompiledMachine::Enter<3>();
-template <> inline void CompiledMachine::Exit<3>();
-template <> inline void CompiledMachine::Enter<4>();
-template <> inline void CompiledMachine::EnterDefault<4>();
-template <> inline void CompiledMachine::Exit<4>();
-template <> inline void CompiledMachine::Enter<5>();
-template <> inline void CompiledMachine::Exit<5>();
-template <> inline void CompiledMachine::Enter<6>();
-template <> inline void CompiledMachine::EnterDefault<6>();
-template <> inline void CompiledMachine::Exit<6>();
-template <> inline void CompiledMachine::Enter<7>();
-template <> inline void CompiledMachine::Exit<7>();
-template <> inline void CompiledMachine::Enter<8>();
-template <> inline void CompiledMachine::EnterDefault<8>();
-template <> inline void CompiledMachine::Exit<8>();
-template <> inline void CompiledMachine::Enter<9>();
-template <> inline void CompiledMachine::Exit<9>();
-template <> inline void CompiledMachine::Enter<10>();
-template <> inline void CompiledMachine::EnterDefault<10>();
-template <> inline void CompiledMachine::Exit<10>();
-template <> inline void CompiledMachine::Enter<11>();
-template <> inline void CompiledMachine::Exit<11>();
-template <> inline void CompiledMachine::Enter<12>();
-template <> inline void CompiledMachine::EnterDefault<12>();
-template <> inline void CompiledMachine::Exit<12>();
-template <> inline void CompiledMachine::Enter<13>();
-template <> inline void CompiledMachine::Exit<13>();
-template <> inline void CompiledMachine::Enter<14>();
-template <> inline void CompiledMachine::EnterDefault<14>();
-template <> inline void CompiledMachine::Exit<14>();
-template <> inline void CompiledMachine::Enter<15>();
-template <> inline void CompiledMachine::Exit<15>();
-template <> inline void CompiledMachine::Enter<16>();
-template <> inline void CompiledMachine::Exit<16>();
-template <> inline void CompiledMachine::Enter<17>();
-template <> inline void CompiledMachine::Exit<17>();
-template <> inline void CompiledMachine::Enter<18>();
-template <> inline void CompiledMachine::Exit<18>();
-template <> inline void CompiledMachine::Enter<19>();
-template <> inline void CompiledMachine::EnterDefault<19>();
-template <> inline void CompiledMachine::Exit<19>();
-template <> inline void CompiledMachine::Enter<20>();
-template <> inline void CompiledMachine::Exit<20>();
-template <> inline void CompiledMachine::Enter<22>();
-template <> inline void CompiledMachine::Exit<22>();
-template <> inline void CompiledMachine::Enter<23>();
-template <> inline void CompiledMachine::Exit<23>();
-template <> inline void CompiledMachine::Enter<24>();
-template <> inline void CompiledMachine::Exit<24>();
-template <> inline void CompiledMachine::Enter<25>();
-template <> inline void CompiledMachine::Exit<25>();
-template <> inline void CompiledMachine::Enter<26>();
-template <> inline void CompiledMachine::EnterDefault<26>();
-template <> inline void CompiledMachine::Exit<26>();
-template <> inline void CompiledMachine::Enter<27>();
-template <> inline void CompiledMachine::Exit<27>();
-template <> inline void CompiledMachine::Enter<29>();
-template <> inline void CompiledMachine::Exit<29>();
-template <> inline void CompiledMachine::Enter<30>();
-template <> inline void CompiledMachine::Exit<30>();
-template <> inline void CompiledMachine::Enter<31>();
-template <> inline void CompiledMachine::Exit<31>();
-template <> inline void CompiledMachine::Fire<0>();
-template <> inline void CompiledMachine::Fire<1>();
-template <> inline void CompiledMachine::Fire<2>();
-template <> inline void CompiledMachine::Fire<3>();
-template <> inline void CompiledMachine::Fire<4>();
-template <> inline void CompiledMachine::Fire<5>();
-template <> inline void CompiledMachine::Fire<6>();
-template <> inline void CompiledMachine::Fire<7>();
-template <> inline void CompiledMachine::Fire<8>();
-template <> inline void CompiledMachine::Fire<9>();
-template <> inline void CompiledMachine::Fire<10>();
-template <> inline void CompiledMachine::Fire<11>();
-template <> inline void CompiledMachine::Fire<12>();
-template <> inline void CompiledMachine::Fire<13>();
-template <> inline void CompiledMachine::Fire<14>();
-template <> inline void CompiledMachine::Fire<15>();
-template <> inline void CompiledMachine::Fire<16>();
-template <> inline void CompiledMachine::Fire<17>();
-template <> inline void CompiledMachine::Fire<18>();
-template <> inline void CompiledMachine::Fire<19>();
-template <> inline void CompiledMachine::Fire<20>();
-template <> inline void CompiledMachine::Fire<21>();
-template <> inline void CompiledMachine::Fire<22>();
-template <> inline void CompiledMachine::Fire<23>();
+// The states: rows of kStates.
+enum : kse::rt::StateId {
+  kMacro_bot = 0,  // macro_bot.live:1:1  macro_bot
+  kMacro_bot_start = 1,  // macro_bot.live:1:13  macro_bot/start
+  kGatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever = 2,  // macro_bot.live:1:13  macro_bot/gatherIdleWorkers~||Produce~||Supply~
+  kMacro_bot_end = 3,  // macro_bot.live:1:13  macro_bot/end
+  kRegion1 = 4,  // macro_bot.live:1:13  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1
+  kRegion1_start = 5,  // macro_bot.live:1:13  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/start
+  kGatherIdleWorkers_forever = 6,  // macro_bot.live:1:13  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~
+  kRegion1_end = 7,  // macro_bot.live:1:13  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/end
+  kRegion2 = 8,  // macro_bot.live:1:35  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2
+  kRegion2_start = 9,  // macro_bot.live:1:35  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/start
+  kProduce_forever = 10,  // macro_bot.live:1:35  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~
+  kRegion2_end = 11,  // macro_bot.live:1:35  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/end
+  kRegion3 = 12,  // macro_bot.live:1:47  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3
+  kRegion3_start = 13,  // macro_bot.live:1:47  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/start
+  kSupply_forever = 14,  // macro_bot.live:1:47  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~
+  kRegion3_end = 15,  // macro_bot.live:1:47  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/end
+  kGatherIdleWorkers_forever_start = 16,  // macro_bot.live:1:13  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~/start
+  kGatherIdleWorkers = 17,  // macro_bot.live:1:13  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~/gatherIdleWorkers
+  kProduce_forever_start = 18,  // macro_bot.live:1:35  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/start
+  kProduce = 19,  // macro_bot.live:1:35  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce
+  kProduce_start = 20,  // macro_bot.live:2:11  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/start
+  kProduce_choice = 21,  // macro_bot.live:2:11  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/choice
+  kTrainWorker = 22,  // macro_bot.live:2:11  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/trainWorker
+  kSkipTrain = 23,  // macro_bot.live:2:25  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/skipTrain
+  kProduce_end = 24,  // macro_bot.live:2:11  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/end
+  kSupply_forever_start = 25,  // macro_bot.live:1:47  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/start
+  kSupply = 26,  // macro_bot.live:1:47  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply
+  kSupply_start = 27,  // macro_bot.live:3:10  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/start
+  kSupply_choice = 28,  // macro_bot.live:3:10  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/choice
+  kBuildSupply = 29,  // macro_bot.live:3:10  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/buildSupply
+  kSkipSupply = 30,  // macro_bot.live:3:24  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/skipSupply
+  kSupply_end = 31,  // macro_bot.live:3:10  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/end
+};
 
 CompiledMachine::CompiledMachine(Blackboard& bb, kse::rt::Clock& clock, const kse::rt::Options& options)
     : kse::rt::CompiledMachine<Blackboard>(kChart, bb, clock, options) {}
 
 void CompiledMachine::Start() {
   if (!MayStart()) return;
-  if (active_[0] != 0) Exit<0>();  // a finished run still shows root/END
+  if (active_[kMacro_bot] != 0) Exit_Macro_bot();  // a finished run still shows its END
   Started();
-  EnterDefault<0>();
+  Activate(kMacro_bot, kNone);
+  Activate(kMacro_bot_start, kMacro_bot);
 }
 
 void CompiledMachine::Stop() {
   if (!MayStop()) return;
-  if (active_[0] != 0) Exit<0>();
+  if (active_[kMacro_bot] != 0) Exit_Macro_bot();
   Stopped();
 }
 
@@ -453,1239 +378,353 @@ void CompiledMachine::Stop() {
 kse::rt::StepResult CompiledMachine::Step() {
   kse::rt::StepResult result;
   if (!BeginCompiledStep(&result)) return result;
-  do {
-    BeginPass();
-  } while (EndPass(Pass<0>()));
+  do BeginPass(); while (EndPass(Pass_Macro_bot()));
   return EndCompiledStep();
 }
 
-// A compound transition (rule 9): its segments in order, each exit, action and entry.
-void CompiledMachine::FireChain() {
-  if (!MayFire(chain_[0])) return;
-  for (int k = 0; k < chain_len_; ++k) {
-    switch (chain_[k]) {
-      case 12:
-        Fire<12>();
-        break;
-      case 13:
-        Fire<13>();
-        break;
-      case 14:
-        Fire<14>();
-        break;
-      case 19:
-        Fire<19>();
-        break;
-      case 20:
-        Fire<20>();
-        break;
-      case 21:
-        Fire<21>();
-        break;
-      default:
-        break;
-    }
-    if (!running_) return;  // the root reached its END
-  }
-}
-
-// Rule 6 in region macro_bot: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<0>() {
-  switch (active_child_[0]) {
-    case 1: {  // macro_bot/start
-      // row 0: start -> gatherIdleWorkers~||Produce~||Supply~
-      if (entered_[2] == stamp_) {
-        return false;
-      }
-      if (MayFire(0)) Fire<0>();
+// Rule 6 in macro_bot (macro_bot.live:1:1): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Macro_bot() {
+  switch (active_child_[kMacro_bot]) {
+    case kMacro_bot_start:  // macro_bot.live:1:13
+      // macro_bot.kse.yaml:15  start -> gatherIdleWorkers~||Produce~||Supply~
+      if (entered_[kGatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever] == stamp_) return false;
+      if (!Fires(0)) return true;  // rule 15 ended the step
+      Deactivate(kMacro_bot_start, kMacro_bot);
+      ActivateMarked(kGatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever, kMacro_bot);
+      Activate(kRegion1, kNone);
+      Activate(kRegion1_start, kRegion1);
+      Activate(kRegion2, kNone);
+      Activate(kRegion2_start, kRegion2);
+      Activate(kRegion3, kNone);
+      Activate(kRegion3_start, kRegion3);
       return true;
-    }
-    case 2: {  // macro_bot/gatherIdleWorkers~||Produce~||Supply~
+    case kGatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever:  // macro_bot.live:1:13
       {
         // Every region in model order; a transition out of the AND ends the pass.
         bool any = false;
-        if (Pass<4>()) any = true;
-        if (livelock_ || active_[2] == 0) return true;
-        if (Pass<8>()) any = true;
-        if (livelock_ || active_[2] == 0) return true;
-        if (Pass<12>()) any = true;
-        if (livelock_ || active_[2] == 0) return true;
+        if (Pass_Region1()) any = true;
+        if (livelock_ || active_[kGatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever] == 0) return true;
+        if (Pass_Region2()) any = true;
+        if (livelock_ || active_[kGatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever] == 0) return true;
+        if (Pass_Region3()) any = true;
+        if (livelock_ || active_[kGatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever] == 0) return true;
         if (any) return true;
       }
-      if (active_child_[4] == 7 && active_child_[8] == 11 && active_child_[12] == 15) {
-        // row 1: gatherIdleWorkers~||Produce~||Supply~ -> end
-        if (entered_[3] == stamp_) {
-          return false;
-        }
-        if (MayFire(1)) Fire<1>();
+      if (!(active_child_[kRegion1] == kRegion1_end && active_child_[kRegion2] == kRegion2_end && active_child_[kRegion3] == kRegion3_end)) return false;  // not completed (rule 7)
+      // macro_bot.kse.yaml:16  gatherIdleWorkers~||Produce~||Supply~ -> end
+      if (entered_[kMacro_bot_end] == stamp_) return false;
+      if (!Fires(1)) return true;  // rule 15 ended the step
+      Exit_GatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever();
+      ActivateMarked(kMacro_bot_end, kMacro_bot);
+      Finish();
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1 (macro_bot.live:1:13): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Region1() {
+  switch (active_child_[kRegion1]) {
+    case kRegion1_start:  // macro_bot.live:1:13
+      // macro_bot.kse.yaml:17  start -> gatherIdleWorkers~
+      if (entered_[kGatherIdleWorkers_forever] == stamp_) return false;
+      if (!Fires(2)) return true;  // rule 15 ended the step
+      Deactivate(kRegion1_start, kRegion1);
+      ActivateMarked(kGatherIdleWorkers_forever, kRegion1);
+      Activate(kGatherIdleWorkers_forever_start, kGatherIdleWorkers_forever);
+      return true;
+    case kGatherIdleWorkers_forever:  // macro_bot.live:1:13
+      if (Pass_GatherIdleWorkers_forever()) return true;
+      return false;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~ (macro_bot.live:1:13): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_GatherIdleWorkers_forever() {
+  switch (active_child_[kGatherIdleWorkers_forever]) {
+    case kGatherIdleWorkers_forever_start:  // macro_bot.live:1:13
+      // macro_bot.kse.yaml:23  start -> gatherIdleWorkers
+      if (entered_[kGatherIdleWorkers] == stamp_ || ran_activity_[kGatherIdleWorkers_forever] == stamp_) return false;
+      if (!Fires(8)) return true;  // rule 15 ended the step
+      Deactivate(kGatherIdleWorkers_forever_start, kGatherIdleWorkers_forever);
+      ActivateMarked(kGatherIdleWorkers, kGatherIdleWorkers_forever);
+      RunActivity(&Act_gatherIdleWorkers, kGatherIdleWorkers_forever);
+      return true;
+    case kGatherIdleWorkers:  // macro_bot.live:1:13
+      // macro_bot.kse.yaml:24  gatherIdleWorkers -> gatherIdleWorkers  [idleWorkers() > 0]
+      if (Guard_GatherIdleWorkers_to_GatherIdleWorkers(*bb_, *this)) {
+        if (entered_[kGatherIdleWorkers] == stamp_ || ran_activity_[kGatherIdleWorkers_forever] == stamp_) return false;
+        if (!Fires(9)) return true;  // rule 15 ended the step
+        Deactivate(kGatherIdleWorkers, kGatherIdleWorkers_forever);
+        ActivateMarked(kGatherIdleWorkers, kGatherIdleWorkers_forever);
+        RunActivity(&Act_gatherIdleWorkers, kGatherIdleWorkers_forever);
         return true;
       }
       return false;
-    }
     default:
       return false;
   }
 }
 
-// Rule 6 in region macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<4>() {
-  switch (active_child_[4]) {
-    case 5: {  // macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/start
-      // row 2: start -> gatherIdleWorkers~
-      if (entered_[6] == stamp_) {
-        return false;
-      }
-      if (MayFire(2)) Fire<2>();
+// Rule 6 in macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2 (macro_bot.live:1:35): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Region2() {
+  switch (active_child_[kRegion2]) {
+    case kRegion2_start:  // macro_bot.live:1:35
+      // macro_bot.kse.yaml:19  start -> Produce~
+      if (entered_[kProduce_forever] == stamp_) return false;
+      if (!Fires(4)) return true;  // rule 15 ended the step
+      Deactivate(kRegion2_start, kRegion2);
+      ActivateMarked(kProduce_forever, kRegion2);
+      Activate(kProduce_forever_start, kProduce_forever);
       return true;
-    }
-    case 6: {  // macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~
-      if (Pass<6>()) return true;
+    case kProduce_forever:  // macro_bot.live:1:35
+      if (Pass_Produce_forever()) return true;
       return false;
-    }
     default:
       return false;
   }
 }
 
-// Rule 6 in region macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<6>() {
-  switch (active_child_[6]) {
-    case 16: {  // macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~/start
-      // row 8: start -> gatherIdleWorkers
-      if (entered_[17] == stamp_ || ran_activity_[6] == stamp_) {
-        return false;
-      }
-      if (MayFire(8)) Fire<8>();
+// Rule 6 in macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~ (macro_bot.live:1:35): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Produce_forever() {
+  switch (active_child_[kProduce_forever]) {
+    case kProduce_forever_start:  // macro_bot.live:1:35
+      // macro_bot.kse.yaml:30  start -> Produce  /TimeoutAction.produce.336
+      if (entered_[kProduce] == stamp_) return false;
+      if (!Fires(10)) return true;  // rule 15 ended the step
+      Deactivate(kProduce_forever_start, kProduce_forever);
+      Action_Produce_forever_start_to_Produce(*bb_, *this);
+      ActivateMarked(kProduce, kProduce_forever);
+      Activate(kProduce_start, kProduce);
       return true;
-    }
-    case 17: {  // macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~/gatherIdleWorkers
-      // row 9: gatherIdleWorkers -> gatherIdleWorkers  [idleWorkers() > 0]
-      if (Guard_0_2_1_2_2_to_0_2_1_2_2(*bb_, *this)) {
-        if (entered_[17] == stamp_ || ran_activity_[6] == stamp_) {
-          return false;
-        }
-        if (MayFire(9)) Fire<9>();
+    case kProduce:  // macro_bot.live:1:35
+      if (Pass_Produce()) return true;
+      if (!(active_child_[kProduce] == kProduce_end)) return false;  // not completed (rule 7)
+      // macro_bot.kse.yaml:31  Produce -> Produce  [TimeoutCheck(produce)]/TimeoutAction.produce.336
+      if (Guard_Produce_to_Produce(*bb_, *this)) {
+        if (entered_[kProduce] == stamp_) return false;
+        if (!Fires(11)) return true;  // rule 15 ended the step
+        Exit_Produce();
+        Action_Produce_to_Produce(*bb_, *this);
+        ActivateMarked(kProduce, kProduce_forever);
+        Activate(kProduce_start, kProduce);
         return true;
       }
       return false;
-    }
     default:
       return false;
   }
 }
 
-// Rule 6 in region macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<8>() {
-  switch (active_child_[8]) {
-    case 9: {  // macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/start
-      // row 4: start -> Produce~
-      if (entered_[10] == stamp_) {
-        return false;
-      }
-      if (MayFire(4)) Fire<4>();
+// Rule 6 in macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3 (macro_bot.live:1:47): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Region3() {
+  switch (active_child_[kRegion3]) {
+    case kRegion3_start:  // macro_bot.live:1:47
+      // macro_bot.kse.yaml:21  start -> Supply~
+      if (entered_[kSupply_forever] == stamp_) return false;
+      if (!Fires(6)) return true;  // rule 15 ended the step
+      Deactivate(kRegion3_start, kRegion3);
+      ActivateMarked(kSupply_forever, kRegion3);
+      Activate(kSupply_forever_start, kSupply_forever);
       return true;
-    }
-    case 10: {  // macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~
-      if (Pass<10>()) return true;
+    case kSupply_forever:  // macro_bot.live:1:47
+      if (Pass_Supply_forever()) return true;
       return false;
-    }
     default:
       return false;
   }
 }
 
-// Rule 6 in region macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<10>() {
-  switch (active_child_[10]) {
-    case 18: {  // macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/start
-      // row 10: start -> Produce  /TimeoutAction.produce.336
-      if (entered_[19] == stamp_) {
-        return false;
-      }
-      if (MayFire(10)) Fire<10>();
+// Rule 6 in macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~ (macro_bot.live:1:47): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Supply_forever() {
+  switch (active_child_[kSupply_forever]) {
+    case kSupply_forever_start:  // macro_bot.live:1:47
+      // macro_bot.kse.yaml:37  start -> Supply  /TimeoutAction.supply.336
+      if (entered_[kSupply] == stamp_) return false;
+      if (!Fires(17)) return true;  // rule 15 ended the step
+      Deactivate(kSupply_forever_start, kSupply_forever);
+      Action_Supply_forever_start_to_Supply(*bb_, *this);
+      ActivateMarked(kSupply, kSupply_forever);
+      Activate(kSupply_start, kSupply);
       return true;
-    }
-    case 19: {  // macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce
-      if (Pass<19>()) return true;
-      if (active_child_[19] == 24) {
-        // row 11: Produce -> Produce  [TimeoutCheck(produce)]/TimeoutAction.produce.336
-        if (Guard_0_2_2_2_2_to_0_2_2_2_2(*bb_, *this)) {
-          if (entered_[19] == stamp_) {
-            return false;
-          }
-          if (MayFire(11)) Fire<11>();
-          return true;
-        }
+    case kSupply:  // macro_bot.live:1:47
+      if (Pass_Supply()) return true;
+      if (!(active_child_[kSupply] == kSupply_end)) return false;  // not completed (rule 7)
+      // macro_bot.kse.yaml:38  Supply -> Supply  [TimeoutCheck(supply)]/TimeoutAction.supply.336
+      if (Guard_Supply_to_Supply(*bb_, *this)) {
+        if (entered_[kSupply] == stamp_) return false;
+        if (!Fires(18)) return true;  // rule 15 ended the step
+        Exit_Supply();
+        Action_Supply_to_Supply(*bb_, *this);
+        ActivateMarked(kSupply, kSupply_forever);
+        Activate(kSupply_start, kSupply);
+        return true;
       }
       return false;
-    }
     default:
       return false;
   }
 }
 
-// Rule 6 in region macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<12>() {
-  switch (active_child_[12]) {
-    case 13: {  // macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/start
-      // row 6: start -> Supply~
-      if (entered_[14] == stamp_) {
-        return false;
-      }
-      if (MayFire(6)) Fire<6>();
+// Rule 6 in macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce (macro_bot.live:1:35): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Produce() {
+  switch (active_child_[kProduce]) {
+    case kProduce_start:  // macro_bot.live:2:11
+      // macro_bot.kse.yaml:25  start -> choice
+      chain_[0] = 12;
+      if (const Try t = Branches_Produce_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
+      return false;
+    case kTrainWorker:  // macro_bot.live:2:11
+      // macro_bot.kse.yaml:29  trainWorker -> end
+      if (entered_[kProduce_end] == stamp_) return false;
+      if (!Fires(15)) return true;  // rule 15 ended the step
+      Deactivate(kTrainWorker, kProduce);
+      ActivateMarked(kProduce_end, kProduce);
       return true;
-    }
-    case 14: {  // macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~
-      if (Pass<14>()) return true;
-      return false;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<14>() {
-  switch (active_child_[14]) {
-    case 25: {  // macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/start
-      // row 17: start -> Supply  /TimeoutAction.supply.336
-      if (entered_[26] == stamp_) {
-        return false;
-      }
-      if (MayFire(17)) Fire<17>();
+    case kSkipTrain:  // macro_bot.live:2:25
+      // macro_bot.kse.yaml:28  skipTrain -> end
+      if (entered_[kProduce_end] == stamp_) return false;
+      if (!Fires(16)) return true;  // rule 15 ended the step
+      Deactivate(kSkipTrain, kProduce);
+      ActivateMarked(kProduce_end, kProduce);
       return true;
-    }
-    case 26: {  // macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply
-      if (Pass<26>()) return true;
-      if (active_child_[26] == 31) {
-        // row 18: Supply -> Supply  [TimeoutCheck(supply)]/TimeoutAction.supply.336
-        if (Guard_0_2_3_2_2_to_0_2_3_2_2(*bb_, *this)) {
-          if (entered_[26] == stamp_) {
-            return false;
-          }
-          if (MayFire(18)) Fire<18>();
-          return true;
-        }
-      }
-      return false;
-    }
     default:
       return false;
   }
 }
 
-// Rule 6 in region macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<19>() {
-  switch (active_child_[19]) {
-    case 20: {  // macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/start
-      // row 12: start -> choice
-      {
-        chain_[0] = 12;
-        const Try t = Branches<21>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
+// Rule 6 in macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply (macro_bot.live:1:47): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Supply() {
+  switch (active_child_[kSupply]) {
+    case kSupply_start:  // macro_bot.live:3:10
+      // macro_bot.kse.yaml:32  start -> choice
+      chain_[0] = 19;
+      if (const Try t = Branches_Supply_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
       return false;
-    }
-    case 22: {  // macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/trainWorker
-      // row 15: trainWorker -> end
-      if (entered_[24] == stamp_) {
-        return false;
-      }
-      if (MayFire(15)) Fire<15>();
+    case kBuildSupply:  // macro_bot.live:3:10
+      // macro_bot.kse.yaml:36  buildSupply -> end
+      if (entered_[kSupply_end] == stamp_) return false;
+      if (!Fires(22)) return true;  // rule 15 ended the step
+      Deactivate(kBuildSupply, kSupply);
+      ActivateMarked(kSupply_end, kSupply);
       return true;
-    }
-    case 23: {  // macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/skipTrain
-      // row 16: skipTrain -> end
-      if (entered_[24] == stamp_) {
-        return false;
-      }
-      if (MayFire(16)) Fire<16>();
+    case kSkipSupply:  // macro_bot.live:3:24
+      // macro_bot.kse.yaml:35  skipSupply -> end
+      if (entered_[kSupply_end] == stamp_) return false;
+      if (!Fires(23)) return true;  // rule 15 ended the step
+      Deactivate(kSkipSupply, kSupply);
+      ActivateMarked(kSupply_end, kSupply);
       return true;
-    }
     default:
       return false;
   }
 }
 
-// Rule 6 in region macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<26>() {
-  switch (active_child_[26]) {
-    case 27: {  // macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/start
-      // row 19: start -> choice
-      {
-        chain_[0] = 19;
-        const Try t = Branches<28>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
-      return false;
+// The branches of macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/choice (macro_bot.live:2:11), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_Produce_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // macro_bot.kse.yaml:26  choice -> trainWorker  [workers() + workersInTraining() < targetWorkers && !(supplyLeft() + pendingSupply() <= supplyMargin && pendingSupply() == 0 && minerals() < 150)]
+  if (Guard_Produce_choice_to_TrainWorker(*bb_, *this)) return Branch(depth, 13, twice || entered_[kTrainWorker] == stamp_ || ran_activity_[kProduce] == stamp_);
+  // macro_bot.kse.yaml:27  choice -> skipTrain
+  return Branch(depth, 14, twice || entered_[kSkipTrain] == stamp_ || ran_activity_[kProduce] == stamp_);
+}
+
+// The branches of macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/choice (macro_bot.live:3:10), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_Supply_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // macro_bot.kse.yaml:33  choice -> buildSupply  [supplyTotal() < 200 && supplyLeft() + pendingSupply() <= supplyMargin && minerals() >= 100]
+  if (Guard_Supply_choice_to_BuildSupply(*bb_, *this)) return Branch(depth, 20, twice || entered_[kBuildSupply] == stamp_ || ran_activity_[kSupply] == stamp_);
+  // macro_bot.kse.yaml:34  choice -> skipSupply
+  return Branch(depth, 21, twice || entered_[kSkipSupply] == stamp_ || ran_activity_[kSupply] == stamp_);
+}
+
+// A compound transition (rule 9): its segments in order. True: the pass progressed.
+bool CompiledMachine::FireChain() {
+  if (!MayFire(chain_[0])) return true;
+  for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
+    Fired(chain_[k]);
+    switch (chain_[k]) {
+      case 12:  // macro_bot.kse.yaml:25  start -> choice
+        Deactivate(kProduce_start, kProduce);
+        break;
+      case 13:  // macro_bot.kse.yaml:26  choice -> trainWorker  [workers() + workersInTraining() < targetWorkers && !(supplyLeft() + pendingSupply() <= supplyMargin && pendingSupply() == 0 && minerals() < 150)]
+        ActivateMarked(kTrainWorker, kProduce);
+        RunActivity(&Act_trainWorker, kProduce);
+        break;
+      case 14:  // macro_bot.kse.yaml:27  choice -> skipTrain
+        ActivateMarked(kSkipTrain, kProduce);
+        RunActivity(&Act_skipTrain, kProduce);
+        break;
+      case 19:  // macro_bot.kse.yaml:32  start -> choice
+        Deactivate(kSupply_start, kSupply);
+        break;
+      case 20:  // macro_bot.kse.yaml:33  choice -> buildSupply  [supplyTotal() < 200 && supplyLeft() + pendingSupply() <= supplyMargin && minerals() >= 100]
+        ActivateMarked(kBuildSupply, kSupply);
+        RunActivity(&Act_buildSupply, kSupply);
+        break;
+      case 21:  // macro_bot.kse.yaml:34  choice -> skipSupply
+        ActivateMarked(kSkipSupply, kSupply);
+        RunActivity(&Act_skipSupply, kSupply);
+        break;
+      default: break;
     }
-    case 29: {  // macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/buildSupply
-      // row 22: buildSupply -> end
-      if (entered_[31] == stamp_) {
-        return false;
-      }
-      if (MayFire(22)) Fire<22>();
-      return true;
-    }
-    case 30: {  // macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/skipSupply
-      // row 23: skipSupply -> end
-      if (entered_[31] == stamp_) {
-        return false;
-      }
-      if (MayFire(23)) Fire<23>();
-      return true;
-    }
-    default:
-      return false;
   }
+  return true;
 }
 
-// The branches of macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<21>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 13: choice -> trainWorker  [workers() + workersInTraining() < targetWorkers && !(supplyLeft() + pendingSupply() <= supplyMargin && pendingSupply() == 0 && minerals() < 150)]
-  if (Guard_0_2_2_2_2_2_to_0_2_2_2_2_3(*bb_, *this)) {
-    chain_[depth] = 13;
-    chain_len_ = depth + 1;
-    return twice || entered_[22] == stamp_ || ran_activity_[19] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 14: choice -> skipTrain
-  {
-    chain_[depth] = 14;
-    chain_len_ = depth + 1;
-    return twice || entered_[23] == stamp_ || ran_activity_[19] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
+void CompiledMachine::Exit_Macro_bot() {  // macro_bot.live:1:1  macro_bot
+  if (active_child_[kMacro_bot] == kGatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever) Exit_GatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever(); else DeactivateChild(kMacro_bot);
+  Deactivate(kMacro_bot, kNone);
 }
 
-// The branches of macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<28>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 20: choice -> buildSupply  [supplyTotal() < 200 && supplyLeft() + pendingSupply() <= supplyMargin && minerals() >= 100]
-  if (Guard_0_2_3_2_2_2_to_0_2_3_2_2_3(*bb_, *this)) {
-    chain_[depth] = 20;
-    chain_len_ = depth + 1;
-    return twice || entered_[29] == stamp_ || ran_activity_[26] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 21: choice -> skipSupply
-  {
-    chain_[depth] = 21;
-    chain_len_ = depth + 1;
-    return twice || entered_[30] == stamp_ || ran_activity_[26] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
+void CompiledMachine::Exit_GatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever() {  // macro_bot.live:1:13  macro_bot/gatherIdleWorkers~||Produce~||Supply~
+  if (active_[kRegion3] != 0) Exit_Region3();
+  if (active_[kRegion2] != 0) Exit_Region2();
+  if (active_[kRegion1] != 0) Exit_Region1();
+  Deactivate(kGatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever, kMacro_bot);
 }
 
-// row 0: start -> gatherIdleWorkers~||Produce~||Supply~
-template <>
-inline void CompiledMachine::Fire<0>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 0);
-  Exit<1>();
-  Enter<2>();
-  EnterDefault<4>();
-  EnterDefault<8>();
-  EnterDefault<12>();
+void CompiledMachine::Exit_Region1() {  // macro_bot.live:1:13  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1
+  if (active_child_[kRegion1] == kGatherIdleWorkers_forever) Exit_GatherIdleWorkers_forever(); else DeactivateChild(kRegion1);
+  Deactivate(kRegion1, kNone);
 }
 
-// row 1: gatherIdleWorkers~||Produce~||Supply~ -> end
-template <>
-inline void CompiledMachine::Fire<1>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 1);
-  Exit<2>();
-  Enter<3>();
+void CompiledMachine::Exit_GatherIdleWorkers_forever() {  // macro_bot.live:1:13  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~
+  DeactivateChild(kGatherIdleWorkers_forever);
+  Deactivate(kGatherIdleWorkers_forever, kRegion1);
 }
 
-// row 2: start -> gatherIdleWorkers~
-template <>
-inline void CompiledMachine::Fire<2>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 2);
-  Exit<5>();
-  Enter<6>();
-  Enter<16>();
+void CompiledMachine::Exit_Region2() {  // macro_bot.live:1:35  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2
+  if (active_child_[kRegion2] == kProduce_forever) Exit_Produce_forever(); else DeactivateChild(kRegion2);
+  Deactivate(kRegion2, kNone);
 }
 
-// row 3: gatherIdleWorkers~ -> end
-template <>
-inline void CompiledMachine::Fire<3>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 3);
-  Exit<6>();
-  Enter<7>();
+void CompiledMachine::Exit_Produce_forever() {  // macro_bot.live:1:35  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~
+  if (active_child_[kProduce_forever] == kProduce) Exit_Produce(); else DeactivateChild(kProduce_forever);
+  Deactivate(kProduce_forever, kRegion2);
 }
 
-// row 4: start -> Produce~
-template <>
-inline void CompiledMachine::Fire<4>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 4);
-  Exit<9>();
-  Enter<10>();
-  Enter<18>();
+void CompiledMachine::Exit_Region3() {  // macro_bot.live:1:47  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3
+  if (active_child_[kRegion3] == kSupply_forever) Exit_Supply_forever(); else DeactivateChild(kRegion3);
+  Deactivate(kRegion3, kNone);
 }
 
-// row 5: Produce~ -> end
-template <>
-inline void CompiledMachine::Fire<5>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 5);
-  Exit<10>();
-  Enter<11>();
+void CompiledMachine::Exit_Supply_forever() {  // macro_bot.live:1:47  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~
+  if (active_child_[kSupply_forever] == kSupply) Exit_Supply(); else DeactivateChild(kSupply_forever);
+  Deactivate(kSupply_forever, kRegion3);
 }
 
-// row 6: start -> Supply~
-template <>
-inline void CompiledMachine::Fire<6>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 6);
-  Exit<13>();
-  Enter<14>();
-  Enter<25>();
+void CompiledMachine::Exit_Produce() {  // macro_bot.live:1:35  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce
+  DeactivateChild(kProduce);
+  Deactivate(kProduce, kProduce_forever);
 }
 
-// row 7: Supply~ -> end
-template <>
-inline void CompiledMachine::Fire<7>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 7);
-  Exit<14>();
-  Enter<15>();
+void CompiledMachine::Exit_Supply() {  // macro_bot.live:1:47  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply
+  DeactivateChild(kSupply);
+  Deactivate(kSupply, kSupply_forever);
 }
-
-// row 8: start -> gatherIdleWorkers
-template <>
-inline void CompiledMachine::Fire<8>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 8);
-  Exit<16>();
-  Enter<17>();
-}
-
-// row 9: gatherIdleWorkers -> gatherIdleWorkers  [idleWorkers() > 0]
-template <>
-inline void CompiledMachine::Fire<9>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 9);
-  Exit<17>();
-  Enter<17>();
-}
-
-// row 10: start -> Produce  /TimeoutAction.produce.336
-template <>
-inline void CompiledMachine::Fire<10>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 10);
-  Exit<18>();
-  Action_0_2_2_2_1_to_0_2_2_2_2(*bb_, *this);
-  Enter<19>();
-  Enter<20>();
-}
-
-// row 11: Produce -> Produce  [TimeoutCheck(produce)]/TimeoutAction.produce.336
-template <>
-inline void CompiledMachine::Fire<11>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 11);
-  Exit<19>();
-  Action_0_2_2_2_2_to_0_2_2_2_2(*bb_, *this);
-  Enter<19>();
-  Enter<20>();
-}
-
-// row 12: start -> choice
-template <>
-inline void CompiledMachine::Fire<12>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 12);
-  Exit<20>();
-}
-
-// row 13: choice -> trainWorker  [workers() + workersInTraining() < targetWorkers && !(supplyLeft() + pendingSupply() <= supplyMargin && pendingSupply() == 0 && minerals() < 150)]
-template <>
-inline void CompiledMachine::Fire<13>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 13);
-  Enter<22>();
-}
-
-// row 14: choice -> skipTrain
-template <>
-inline void CompiledMachine::Fire<14>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 14);
-  Enter<23>();
-}
-
-// row 15: trainWorker -> end
-template <>
-inline void CompiledMachine::Fire<15>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 15);
-  Exit<22>();
-  Enter<24>();
-}
-
-// row 16: skipTrain -> end
-template <>
-inline void CompiledMachine::Fire<16>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 16);
-  Exit<23>();
-  Enter<24>();
-}
-
-// row 17: start -> Supply  /TimeoutAction.supply.336
-template <>
-inline void CompiledMachine::Fire<17>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 17);
-  Exit<25>();
-  Action_0_2_3_2_1_to_0_2_3_2_2(*bb_, *this);
-  Enter<26>();
-  Enter<27>();
-}
-
-// row 18: Supply -> Supply  [TimeoutCheck(supply)]/TimeoutAction.supply.336
-template <>
-inline void CompiledMachine::Fire<18>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 18);
-  Exit<26>();
-  Action_0_2_3_2_2_to_0_2_3_2_2(*bb_, *this);
-  Enter<26>();
-  Enter<27>();
-}
-
-// row 19: start -> choice
-template <>
-inline void CompiledMachine::Fire<19>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 19);
-  Exit<27>();
-}
-
-// row 20: choice -> buildSupply  [supplyTotal() < 200 && supplyLeft() + pendingSupply() <= supplyMargin && minerals() >= 100]
-template <>
-inline void CompiledMachine::Fire<20>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 20);
-  Enter<29>();
-}
-
-// row 21: choice -> skipSupply
-template <>
-inline void CompiledMachine::Fire<21>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 21);
-  Enter<30>();
-}
-
-// row 22: buildSupply -> end
-template <>
-inline void CompiledMachine::Fire<22>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 22);
-  Exit<29>();
-  Enter<31>();
-}
-
-// row 23: skipSupply -> end
-template <>
-inline void CompiledMachine::Fire<23>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 23);
-  Exit<30>();
-  Enter<31>();
-}
-
-// Entering macro_bot.
-template <>
-inline void CompiledMachine::Enter<0>() {
-  active_[0] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 0);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<0>() {
-  Enter<0>();
-  Enter<1>();
-}
-
-// Exiting macro_bot, inner to outer.
-template <>
-inline void CompiledMachine::Exit<0>() {
-  switch (active_child_[0]) {
-    case 1:
-      Exit<1>();
-      break;
-    case 2:
-      Exit<2>();
-      break;
-    case 3:
-      Exit<3>();
-      break;
-    default:
-      break;
-  }
-  active_[0] = 0;
-  if (observer_ != nullptr) observer_->OnExited(*this, 0);
-}
-
-// Entering macro_bot/start.
-template <>
-inline void CompiledMachine::Enter<1>() {
-  active_[1] = 1;
-  active_child_[0] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 1);
-}
-
-// Exiting macro_bot/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<1>() {
-  active_[1] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 1);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~.
-template <>
-inline void CompiledMachine::Enter<2>() {
-  active_[2] = 1;
-  entered_[2] = stamp_;
-  active_child_[0] = 2;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 2);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<2>() {
-  Enter<2>();
-  EnterDefault<4>();
-  EnterDefault<8>();
-  EnterDefault<12>();
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~, inner to outer.
-template <>
-inline void CompiledMachine::Exit<2>() {
-  if (active_[12] != 0) Exit<12>();
-  if (active_[8] != 0) Exit<8>();
-  if (active_[4] != 0) Exit<4>();
-  active_[2] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 2);
-}
-
-// Entering macro_bot/end.
-template <>
-inline void CompiledMachine::Enter<3>() {
-  active_[3] = 1;
-  entered_[3] = stamp_;
-  active_child_[0] = 3;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 3);
-  Finish();
-}
-
-// Exiting macro_bot/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<3>() {
-  active_[3] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 3);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1.
-template <>
-inline void CompiledMachine::Enter<4>() {
-  active_[4] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 4);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<4>() {
-  Enter<4>();
-  Enter<5>();
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1, inner to outer.
-template <>
-inline void CompiledMachine::Exit<4>() {
-  switch (active_child_[4]) {
-    case 5:
-      Exit<5>();
-      break;
-    case 6:
-      Exit<6>();
-      break;
-    case 7:
-      Exit<7>();
-      break;
-    default:
-      break;
-  }
-  active_[4] = 0;
-  if (observer_ != nullptr) observer_->OnExited(*this, 4);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/start.
-template <>
-inline void CompiledMachine::Enter<5>() {
-  active_[5] = 1;
-  active_child_[4] = 5;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 5);
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<5>() {
-  active_[5] = 0;
-  active_child_[4] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 5);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~.
-template <>
-inline void CompiledMachine::Enter<6>() {
-  active_[6] = 1;
-  entered_[6] = stamp_;
-  active_child_[4] = 6;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 6);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<6>() {
-  Enter<6>();
-  Enter<16>();
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~, inner to outer.
-template <>
-inline void CompiledMachine::Exit<6>() {
-  switch (active_child_[6]) {
-    case 16:
-      Exit<16>();
-      break;
-    case 17:
-      Exit<17>();
-      break;
-    default:
-      break;
-  }
-  active_[6] = 0;
-  active_child_[4] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 6);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/end.
-template <>
-inline void CompiledMachine::Enter<7>() {
-  active_[7] = 1;
-  entered_[7] = stamp_;
-  active_child_[4] = 7;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 7);
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<7>() {
-  active_[7] = 0;
-  active_child_[4] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 7);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2.
-template <>
-inline void CompiledMachine::Enter<8>() {
-  active_[8] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 8);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<8>() {
-  Enter<8>();
-  Enter<9>();
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2, inner to outer.
-template <>
-inline void CompiledMachine::Exit<8>() {
-  switch (active_child_[8]) {
-    case 9:
-      Exit<9>();
-      break;
-    case 10:
-      Exit<10>();
-      break;
-    case 11:
-      Exit<11>();
-      break;
-    default:
-      break;
-  }
-  active_[8] = 0;
-  if (observer_ != nullptr) observer_->OnExited(*this, 8);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/start.
-template <>
-inline void CompiledMachine::Enter<9>() {
-  active_[9] = 1;
-  active_child_[8] = 9;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 9);
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<9>() {
-  active_[9] = 0;
-  active_child_[8] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 9);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~.
-template <>
-inline void CompiledMachine::Enter<10>() {
-  active_[10] = 1;
-  entered_[10] = stamp_;
-  active_child_[8] = 10;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 10);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<10>() {
-  Enter<10>();
-  Enter<18>();
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~, inner to outer.
-template <>
-inline void CompiledMachine::Exit<10>() {
-  switch (active_child_[10]) {
-    case 18:
-      Exit<18>();
-      break;
-    case 19:
-      Exit<19>();
-      break;
-    default:
-      break;
-  }
-  active_[10] = 0;
-  active_child_[8] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 10);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/end.
-template <>
-inline void CompiledMachine::Enter<11>() {
-  active_[11] = 1;
-  entered_[11] = stamp_;
-  active_child_[8] = 11;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 11);
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<11>() {
-  active_[11] = 0;
-  active_child_[8] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 11);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3.
-template <>
-inline void CompiledMachine::Enter<12>() {
-  active_[12] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 12);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<12>() {
-  Enter<12>();
-  Enter<13>();
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3, inner to outer.
-template <>
-inline void CompiledMachine::Exit<12>() {
-  switch (active_child_[12]) {
-    case 13:
-      Exit<13>();
-      break;
-    case 14:
-      Exit<14>();
-      break;
-    case 15:
-      Exit<15>();
-      break;
-    default:
-      break;
-  }
-  active_[12] = 0;
-  if (observer_ != nullptr) observer_->OnExited(*this, 12);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/start.
-template <>
-inline void CompiledMachine::Enter<13>() {
-  active_[13] = 1;
-  active_child_[12] = 13;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 13);
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<13>() {
-  active_[13] = 0;
-  active_child_[12] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 13);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~.
-template <>
-inline void CompiledMachine::Enter<14>() {
-  active_[14] = 1;
-  entered_[14] = stamp_;
-  active_child_[12] = 14;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 14);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<14>() {
-  Enter<14>();
-  Enter<25>();
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~, inner to outer.
-template <>
-inline void CompiledMachine::Exit<14>() {
-  switch (active_child_[14]) {
-    case 25:
-      Exit<25>();
-      break;
-    case 26:
-      Exit<26>();
-      break;
-    default:
-      break;
-  }
-  active_[14] = 0;
-  active_child_[12] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 14);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/end.
-template <>
-inline void CompiledMachine::Enter<15>() {
-  active_[15] = 1;
-  entered_[15] = stamp_;
-  active_child_[12] = 15;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 15);
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<15>() {
-  active_[15] = 0;
-  active_child_[12] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 15);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~/start.
-template <>
-inline void CompiledMachine::Enter<16>() {
-  active_[16] = 1;
-  active_child_[6] = 16;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 16);
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<16>() {
-  active_[16] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 16);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~/gatherIdleWorkers.
-template <>
-inline void CompiledMachine::Enter<17>() {
-  active_[17] = 1;
-  entered_[17] = stamp_;
-  active_child_[6] = 17;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 17);
-  ran_activity_[6] = stamp_;
-  Act_gatherIdleWorkers(*bb_, *this);
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~/gatherIdleWorkers, inner to outer.
-template <>
-inline void CompiledMachine::Exit<17>() {
-  active_[17] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 17);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/start.
-template <>
-inline void CompiledMachine::Enter<18>() {
-  active_[18] = 1;
-  active_child_[10] = 18;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 18);
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<18>() {
-  active_[18] = 0;
-  active_child_[10] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 18);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce.
-template <>
-inline void CompiledMachine::Enter<19>() {
-  active_[19] = 1;
-  entered_[19] = stamp_;
-  active_child_[10] = 19;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 19);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<19>() {
-  Enter<19>();
-  Enter<20>();
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce, inner to outer.
-template <>
-inline void CompiledMachine::Exit<19>() {
-  switch (active_child_[19]) {
-    case 20:
-      Exit<20>();
-      break;
-    case 22:
-      Exit<22>();
-      break;
-    case 23:
-      Exit<23>();
-      break;
-    case 24:
-      Exit<24>();
-      break;
-    default:
-      break;
-  }
-  active_[19] = 0;
-  active_child_[10] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 19);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/start.
-template <>
-inline void CompiledMachine::Enter<20>() {
-  active_[20] = 1;
-  active_child_[19] = 20;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 20);
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<20>() {
-  active_[20] = 0;
-  active_child_[19] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 20);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/trainWorker.
-template <>
-inline void CompiledMachine::Enter<22>() {
-  active_[22] = 1;
-  entered_[22] = stamp_;
-  active_child_[19] = 22;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 22);
-  ran_activity_[19] = stamp_;
-  Act_trainWorker(*bb_, *this);
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/trainWorker, inner to outer.
-template <>
-inline void CompiledMachine::Exit<22>() {
-  active_[22] = 0;
-  active_child_[19] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 22);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/skipTrain.
-template <>
-inline void CompiledMachine::Enter<23>() {
-  active_[23] = 1;
-  entered_[23] = stamp_;
-  active_child_[19] = 23;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 23);
-  ran_activity_[19] = stamp_;
-  Act_skipTrain(*bb_, *this);
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/skipTrain, inner to outer.
-template <>
-inline void CompiledMachine::Exit<23>() {
-  active_[23] = 0;
-  active_child_[19] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 23);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/end.
-template <>
-inline void CompiledMachine::Enter<24>() {
-  active_[24] = 1;
-  entered_[24] = stamp_;
-  active_child_[19] = 24;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 24);
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<24>() {
-  active_[24] = 0;
-  active_child_[19] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 24);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/start.
-template <>
-inline void CompiledMachine::Enter<25>() {
-  active_[25] = 1;
-  active_child_[14] = 25;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 25);
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<25>() {
-  active_[25] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 25);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply.
-template <>
-inline void CompiledMachine::Enter<26>() {
-  active_[26] = 1;
-  entered_[26] = stamp_;
-  active_child_[14] = 26;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 26);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<26>() {
-  Enter<26>();
-  Enter<27>();
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply, inner to outer.
-template <>
-inline void CompiledMachine::Exit<26>() {
-  switch (active_child_[26]) {
-    case 27:
-      Exit<27>();
-      break;
-    case 29:
-      Exit<29>();
-      break;
-    case 30:
-      Exit<30>();
-      break;
-    case 31:
-      Exit<31>();
-      break;
-    default:
-      break;
-  }
-  active_[26] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 26);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/start.
-template <>
-inline void CompiledMachine::Enter<27>() {
-  active_[27] = 1;
-  active_child_[26] = 27;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 27);
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<27>() {
-  active_[27] = 0;
-  active_child_[26] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 27);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/buildSupply.
-template <>
-inline void CompiledMachine::Enter<29>() {
-  active_[29] = 1;
-  entered_[29] = stamp_;
-  active_child_[26] = 29;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 29);
-  ran_activity_[26] = stamp_;
-  Act_buildSupply(*bb_, *this);
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/buildSupply, inner to outer.
-template <>
-inline void CompiledMachine::Exit<29>() {
-  active_[29] = 0;
-  active_child_[26] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 29);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/skipSupply.
-template <>
-inline void CompiledMachine::Enter<30>() {
-  active_[30] = 1;
-  entered_[30] = stamp_;
-  active_child_[26] = 30;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 30);
-  ran_activity_[26] = stamp_;
-  Act_skipSupply(*bb_, *this);
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/skipSupply, inner to outer.
-template <>
-inline void CompiledMachine::Exit<30>() {
-  active_[30] = 0;
-  active_child_[26] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 30);
-}
-
-// Entering macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/end.
-template <>
-inline void CompiledMachine::Enter<31>() {
-  active_[31] = 1;
-  entered_[31] = stamp_;
-  active_child_[26] = 31;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 31);
-}
-
-// Exiting macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<31>() {
-  active_[31] = 0;
-  active_child_[26] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 31);
-}
-
 
 }  // namespace macro_bot

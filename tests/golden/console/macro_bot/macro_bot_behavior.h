@@ -69,20 +69,30 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
   }
 
  private:
-  // One explicit specialization per region, state, CONDITION or transition row (macro_bot_behavior.cc).
-  template <int kRegion>
-  bool Pass();
-  template <int kCondition>
-  Try Branches(int depth, bool twice);
-  template <int kState>
-  void Enter();
-  template <int kState>
-  void EnterDefault();
-  template <int kState>
-  void Exit();
-  template <int kRow>
-  void Fire();
-  void FireChain();
+  // The step's pieces (macro_bot_behavior.cc): per region its pass, per CONDITION its branches,
+  // per composite state its exit.
+  bool Pass_Macro_bot();
+  bool Pass_Region1();
+  bool Pass_GatherIdleWorkers_forever();
+  bool Pass_Region2();
+  bool Pass_Produce_forever();
+  bool Pass_Region3();
+  bool Pass_Supply_forever();
+  bool Pass_Produce();
+  bool Pass_Supply();
+  Try Branches_Produce_choice(int depth, bool twice);
+  Try Branches_Supply_choice(int depth, bool twice);
+  void Exit_Macro_bot();
+  void Exit_GatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever();
+  void Exit_Region1();
+  void Exit_GatherIdleWorkers_forever();
+  void Exit_Region2();
+  void Exit_Produce_forever();
+  void Exit_Region3();
+  void Exit_Supply_forever();
+  void Exit_Produce();
+  void Exit_Supply();
+  bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

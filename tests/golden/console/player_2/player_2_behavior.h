@@ -63,20 +63,36 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
   }
 
  private:
-  // One explicit specialization per region, state, CONDITION or transition row (player_2_behavior.cc).
-  template <int kRegion>
-  bool Pass();
-  template <int kCondition>
-  Try Branches(int depth, bool twice);
-  template <int kState>
-  void Enter();
-  template <int kState>
-  void EnterDefault();
-  template <int kState>
-  void Exit();
-  template <int kRow>
-  void Fire();
-  void FireChain();
+  // The step's pieces (player_2_behavior.cc): per region its pass, per CONDITION its branches,
+  // per composite state its exit.
+  bool Pass_Player_2();
+  bool Pass_Player_2_Game_and_Listen();
+  bool Pass_Region1();
+  bool Pass_Game();
+  bool Pass_Region2();
+  bool Pass_Listen();
+  bool Pass_Play_or_NoPlay();
+  bool Pass_Play();
+  bool Pass_Play_StandUp();
+  bool Pass_Clear_or_Guard();
+  bool Pass_Hear();
+  Try Branches_Play_or_NoPlay_choice(int depth, bool twice);
+  Try Branches_StandUp_choice(int depth, bool twice);
+  Try Branches_Clear_or_Guard_choice(int depth, bool twice);
+  Try Branches_Hear_choice(int depth, bool twice);
+  void Exit_Player_2();
+  void Exit_Player_2_Game_and_Listen();
+  void Exit_Game_and_Listen_Game_and_Listen();
+  void Exit_Region1();
+  void Exit_Game();
+  void Exit_Region2();
+  void Exit_Listen();
+  void Exit_Play_or_NoPlay();
+  void Exit_Play();
+  void Exit_Play_StandUp();
+  void Exit_Clear_or_Guard();
+  void Exit_Hear();
+  bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

@@ -57,17 +57,15 @@ void Act_idle([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
 // ---- Guards and actions: one function per annotated transition part. ----
 
 // starcraft_bot.kse.yaml:17  0.2.2TO0.2.3  choice -> Play  [game.workers > 0]
-bool Guard_0_2_2_to_0_2_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Play_or_NoPlay_choice_to_Play(Blackboard& bb, const Engine& /*k*/) {
   return bb.game.workers > 0;
 }
 
 // starcraft_bot.kse.yaml:23  0.2.3.2TO0.2.3.3  choice -> doStuff  [idleWorkers() > 0]/ordersGiven += idleWorkers()
-bool Guard_0_2_3_2_to_0_2_3_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Play_choice_to_DoStuff(Blackboard& bb, const Engine& /*k*/) {
   return (bb.stubs.idleWorkers) > 0;
 }
-
-// starcraft_bot.kse.yaml:23  0.2.3.2TO0.2.3.3  choice -> doStuff  [idleWorkers() > 0]/ordersGiven += idleWorkers()
-void Action_0_2_3_2_to_0_2_3_3(Blackboard& bb, Engine& /*k*/) {
+void Action_Play_choice_to_DoStuff(Blackboard& bb, Engine& /*k*/) {
   bb.ordersGiven += (bb.stubs.idleWorkers);
 }
 
@@ -91,20 +89,20 @@ constexpr kse::rt::State<Blackboard> kStates[] = {
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
-  // source target event             guard                      action                      origin
-  {1,       2,     kNoEvent,         nullptr,                   nullptr,                    "starcraft_bot.kse.yaml:27 0.1TO0.2"},
-  {2,       2,     kEvent_frame,     nullptr,                   nullptr,                    "starcraft_bot.kse.yaml:29 0.2TO0.2"},
-  {2,       13,    kEvent_gameEnded, nullptr,                   nullptr,                    "starcraft_bot.kse.yaml:30 0.2TO0.3"},
-  {3,       4,     kNoEvent,         nullptr,                   nullptr,                    "starcraft_bot.kse.yaml:16 0.2.1TO0.2.2"},
-  {4,       5,     kNoEvent,         &Guard_0_2_2_to_0_2_3,     nullptr,                    "starcraft_bot.kse.yaml:17 0.2.2TO0.2.3"},
-  {4,       6,     kNoEvent,         nullptr,                   nullptr,                    "starcraft_bot.kse.yaml:18 0.2.2TO0.2.4"},
-  {5,       7,     kNoEvent,         nullptr,                   nullptr,                    "starcraft_bot.kse.yaml:20 0.2.3TO0.2.5"},
-  {6,       7,     kNoEvent,         nullptr,                   nullptr,                    "starcraft_bot.kse.yaml:19 0.2.4TO0.2.5"},
-  {8,       9,     kNoEvent,         nullptr,                   nullptr,                    "starcraft_bot.kse.yaml:21 0.2.3.1TO0.2.3.2"},
-  {9,       10,    kNoEvent,         &Guard_0_2_3_2_to_0_2_3_3, &Action_0_2_3_2_to_0_2_3_3, "starcraft_bot.kse.yaml:23 0.2.3.2TO0.2.3.3"},
-  {9,       11,    kNoEvent,         nullptr,                   nullptr,                    "starcraft_bot.kse.yaml:24 0.2.3.2TO0.2.3.4"},
-  {10,      12,    kNoEvent,         nullptr,                   nullptr,                    "starcraft_bot.kse.yaml:26 0.2.3.3TO0.2.3.5"},
-  {11,      12,    kNoEvent,         nullptr,                   nullptr,                    "starcraft_bot.kse.yaml:25 0.2.3.4TO0.2.3.5"},
+  // source target event             guard                                 action                          origin
+  {1,       2,     kNoEvent,         nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:27 0.1TO0.2"},
+  {2,       2,     kEvent_frame,     nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:29 0.2TO0.2"},
+  {2,       13,    kEvent_gameEnded, nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:30 0.2TO0.3"},
+  {3,       4,     kNoEvent,         nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:16 0.2.1TO0.2.2"},
+  {4,       5,     kNoEvent,         &Guard_Play_or_NoPlay_choice_to_Play, nullptr,                        "starcraft_bot.kse.yaml:17 0.2.2TO0.2.3"},
+  {4,       6,     kNoEvent,         nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:18 0.2.2TO0.2.4"},
+  {5,       7,     kNoEvent,         nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:20 0.2.3TO0.2.5"},
+  {6,       7,     kNoEvent,         nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:19 0.2.4TO0.2.5"},
+  {8,       9,     kNoEvent,         nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:21 0.2.3.1TO0.2.3.2"},
+  {9,       10,    kNoEvent,         &Guard_Play_choice_to_DoStuff,        &Action_Play_choice_to_DoStuff, "starcraft_bot.kse.yaml:23 0.2.3.2TO0.2.3.3"},
+  {9,       11,    kNoEvent,         nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:24 0.2.3.2TO0.2.3.4"},
+  {10,      12,    kNoEvent,         nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:26 0.2.3.3TO0.2.3.5"},
+  {11,      12,    kNoEvent,         nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:25 0.2.3.4TO0.2.3.5"},
 };
 // clang-format on
 
@@ -241,70 +239,41 @@ std::string GetValue([[maybe_unused]] const Blackboard& bb, [[maybe_unused]] std
   return {};
 }
 
-// ---- The compiled step: the rules of docs/semantics.md as straight-line code. ----
-// The same rules as the table engine kse::rt::Machine<Blackboard> over kChart (tests/step_equivalence
-// compares them); every id below is a row of kStates or kTransitions. The specializations are
-// `inline` so that the compiler folds each region's pass into its parent's (one call per level saved).
+// ---- The compiled step: the chart's step plan (docs/semantics.md) as plain code, the rules of the table
+// engine kse::rt::Machine<Blackboard> (tests/step_equivalence compares them); numbers are kTransitions rows. ----
 
-template <> inline bool CompiledMachine::Pass<0>();
-template <> inline bool CompiledMachine::Pass<2>();
-template <> inline bool CompiledMachine::Pass<5>();
-template <> inline CompiledMachine::Try CompiledMachine::Branches<4>(int, bool);
-template <> inline CompiledMachine::Try CompiledMachine::Branches<9>(int, bool);
-template <> inline void CompiledMachine::Enter<0>();
-template <> inline void CompiledMachine::EnterDefault<0>();
-template <> inline void CompiledMachine::Exit<0>();
-template <> inline void CompiledMachine::Enter<1>();
-template <> inline void CompiledMachine::Exit<1>();
-template <> inline void CompiledMachine::Enter<2>();
-template <> inline void CompiledMachine::EnterDefault<2>();
-template <> inline void CompiledMachine::Exit<2>();
-template <> inline void CompiledMachine::Enter<3>();
-template <> inline void CompiledMachine::Exit<3>();
-template <> inline void CompiledMachine::Enter<5>();
-template <> inline void CompiledMachine::EnterDefault<5>();
-template <> inline void CompiledMachine::Exit<5>();
-template <> inline void CompiledMachine::Enter<6>();
-template <> inline void CompiledMachine::Exit<6>();
-template <> inline void CompiledMachine::Enter<7>();
-template <> inline void CompiledMachine::Exit<7>();
-template <> inline void CompiledMachine::Enter<8>();
-template <> inline void CompiledMachine::Exit<8>();
-template <> inline void CompiledMachine::Enter<10>();
-template <> inline void CompiledMachine::Exit<10>();
-template <> inline void CompiledMachine::Enter<11>();
-template <> inline void CompiledMachine::Exit<11>();
-template <> inline void CompiledMachine::Enter<12>();
-template <> inline void CompiledMachine::Exit<12>();
-template <> inline void CompiledMachine::Enter<13>();
-template <> inline void CompiledMachine::Exit<13>();
-template <> inline void CompiledMachine::Fire<0>();
-template <> inline void CompiledMachine::Fire<1>();
-template <> inline void CompiledMachine::Fire<2>();
-template <> inline void CompiledMachine::Fire<3>();
-template <> inline void CompiledMachine::Fire<4>();
-template <> inline void CompiledMachine::Fire<5>();
-template <> inline void CompiledMachine::Fire<6>();
-template <> inline void CompiledMachine::Fire<7>();
-template <> inline void CompiledMachine::Fire<8>();
-template <> inline void CompiledMachine::Fire<9>();
-template <> inline void CompiledMachine::Fire<10>();
-template <> inline void CompiledMachine::Fire<11>();
-template <> inline void CompiledMachine::Fire<12>();
+// The states: rows of kStates.
+enum : kse::rt::StateId {
+  kStarcraft_bot = 0,  // starcraft_bot.live:1:1  starcraft_bot
+  kStarcraft_bot_start = 1,  // starcraft_bot.live:1:17  starcraft_bot/start
+  kPlay_or_NoPlay = 2,  // starcraft_bot.live:1:17  starcraft_bot/(Play|NoPlay)
+  kPlay_or_NoPlay_start = 3,  // starcraft_bot.live:1:18  starcraft_bot/(Play|NoPlay)/start
+  kPlay_or_NoPlay_choice = 4,  // starcraft_bot.live:1:18  starcraft_bot/(Play|NoPlay)/choice
+  kPlay = 5,  // starcraft_bot.live:1:18  starcraft_bot/(Play|NoPlay)/Play
+  kNoPlay = 6,  // starcraft_bot.live:1:25  starcraft_bot/(Play|NoPlay)/NoPlay
+  kPlay_or_NoPlay_end = 7,  // starcraft_bot.live:1:18  starcraft_bot/(Play|NoPlay)/end
+  kPlay_start = 8,  // starcraft_bot.live:2:8  starcraft_bot/(Play|NoPlay)/Play/start
+  kPlay_choice = 9,  // starcraft_bot.live:2:8  starcraft_bot/(Play|NoPlay)/Play/choice
+  kDoStuff = 10,  // starcraft_bot.live:2:8  starcraft_bot/(Play|NoPlay)/Play/doStuff
+  kIdle = 11,  // starcraft_bot.live:2:18  starcraft_bot/(Play|NoPlay)/Play/idle
+  kPlay_end = 12,  // starcraft_bot.live:2:8  starcraft_bot/(Play|NoPlay)/Play/end
+  kStarcraft_bot_end = 13,  // starcraft_bot.live:1:17  starcraft_bot/end
+};
 
 CompiledMachine::CompiledMachine(Blackboard& bb, kse::rt::Clock& clock, const kse::rt::Options& options)
     : kse::rt::CompiledMachine<Blackboard>(kChart, bb, clock, options) {}
 
 void CompiledMachine::Start() {
   if (!MayStart()) return;
-  if (active_[0] != 0) Exit<0>();  // a finished run still shows root/END
+  if (active_[kStarcraft_bot] != 0) Exit_Starcraft_bot();  // a finished run still shows its END
   Started();
-  EnterDefault<0>();
+  Activate(kStarcraft_bot, kNone);
+  Activate(kStarcraft_bot_start, kStarcraft_bot);
 }
 
 void CompiledMachine::Stop() {
   if (!MayStop()) return;
-  if (active_[0] != 0) Exit<0>();
+  if (active_[kStarcraft_bot] != 0) Exit_Starcraft_bot();
   Stopped();
 }
 
@@ -312,577 +281,171 @@ void CompiledMachine::Stop() {
 kse::rt::StepResult CompiledMachine::Step() {
   kse::rt::StepResult result;
   if (!BeginCompiledStep(&result)) return result;
-  do {
-    BeginPass();
-  } while (EndPass(Pass<0>()));
+  do BeginPass(); while (EndPass(Pass_Starcraft_bot()));
   return EndCompiledStep();
 }
 
-// A compound transition (rule 9): its segments in order, each exit, action and entry.
-void CompiledMachine::FireChain() {
-  if (!MayFire(chain_[0])) return;
-  for (int k = 0; k < chain_len_; ++k) {
-    switch (chain_[k]) {
-      case 3:
-        Fire<3>();
-        break;
-      case 4:
-        Fire<4>();
-        break;
-      case 5:
-        Fire<5>();
-        break;
-      case 8:
-        Fire<8>();
-        break;
-      case 9:
-        Fire<9>();
-        break;
-      case 10:
-        Fire<10>();
-        break;
-      default:
-        break;
-    }
-    if (!running_) return;  // the root reached its END
-  }
-}
-
-// Rule 6 in region starcraft_bot: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<0>() {
-  switch (active_child_[0]) {
-    case 1: {  // starcraft_bot/start
-      // row 0: start -> (Play|NoPlay)
-      if (entered_[2] == stamp_) {
-        return false;
-      }
-      if (MayFire(0)) Fire<0>();
+// Rule 6 in starcraft_bot (starcraft_bot.live:1:1): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Starcraft_bot() {
+  switch (active_child_[kStarcraft_bot]) {
+    case kStarcraft_bot_start:  // starcraft_bot.live:1:17
+      // starcraft_bot.kse.yaml:27  start -> (Play|NoPlay)
+      if (entered_[kPlay_or_NoPlay] == stamp_) return false;
+      if (!Fires(0)) return true;  // rule 15 ended the step
+      Deactivate(kStarcraft_bot_start, kStarcraft_bot);
+      ActivateMarked(kPlay_or_NoPlay, kStarcraft_bot);
+      Activate(kPlay_or_NoPlay_start, kPlay_or_NoPlay);
       return true;
-    }
-    case 2: {  // starcraft_bot/(Play|NoPlay)
-      // row 1: (Play|NoPlay) -> (Play|NoPlay)  frame
+    case kPlay_or_NoPlay:  // starcraft_bot.live:1:17
+      // starcraft_bot.kse.yaml:29  (Play|NoPlay) -> (Play|NoPlay)  frame
       if (pass_event_ == kEvent_frame) {
-        if (entered_[2] == stamp_) {
-          DeferEvent();
-          return false;
-        }
+        if (entered_[kPlay_or_NoPlay] == stamp_) return DeferredEvent();
         event_fired_in_pass_ = true;
-        if (MayFire(1)) Fire<1>();
+        if (!Fires(1)) return true;  // rule 15 ended the step
+        Exit_Play_or_NoPlay();
+        ActivateMarked(kPlay_or_NoPlay, kStarcraft_bot);
+        Activate(kPlay_or_NoPlay_start, kPlay_or_NoPlay);
         return true;
       }
-      // row 2: (Play|NoPlay) -> end  gameEnded
+      // starcraft_bot.kse.yaml:30  (Play|NoPlay) -> end  gameEnded
       if (pass_event_ == kEvent_gameEnded) {
-        if (entered_[13] == stamp_) {
-          DeferEvent();
-          return false;
-        }
+        if (entered_[kStarcraft_bot_end] == stamp_) return DeferredEvent();
         event_fired_in_pass_ = true;
-        if (MayFire(2)) Fire<2>();
+        if (!Fires(2)) return true;  // rule 15 ended the step
+        Exit_Play_or_NoPlay();
+        ActivateMarked(kStarcraft_bot_end, kStarcraft_bot);
+        Finish();
         return true;
       }
-      if (Pass<2>()) return true;
+      if (Pass_Play_or_NoPlay()) return true;
       return false;
-    }
     default:
       return false;
   }
 }
 
-// Rule 6 in region starcraft_bot/(Play|NoPlay): per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<2>() {
-  switch (active_child_[2]) {
-    case 3: {  // starcraft_bot/(Play|NoPlay)/start
-      // row 3: start -> choice
-      {
-        chain_[0] = 3;
-        const Try t = Branches<4>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
+// Rule 6 in starcraft_bot/(Play|NoPlay) (starcraft_bot.live:1:17): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Play_or_NoPlay() {
+  switch (active_child_[kPlay_or_NoPlay]) {
+    case kPlay_or_NoPlay_start:  // starcraft_bot.live:1:18
+      // starcraft_bot.kse.yaml:16  start -> choice
+      chain_[0] = 3;
+      if (const Try t = Branches_Play_or_NoPlay_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
       return false;
-    }
-    case 5: {  // starcraft_bot/(Play|NoPlay)/Play
-      if (Pass<5>()) return true;
-      if (active_child_[5] == 12) {
-        // row 6: Play -> end
-        if (entered_[7] == stamp_) {
-          return false;
-        }
-        if (MayFire(6)) Fire<6>();
-        return true;
-      }
-      return false;
-    }
-    case 6: {  // starcraft_bot/(Play|NoPlay)/NoPlay
-      // row 7: NoPlay -> end
-      if (entered_[7] == stamp_) {
-        return false;
-      }
-      if (MayFire(7)) Fire<7>();
+    case kPlay:  // starcraft_bot.live:1:18
+      if (Pass_Play()) return true;
+      if (!(active_child_[kPlay] == kPlay_end)) return false;  // not completed (rule 7)
+      // starcraft_bot.kse.yaml:20  Play -> end
+      if (entered_[kPlay_or_NoPlay_end] == stamp_) return false;
+      if (!Fires(6)) return true;  // rule 15 ended the step
+      Exit_Play();
+      ActivateMarked(kPlay_or_NoPlay_end, kPlay_or_NoPlay);
       return true;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region starcraft_bot/(Play|NoPlay)/Play: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<5>() {
-  switch (active_child_[5]) {
-    case 8: {  // starcraft_bot/(Play|NoPlay)/Play/start
-      // row 8: start -> choice
-      {
-        chain_[0] = 8;
-        const Try t = Branches<9>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
-      return false;
-    }
-    case 10: {  // starcraft_bot/(Play|NoPlay)/Play/doStuff
-      // row 11: doStuff -> end
-      if (entered_[12] == stamp_) {
-        return false;
-      }
-      if (MayFire(11)) Fire<11>();
+    case kNoPlay:  // starcraft_bot.live:1:25
+      // starcraft_bot.kse.yaml:19  NoPlay -> end
+      if (entered_[kPlay_or_NoPlay_end] == stamp_) return false;
+      if (!Fires(7)) return true;  // rule 15 ended the step
+      Deactivate(kNoPlay, kPlay_or_NoPlay);
+      ActivateMarked(kPlay_or_NoPlay_end, kPlay_or_NoPlay);
       return true;
-    }
-    case 11: {  // starcraft_bot/(Play|NoPlay)/Play/idle
-      // row 12: idle -> end
-      if (entered_[12] == stamp_) {
-        return false;
-      }
-      if (MayFire(12)) Fire<12>();
-      return true;
-    }
     default:
       return false;
   }
 }
 
-// The branches of starcraft_bot/(Play|NoPlay)/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<4>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 4: choice -> Play  [game.workers > 0]
-  if (Guard_0_2_2_to_0_2_3(*bb_, *this)) {
-    chain_[depth] = 4;
-    chain_len_ = depth + 1;
-    return twice || entered_[5] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 5: choice -> NoPlay
-  {
-    chain_[depth] = 5;
-    chain_len_ = depth + 1;
-    return twice || entered_[6] == stamp_ || ran_activity_[2] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
-}
-
-// The branches of starcraft_bot/(Play|NoPlay)/Play/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<9>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 9: choice -> doStuff  [idleWorkers() > 0]/ordersGiven += idleWorkers()
-  if (Guard_0_2_3_2_to_0_2_3_3(*bb_, *this)) {
-    chain_[depth] = 9;
-    chain_len_ = depth + 1;
-    return twice || entered_[10] == stamp_ || ran_activity_[5] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 10: choice -> idle
-  {
-    chain_[depth] = 10;
-    chain_len_ = depth + 1;
-    return twice || entered_[11] == stamp_ || ran_activity_[5] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
-}
-
-// row 0: start -> (Play|NoPlay)
-template <>
-inline void CompiledMachine::Fire<0>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 0);
-  Exit<1>();
-  Enter<2>();
-  Enter<3>();
-}
-
-// row 1: (Play|NoPlay) -> (Play|NoPlay)  frame
-template <>
-inline void CompiledMachine::Fire<1>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 1);
-  Exit<2>();
-  Enter<2>();
-  Enter<3>();
-}
-
-// row 2: (Play|NoPlay) -> end  gameEnded
-template <>
-inline void CompiledMachine::Fire<2>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 2);
-  Exit<2>();
-  Enter<13>();
-}
-
-// row 3: start -> choice
-template <>
-inline void CompiledMachine::Fire<3>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 3);
-  Exit<3>();
-}
-
-// row 4: choice -> Play  [game.workers > 0]
-template <>
-inline void CompiledMachine::Fire<4>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 4);
-  Enter<5>();
-  Enter<8>();
-}
-
-// row 5: choice -> NoPlay
-template <>
-inline void CompiledMachine::Fire<5>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 5);
-  Enter<6>();
-}
-
-// row 6: Play -> end
-template <>
-inline void CompiledMachine::Fire<6>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 6);
-  Exit<5>();
-  Enter<7>();
-}
-
-// row 7: NoPlay -> end
-template <>
-inline void CompiledMachine::Fire<7>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 7);
-  Exit<6>();
-  Enter<7>();
-}
-
-// row 8: start -> choice
-template <>
-inline void CompiledMachine::Fire<8>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 8);
-  Exit<8>();
-}
-
-// row 9: choice -> doStuff  [idleWorkers() > 0]/ordersGiven += idleWorkers()
-template <>
-inline void CompiledMachine::Fire<9>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 9);
-  Action_0_2_3_2_to_0_2_3_3(*bb_, *this);
-  Enter<10>();
-}
-
-// row 10: choice -> idle
-template <>
-inline void CompiledMachine::Fire<10>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 10);
-  Enter<11>();
-}
-
-// row 11: doStuff -> end
-template <>
-inline void CompiledMachine::Fire<11>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 11);
-  Exit<10>();
-  Enter<12>();
-}
-
-// row 12: idle -> end
-template <>
-inline void CompiledMachine::Fire<12>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 12);
-  Exit<11>();
-  Enter<12>();
-}
-
-// Entering starcraft_bot.
-template <>
-inline void CompiledMachine::Enter<0>() {
-  active_[0] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 0);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<0>() {
-  Enter<0>();
-  Enter<1>();
-}
-
-// Exiting starcraft_bot, inner to outer.
-template <>
-inline void CompiledMachine::Exit<0>() {
-  switch (active_child_[0]) {
-    case 1:
-      Exit<1>();
-      break;
-    case 2:
-      Exit<2>();
-      break;
-    case 13:
-      Exit<13>();
-      break;
+// Rule 6 in starcraft_bot/(Play|NoPlay)/Play (starcraft_bot.live:1:18): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Play() {
+  switch (active_child_[kPlay]) {
+    case kPlay_start:  // starcraft_bot.live:2:8
+      // starcraft_bot.kse.yaml:21  start -> choice
+      chain_[0] = 8;
+      if (const Try t = Branches_Play_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
+      return false;
+    case kDoStuff:  // starcraft_bot.live:2:8
+      // starcraft_bot.kse.yaml:26  doStuff -> end
+      if (entered_[kPlay_end] == stamp_) return false;
+      if (!Fires(11)) return true;  // rule 15 ended the step
+      Deactivate(kDoStuff, kPlay);
+      ActivateMarked(kPlay_end, kPlay);
+      return true;
+    case kIdle:  // starcraft_bot.live:2:18
+      // starcraft_bot.kse.yaml:25  idle -> end
+      if (entered_[kPlay_end] == stamp_) return false;
+      if (!Fires(12)) return true;  // rule 15 ended the step
+      Deactivate(kIdle, kPlay);
+      ActivateMarked(kPlay_end, kPlay);
+      return true;
     default:
-      break;
+      return false;
   }
-  active_[0] = 0;
-  if (observer_ != nullptr) observer_->OnExited(*this, 0);
 }
 
-// Entering starcraft_bot/start.
-template <>
-inline void CompiledMachine::Enter<1>() {
-  active_[1] = 1;
-  active_child_[0] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 1);
+// The branches of starcraft_bot/(Play|NoPlay)/choice (starcraft_bot.live:1:18), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // starcraft_bot.kse.yaml:17  choice -> Play  [game.workers > 0]
+  if (Guard_Play_or_NoPlay_choice_to_Play(*bb_, *this)) return Branch(depth, 4, twice || entered_[kPlay] == stamp_);
+  // starcraft_bot.kse.yaml:18  choice -> NoPlay
+  return Branch(depth, 5, twice || entered_[kNoPlay] == stamp_ || ran_activity_[kPlay_or_NoPlay] == stamp_);
 }
 
-// Exiting starcraft_bot/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<1>() {
-  active_[1] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 1);
+// The branches of starcraft_bot/(Play|NoPlay)/Play/choice (starcraft_bot.live:2:8), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_Play_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // starcraft_bot.kse.yaml:23  choice -> doStuff  [idleWorkers() > 0]/ordersGiven += idleWorkers()
+  if (Guard_Play_choice_to_DoStuff(*bb_, *this)) return Branch(depth, 9, twice || entered_[kDoStuff] == stamp_ || ran_activity_[kPlay] == stamp_);
+  // starcraft_bot.kse.yaml:24  choice -> idle
+  return Branch(depth, 10, twice || entered_[kIdle] == stamp_ || ran_activity_[kPlay] == stamp_);
 }
 
-// Entering starcraft_bot/(Play|NoPlay).
-template <>
-inline void CompiledMachine::Enter<2>() {
-  active_[2] = 1;
-  entered_[2] = stamp_;
-  active_child_[0] = 2;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 2);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<2>() {
-  Enter<2>();
-  Enter<3>();
-}
-
-// Exiting starcraft_bot/(Play|NoPlay), inner to outer.
-template <>
-inline void CompiledMachine::Exit<2>() {
-  switch (active_child_[2]) {
-    case 3:
-      Exit<3>();
-      break;
-    case 5:
-      Exit<5>();
-      break;
-    case 6:
-      Exit<6>();
-      break;
-    case 7:
-      Exit<7>();
-      break;
-    default:
-      break;
+// A compound transition (rule 9): its segments in order. True: the pass progressed.
+bool CompiledMachine::FireChain() {
+  if (!MayFire(chain_[0])) return true;
+  for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
+    Fired(chain_[k]);
+    switch (chain_[k]) {
+      case 3:  // starcraft_bot.kse.yaml:16  start -> choice
+        Deactivate(kPlay_or_NoPlay_start, kPlay_or_NoPlay);
+        break;
+      case 4:  // starcraft_bot.kse.yaml:17  choice -> Play  [game.workers > 0]
+        ActivateMarked(kPlay, kPlay_or_NoPlay);
+        Activate(kPlay_start, kPlay);
+        break;
+      case 5:  // starcraft_bot.kse.yaml:18  choice -> NoPlay
+        ActivateMarked(kNoPlay, kPlay_or_NoPlay);
+        RunActivity(&Act_NoPlay, kPlay_or_NoPlay);
+        break;
+      case 8:  // starcraft_bot.kse.yaml:21  start -> choice
+        Deactivate(kPlay_start, kPlay);
+        break;
+      case 9:  // starcraft_bot.kse.yaml:23  choice -> doStuff  [idleWorkers() > 0]/ordersGiven += idleWorkers()
+        Action_Play_choice_to_DoStuff(*bb_, *this);
+        ActivateMarked(kDoStuff, kPlay);
+        RunActivity(&Act_doStuff, kPlay);
+        break;
+      case 10:  // starcraft_bot.kse.yaml:24  choice -> idle
+        ActivateMarked(kIdle, kPlay);
+        RunActivity(&Act_idle, kPlay);
+        break;
+      default: break;
+    }
   }
-  active_[2] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 2);
+  return true;
 }
 
-// Entering starcraft_bot/(Play|NoPlay)/start.
-template <>
-inline void CompiledMachine::Enter<3>() {
-  active_[3] = 1;
-  active_child_[2] = 3;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 3);
+void CompiledMachine::Exit_Starcraft_bot() {  // starcraft_bot.live:1:1  starcraft_bot
+  if (active_child_[kStarcraft_bot] == kPlay_or_NoPlay) Exit_Play_or_NoPlay(); else DeactivateChild(kStarcraft_bot);
+  Deactivate(kStarcraft_bot, kNone);
 }
 
-// Exiting starcraft_bot/(Play|NoPlay)/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<3>() {
-  active_[3] = 0;
-  active_child_[2] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 3);
+void CompiledMachine::Exit_Play_or_NoPlay() {  // starcraft_bot.live:1:17  starcraft_bot/(Play|NoPlay)
+  if (active_child_[kPlay_or_NoPlay] == kPlay) Exit_Play(); else DeactivateChild(kPlay_or_NoPlay);
+  Deactivate(kPlay_or_NoPlay, kStarcraft_bot);
 }
 
-// Entering starcraft_bot/(Play|NoPlay)/Play.
-template <>
-inline void CompiledMachine::Enter<5>() {
-  active_[5] = 1;
-  entered_[5] = stamp_;
-  active_child_[2] = 5;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 5);
+void CompiledMachine::Exit_Play() {  // starcraft_bot.live:1:18  starcraft_bot/(Play|NoPlay)/Play
+  DeactivateChild(kPlay);
+  Deactivate(kPlay, kPlay_or_NoPlay);
 }
-
-template <>
-inline void CompiledMachine::EnterDefault<5>() {
-  Enter<5>();
-  Enter<8>();
-}
-
-// Exiting starcraft_bot/(Play|NoPlay)/Play, inner to outer.
-template <>
-inline void CompiledMachine::Exit<5>() {
-  switch (active_child_[5]) {
-    case 8:
-      Exit<8>();
-      break;
-    case 10:
-      Exit<10>();
-      break;
-    case 11:
-      Exit<11>();
-      break;
-    case 12:
-      Exit<12>();
-      break;
-    default:
-      break;
-  }
-  active_[5] = 0;
-  active_child_[2] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 5);
-}
-
-// Entering starcraft_bot/(Play|NoPlay)/NoPlay.
-template <>
-inline void CompiledMachine::Enter<6>() {
-  active_[6] = 1;
-  entered_[6] = stamp_;
-  active_child_[2] = 6;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 6);
-  ran_activity_[2] = stamp_;
-  Act_NoPlay(*bb_, *this);
-}
-
-// Exiting starcraft_bot/(Play|NoPlay)/NoPlay, inner to outer.
-template <>
-inline void CompiledMachine::Exit<6>() {
-  active_[6] = 0;
-  active_child_[2] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 6);
-}
-
-// Entering starcraft_bot/(Play|NoPlay)/end.
-template <>
-inline void CompiledMachine::Enter<7>() {
-  active_[7] = 1;
-  entered_[7] = stamp_;
-  active_child_[2] = 7;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 7);
-}
-
-// Exiting starcraft_bot/(Play|NoPlay)/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<7>() {
-  active_[7] = 0;
-  active_child_[2] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 7);
-}
-
-// Entering starcraft_bot/(Play|NoPlay)/Play/start.
-template <>
-inline void CompiledMachine::Enter<8>() {
-  active_[8] = 1;
-  active_child_[5] = 8;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 8);
-}
-
-// Exiting starcraft_bot/(Play|NoPlay)/Play/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<8>() {
-  active_[8] = 0;
-  active_child_[5] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 8);
-}
-
-// Entering starcraft_bot/(Play|NoPlay)/Play/doStuff.
-template <>
-inline void CompiledMachine::Enter<10>() {
-  active_[10] = 1;
-  entered_[10] = stamp_;
-  active_child_[5] = 10;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 10);
-  ran_activity_[5] = stamp_;
-  Act_doStuff(*bb_, *this);
-}
-
-// Exiting starcraft_bot/(Play|NoPlay)/Play/doStuff, inner to outer.
-template <>
-inline void CompiledMachine::Exit<10>() {
-  active_[10] = 0;
-  active_child_[5] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 10);
-}
-
-// Entering starcraft_bot/(Play|NoPlay)/Play/idle.
-template <>
-inline void CompiledMachine::Enter<11>() {
-  active_[11] = 1;
-  entered_[11] = stamp_;
-  active_child_[5] = 11;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 11);
-  ran_activity_[5] = stamp_;
-  Act_idle(*bb_, *this);
-}
-
-// Exiting starcraft_bot/(Play|NoPlay)/Play/idle, inner to outer.
-template <>
-inline void CompiledMachine::Exit<11>() {
-  active_[11] = 0;
-  active_child_[5] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 11);
-}
-
-// Entering starcraft_bot/(Play|NoPlay)/Play/end.
-template <>
-inline void CompiledMachine::Enter<12>() {
-  active_[12] = 1;
-  entered_[12] = stamp_;
-  active_child_[5] = 12;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 12);
-}
-
-// Exiting starcraft_bot/(Play|NoPlay)/Play/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<12>() {
-  active_[12] = 0;
-  active_child_[5] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 12);
-}
-
-// Entering starcraft_bot/end.
-template <>
-inline void CompiledMachine::Enter<13>() {
-  active_[13] = 1;
-  entered_[13] = stamp_;
-  active_child_[0] = 13;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 13);
-  Finish();
-}
-
-// Exiting starcraft_bot/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<13>() {
-  active_[13] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 13);
-}
-
 
 }  // namespace starcraft_bot

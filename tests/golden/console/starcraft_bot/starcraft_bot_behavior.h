@@ -66,20 +66,17 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
   }
 
  private:
-  // One explicit specialization per region, state, CONDITION or transition row (starcraft_bot_behavior.cc).
-  template <int kRegion>
-  bool Pass();
-  template <int kCondition>
-  Try Branches(int depth, bool twice);
-  template <int kState>
-  void Enter();
-  template <int kState>
-  void EnterDefault();
-  template <int kState>
-  void Exit();
-  template <int kRow>
-  void Fire();
-  void FireChain();
+  // The step's pieces (starcraft_bot_behavior.cc): per region its pass, per CONDITION its branches,
+  // per composite state its exit.
+  bool Pass_Starcraft_bot();
+  bool Pass_Play_or_NoPlay();
+  bool Pass_Play();
+  Try Branches_Play_or_NoPlay_choice(int depth, bool twice);
+  Try Branches_Play_choice(int depth, bool twice);
+  void Exit_Starcraft_bot();
+  void Exit_Play_or_NoPlay();
+  void Exit_Play();
+  bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

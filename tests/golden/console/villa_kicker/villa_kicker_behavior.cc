@@ -47,55 +47,51 @@ void Act_Shoot([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
 // ---- Guards and actions: one function per annotated transition part. ----
 
 // villa_kicker.kse.yaml:15  0.3.2.2TO0.3.2.3  choice -> Play  [gameState.playing && getPlayMode() != PM_GAME_OVER]/mateTwoX = getX(getTeammate(2)); mateTwoHeard = getTime() - getTeammateLastHeardTime(2) < 1.0; ballAhead = getX(g2l(ball)) > 0.0
-bool Guard_0_3_2_2_to_0_3_2_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Play_or_Wait_choice_to_Play(Blackboard& bb, const Engine& /*k*/) {
   return bb.gameState.playing && (bb.stubs.getPlayMode) != 7;
 }
-
-// villa_kicker.kse.yaml:15  0.3.2.2TO0.3.2.3  choice -> Play  [gameState.playing && getPlayMode() != PM_GAME_OVER]/mateTwoX = getX(getTeammate(2)); mateTwoHeard = getTime() - getTeammateLastHeardTime(2) < 1.0; ballAhead = getX(g2l(ball)) > 0.0
-void Action_0_3_2_2_to_0_3_2_3(Blackboard& bb, Engine& /*k*/) {
+void Action_Play_or_Wait_choice_to_Play(Blackboard& bb, Engine& /*k*/) {
   bb.mateTwoX = ((static_cast<void>((((static_cast<void>((2)), bb.stubs.getTeammate)))), bb.stubs.getX));
   bb.mateTwoHeard = (bb.stubs.getTime) - ((static_cast<void>((2)), bb.stubs.getTeammateLastHeardTime)) < 1.0;
   bb.ballAhead = ((static_cast<void>((((static_cast<void>((bb.ball)), bb.stubs.g2l)))), bb.stubs.getX)) > 0.0;
 }
 
 // villa_kicker.kse.yaml:17  0.3.2.4TO0.3.2.5  Wait -> end  [gameState.playing]
-bool Guard_0_3_2_4_to_0_3_2_5(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Wait_to_Play_or_Wait_end(Blackboard& bb, const Engine& /*k*/) {
   return bb.gameState.playing;
 }
 
 // villa_kicker.kse.yaml:19  0.3.2.3.2TO0.3.2.3.4  choice -> Go  [theBallPercept.ballFound && getDistanceTo(me, ball) >= 1.5]
-bool Guard_0_3_2_3_2_to_0_3_2_3_4(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Play_choice_to_Go(Blackboard& bb, const Engine& /*k*/) {
   return bb.theBallPercept.ballFound && ((static_cast<void>((bb.me)), static_cast<void>((bb.ball)), bb.stubs.getDistanceTo)) >= 1.5;
 }
 
 // villa_kicker.kse.yaml:20  0.3.2.3.2TO0.3.2.3.5  choice -> Shoot  [theBallPercept.ballFound && getDistanceTo(me, ball) < 1.5]/kickBall(KICK_IK, VecPosition(HALF_FIELD_X, 0.0)); kicks += 1
-bool Guard_0_3_2_3_2_to_0_3_2_3_5(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Play_choice_to_Shoot(Blackboard& bb, const Engine& /*k*/) {
   return bb.theBallPercept.ballFound && ((static_cast<void>((bb.me)), static_cast<void>((bb.ball)), bb.stubs.getDistanceTo)) < 1.5;
 }
-
-// villa_kicker.kse.yaml:20  0.3.2.3.2TO0.3.2.3.5  choice -> Shoot  [theBallPercept.ballFound && getDistanceTo(me, ball) < 1.5]/kickBall(KICK_IK, VecPosition(HALF_FIELD_X, 0.0)); kicks += 1
-void Action_0_3_2_3_2_to_0_3_2_3_5(Blackboard& bb, Engine& /*k*/) {
+void Action_Play_choice_to_Shoot(Blackboard& bb, Engine& /*k*/) {
   static_cast<void>(((static_cast<void>((12)), static_cast<void>((((static_cast<void>((1.0)), static_cast<void>((0.0)), bb.stubs.VecPosition)))))));
   bb.kicks += 1;
 }
 
 // villa_kicker.kse.yaml:21  0.3.2.3.5TO0.3.2.3.6  Shoot -> end  [!theBallPercept.ballFound || getDistanceTo(me, ball) > 2.0 || !gameState.playing || getX(ball) > HALF_FIELD_X]
-bool Guard_0_3_2_3_5_to_0_3_2_3_6(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Shoot_to_Play_end(Blackboard& bb, const Engine& /*k*/) {
   return !bb.theBallPercept.ballFound || ((static_cast<void>((bb.me)), static_cast<void>((bb.ball)), bb.stubs.getDistanceTo)) > 2.0 || !bb.gameState.playing || ((static_cast<void>((bb.ball)), bb.stubs.getX)) > 1.0;
 }
 
 // villa_kicker.kse.yaml:22  0.3.2.3.4TO0.3.2.3.6  Go -> end  [!theBallPercept.ballFound || getDistanceTo(getMyPosition(), getBall()) < 1.5 || !gameState.playing]
-bool Guard_0_3_2_3_4_to_0_3_2_3_6(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Go_to_Play_end(Blackboard& bb, const Engine& /*k*/) {
   return !bb.theBallPercept.ballFound || ((static_cast<void>(((bb.stubs.getMyPosition))), static_cast<void>(((bb.stubs.getBall))), bb.stubs.getDistanceTo)) < 1.5 || !bb.gameState.playing;
 }
 
 // villa_kicker.kse.yaml:23  0.3.2.3.3TO0.3.2.3.6  Look -> end  [theBallPercept.ballFound || !gameState.playing]
-bool Guard_0_3_2_3_3_to_0_3_2_3_6(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Look_to_Play_end(Blackboard& bb, const Engine& /*k*/) {
   return bb.theBallPercept.ballFound || !bb.gameState.playing;
 }
 
 // villa_kicker.kse.yaml:24  0.3.2TO0.3.2  (Play|Wait) -> (Play|Wait)  [getPlayMode() != PM_GAME_OVER]
-bool Guard_0_3_2_to_0_3_2(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Play_or_Wait_to_Play_or_Wait(Blackboard& bb, const Engine& /*k*/) {
   return (bb.stubs.getPlayMode) != 7;
 }
 
@@ -124,25 +120,25 @@ constexpr kse::rt::State<Blackboard> kStates[] = {
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
-  // source target event     guard                          action                          origin
-  {1,       2,     kNoEvent, nullptr,                       nullptr,                        "villa_kicker.live:1 0.1TO0.2"},
-  {2,       3,     kNoEvent, nullptr,                       nullptr,                        "villa_kicker.live:1 0.2TO0.3"},
-  {3,       4,     kNoEvent, nullptr,                       nullptr,                        "villa_kicker.live:1 0.3TO0.4"},
-  {5,       6,     kNoEvent, nullptr,                       nullptr,                        "villa_kicker.live:1 0.3.1TO0.3.2"},
-  {6,       6,     kNoEvent, &Guard_0_3_2_to_0_3_2,         nullptr,                        "villa_kicker.kse.yaml:24 0.3.2TO0.3.2"},
-  {6,       18,    kNoEvent, nullptr,                       nullptr,                        "villa_kicker.live:1 0.3.2TO0.3.3"},
-  {7,       8,     kNoEvent, nullptr,                       nullptr,                        "villa_kicker.live:1 0.3.2.1TO0.3.2.2"},
-  {8,       9,     kNoEvent, &Guard_0_3_2_2_to_0_3_2_3,     &Action_0_3_2_2_to_0_3_2_3,     "villa_kicker.kse.yaml:15 0.3.2.2TO0.3.2.3"},
-  {8,       10,    kNoEvent, nullptr,                       nullptr,                        "villa_kicker.kse.yaml:16 0.3.2.2TO0.3.2.4"},
-  {9,       11,    kNoEvent, nullptr,                       nullptr,                        "villa_kicker.live:1 0.3.2.3TO0.3.2.5"},
-  {10,      11,    kNoEvent, &Guard_0_3_2_4_to_0_3_2_5,     nullptr,                        "villa_kicker.kse.yaml:17 0.3.2.4TO0.3.2.5"},
-  {12,      13,    kNoEvent, nullptr,                       nullptr,                        "villa_kicker.live:2 0.3.2.3.1TO0.3.2.3.2"},
-  {13,      14,    kNoEvent, nullptr,                       nullptr,                        "villa_kicker.kse.yaml:18 0.3.2.3.2TO0.3.2.3.3"},
-  {13,      15,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_4, nullptr,                        "villa_kicker.kse.yaml:19 0.3.2.3.2TO0.3.2.3.4"},
-  {13,      16,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_5, &Action_0_3_2_3_2_to_0_3_2_3_5, "villa_kicker.kse.yaml:20 0.3.2.3.2TO0.3.2.3.5"},
-  {14,      17,    kNoEvent, &Guard_0_3_2_3_3_to_0_3_2_3_6, nullptr,                        "villa_kicker.kse.yaml:23 0.3.2.3.3TO0.3.2.3.6"},
-  {15,      17,    kNoEvent, &Guard_0_3_2_3_4_to_0_3_2_3_6, nullptr,                        "villa_kicker.kse.yaml:22 0.3.2.3.4TO0.3.2.3.6"},
-  {16,      17,    kNoEvent, &Guard_0_3_2_3_5_to_0_3_2_3_6, nullptr,                        "villa_kicker.kse.yaml:21 0.3.2.3.5TO0.3.2.3.6"},
+  // source target event     guard                                action                               origin
+  {1,       2,     kNoEvent, nullptr,                             nullptr,                             "villa_kicker.live:1 0.1TO0.2"},
+  {2,       3,     kNoEvent, nullptr,                             nullptr,                             "villa_kicker.live:1 0.2TO0.3"},
+  {3,       4,     kNoEvent, nullptr,                             nullptr,                             "villa_kicker.live:1 0.3TO0.4"},
+  {5,       6,     kNoEvent, nullptr,                             nullptr,                             "villa_kicker.live:1 0.3.1TO0.3.2"},
+  {6,       6,     kNoEvent, &Guard_Play_or_Wait_to_Play_or_Wait, nullptr,                             "villa_kicker.kse.yaml:24 0.3.2TO0.3.2"},
+  {6,       18,    kNoEvent, nullptr,                             nullptr,                             "villa_kicker.live:1 0.3.2TO0.3.3"},
+  {7,       8,     kNoEvent, nullptr,                             nullptr,                             "villa_kicker.live:1 0.3.2.1TO0.3.2.2"},
+  {8,       9,     kNoEvent, &Guard_Play_or_Wait_choice_to_Play,  &Action_Play_or_Wait_choice_to_Play, "villa_kicker.kse.yaml:15 0.3.2.2TO0.3.2.3"},
+  {8,       10,    kNoEvent, nullptr,                             nullptr,                             "villa_kicker.kse.yaml:16 0.3.2.2TO0.3.2.4"},
+  {9,       11,    kNoEvent, nullptr,                             nullptr,                             "villa_kicker.live:1 0.3.2.3TO0.3.2.5"},
+  {10,      11,    kNoEvent, &Guard_Wait_to_Play_or_Wait_end,     nullptr,                             "villa_kicker.kse.yaml:17 0.3.2.4TO0.3.2.5"},
+  {12,      13,    kNoEvent, nullptr,                             nullptr,                             "villa_kicker.live:2 0.3.2.3.1TO0.3.2.3.2"},
+  {13,      14,    kNoEvent, nullptr,                             nullptr,                             "villa_kicker.kse.yaml:18 0.3.2.3.2TO0.3.2.3.3"},
+  {13,      15,    kNoEvent, &Guard_Play_choice_to_Go,            nullptr,                             "villa_kicker.kse.yaml:19 0.3.2.3.2TO0.3.2.3.4"},
+  {13,      16,    kNoEvent, &Guard_Play_choice_to_Shoot,         &Action_Play_choice_to_Shoot,        "villa_kicker.kse.yaml:20 0.3.2.3.2TO0.3.2.3.5"},
+  {14,      17,    kNoEvent, &Guard_Look_to_Play_end,             nullptr,                             "villa_kicker.kse.yaml:23 0.3.2.3.3TO0.3.2.3.6"},
+  {15,      17,    kNoEvent, &Guard_Go_to_Play_end,               nullptr,                             "villa_kicker.kse.yaml:22 0.3.2.3.4TO0.3.2.3.6"},
+  {16,      17,    kNoEvent, &Guard_Shoot_to_Play_end,            nullptr,                             "villa_kicker.kse.yaml:21 0.3.2.3.5TO0.3.2.3.6"},
 };
 // clang-format on
 
@@ -360,87 +356,46 @@ std::string GetValue([[maybe_unused]] const Blackboard& bb, [[maybe_unused]] std
   return {};
 }
 
-// ---- The compiled step: the rules of docs/semantics.md as straight-line code. ----
-// The same rules as the table engine kse::rt::Machine<Blackboard> over kChart (tests/step_equivalence
-// compares them); every id below is a row of kStates or kTransitions. The specializations are
-// `inline` so that the compiler folds each region's pass into its parent's (one call per level saved).
+// ---- The compiled step: the chart's step plan (docs/semantics.md) as plain code, the rules of the table
+// engine kse::rt::Machine<Blackboard> (tests/step_equivalence compares them); numbers are kTransitions rows. ----
 
-template <> inline bool CompiledMachine::Pass<0>();
-template <> inline bool CompiledMachine::Pass<3>();
-template <> inline bool CompiledMachine::Pass<6>();
-template <> inline bool CompiledMachine::Pass<9>();
-template <> inline CompiledMachine::Try CompiledMachine::Branches<8>(int, bool);
-template <> inline CompiledMachine::Try CompiledMachine::Branches<13>(int, bool);
-template <> inline void CompiledMachine::Enter<0>();
-template <> inline void CompiledMachine::EnterDefault<0>();
-template <> inline void CompiledMachine::Exit<0>();
-template <> inline void CompiledMachine::Enter<1>();
-template <> inline void CompiledMachine::Exit<1>();
-template <> inline void CompiledMachine::Enter<2>();
-template <> inline void CompiledMachine::Exit<2>();
-template <> inline void CompiledMachine::Enter<3>();
-template <> inline void CompiledMachine::EnterDefault<3>();
-template <> inline void CompiledMachine::Exit<3>();
-template <> inline void CompiledMachine::Enter<4>();
-template <> inline void CompiledMachine::Exit<4>();
-template <> inline void CompiledMachine::Enter<5>();
-template <> inline void CompiledMachine::Exit<5>();
-template <> inline void CompiledMachine::Enter<6>();
-template <> inline void CompiledMachine::EnterDefault<6>();
-template <> inline void CompiledMachine::Exit<6>();
-template <> inline void CompiledMachine::Enter<7>();
-template <> inline void CompiledMachine::Exit<7>();
-template <> inline void CompiledMachine::Enter<9>();
-template <> inline void CompiledMachine::EnterDefault<9>();
-template <> inline void CompiledMachine::Exit<9>();
-template <> inline void CompiledMachine::Enter<10>();
-template <> inline void CompiledMachine::Exit<10>();
-template <> inline void CompiledMachine::Enter<11>();
-template <> inline void CompiledMachine::Exit<11>();
-template <> inline void CompiledMachine::Enter<12>();
-template <> inline void CompiledMachine::Exit<12>();
-template <> inline void CompiledMachine::Enter<14>();
-template <> inline void CompiledMachine::Exit<14>();
-template <> inline void CompiledMachine::Enter<15>();
-template <> inline void CompiledMachine::Exit<15>();
-template <> inline void CompiledMachine::Enter<16>();
-template <> inline void CompiledMachine::Exit<16>();
-template <> inline void CompiledMachine::Enter<17>();
-template <> inline void CompiledMachine::Exit<17>();
-template <> inline void CompiledMachine::Enter<18>();
-template <> inline void CompiledMachine::Exit<18>();
-template <> inline void CompiledMachine::Fire<0>();
-template <> inline void CompiledMachine::Fire<1>();
-template <> inline void CompiledMachine::Fire<2>();
-template <> inline void CompiledMachine::Fire<3>();
-template <> inline void CompiledMachine::Fire<4>();
-template <> inline void CompiledMachine::Fire<5>();
-template <> inline void CompiledMachine::Fire<6>();
-template <> inline void CompiledMachine::Fire<7>();
-template <> inline void CompiledMachine::Fire<8>();
-template <> inline void CompiledMachine::Fire<9>();
-template <> inline void CompiledMachine::Fire<10>();
-template <> inline void CompiledMachine::Fire<11>();
-template <> inline void CompiledMachine::Fire<12>();
-template <> inline void CompiledMachine::Fire<13>();
-template <> inline void CompiledMachine::Fire<14>();
-template <> inline void CompiledMachine::Fire<15>();
-template <> inline void CompiledMachine::Fire<16>();
-template <> inline void CompiledMachine::Fire<17>();
+// The states: rows of kStates.
+enum : kse::rt::StateId {
+  kVilla_kicker = 0,  // villa_kicker.live:1:1  villa_kicker
+  kVilla_kicker_start = 1,  // villa_kicker.live:1:16  villa_kicker/start
+  kInit = 2,  // villa_kicker.live:1:16  villa_kicker/Init
+  kPlay_or_Wait_plus = 3,  // villa_kicker.live:1:21  villa_kicker/(Play|Wait)+
+  kVilla_kicker_end = 4,  // villa_kicker.live:1:16  villa_kicker/end
+  kPlay_or_Wait_plus_start = 5,  // villa_kicker.live:1:21  villa_kicker/(Play|Wait)+/start
+  kPlay_or_Wait = 6,  // villa_kicker.live:1:21  villa_kicker/(Play|Wait)+/(Play|Wait)
+  kPlay_or_Wait_start = 7,  // villa_kicker.live:1:22  villa_kicker/(Play|Wait)+/(Play|Wait)/start
+  kPlay_or_Wait_choice = 8,  // villa_kicker.live:1:22  villa_kicker/(Play|Wait)+/(Play|Wait)/choice
+  kPlay = 9,  // villa_kicker.live:1:22  villa_kicker/(Play|Wait)+/(Play|Wait)/Play
+  kWait = 10,  // villa_kicker.live:1:29  villa_kicker/(Play|Wait)+/(Play|Wait)/Wait
+  kPlay_or_Wait_end = 11,  // villa_kicker.live:1:22  villa_kicker/(Play|Wait)+/(Play|Wait)/end
+  kPlay_start = 12,  // villa_kicker.live:2:8  villa_kicker/(Play|Wait)+/(Play|Wait)/Play/start
+  kPlay_choice = 13,  // villa_kicker.live:2:8  villa_kicker/(Play|Wait)+/(Play|Wait)/Play/choice
+  kLook = 14,  // villa_kicker.live:2:8  villa_kicker/(Play|Wait)+/(Play|Wait)/Play/Look
+  kGo = 15,  // villa_kicker.live:2:15  villa_kicker/(Play|Wait)+/(Play|Wait)/Play/Go
+  kShoot = 16,  // villa_kicker.live:2:20  villa_kicker/(Play|Wait)+/(Play|Wait)/Play/Shoot
+  kPlay_end = 17,  // villa_kicker.live:2:8  villa_kicker/(Play|Wait)+/(Play|Wait)/Play/end
+  kPlay_or_Wait_plus_end = 18,  // villa_kicker.live:1:21  villa_kicker/(Play|Wait)+/end
+};
 
 CompiledMachine::CompiledMachine(Blackboard& bb, kse::rt::Clock& clock, const kse::rt::Options& options)
     : kse::rt::CompiledMachine<Blackboard>(kChart, bb, clock, options) {}
 
 void CompiledMachine::Start() {
   if (!MayStart()) return;
-  if (active_[0] != 0) Exit<0>();  // a finished run still shows root/END
+  if (active_[kVilla_kicker] != 0) Exit_Villa_kicker();  // a finished run still shows its END
   Started();
-  EnterDefault<0>();
+  Activate(kVilla_kicker, kNone);
+  Activate(kVilla_kicker_start, kVilla_kicker);
 }
 
 void CompiledMachine::Stop() {
   if (!MayStop()) return;
-  if (active_[0] != 0) Exit<0>();
+  if (active_[kVilla_kicker] != 0) Exit_Villa_kicker();
   Stopped();
 }
 
@@ -448,794 +403,231 @@ void CompiledMachine::Stop() {
 kse::rt::StepResult CompiledMachine::Step() {
   kse::rt::StepResult result;
   if (!BeginCompiledStep(&result)) return result;
-  do {
-    BeginPass();
-  } while (EndPass(Pass<0>()));
+  do BeginPass(); while (EndPass(Pass_Villa_kicker()));
   return EndCompiledStep();
 }
 
-// A compound transition (rule 9): its segments in order, each exit, action and entry.
-void CompiledMachine::FireChain() {
-  if (!MayFire(chain_[0])) return;
-  for (int k = 0; k < chain_len_; ++k) {
+// Rule 6 in villa_kicker (villa_kicker.live:1:1): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Villa_kicker() {
+  switch (active_child_[kVilla_kicker]) {
+    case kVilla_kicker_start:  // villa_kicker.live:1:16
+      // villa_kicker.live:1  start -> Init
+      if (entered_[kInit] == stamp_ || ran_activity_[kVilla_kicker] == stamp_) return false;
+      if (!Fires(0)) return true;  // rule 15 ended the step
+      Deactivate(kVilla_kicker_start, kVilla_kicker);
+      ActivateMarked(kInit, kVilla_kicker);
+      RunActivity(&Act_Init, kVilla_kicker);
+      return true;
+    case kInit:  // villa_kicker.live:1:16
+      // villa_kicker.live:1  Init -> (Play|Wait)+
+      if (entered_[kPlay_or_Wait_plus] == stamp_) return false;
+      if (!Fires(1)) return true;  // rule 15 ended the step
+      Deactivate(kInit, kVilla_kicker);
+      ActivateMarked(kPlay_or_Wait_plus, kVilla_kicker);
+      Activate(kPlay_or_Wait_plus_start, kPlay_or_Wait_plus);
+      return true;
+    case kPlay_or_Wait_plus:  // villa_kicker.live:1:21
+      if (Pass_Play_or_Wait_plus()) return true;
+      if (!(active_child_[kPlay_or_Wait_plus] == kPlay_or_Wait_plus_end)) return false;  // not completed (rule 7)
+      // villa_kicker.live:1  (Play|Wait)+ -> end
+      if (entered_[kVilla_kicker_end] == stamp_) return false;
+      if (!Fires(2)) return true;  // rule 15 ended the step
+      Exit_Play_or_Wait_plus();
+      ActivateMarked(kVilla_kicker_end, kVilla_kicker);
+      Finish();
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in villa_kicker/(Play|Wait)+ (villa_kicker.live:1:21): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Play_or_Wait_plus() {
+  switch (active_child_[kPlay_or_Wait_plus]) {
+    case kPlay_or_Wait_plus_start:  // villa_kicker.live:1:21
+      // villa_kicker.live:1  start -> (Play|Wait)
+      if (entered_[kPlay_or_Wait] == stamp_) return false;
+      if (!Fires(3)) return true;  // rule 15 ended the step
+      Deactivate(kPlay_or_Wait_plus_start, kPlay_or_Wait_plus);
+      ActivateMarked(kPlay_or_Wait, kPlay_or_Wait_plus);
+      Activate(kPlay_or_Wait_start, kPlay_or_Wait);
+      return true;
+    case kPlay_or_Wait:  // villa_kicker.live:1:21
+      if (Pass_Play_or_Wait()) return true;
+      if (!(active_child_[kPlay_or_Wait] == kPlay_or_Wait_end)) return false;  // not completed (rule 7)
+      // villa_kicker.kse.yaml:24  (Play|Wait) -> (Play|Wait)  [getPlayMode() != PM_GAME_OVER]
+      if (Guard_Play_or_Wait_to_Play_or_Wait(*bb_, *this)) {
+        if (entered_[kPlay_or_Wait] == stamp_) return false;
+        if (!Fires(4)) return true;  // rule 15 ended the step
+        Exit_Play_or_Wait();
+        ActivateMarked(kPlay_or_Wait, kPlay_or_Wait_plus);
+        Activate(kPlay_or_Wait_start, kPlay_or_Wait);
+        return true;
+      }
+      // villa_kicker.live:1  (Play|Wait) -> end
+      if (entered_[kPlay_or_Wait_plus_end] == stamp_) return false;
+      if (!Fires(5)) return true;  // rule 15 ended the step
+      Exit_Play_or_Wait();
+      ActivateMarked(kPlay_or_Wait_plus_end, kPlay_or_Wait_plus);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in villa_kicker/(Play|Wait)+/(Play|Wait) (villa_kicker.live:1:21): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Play_or_Wait() {
+  switch (active_child_[kPlay_or_Wait]) {
+    case kPlay_or_Wait_start:  // villa_kicker.live:1:22
+      // villa_kicker.live:1  start -> choice
+      chain_[0] = 6;
+      if (const Try t = Branches_Play_or_Wait_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
+      return false;
+    case kPlay:  // villa_kicker.live:1:22
+      if (Pass_Play()) return true;
+      if (!(active_child_[kPlay] == kPlay_end)) return false;  // not completed (rule 7)
+      // villa_kicker.live:1  Play -> end
+      if (entered_[kPlay_or_Wait_end] == stamp_) return false;
+      if (!Fires(9)) return true;  // rule 15 ended the step
+      Exit_Play();
+      ActivateMarked(kPlay_or_Wait_end, kPlay_or_Wait);
+      return true;
+    case kWait:  // villa_kicker.live:1:29
+      // villa_kicker.kse.yaml:17  Wait -> end  [gameState.playing]
+      if (Guard_Wait_to_Play_or_Wait_end(*bb_, *this)) {
+        if (entered_[kPlay_or_Wait_end] == stamp_) return false;
+        if (!Fires(10)) return true;  // rule 15 ended the step
+        Deactivate(kWait, kPlay_or_Wait);
+        ActivateMarked(kPlay_or_Wait_end, kPlay_or_Wait);
+        return true;
+      }
+      return false;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in villa_kicker/(Play|Wait)+/(Play|Wait)/Play (villa_kicker.live:1:22): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Play() {
+  switch (active_child_[kPlay]) {
+    case kPlay_start:  // villa_kicker.live:2:8
+      // villa_kicker.live:2  start -> choice
+      chain_[0] = 11;
+      if (const Try t = Branches_Play_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
+      return false;
+    case kLook:  // villa_kicker.live:2:8
+      // villa_kicker.kse.yaml:23  Look -> end  [theBallPercept.ballFound || !gameState.playing]
+      if (Guard_Look_to_Play_end(*bb_, *this)) {
+        if (entered_[kPlay_end] == stamp_) return false;
+        if (!Fires(15)) return true;  // rule 15 ended the step
+        Deactivate(kLook, kPlay);
+        ActivateMarked(kPlay_end, kPlay);
+        return true;
+      }
+      return false;
+    case kGo:  // villa_kicker.live:2:15
+      // villa_kicker.kse.yaml:22  Go -> end  [!theBallPercept.ballFound || getDistanceTo(getMyPosition(), getBall()) < 1.5 || !gameState.playing]
+      if (Guard_Go_to_Play_end(*bb_, *this)) {
+        if (entered_[kPlay_end] == stamp_) return false;
+        if (!Fires(16)) return true;  // rule 15 ended the step
+        Deactivate(kGo, kPlay);
+        ActivateMarked(kPlay_end, kPlay);
+        return true;
+      }
+      return false;
+    case kShoot:  // villa_kicker.live:2:20
+      // villa_kicker.kse.yaml:21  Shoot -> end  [!theBallPercept.ballFound || getDistanceTo(me, ball) > 2.0 || !gameState.playing || getX(ball) > HALF_FIELD_X]
+      if (Guard_Shoot_to_Play_end(*bb_, *this)) {
+        if (entered_[kPlay_end] == stamp_) return false;
+        if (!Fires(17)) return true;  // rule 15 ended the step
+        Deactivate(kShoot, kPlay);
+        ActivateMarked(kPlay_end, kPlay);
+        return true;
+      }
+      return false;
+    default:
+      return false;
+  }
+}
+
+// The branches of villa_kicker/(Play|Wait)+/(Play|Wait)/choice (villa_kicker.live:1:22), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_Play_or_Wait_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // villa_kicker.kse.yaml:15  choice -> Play  [gameState.playing && getPlayMode() != PM_GAME_OVER]/mateTwoX = getX(getTeammate(2)); mateTwoHeard = getTime() - getTeammateLastHeardTime(2) < 1.0; ballAhead = getX(g2l(ball)) > 0.0
+  if (Guard_Play_or_Wait_choice_to_Play(*bb_, *this)) return Branch(depth, 7, twice || entered_[kPlay] == stamp_);
+  // villa_kicker.kse.yaml:16  choice -> Wait
+  return Branch(depth, 8, twice || entered_[kWait] == stamp_ || ran_activity_[kPlay_or_Wait] == stamp_);
+}
+
+// The branches of villa_kicker/(Play|Wait)+/(Play|Wait)/Play/choice (villa_kicker.live:2:8), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_Play_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // villa_kicker.kse.yaml:19  choice -> Go  [theBallPercept.ballFound && getDistanceTo(me, ball) >= 1.5]
+  if (Guard_Play_choice_to_Go(*bb_, *this)) return Branch(depth, 13, twice || entered_[kGo] == stamp_ || ran_activity_[kPlay] == stamp_);
+  // villa_kicker.kse.yaml:20  choice -> Shoot  [theBallPercept.ballFound && getDistanceTo(me, ball) < 1.5]/kickBall(KICK_IK, VecPosition(HALF_FIELD_X, 0.0)); kicks += 1
+  if (Guard_Play_choice_to_Shoot(*bb_, *this)) return Branch(depth, 14, twice || entered_[kShoot] == stamp_ || ran_activity_[kPlay] == stamp_);
+  // villa_kicker.kse.yaml:18  choice -> Look
+  return Branch(depth, 12, twice || entered_[kLook] == stamp_ || ran_activity_[kPlay] == stamp_);
+}
+
+// A compound transition (rule 9): its segments in order. True: the pass progressed.
+bool CompiledMachine::FireChain() {
+  if (!MayFire(chain_[0])) return true;
+  for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
+    Fired(chain_[k]);
     switch (chain_[k]) {
-      case 6:
-        Fire<6>();
+      case 6:  // villa_kicker.live:1  start -> choice
+        Deactivate(kPlay_or_Wait_start, kPlay_or_Wait);
         break;
-      case 7:
-        Fire<7>();
+      case 7:  // villa_kicker.kse.yaml:15  choice -> Play  [gameState.playing && getPlayMode() != PM_GAME_OVER]/mateTwoX = getX(getTeammate(2)); mateTwoHeard = getTime() - getTeammateLastHeardTime(2) < 1.0; ballAhead = getX(g2l(ball)) > 0.0
+        Action_Play_or_Wait_choice_to_Play(*bb_, *this);
+        ActivateMarked(kPlay, kPlay_or_Wait);
+        Activate(kPlay_start, kPlay);
         break;
-      case 8:
-        Fire<8>();
+      case 8:  // villa_kicker.kse.yaml:16  choice -> Wait
+        ActivateMarked(kWait, kPlay_or_Wait);
+        RunActivity(&Act_Wait, kPlay_or_Wait);
         break;
-      case 11:
-        Fire<11>();
+      case 11:  // villa_kicker.live:2  start -> choice
+        Deactivate(kPlay_start, kPlay);
         break;
-      case 12:
-        Fire<12>();
+      case 12:  // villa_kicker.kse.yaml:18  choice -> Look
+        ActivateMarked(kLook, kPlay);
+        RunActivity(&Act_Look, kPlay);
         break;
-      case 13:
-        Fire<13>();
+      case 13:  // villa_kicker.kse.yaml:19  choice -> Go  [theBallPercept.ballFound && getDistanceTo(me, ball) >= 1.5]
+        ActivateMarked(kGo, kPlay);
+        RunActivity(&Act_Go, kPlay);
         break;
-      case 14:
-        Fire<14>();
+      case 14:  // villa_kicker.kse.yaml:20  choice -> Shoot  [theBallPercept.ballFound && getDistanceTo(me, ball) < 1.5]/kickBall(KICK_IK, VecPosition(HALF_FIELD_X, 0.0)); kicks += 1
+        Action_Play_choice_to_Shoot(*bb_, *this);
+        ActivateMarked(kShoot, kPlay);
+        RunActivity(&Act_Shoot, kPlay);
         break;
-      default:
-        break;
+      default: break;
     }
-    if (!running_) return;  // the root reached its END
   }
+  return true;
 }
 
-// Rule 6 in region villa_kicker: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<0>() {
-  switch (active_child_[0]) {
-    case 1: {  // villa_kicker/start
-      // row 0: start -> Init
-      if (entered_[2] == stamp_ || ran_activity_[0] == stamp_) {
-        return false;
-      }
-      if (MayFire(0)) Fire<0>();
-      return true;
-    }
-    case 2: {  // villa_kicker/Init
-      // row 1: Init -> (Play|Wait)+
-      if (entered_[3] == stamp_) {
-        return false;
-      }
-      if (MayFire(1)) Fire<1>();
-      return true;
-    }
-    case 3: {  // villa_kicker/(Play|Wait)+
-      if (Pass<3>()) return true;
-      if (active_child_[3] == 18) {
-        // row 2: (Play|Wait)+ -> end
-        if (entered_[4] == stamp_) {
-          return false;
-        }
-        if (MayFire(2)) Fire<2>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
+void CompiledMachine::Exit_Villa_kicker() {  // villa_kicker.live:1:1  villa_kicker
+  if (active_child_[kVilla_kicker] == kPlay_or_Wait_plus) Exit_Play_or_Wait_plus(); else DeactivateChild(kVilla_kicker);
+  Deactivate(kVilla_kicker, kNone);
 }
 
-// Rule 6 in region villa_kicker/(Play|Wait)+: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<3>() {
-  switch (active_child_[3]) {
-    case 5: {  // villa_kicker/(Play|Wait)+/start
-      // row 3: start -> (Play|Wait)
-      if (entered_[6] == stamp_) {
-        return false;
-      }
-      if (MayFire(3)) Fire<3>();
-      return true;
-    }
-    case 6: {  // villa_kicker/(Play|Wait)+/(Play|Wait)
-      if (Pass<6>()) return true;
-      if (active_child_[6] == 11) {
-        // row 4: (Play|Wait) -> (Play|Wait)  [getPlayMode() != PM_GAME_OVER]
-        if (Guard_0_3_2_to_0_3_2(*bb_, *this)) {
-          if (entered_[6] == stamp_) {
-            return false;
-          }
-          if (MayFire(4)) Fire<4>();
-          return true;
-        }
-        // row 5: (Play|Wait) -> end
-        if (entered_[18] == stamp_) {
-          return false;
-        }
-        if (MayFire(5)) Fire<5>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
+void CompiledMachine::Exit_Play_or_Wait_plus() {  // villa_kicker.live:1:21  villa_kicker/(Play|Wait)+
+  if (active_child_[kPlay_or_Wait_plus] == kPlay_or_Wait) Exit_Play_or_Wait(); else DeactivateChild(kPlay_or_Wait_plus);
+  Deactivate(kPlay_or_Wait_plus, kVilla_kicker);
 }
 
-// Rule 6 in region villa_kicker/(Play|Wait)+/(Play|Wait): per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<6>() {
-  switch (active_child_[6]) {
-    case 7: {  // villa_kicker/(Play|Wait)+/(Play|Wait)/start
-      // row 6: start -> choice
-      {
-        chain_[0] = 6;
-        const Try t = Branches<8>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
-      return false;
-    }
-    case 9: {  // villa_kicker/(Play|Wait)+/(Play|Wait)/Play
-      if (Pass<9>()) return true;
-      if (active_child_[9] == 17) {
-        // row 9: Play -> end
-        if (entered_[11] == stamp_) {
-          return false;
-        }
-        if (MayFire(9)) Fire<9>();
-        return true;
-      }
-      return false;
-    }
-    case 10: {  // villa_kicker/(Play|Wait)+/(Play|Wait)/Wait
-      // row 10: Wait -> end  [gameState.playing]
-      if (Guard_0_3_2_4_to_0_3_2_5(*bb_, *this)) {
-        if (entered_[11] == stamp_) {
-          return false;
-        }
-        if (MayFire(10)) Fire<10>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
+void CompiledMachine::Exit_Play_or_Wait() {  // villa_kicker.live:1:21  villa_kicker/(Play|Wait)+/(Play|Wait)
+  if (active_child_[kPlay_or_Wait] == kPlay) Exit_Play(); else DeactivateChild(kPlay_or_Wait);
+  Deactivate(kPlay_or_Wait, kPlay_or_Wait_plus);
 }
 
-// Rule 6 in region villa_kicker/(Play|Wait)+/(Play|Wait)/Play: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<9>() {
-  switch (active_child_[9]) {
-    case 12: {  // villa_kicker/(Play|Wait)+/(Play|Wait)/Play/start
-      // row 11: start -> choice
-      {
-        chain_[0] = 11;
-        const Try t = Branches<13>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
-      return false;
-    }
-    case 14: {  // villa_kicker/(Play|Wait)+/(Play|Wait)/Play/Look
-      // row 15: Look -> end  [theBallPercept.ballFound || !gameState.playing]
-      if (Guard_0_3_2_3_3_to_0_3_2_3_6(*bb_, *this)) {
-        if (entered_[17] == stamp_) {
-          return false;
-        }
-        if (MayFire(15)) Fire<15>();
-        return true;
-      }
-      return false;
-    }
-    case 15: {  // villa_kicker/(Play|Wait)+/(Play|Wait)/Play/Go
-      // row 16: Go -> end  [!theBallPercept.ballFound || getDistanceTo(getMyPosition(), getBall()) < 1.5 || !gameState.playing]
-      if (Guard_0_3_2_3_4_to_0_3_2_3_6(*bb_, *this)) {
-        if (entered_[17] == stamp_) {
-          return false;
-        }
-        if (MayFire(16)) Fire<16>();
-        return true;
-      }
-      return false;
-    }
-    case 16: {  // villa_kicker/(Play|Wait)+/(Play|Wait)/Play/Shoot
-      // row 17: Shoot -> end  [!theBallPercept.ballFound || getDistanceTo(me, ball) > 2.0 || !gameState.playing || getX(ball) > HALF_FIELD_X]
-      if (Guard_0_3_2_3_5_to_0_3_2_3_6(*bb_, *this)) {
-        if (entered_[17] == stamp_) {
-          return false;
-        }
-        if (MayFire(17)) Fire<17>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
+void CompiledMachine::Exit_Play() {  // villa_kicker.live:1:22  villa_kicker/(Play|Wait)+/(Play|Wait)/Play
+  DeactivateChild(kPlay);
+  Deactivate(kPlay, kPlay_or_Wait);
 }
-
-// The branches of villa_kicker/(Play|Wait)+/(Play|Wait)/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<8>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 7: choice -> Play  [gameState.playing && getPlayMode() != PM_GAME_OVER]/mateTwoX = getX(getTeammate(2)); mateTwoHeard = getTime() - getTeammateLastHeardTime(2) < 1.0; ballAhead = getX(g2l(ball)) > 0.0
-  if (Guard_0_3_2_2_to_0_3_2_3(*bb_, *this)) {
-    chain_[depth] = 7;
-    chain_len_ = depth + 1;
-    return twice || entered_[9] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 8: choice -> Wait
-  {
-    chain_[depth] = 8;
-    chain_len_ = depth + 1;
-    return twice || entered_[10] == stamp_ || ran_activity_[6] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
-}
-
-// The branches of villa_kicker/(Play|Wait)+/(Play|Wait)/Play/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<13>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 13: choice -> Go  [theBallPercept.ballFound && getDistanceTo(me, ball) >= 1.5]
-  if (Guard_0_3_2_3_2_to_0_3_2_3_4(*bb_, *this)) {
-    chain_[depth] = 13;
-    chain_len_ = depth + 1;
-    return twice || entered_[15] == stamp_ || ran_activity_[9] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 14: choice -> Shoot  [theBallPercept.ballFound && getDistanceTo(me, ball) < 1.5]/kickBall(KICK_IK, VecPosition(HALF_FIELD_X, 0.0)); kicks += 1
-  if (Guard_0_3_2_3_2_to_0_3_2_3_5(*bb_, *this)) {
-    chain_[depth] = 14;
-    chain_len_ = depth + 1;
-    return twice || entered_[16] == stamp_ || ran_activity_[9] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 12: choice -> Look
-  {
-    chain_[depth] = 12;
-    chain_len_ = depth + 1;
-    return twice || entered_[14] == stamp_ || ran_activity_[9] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
-}
-
-// row 0: start -> Init
-template <>
-inline void CompiledMachine::Fire<0>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 0);
-  Exit<1>();
-  Enter<2>();
-}
-
-// row 1: Init -> (Play|Wait)+
-template <>
-inline void CompiledMachine::Fire<1>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 1);
-  Exit<2>();
-  Enter<3>();
-  Enter<5>();
-}
-
-// row 2: (Play|Wait)+ -> end
-template <>
-inline void CompiledMachine::Fire<2>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 2);
-  Exit<3>();
-  Enter<4>();
-}
-
-// row 3: start -> (Play|Wait)
-template <>
-inline void CompiledMachine::Fire<3>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 3);
-  Exit<5>();
-  Enter<6>();
-  Enter<7>();
-}
-
-// row 4: (Play|Wait) -> (Play|Wait)  [getPlayMode() != PM_GAME_OVER]
-template <>
-inline void CompiledMachine::Fire<4>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 4);
-  Exit<6>();
-  Enter<6>();
-  Enter<7>();
-}
-
-// row 5: (Play|Wait) -> end
-template <>
-inline void CompiledMachine::Fire<5>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 5);
-  Exit<6>();
-  Enter<18>();
-}
-
-// row 6: start -> choice
-template <>
-inline void CompiledMachine::Fire<6>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 6);
-  Exit<7>();
-}
-
-// row 7: choice -> Play  [gameState.playing && getPlayMode() != PM_GAME_OVER]/mateTwoX = getX(getTeammate(2)); mateTwoHeard = getTime() - getTeammateLastHeardTime(2) < 1.0; ballAhead = getX(g2l(ball)) > 0.0
-template <>
-inline void CompiledMachine::Fire<7>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 7);
-  Action_0_3_2_2_to_0_3_2_3(*bb_, *this);
-  Enter<9>();
-  Enter<12>();
-}
-
-// row 8: choice -> Wait
-template <>
-inline void CompiledMachine::Fire<8>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 8);
-  Enter<10>();
-}
-
-// row 9: Play -> end
-template <>
-inline void CompiledMachine::Fire<9>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 9);
-  Exit<9>();
-  Enter<11>();
-}
-
-// row 10: Wait -> end  [gameState.playing]
-template <>
-inline void CompiledMachine::Fire<10>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 10);
-  Exit<10>();
-  Enter<11>();
-}
-
-// row 11: start -> choice
-template <>
-inline void CompiledMachine::Fire<11>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 11);
-  Exit<12>();
-}
-
-// row 12: choice -> Look
-template <>
-inline void CompiledMachine::Fire<12>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 12);
-  Enter<14>();
-}
-
-// row 13: choice -> Go  [theBallPercept.ballFound && getDistanceTo(me, ball) >= 1.5]
-template <>
-inline void CompiledMachine::Fire<13>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 13);
-  Enter<15>();
-}
-
-// row 14: choice -> Shoot  [theBallPercept.ballFound && getDistanceTo(me, ball) < 1.5]/kickBall(KICK_IK, VecPosition(HALF_FIELD_X, 0.0)); kicks += 1
-template <>
-inline void CompiledMachine::Fire<14>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 14);
-  Action_0_3_2_3_2_to_0_3_2_3_5(*bb_, *this);
-  Enter<16>();
-}
-
-// row 15: Look -> end  [theBallPercept.ballFound || !gameState.playing]
-template <>
-inline void CompiledMachine::Fire<15>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 15);
-  Exit<14>();
-  Enter<17>();
-}
-
-// row 16: Go -> end  [!theBallPercept.ballFound || getDistanceTo(getMyPosition(), getBall()) < 1.5 || !gameState.playing]
-template <>
-inline void CompiledMachine::Fire<16>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 16);
-  Exit<15>();
-  Enter<17>();
-}
-
-// row 17: Shoot -> end  [!theBallPercept.ballFound || getDistanceTo(me, ball) > 2.0 || !gameState.playing || getX(ball) > HALF_FIELD_X]
-template <>
-inline void CompiledMachine::Fire<17>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 17);
-  Exit<16>();
-  Enter<17>();
-}
-
-// Entering villa_kicker.
-template <>
-inline void CompiledMachine::Enter<0>() {
-  active_[0] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 0);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<0>() {
-  Enter<0>();
-  Enter<1>();
-}
-
-// Exiting villa_kicker, inner to outer.
-template <>
-inline void CompiledMachine::Exit<0>() {
-  switch (active_child_[0]) {
-    case 1:
-      Exit<1>();
-      break;
-    case 2:
-      Exit<2>();
-      break;
-    case 3:
-      Exit<3>();
-      break;
-    case 4:
-      Exit<4>();
-      break;
-    default:
-      break;
-  }
-  active_[0] = 0;
-  if (observer_ != nullptr) observer_->OnExited(*this, 0);
-}
-
-// Entering villa_kicker/start.
-template <>
-inline void CompiledMachine::Enter<1>() {
-  active_[1] = 1;
-  active_child_[0] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 1);
-}
-
-// Exiting villa_kicker/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<1>() {
-  active_[1] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 1);
-}
-
-// Entering villa_kicker/Init.
-template <>
-inline void CompiledMachine::Enter<2>() {
-  active_[2] = 1;
-  entered_[2] = stamp_;
-  active_child_[0] = 2;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 2);
-  ran_activity_[0] = stamp_;
-  Act_Init(*bb_, *this);
-}
-
-// Exiting villa_kicker/Init, inner to outer.
-template <>
-inline void CompiledMachine::Exit<2>() {
-  active_[2] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 2);
-}
-
-// Entering villa_kicker/(Play|Wait)+.
-template <>
-inline void CompiledMachine::Enter<3>() {
-  active_[3] = 1;
-  entered_[3] = stamp_;
-  active_child_[0] = 3;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 3);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<3>() {
-  Enter<3>();
-  Enter<5>();
-}
-
-// Exiting villa_kicker/(Play|Wait)+, inner to outer.
-template <>
-inline void CompiledMachine::Exit<3>() {
-  switch (active_child_[3]) {
-    case 5:
-      Exit<5>();
-      break;
-    case 6:
-      Exit<6>();
-      break;
-    case 18:
-      Exit<18>();
-      break;
-    default:
-      break;
-  }
-  active_[3] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 3);
-}
-
-// Entering villa_kicker/end.
-template <>
-inline void CompiledMachine::Enter<4>() {
-  active_[4] = 1;
-  entered_[4] = stamp_;
-  active_child_[0] = 4;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 4);
-  Finish();
-}
-
-// Exiting villa_kicker/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<4>() {
-  active_[4] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 4);
-}
-
-// Entering villa_kicker/(Play|Wait)+/start.
-template <>
-inline void CompiledMachine::Enter<5>() {
-  active_[5] = 1;
-  active_child_[3] = 5;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 5);
-}
-
-// Exiting villa_kicker/(Play|Wait)+/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<5>() {
-  active_[5] = 0;
-  active_child_[3] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 5);
-}
-
-// Entering villa_kicker/(Play|Wait)+/(Play|Wait).
-template <>
-inline void CompiledMachine::Enter<6>() {
-  active_[6] = 1;
-  entered_[6] = stamp_;
-  active_child_[3] = 6;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 6);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<6>() {
-  Enter<6>();
-  Enter<7>();
-}
-
-// Exiting villa_kicker/(Play|Wait)+/(Play|Wait), inner to outer.
-template <>
-inline void CompiledMachine::Exit<6>() {
-  switch (active_child_[6]) {
-    case 7:
-      Exit<7>();
-      break;
-    case 9:
-      Exit<9>();
-      break;
-    case 10:
-      Exit<10>();
-      break;
-    case 11:
-      Exit<11>();
-      break;
-    default:
-      break;
-  }
-  active_[6] = 0;
-  active_child_[3] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 6);
-}
-
-// Entering villa_kicker/(Play|Wait)+/(Play|Wait)/start.
-template <>
-inline void CompiledMachine::Enter<7>() {
-  active_[7] = 1;
-  active_child_[6] = 7;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 7);
-}
-
-// Exiting villa_kicker/(Play|Wait)+/(Play|Wait)/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<7>() {
-  active_[7] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 7);
-}
-
-// Entering villa_kicker/(Play|Wait)+/(Play|Wait)/Play.
-template <>
-inline void CompiledMachine::Enter<9>() {
-  active_[9] = 1;
-  entered_[9] = stamp_;
-  active_child_[6] = 9;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 9);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<9>() {
-  Enter<9>();
-  Enter<12>();
-}
-
-// Exiting villa_kicker/(Play|Wait)+/(Play|Wait)/Play, inner to outer.
-template <>
-inline void CompiledMachine::Exit<9>() {
-  switch (active_child_[9]) {
-    case 12:
-      Exit<12>();
-      break;
-    case 14:
-      Exit<14>();
-      break;
-    case 15:
-      Exit<15>();
-      break;
-    case 16:
-      Exit<16>();
-      break;
-    case 17:
-      Exit<17>();
-      break;
-    default:
-      break;
-  }
-  active_[9] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 9);
-}
-
-// Entering villa_kicker/(Play|Wait)+/(Play|Wait)/Wait.
-template <>
-inline void CompiledMachine::Enter<10>() {
-  active_[10] = 1;
-  entered_[10] = stamp_;
-  active_child_[6] = 10;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 10);
-  ran_activity_[6] = stamp_;
-  Act_Wait(*bb_, *this);
-}
-
-// Exiting villa_kicker/(Play|Wait)+/(Play|Wait)/Wait, inner to outer.
-template <>
-inline void CompiledMachine::Exit<10>() {
-  active_[10] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 10);
-}
-
-// Entering villa_kicker/(Play|Wait)+/(Play|Wait)/end.
-template <>
-inline void CompiledMachine::Enter<11>() {
-  active_[11] = 1;
-  entered_[11] = stamp_;
-  active_child_[6] = 11;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 11);
-}
-
-// Exiting villa_kicker/(Play|Wait)+/(Play|Wait)/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<11>() {
-  active_[11] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 11);
-}
-
-// Entering villa_kicker/(Play|Wait)+/(Play|Wait)/Play/start.
-template <>
-inline void CompiledMachine::Enter<12>() {
-  active_[12] = 1;
-  active_child_[9] = 12;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 12);
-}
-
-// Exiting villa_kicker/(Play|Wait)+/(Play|Wait)/Play/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<12>() {
-  active_[12] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 12);
-}
-
-// Entering villa_kicker/(Play|Wait)+/(Play|Wait)/Play/Look.
-template <>
-inline void CompiledMachine::Enter<14>() {
-  active_[14] = 1;
-  entered_[14] = stamp_;
-  active_child_[9] = 14;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 14);
-  ran_activity_[9] = stamp_;
-  Act_Look(*bb_, *this);
-}
-
-// Exiting villa_kicker/(Play|Wait)+/(Play|Wait)/Play/Look, inner to outer.
-template <>
-inline void CompiledMachine::Exit<14>() {
-  active_[14] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 14);
-}
-
-// Entering villa_kicker/(Play|Wait)+/(Play|Wait)/Play/Go.
-template <>
-inline void CompiledMachine::Enter<15>() {
-  active_[15] = 1;
-  entered_[15] = stamp_;
-  active_child_[9] = 15;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 15);
-  ran_activity_[9] = stamp_;
-  Act_Go(*bb_, *this);
-}
-
-// Exiting villa_kicker/(Play|Wait)+/(Play|Wait)/Play/Go, inner to outer.
-template <>
-inline void CompiledMachine::Exit<15>() {
-  active_[15] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 15);
-}
-
-// Entering villa_kicker/(Play|Wait)+/(Play|Wait)/Play/Shoot.
-template <>
-inline void CompiledMachine::Enter<16>() {
-  active_[16] = 1;
-  entered_[16] = stamp_;
-  active_child_[9] = 16;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 16);
-  ran_activity_[9] = stamp_;
-  Act_Shoot(*bb_, *this);
-}
-
-// Exiting villa_kicker/(Play|Wait)+/(Play|Wait)/Play/Shoot, inner to outer.
-template <>
-inline void CompiledMachine::Exit<16>() {
-  active_[16] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 16);
-}
-
-// Entering villa_kicker/(Play|Wait)+/(Play|Wait)/Play/end.
-template <>
-inline void CompiledMachine::Enter<17>() {
-  active_[17] = 1;
-  entered_[17] = stamp_;
-  active_child_[9] = 17;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 17);
-}
-
-// Exiting villa_kicker/(Play|Wait)+/(Play|Wait)/Play/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<17>() {
-  active_[17] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 17);
-}
-
-// Entering villa_kicker/(Play|Wait)+/end.
-template <>
-inline void CompiledMachine::Enter<18>() {
-  active_[18] = 1;
-  entered_[18] = stamp_;
-  active_child_[3] = 18;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 18);
-}
-
-// Exiting villa_kicker/(Play|Wait)+/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<18>() {
-  active_[18] = 0;
-  active_child_[3] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 18);
-}
-
 
 }  // namespace villa_kicker

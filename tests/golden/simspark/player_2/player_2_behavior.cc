@@ -95,105 +95,95 @@ void Act_Over([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
 // ---- Guards and actions: one function per annotated transition part. ----
 
 // player_2.kse.yaml:21  0.3.2.1.2.2.2TO0.3.2.1.2.2.3  choice -> Play  [gameState.playing]
-bool Guard_0_3_2_1_2_2_2_to_0_3_2_1_2_2_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Play_or_NoPlay_choice_to_Play(Blackboard& bb, const Engine& /*k*/) {
   return bb.gameState.playing;
 }
 
 // player_2.kse.yaml:23  0.3.2.1.2.2.4TO0.3.2.1.2.2.5  NoPlay -> end  [gameState.playing]
-bool Guard_0_3_2_1_2_2_4_to_0_3_2_1_2_2_5(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_NoPlay_to_Play_or_NoPlay_end(Blackboard& bb, const Engine& /*k*/) {
   return bb.gameState.playing;
 }
 
 // player_2.kse.yaml:24  0.3.2.1.2.2.3.2.2TO0.3.2.1.2.2.3.2.3  choice -> StandUp  [theInertialSensor.fallen]
-bool Guard_0_3_2_1_2_2_3_2_2_to_0_3_2_1_2_2_3_2_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_StandUp_choice_to_StandUp_StandUp(Blackboard& bb, const Engine& /*k*/) {
   return bb.theInertialSensor.fallen;
 }
 
 // player_2.kse.yaml:26  0.3.2.1.2.2.3.2.3TO0.3.2.1.2.2.3.2.4  StandUp -> end  [!theInertialSensor.fallen]
-bool Guard_0_3_2_1_2_2_3_2_3_to_0_3_2_1_2_2_3_2_4(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_StandUp_StandUp_to_StandUp_end(Blackboard& bb, const Engine& /*k*/) {
   return !bb.theInertialSensor.fallen;
 }
 
 // player_2.kse.yaml:28  0.3.2.1.2.2.3.3.2TO0.3.2.1.2.2.3.3.3  choice -> Clear  [theBallPercept.ballFound && theBallPercept.selfLocalized && theBallPercept.fieldX < -9 && (!strikerOnBall || TimeoutCheck(strikerClaim)) && (!supporterOnBall || TimeoutCheck(supporterClaim))]/send inform(_, mine); TimeoutAction.renew.500
-bool Guard_0_3_2_1_2_2_3_3_2_to_0_3_2_1_2_2_3_3_3(Blackboard& bb, const Engine& k) {
+bool Guard_Clear_or_Guard_choice_to_Clear(Blackboard& bb, const Engine& k) {
   return bb.theBallPercept.ballFound && bb.theBallPercept.selfLocalized && bb.theBallPercept.fieldX < -9 && (!bb.strikerOnBall || k.TimeoutCheck(kTimer_strikerClaim)) && (!bb.supporterOnBall || k.TimeoutCheck(kTimer_supporterClaim));
 }
-
-// player_2.kse.yaml:28  0.3.2.1.2.2.3.3.2TO0.3.2.1.2.2.3.3.3  choice -> Clear  [theBallPercept.ballFound && theBallPercept.selfLocalized && theBallPercept.fieldX < -9 && (!strikerOnBall || TimeoutCheck(strikerClaim)) && (!supporterOnBall || TimeoutCheck(supporterClaim))]/send inform(_, mine); TimeoutAction.renew.500
-void Action_0_3_2_1_2_2_3_3_2_to_0_3_2_1_2_2_3_3_3(Blackboard& /*bb*/, Engine& k) {
+void Action_Clear_or_Guard_choice_to_Clear(Blackboard& /*bb*/, Engine& k) {
   k.Send(kse::rt::kAnyRole, kEvent_inform, kse::rt::Payload::Text("mine"));
   k.TimeoutAction(kTimer_renew, 500);
 }
 
 // player_2.kse.yaml:29  0.3.2.1.2.2.3.3.2TO0.3.2.1.2.2.3.3.4  choice -> Guard  /send inform(_, free)
-void Action_0_3_2_1_2_2_3_3_2_to_0_3_2_1_2_2_3_3_4(Blackboard& /*bb*/, Engine& k) {
+void Action_Clear_or_Guard_choice_to_Guard(Blackboard& /*bb*/, Engine& k) {
   k.Send(kse::rt::kAnyRole, kEvent_inform, kse::rt::Payload::Text("free"));
 }
 
 // player_2.kse.yaml:30  0.3.2.1.2.2.3.3.4TO0.3.2.1.2.2.3.3.5  Guard -> end  [theInertialSensor.fallen || !gameState.playing || theBallPercept.ballFound && theBallPercept.selfLocalized && theBallPercept.fieldX < -9 && (!strikerOnBall || TimeoutCheck(strikerClaim)) && (!supporterOnBall || TimeoutCheck(supporterClaim))]
-bool Guard_0_3_2_1_2_2_3_3_4_to_0_3_2_1_2_2_3_3_5(Blackboard& bb, const Engine& k) {
+bool Guard_Guard_to_Clear_or_Guard_end(Blackboard& bb, const Engine& k) {
   return bb.theInertialSensor.fallen || !bb.gameState.playing || (bb.theBallPercept.ballFound && bb.theBallPercept.selfLocalized && bb.theBallPercept.fieldX < -9 && (!bb.strikerOnBall || k.TimeoutCheck(kTimer_strikerClaim)) && (!bb.supporterOnBall || k.TimeoutCheck(kTimer_supporterClaim)));
 }
 
 // player_2.kse.yaml:32  0.3.2.1.2.2.3.3.3TO0.3.2.1.2.2.3.3.5  Clear -> end  [TimeoutCheck(renew) || strikerOnBall && !TimeoutCheck(strikerClaim) || supporterOnBall && !TimeoutCheck(supporterClaim) || !theBallPercept.ballFound || theBallPercept.fieldX > -7 || theInertialSensor.fallen || !gameState.playing]
-bool Guard_0_3_2_1_2_2_3_3_3_to_0_3_2_1_2_2_3_3_5(Blackboard& bb, const Engine& k) {
+bool Guard_Clear_to_Clear_or_Guard_end(Blackboard& bb, const Engine& k) {
   return k.TimeoutCheck(kTimer_renew) || (bb.strikerOnBall && !k.TimeoutCheck(kTimer_strikerClaim)) || (bb.supporterOnBall && !k.TimeoutCheck(kTimer_supporterClaim)) || !bb.theBallPercept.ballFound || bb.theBallPercept.fieldX > -7 || bb.theInertialSensor.fallen || !bb.gameState.playing;
 }
 
 // player_2.kse.yaml:33  0.3.2.1.2.2TO0.3.2.1.2.2  (Play|NoPlay) -> (Play|NoPlay)  [!gameState.gameOver]
-bool Guard_0_3_2_1_2_2_to_0_3_2_1_2_2(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Play_or_NoPlay_to_Play_or_NoPlay(Blackboard& bb, const Engine& /*k*/) {
   return !bb.gameState.gameOver;
 }
 
 // player_2.kse.yaml:35  0.3.2.2.2.2.2TO0.3.2.2.2.2.3  choice -> StrikerClaims  inform(striker, _, mine)/strikerOnBall = true; TimeoutAction.strikerClaim.1000
-bool Guard_0_3_2_2_2_2_2_to_0_3_2_2_2_2_3(Blackboard& /*bb*/, const Engine& k) {
+bool Guard_Hear_choice_to_StrikerClaims(Blackboard& /*bb*/, const Engine& k) {
   return Message(k).sender == kRole_striker && ContentIs(Message(k), "mine");
 }
-
-// player_2.kse.yaml:35  0.3.2.2.2.2.2TO0.3.2.2.2.2.3  choice -> StrikerClaims  inform(striker, _, mine)/strikerOnBall = true; TimeoutAction.strikerClaim.1000
-void Action_0_3_2_2_2_2_2_to_0_3_2_2_2_2_3(Blackboard& bb, Engine& k) {
+void Action_Hear_choice_to_StrikerClaims(Blackboard& bb, Engine& k) {
   bb.strikerOnBall = true;
   k.TimeoutAction(kTimer_strikerClaim, 1000);
 }
 
 // player_2.kse.yaml:36  0.3.2.2.2.2.2TO0.3.2.2.2.2.4  choice -> StrikerFrees  inform(striker, _, free)/strikerOnBall = false
-bool Guard_0_3_2_2_2_2_2_to_0_3_2_2_2_2_4(Blackboard& /*bb*/, const Engine& k) {
+bool Guard_Hear_choice_to_StrikerFrees(Blackboard& /*bb*/, const Engine& k) {
   return Message(k).sender == kRole_striker && ContentIs(Message(k), "free");
 }
-
-// player_2.kse.yaml:36  0.3.2.2.2.2.2TO0.3.2.2.2.2.4  choice -> StrikerFrees  inform(striker, _, free)/strikerOnBall = false
-void Action_0_3_2_2_2_2_2_to_0_3_2_2_2_2_4(Blackboard& bb, Engine& /*k*/) {
+void Action_Hear_choice_to_StrikerFrees(Blackboard& bb, Engine& /*k*/) {
   bb.strikerOnBall = false;
 }
 
 // player_2.kse.yaml:37  0.3.2.2.2.2.2TO0.3.2.2.2.2.5  choice -> SupporterClaims  inform(supporter, _, mine)/supporterOnBall = true; TimeoutAction.supporterClaim.1000
-bool Guard_0_3_2_2_2_2_2_to_0_3_2_2_2_2_5(Blackboard& /*bb*/, const Engine& k) {
+bool Guard_Hear_choice_to_SupporterClaims(Blackboard& /*bb*/, const Engine& k) {
   return Message(k).sender == kRole_supporter && ContentIs(Message(k), "mine");
 }
-
-// player_2.kse.yaml:37  0.3.2.2.2.2.2TO0.3.2.2.2.2.5  choice -> SupporterClaims  inform(supporter, _, mine)/supporterOnBall = true; TimeoutAction.supporterClaim.1000
-void Action_0_3_2_2_2_2_2_to_0_3_2_2_2_2_5(Blackboard& bb, Engine& k) {
+void Action_Hear_choice_to_SupporterClaims(Blackboard& bb, Engine& k) {
   bb.supporterOnBall = true;
   k.TimeoutAction(kTimer_supporterClaim, 1000);
 }
 
 // player_2.kse.yaml:38  0.3.2.2.2.2.2TO0.3.2.2.2.2.6  choice -> SupporterFrees  inform(supporter, _, free)/supporterOnBall = false
-bool Guard_0_3_2_2_2_2_2_to_0_3_2_2_2_2_6(Blackboard& /*bb*/, const Engine& k) {
+bool Guard_Hear_choice_to_SupporterFrees(Blackboard& /*bb*/, const Engine& k) {
   return Message(k).sender == kRole_supporter && ContentIs(Message(k), "free");
 }
-
-// player_2.kse.yaml:38  0.3.2.2.2.2.2TO0.3.2.2.2.2.6  choice -> SupporterFrees  inform(supporter, _, free)/supporterOnBall = false
-void Action_0_3_2_2_2_2_2_to_0_3_2_2_2_2_6(Blackboard& bb, Engine& /*k*/) {
+void Action_Hear_choice_to_SupporterFrees(Blackboard& bb, Engine& /*k*/) {
   bb.supporterOnBall = false;
 }
 
 // player_2.kse.yaml:39  0.3.2.2.2.2.2TO0.3.2.2.2.2.7  choice -> Over  [gameState.gameOver]
-bool Guard_0_3_2_2_2_2_2_to_0_3_2_2_2_2_7(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Hear_choice_to_Over(Blackboard& bb, const Engine& /*k*/) {
   return bb.gameState.gameOver;
 }
 
 // player_2.kse.yaml:40  0.3.2.2.2.2TO0.3.2.2.2.2  Hear -> Hear  [!gameState.gameOver]
-bool Guard_0_3_2_2_2_2_to_0_3_2_2_2_2(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Hear_to_Hear(Blackboard& bb, const Engine& /*k*/) {
   return !bb.gameState.gameOver;
 }
 
@@ -251,50 +241,50 @@ constexpr kse::rt::State<Blackboard> kStates[] = {
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
-  // source target event          guard                                          action                                          origin
-  {1,       2,     kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:1 0.1TO0.2"},
-  {2,       3,     kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:1 0.2TO0.3"},
-  {3,       4,     kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:1 0.3TO0.4"},
-  {5,       6,     kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:1 0.3.1TO0.3.2"},
-  {6,       7,     kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:1 0.3.2TO0.3.3"},
-  {9,       10,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:1 0.3.2.1.1TO0.3.2.1.2"},
-  {10,      11,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:1 0.3.2.1.2TO0.3.2.1.3"},
-  {13,      14,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:1 0.3.2.2.1TO0.3.2.2.2"},
-  {14,      15,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:1 0.3.2.2.2TO0.3.2.2.3"},
-  {16,      17,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:2 0.3.2.1.2.1TO0.3.2.1.2.2"},
-  {17,      17,    kNoEvent,      &Guard_0_3_2_1_2_2_to_0_3_2_1_2_2,             nullptr,                                        "player_2.kse.yaml:33 0.3.2.1.2.2TO0.3.2.1.2.2"},
-  {17,      36,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:2 0.3.2.1.2.2TO0.3.2.1.2.3"},
-  {18,      19,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:2 0.3.2.1.2.2.1TO0.3.2.1.2.2.2"},
-  {19,      20,    kNoEvent,      &Guard_0_3_2_1_2_2_2_to_0_3_2_1_2_2_3,         nullptr,                                        "player_2.kse.yaml:21 0.3.2.1.2.2.2TO0.3.2.1.2.2.3"},
-  {19,      21,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.kse.yaml:22 0.3.2.1.2.2.2TO0.3.2.1.2.2.4"},
-  {20,      22,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:2 0.3.2.1.2.2.3TO0.3.2.1.2.2.5"},
-  {21,      22,    kNoEvent,      &Guard_0_3_2_1_2_2_4_to_0_3_2_1_2_2_5,         nullptr,                                        "player_2.kse.yaml:23 0.3.2.1.2.2.4TO0.3.2.1.2.2.5"},
-  {23,      24,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:3 0.3.2.1.2.2.3.1TO0.3.2.1.2.2.3.2"},
-  {24,      25,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:3 0.3.2.1.2.2.3.2TO0.3.2.1.2.2.3.3"},
-  {25,      26,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:3 0.3.2.1.2.2.3.3TO0.3.2.1.2.2.3.4"},
-  {27,      28,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:3 0.3.2.1.2.2.3.2.1TO0.3.2.1.2.2.3.2.2"},
-  {28,      29,    kNoEvent,      &Guard_0_3_2_1_2_2_3_2_2_to_0_3_2_1_2_2_3_2_3, nullptr,                                        "player_2.kse.yaml:24 0.3.2.1.2.2.3.2.2TO0.3.2.1.2.2.3.2.3"},
-  {28,      30,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.kse.yaml:25 0.3.2.1.2.2.3.2.2TO0.3.2.1.2.2.3.2.4"},
-  {29,      30,    kNoEvent,      &Guard_0_3_2_1_2_2_3_2_3_to_0_3_2_1_2_2_3_2_4, nullptr,                                        "player_2.kse.yaml:26 0.3.2.1.2.2.3.2.3TO0.3.2.1.2.2.3.2.4"},
-  {31,      32,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:3 0.3.2.1.2.2.3.3.1TO0.3.2.1.2.2.3.3.2"},
-  {32,      33,    kNoEvent,      &Guard_0_3_2_1_2_2_3_3_2_to_0_3_2_1_2_2_3_3_3, &Action_0_3_2_1_2_2_3_3_2_to_0_3_2_1_2_2_3_3_3, "player_2.kse.yaml:28 0.3.2.1.2.2.3.3.2TO0.3.2.1.2.2.3.3.3"},
-  {32,      34,    kNoEvent,      nullptr,                                       &Action_0_3_2_1_2_2_3_3_2_to_0_3_2_1_2_2_3_3_4, "player_2.kse.yaml:29 0.3.2.1.2.2.3.3.2TO0.3.2.1.2.2.3.3.4"},
-  {33,      35,    kNoEvent,      &Guard_0_3_2_1_2_2_3_3_3_to_0_3_2_1_2_2_3_3_5, nullptr,                                        "player_2.kse.yaml:32 0.3.2.1.2.2.3.3.3TO0.3.2.1.2.2.3.3.5"},
-  {34,      35,    kNoEvent,      &Guard_0_3_2_1_2_2_3_3_4_to_0_3_2_1_2_2_3_3_5, nullptr,                                        "player_2.kse.yaml:30 0.3.2.1.2.2.3.3.4TO0.3.2.1.2.2.3.3.5"},
-  {37,      38,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:4 0.3.2.2.2.1TO0.3.2.2.2.2"},
-  {38,      38,    kNoEvent,      &Guard_0_3_2_2_2_2_to_0_3_2_2_2_2,             nullptr,                                        "player_2.kse.yaml:40 0.3.2.2.2.2TO0.3.2.2.2.2"},
-  {38,      47,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:4 0.3.2.2.2.2TO0.3.2.2.2.3"},
-  {39,      40,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:5 0.3.2.2.2.2.1TO0.3.2.2.2.2.2"},
-  {40,      41,    kEvent_inform, &Guard_0_3_2_2_2_2_2_to_0_3_2_2_2_2_3,         &Action_0_3_2_2_2_2_2_to_0_3_2_2_2_2_3,         "player_2.kse.yaml:35 0.3.2.2.2.2.2TO0.3.2.2.2.2.3"},
-  {40,      42,    kEvent_inform, &Guard_0_3_2_2_2_2_2_to_0_3_2_2_2_2_4,         &Action_0_3_2_2_2_2_2_to_0_3_2_2_2_2_4,         "player_2.kse.yaml:36 0.3.2.2.2.2.2TO0.3.2.2.2.2.4"},
-  {40,      43,    kEvent_inform, &Guard_0_3_2_2_2_2_2_to_0_3_2_2_2_2_5,         &Action_0_3_2_2_2_2_2_to_0_3_2_2_2_2_5,         "player_2.kse.yaml:37 0.3.2.2.2.2.2TO0.3.2.2.2.2.5"},
-  {40,      44,    kEvent_inform, &Guard_0_3_2_2_2_2_2_to_0_3_2_2_2_2_6,         &Action_0_3_2_2_2_2_2_to_0_3_2_2_2_2_6,         "player_2.kse.yaml:38 0.3.2.2.2.2.2TO0.3.2.2.2.2.6"},
-  {40,      45,    kNoEvent,      &Guard_0_3_2_2_2_2_2_to_0_3_2_2_2_2_7,         nullptr,                                        "player_2.kse.yaml:39 0.3.2.2.2.2.2TO0.3.2.2.2.2.7"},
-  {41,      46,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:5 0.3.2.2.2.2.3TO0.3.2.2.2.2.8"},
-  {42,      46,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:5 0.3.2.2.2.2.4TO0.3.2.2.2.2.8"},
-  {43,      46,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:5 0.3.2.2.2.2.5TO0.3.2.2.2.2.8"},
-  {44,      46,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:5 0.3.2.2.2.2.6TO0.3.2.2.2.2.8"},
-  {45,      46,    kNoEvent,      nullptr,                                       nullptr,                                        "player_2.live:5 0.3.2.2.2.2.7TO0.3.2.2.2.2.8"},
+  // source target event          guard                                     action                                  origin
+  {1,       2,     kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:1 0.1TO0.2"},
+  {2,       3,     kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:1 0.2TO0.3"},
+  {3,       4,     kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:1 0.3TO0.4"},
+  {5,       6,     kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:1 0.3.1TO0.3.2"},
+  {6,       7,     kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:1 0.3.2TO0.3.3"},
+  {9,       10,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:1 0.3.2.1.1TO0.3.2.1.2"},
+  {10,      11,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:1 0.3.2.1.2TO0.3.2.1.3"},
+  {13,      14,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:1 0.3.2.2.1TO0.3.2.2.2"},
+  {14,      15,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:1 0.3.2.2.2TO0.3.2.2.3"},
+  {16,      17,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:2 0.3.2.1.2.1TO0.3.2.1.2.2"},
+  {17,      17,    kNoEvent,      &Guard_Play_or_NoPlay_to_Play_or_NoPlay,  nullptr,                                "player_2.kse.yaml:33 0.3.2.1.2.2TO0.3.2.1.2.2"},
+  {17,      36,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:2 0.3.2.1.2.2TO0.3.2.1.2.3"},
+  {18,      19,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:2 0.3.2.1.2.2.1TO0.3.2.1.2.2.2"},
+  {19,      20,    kNoEvent,      &Guard_Play_or_NoPlay_choice_to_Play,     nullptr,                                "player_2.kse.yaml:21 0.3.2.1.2.2.2TO0.3.2.1.2.2.3"},
+  {19,      21,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.kse.yaml:22 0.3.2.1.2.2.2TO0.3.2.1.2.2.4"},
+  {20,      22,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:2 0.3.2.1.2.2.3TO0.3.2.1.2.2.5"},
+  {21,      22,    kNoEvent,      &Guard_NoPlay_to_Play_or_NoPlay_end,      nullptr,                                "player_2.kse.yaml:23 0.3.2.1.2.2.4TO0.3.2.1.2.2.5"},
+  {23,      24,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:3 0.3.2.1.2.2.3.1TO0.3.2.1.2.2.3.2"},
+  {24,      25,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:3 0.3.2.1.2.2.3.2TO0.3.2.1.2.2.3.3"},
+  {25,      26,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:3 0.3.2.1.2.2.3.3TO0.3.2.1.2.2.3.4"},
+  {27,      28,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:3 0.3.2.1.2.2.3.2.1TO0.3.2.1.2.2.3.2.2"},
+  {28,      29,    kNoEvent,      &Guard_StandUp_choice_to_StandUp_StandUp, nullptr,                                "player_2.kse.yaml:24 0.3.2.1.2.2.3.2.2TO0.3.2.1.2.2.3.2.3"},
+  {28,      30,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.kse.yaml:25 0.3.2.1.2.2.3.2.2TO0.3.2.1.2.2.3.2.4"},
+  {29,      30,    kNoEvent,      &Guard_StandUp_StandUp_to_StandUp_end,    nullptr,                                "player_2.kse.yaml:26 0.3.2.1.2.2.3.2.3TO0.3.2.1.2.2.3.2.4"},
+  {31,      32,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:3 0.3.2.1.2.2.3.3.1TO0.3.2.1.2.2.3.3.2"},
+  {32,      33,    kNoEvent,      &Guard_Clear_or_Guard_choice_to_Clear,    &Action_Clear_or_Guard_choice_to_Clear, "player_2.kse.yaml:28 0.3.2.1.2.2.3.3.2TO0.3.2.1.2.2.3.3.3"},
+  {32,      34,    kNoEvent,      nullptr,                                  &Action_Clear_or_Guard_choice_to_Guard, "player_2.kse.yaml:29 0.3.2.1.2.2.3.3.2TO0.3.2.1.2.2.3.3.4"},
+  {33,      35,    kNoEvent,      &Guard_Clear_to_Clear_or_Guard_end,       nullptr,                                "player_2.kse.yaml:32 0.3.2.1.2.2.3.3.3TO0.3.2.1.2.2.3.3.5"},
+  {34,      35,    kNoEvent,      &Guard_Guard_to_Clear_or_Guard_end,       nullptr,                                "player_2.kse.yaml:30 0.3.2.1.2.2.3.3.4TO0.3.2.1.2.2.3.3.5"},
+  {37,      38,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:4 0.3.2.2.2.1TO0.3.2.2.2.2"},
+  {38,      38,    kNoEvent,      &Guard_Hear_to_Hear,                      nullptr,                                "player_2.kse.yaml:40 0.3.2.2.2.2TO0.3.2.2.2.2"},
+  {38,      47,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:4 0.3.2.2.2.2TO0.3.2.2.2.3"},
+  {39,      40,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:5 0.3.2.2.2.2.1TO0.3.2.2.2.2.2"},
+  {40,      41,    kEvent_inform, &Guard_Hear_choice_to_StrikerClaims,      &Action_Hear_choice_to_StrikerClaims,   "player_2.kse.yaml:35 0.3.2.2.2.2.2TO0.3.2.2.2.2.3"},
+  {40,      42,    kEvent_inform, &Guard_Hear_choice_to_StrikerFrees,       &Action_Hear_choice_to_StrikerFrees,    "player_2.kse.yaml:36 0.3.2.2.2.2.2TO0.3.2.2.2.2.4"},
+  {40,      43,    kEvent_inform, &Guard_Hear_choice_to_SupporterClaims,    &Action_Hear_choice_to_SupporterClaims, "player_2.kse.yaml:37 0.3.2.2.2.2.2TO0.3.2.2.2.2.5"},
+  {40,      44,    kEvent_inform, &Guard_Hear_choice_to_SupporterFrees,     &Action_Hear_choice_to_SupporterFrees,  "player_2.kse.yaml:38 0.3.2.2.2.2.2TO0.3.2.2.2.2.6"},
+  {40,      45,    kNoEvent,      &Guard_Hear_choice_to_Over,               nullptr,                                "player_2.kse.yaml:39 0.3.2.2.2.2.2TO0.3.2.2.2.2.7"},
+  {41,      46,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:5 0.3.2.2.2.2.3TO0.3.2.2.2.2.8"},
+  {42,      46,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:5 0.3.2.2.2.2.4TO0.3.2.2.2.2.8"},
+  {43,      46,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:5 0.3.2.2.2.2.5TO0.3.2.2.2.2.8"},
+  {44,      46,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:5 0.3.2.2.2.2.6TO0.3.2.2.2.2.8"},
+  {45,      46,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:5 0.3.2.2.2.2.7TO0.3.2.2.2.2.8"},
 };
 // clang-format on
 
@@ -511,183 +501,75 @@ std::string GetValue([[maybe_unused]] const Blackboard& bb, [[maybe_unused]] std
   return {};
 }
 
-// ---- The compiled step: the rules of docs/semantics.md as straight-line code. ----
-// The same rules as the table engine kse::rt::Machine<Blackboard> over kChart (tests/step_equivalence
-// compares them); every id below is a row of kStates or kTransitions. The specializations are
-// `inline` so that the compiler folds each region's pass into its parent's (one call per level saved).
+// ---- The compiled step: the chart's step plan (docs/semantics.md) as plain code, the rules of the table
+// engine kse::rt::Machine<Blackboard> (tests/step_equivalence compares them); numbers are kTransitions rows. ----
 
-template <> inline bool CompiledMachine::Pass<0>();
-template <> inline bool CompiledMachine::Pass<3>();
-template <> inline bool CompiledMachine::Pass<8>();
-template <> inline bool CompiledMachine::Pass<10>();
-template <> inline bool CompiledMachine::Pass<12>();
-template <> inline bool CompiledMachine::Pass<14>();
-template <> inline bool CompiledMachine::Pass<17>();
-template <> inline bool CompiledMachine::Pass<20>();
-template <> inline bool CompiledMachine::Pass<24>();
-template <> inline bool CompiledMachine::Pass<25>();
-template <> inline bool CompiledMachine::Pass<38>();
-template <> inline CompiledMachine::Try CompiledMachine::Branches<19>(int, bool);
-template <> inline CompiledMachine::Try CompiledMachine::Branches<28>(int, bool);
-template <> inline CompiledMachine::Try CompiledMachine::Branches<32>(int, bool);
-template <> inline CompiledMachine::Try CompiledMachine::Branches<40>(int, bool);
-template <> inline void CompiledMachine::Enter<0>();
-template <> inline void CompiledMachine::EnterDefault<0>();
-template <> inline void CompiledMachine::Exit<0>();
-template <> inline void CompiledMachine::Enter<1>();
-template <> inline void CompiledMachine::Exit<1>();
-template <> inline void CompiledMachine::Enter<2>();
-template <> inline void CompiledMachine::Exit<2>();
-template <> inline void CompiledMachine::Enter<3>();
-template <> inline void CompiledMachine::EnterDefault<3>();
-template <> inline void CompiledMachine::Exit<3>();
-template <> inline void CompiledMachine::Enter<4>();
-template <> inline void CompiledMachine::Exit<4>();
-template <> inline void CompiledMachine::Enter<5>();
-template <> inline void CompiledMachine::Exit<5>();
-template <> inline void CompiledMachine::Enter<6>();
-template <> inline void CompiledMachine::EnterDefault<6>();
-template <> inline void CompiledMachine::Exit<6>();
-template <> inline void CompiledMachine::Enter<7>();
-template <> inline void CompiledMachine::Exit<7>();
-template <> inline void CompiledMachine::Enter<8>();
-template <> inline void CompiledMachine::EnterDefault<8>();
-template <> inline void CompiledMachine::Exit<8>();
-template <> inline void CompiledMachine::Enter<9>();
-template <> inline void CompiledMachine::Exit<9>();
-template <> inline void CompiledMachine::Enter<10>();
-template <> inline void CompiledMachine::EnterDefault<10>();
-template <> inline void CompiledMachine::Exit<10>();
-template <> inline void CompiledMachine::Enter<11>();
-template <> inline void CompiledMachine::Exit<11>();
-template <> inline void CompiledMachine::Enter<12>();
-template <> inline void CompiledMachine::EnterDefault<12>();
-template <> inline void CompiledMachine::Exit<12>();
-template <> inline void CompiledMachine::Enter<13>();
-template <> inline void CompiledMachine::Exit<13>();
-template <> inline void CompiledMachine::Enter<14>();
-template <> inline void CompiledMachine::EnterDefault<14>();
-template <> inline void CompiledMachine::Exit<14>();
-template <> inline void CompiledMachine::Enter<15>();
-template <> inline void CompiledMachine::Exit<15>();
-template <> inline void CompiledMachine::Enter<16>();
-template <> inline void CompiledMachine::Exit<16>();
-template <> inline void CompiledMachine::Enter<17>();
-template <> inline void CompiledMachine::EnterDefault<17>();
-template <> inline void CompiledMachine::Exit<17>();
-template <> inline void CompiledMachine::Enter<18>();
-template <> inline void CompiledMachine::Exit<18>();
-template <> inline void CompiledMachine::Enter<20>();
-template <> inline void CompiledMachine::EnterDefault<20>();
-template <> inline void CompiledMachine::Exit<20>();
-template <> inline void CompiledMachine::Enter<21>();
-template <> inline void CompiledMachine::Exit<21>();
-template <> inline void CompiledMachine::Enter<22>();
-template <> inline void CompiledMachine::Exit<22>();
-template <> inline void CompiledMachine::Enter<23>();
-template <> inline void CompiledMachine::Exit<23>();
-template <> inline void CompiledMachine::Enter<24>();
-template <> inline void CompiledMachine::EnterDefault<24>();
-template <> inline void CompiledMachine::Exit<24>();
-template <> inline void CompiledMachine::Enter<25>();
-template <> inline void CompiledMachine::EnterDefault<25>();
-template <> inline void CompiledMachine::Exit<25>();
-template <> inline void CompiledMachine::Enter<26>();
-template <> inline void CompiledMachine::Exit<26>();
-template <> inline void CompiledMachine::Enter<27>();
-template <> inline void CompiledMachine::Exit<27>();
-template <> inline void CompiledMachine::Enter<29>();
-template <> inline void CompiledMachine::Exit<29>();
-template <> inline void CompiledMachine::Enter<30>();
-template <> inline void CompiledMachine::Exit<30>();
-template <> inline void CompiledMachine::Enter<31>();
-template <> inline void CompiledMachine::Exit<31>();
-template <> inline void CompiledMachine::Enter<33>();
-template <> inline void CompiledMachine::Exit<33>();
-template <> inline void CompiledMachine::Enter<34>();
-template <> inline void CompiledMachine::Exit<34>();
-template <> inline void CompiledMachine::Enter<35>();
-template <> inline void CompiledMachine::Exit<35>();
-template <> inline void CompiledMachine::Enter<36>();
-template <> inline void CompiledMachine::Exit<36>();
-template <> inline void CompiledMachine::Enter<37>();
-template <> inline void CompiledMachine::Exit<37>();
-template <> inline void CompiledMachine::Enter<38>();
-template <> inline void CompiledMachine::EnterDefault<38>();
-template <> inline void CompiledMachine::Exit<38>();
-template <> inline void CompiledMachine::Enter<39>();
-template <> inline void CompiledMachine::Exit<39>();
-template <> inline void CompiledMachine::Enter<41>();
-template <> inline void CompiledMachine::Exit<41>();
-template <> inline void CompiledMachine::Enter<42>();
-template <> inline void CompiledMachine::Exit<42>();
-template <> inline void CompiledMachine::Enter<43>();
-template <> inline void CompiledMachine::Exit<43>();
-template <> inline void CompiledMachine::Enter<44>();
-template <> inline void CompiledMachine::Exit<44>();
-template <> inline void CompiledMachine::Enter<45>();
-template <> inline void CompiledMachine::Exit<45>();
-template <> inline void CompiledMachine::Enter<46>();
-template <> inline void CompiledMachine::Exit<46>();
-template <> inline void CompiledMachine::Enter<47>();
-template <> inline void CompiledMachine::Exit<47>();
-template <> inline void CompiledMachine::Fire<0>();
-template <> inline void CompiledMachine::Fire<1>();
-template <> inline void CompiledMachine::Fire<2>();
-template <> inline void CompiledMachine::Fire<3>();
-template <> inline void CompiledMachine::Fire<4>();
-template <> inline void CompiledMachine::Fire<5>();
-template <> inline void CompiledMachine::Fire<6>();
-template <> inline void CompiledMachine::Fire<7>();
-template <> inline void CompiledMachine::Fire<8>();
-template <> inline void CompiledMachine::Fire<9>();
-template <> inline void CompiledMachine::Fire<10>();
-template <> inline void CompiledMachine::Fire<11>();
-template <> inline void CompiledMachine::Fire<12>();
-template <> inline void CompiledMachine::Fire<13>();
-template <> inline void CompiledMachine::Fire<14>();
-template <> inline void CompiledMachine::Fire<15>();
-template <> inline void CompiledMachine::Fire<16>();
-template <> inline void CompiledMachine::Fire<17>();
-template <> inline void CompiledMachine::Fire<18>();
-template <> inline void CompiledMachine::Fire<19>();
-template <> inline void CompiledMachine::Fire<20>();
-template <> inline void CompiledMachine::Fire<21>();
-template <> inline void CompiledMachine::Fire<22>();
-template <> inline void CompiledMachine::Fire<23>();
-template <> inline void CompiledMachine::Fire<24>();
-template <> inline void CompiledMachine::Fire<25>();
-template <> inline void CompiledMachine::Fire<26>();
-template <> inline void CompiledMachine::Fire<27>();
-template <> inline void CompiledMachine::Fire<28>();
-template <> inline void CompiledMachine::Fire<29>();
-template <> inline void CompiledMachine::Fire<30>();
-template <> inline void CompiledMachine::Fire<31>();
-template <> inline void CompiledMachine::Fire<32>();
-template <> inline void CompiledMachine::Fire<33>();
-template <> inline void CompiledMachine::Fire<34>();
-template <> inline void CompiledMachine::Fire<35>();
-template <> inline void CompiledMachine::Fire<36>();
-template <> inline void CompiledMachine::Fire<37>();
-template <> inline void CompiledMachine::Fire<38>();
-template <> inline void CompiledMachine::Fire<39>();
-template <> inline void CompiledMachine::Fire<40>();
-template <> inline void CompiledMachine::Fire<41>();
-template <> inline void CompiledMachine::Fire<42>();
+// The states: rows of kStates.
+enum : kse::rt::StateId {
+  kPlayer_2 = 0,  // player_2.live:1:1  player_2
+  kPlayer_2_start = 1,  // player_2.live:1:12  player_2/start
+  kInit = 2,  // player_2.live:1:12  player_2/Init
+  kPlayer_2_Game_and_Listen = 3,  // player_2.live:1:17  player_2/(Game||Listen)
+  kPlayer_2_end = 4,  // player_2.live:1:12  player_2/end
+  kGame_and_Listen_start = 5,  // player_2.live:1:18  player_2/(Game||Listen)/start
+  kGame_and_Listen_Game_and_Listen = 6,  // player_2.live:1:18  player_2/(Game||Listen)/Game||Listen
+  kGame_and_Listen_end = 7,  // player_2.live:1:18  player_2/(Game||Listen)/end
+  kRegion1 = 8,  // player_2.live:1:18  player_2/(Game||Listen)/Game||Listen/region1
+  kRegion1_start = 9,  // player_2.live:1:18  player_2/(Game||Listen)/Game||Listen/region1/start
+  kGame = 10,  // player_2.live:1:18  player_2/(Game||Listen)/Game||Listen/region1/Game
+  kRegion1_end = 11,  // player_2.live:1:18  player_2/(Game||Listen)/Game||Listen/region1/end
+  kRegion2 = 12,  // player_2.live:1:26  player_2/(Game||Listen)/Game||Listen/region2
+  kRegion2_start = 13,  // player_2.live:1:26  player_2/(Game||Listen)/Game||Listen/region2/start
+  kListen = 14,  // player_2.live:1:26  player_2/(Game||Listen)/Game||Listen/region2/Listen
+  kRegion2_end = 15,  // player_2.live:1:26  player_2/(Game||Listen)/Game||Listen/region2/end
+  kGame_start = 16,  // player_2.live:2:8  player_2/(Game||Listen)/Game||Listen/region1/Game/start
+  kPlay_or_NoPlay = 17,  // player_2.live:2:8  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)
+  kPlay_or_NoPlay_start = 18,  // player_2.live:2:9  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/start
+  kPlay_or_NoPlay_choice = 19,  // player_2.live:2:9  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/choice
+  kPlay = 20,  // player_2.live:2:9  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play
+  kNoPlay = 21,  // player_2.live:2:16  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/NoPlay
+  kPlay_or_NoPlay_end = 22,  // player_2.live:2:9  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/end
+  kPlay_start = 23,  // player_2.live:3:8  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/start
+  kPlay_StandUp = 24,  // player_2.live:3:8  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]
+  kClear_or_Guard = 25,  // player_2.live:3:18  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)
+  kPlay_end = 26,  // player_2.live:3:8  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/end
+  kStandUp_start = 27,  // player_2.live:3:8  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/start
+  kStandUp_choice = 28,  // player_2.live:3:8  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/choice
+  kStandUp_StandUp = 29,  // player_2.live:3:9  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/StandUp
+  kStandUp_end = 30,  // player_2.live:3:8  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/end
+  kClear_or_Guard_start = 31,  // player_2.live:3:19  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/start
+  kClear_or_Guard_choice = 32,  // player_2.live:3:19  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/choice
+  kClear = 33,  // player_2.live:3:19  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/Clear
+  kGuard = 34,  // player_2.live:3:27  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/Guard
+  kClear_or_Guard_end = 35,  // player_2.live:3:19  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/end
+  kGame_end = 36,  // player_2.live:2:8  player_2/(Game||Listen)/Game||Listen/region1/Game/end
+  kListen_start = 37,  // player_2.live:4:10  player_2/(Game||Listen)/Game||Listen/region2/Listen/start
+  kHear = 38,  // player_2.live:4:10  player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear
+  kHear_start = 39,  // player_2.live:5:8  player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/start
+  kHear_choice = 40,  // player_2.live:5:8  player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/choice
+  kStrikerClaims = 41,  // player_2.live:5:8  player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/StrikerClaims
+  kStrikerFrees = 42,  // player_2.live:5:24  player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/StrikerFrees
+  kSupporterClaims = 43,  // player_2.live:5:39  player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/SupporterClaims
+  kSupporterFrees = 44,  // player_2.live:5:57  player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/SupporterFrees
+  kOver = 45,  // player_2.live:5:74  player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/Over
+  kHear_end = 46,  // player_2.live:5:8  player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/end
+  kListen_end = 47,  // player_2.live:4:10  player_2/(Game||Listen)/Game||Listen/region2/Listen/end
+};
 
 CompiledMachine::CompiledMachine(Blackboard& bb, kse::rt::Clock& clock, const kse::rt::Options& options)
     : kse::rt::CompiledMachine<Blackboard>(kChart, bb, clock, options) {}
 
 void CompiledMachine::Start() {
   if (!MayStart()) return;
-  if (active_[0] != 0) Exit<0>();  // a finished run still shows root/END
+  if (active_[kPlayer_2] != 0) Exit_Player_2();  // a finished run still shows its END
   Started();
-  EnterDefault<0>();
+  Activate(kPlayer_2, kNone);
+  Activate(kPlayer_2_start, kPlayer_2);
 }
 
 void CompiledMachine::Stop() {
   if (!MayStop()) return;
-  if (active_[0] != 0) Exit<0>();
+  if (active_[kPlayer_2] != 0) Exit_Player_2();
   Stopped();
 }
 
@@ -695,1950 +577,553 @@ void CompiledMachine::Stop() {
 kse::rt::StepResult CompiledMachine::Step() {
   kse::rt::StepResult result;
   if (!BeginCompiledStep(&result)) return result;
-  do {
-    BeginPass();
-  } while (EndPass(Pass<0>()));
+  do BeginPass(); while (EndPass(Pass_Player_2()));
   return EndCompiledStep();
 }
 
-// A compound transition (rule 9): its segments in order, each exit, action and entry.
-void CompiledMachine::FireChain() {
-  if (!MayFire(chain_[0])) return;
-  for (int k = 0; k < chain_len_; ++k) {
-    switch (chain_[k]) {
-      case 12:
-        Fire<12>();
-        break;
-      case 13:
-        Fire<13>();
-        break;
-      case 14:
-        Fire<14>();
-        break;
-      case 20:
-        Fire<20>();
-        break;
-      case 21:
-        Fire<21>();
-        break;
-      case 22:
-        Fire<22>();
-        break;
-      case 24:
-        Fire<24>();
-        break;
-      case 25:
-        Fire<25>();
-        break;
-      case 26:
-        Fire<26>();
-        break;
-      case 32:
-        Fire<32>();
-        break;
-      case 33:
-        Fire<33>();
-        break;
-      case 34:
-        Fire<34>();
-        break;
-      case 35:
-        Fire<35>();
-        break;
-      case 36:
-        Fire<36>();
-        break;
-      case 37:
-        Fire<37>();
-        break;
-      default:
-        break;
-    }
-    if (!running_) return;  // the root reached its END
-  }
-}
-
-// Rule 6 in region player_2: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<0>() {
-  switch (active_child_[0]) {
-    case 1: {  // player_2/start
-      // row 0: start -> Init
-      if (entered_[2] == stamp_ || ran_activity_[0] == stamp_) {
-        return false;
-      }
-      if (MayFire(0)) Fire<0>();
+// Rule 6 in player_2 (player_2.live:1:1): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Player_2() {
+  switch (active_child_[kPlayer_2]) {
+    case kPlayer_2_start:  // player_2.live:1:12
+      // player_2.live:1  start -> Init
+      if (entered_[kInit] == stamp_ || ran_activity_[kPlayer_2] == stamp_) return false;
+      if (!Fires(0)) return true;  // rule 15 ended the step
+      Deactivate(kPlayer_2_start, kPlayer_2);
+      ActivateMarked(kInit, kPlayer_2);
+      RunActivity(&Act_Init, kPlayer_2);
       return true;
-    }
-    case 2: {  // player_2/Init
-      // row 1: Init -> (Game||Listen)
-      if (entered_[3] == stamp_) {
-        return false;
-      }
-      if (MayFire(1)) Fire<1>();
+    case kInit:  // player_2.live:1:12
+      // player_2.live:1  Init -> (Game||Listen)
+      if (entered_[kPlayer_2_Game_and_Listen] == stamp_) return false;
+      if (!Fires(1)) return true;  // rule 15 ended the step
+      Deactivate(kInit, kPlayer_2);
+      ActivateMarked(kPlayer_2_Game_and_Listen, kPlayer_2);
+      Activate(kGame_and_Listen_start, kPlayer_2_Game_and_Listen);
       return true;
-    }
-    case 3: {  // player_2/(Game||Listen)
-      if (Pass<3>()) return true;
-      if (active_child_[3] == 7) {
-        // row 2: (Game||Listen) -> end
-        if (entered_[4] == stamp_) {
-          return false;
-        }
-        if (MayFire(2)) Fire<2>();
-        return true;
-      }
-      return false;
-    }
+    case kPlayer_2_Game_and_Listen:  // player_2.live:1:17
+      if (Pass_Player_2_Game_and_Listen()) return true;
+      if (!(active_child_[kPlayer_2_Game_and_Listen] == kGame_and_Listen_end)) return false;  // not completed (rule 7)
+      // player_2.live:1  (Game||Listen) -> end
+      if (entered_[kPlayer_2_end] == stamp_) return false;
+      if (!Fires(2)) return true;  // rule 15 ended the step
+      Exit_Player_2_Game_and_Listen();
+      ActivateMarked(kPlayer_2_end, kPlayer_2);
+      Finish();
+      return true;
     default:
       return false;
   }
 }
 
-// Rule 6 in region player_2/(Game||Listen): per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<3>() {
-  switch (active_child_[3]) {
-    case 5: {  // player_2/(Game||Listen)/start
-      // row 3: start -> Game||Listen
-      if (entered_[6] == stamp_) {
-        return false;
-      }
-      if (MayFire(3)) Fire<3>();
+// Rule 6 in player_2/(Game||Listen) (player_2.live:1:17): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Player_2_Game_and_Listen() {
+  switch (active_child_[kPlayer_2_Game_and_Listen]) {
+    case kGame_and_Listen_start:  // player_2.live:1:18
+      // player_2.live:1  start -> Game||Listen
+      if (entered_[kGame_and_Listen_Game_and_Listen] == stamp_) return false;
+      if (!Fires(3)) return true;  // rule 15 ended the step
+      Deactivate(kGame_and_Listen_start, kPlayer_2_Game_and_Listen);
+      ActivateMarked(kGame_and_Listen_Game_and_Listen, kPlayer_2_Game_and_Listen);
+      Activate(kRegion1, kNone);
+      Activate(kRegion1_start, kRegion1);
+      Activate(kRegion2, kNone);
+      Activate(kRegion2_start, kRegion2);
       return true;
-    }
-    case 6: {  // player_2/(Game||Listen)/Game||Listen
+    case kGame_and_Listen_Game_and_Listen:  // player_2.live:1:18
       {
         // Every region in model order; a transition out of the AND ends the pass.
         bool any = false;
-        if (Pass<8>()) any = true;
-        if (livelock_ || active_[6] == 0) return true;
-        if (Pass<12>()) any = true;
-        if (livelock_ || active_[6] == 0) return true;
+        if (Pass_Region1()) any = true;
+        if (livelock_ || active_[kGame_and_Listen_Game_and_Listen] == 0) return true;
+        if (Pass_Region2()) any = true;
+        if (livelock_ || active_[kGame_and_Listen_Game_and_Listen] == 0) return true;
         if (any) return true;
       }
-      if (active_child_[8] == 11 && active_child_[12] == 15) {
-        // row 4: Game||Listen -> end
-        if (entered_[7] == stamp_) {
-          return false;
-        }
-        if (MayFire(4)) Fire<4>();
-        return true;
-      }
-      return false;
-    }
+      if (!(active_child_[kRegion1] == kRegion1_end && active_child_[kRegion2] == kRegion2_end)) return false;  // not completed (rule 7)
+      // player_2.live:1  Game||Listen -> end
+      if (entered_[kGame_and_Listen_end] == stamp_) return false;
+      if (!Fires(4)) return true;  // rule 15 ended the step
+      Exit_Game_and_Listen_Game_and_Listen();
+      ActivateMarked(kGame_and_Listen_end, kPlayer_2_Game_and_Listen);
+      return true;
     default:
       return false;
   }
 }
 
-// Rule 6 in region player_2/(Game||Listen)/Game||Listen/region1: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<8>() {
-  switch (active_child_[8]) {
-    case 9: {  // player_2/(Game||Listen)/Game||Listen/region1/start
-      // row 5: start -> Game
-      if (entered_[10] == stamp_) {
-        return false;
-      }
-      if (MayFire(5)) Fire<5>();
+// Rule 6 in player_2/(Game||Listen)/Game||Listen/region1 (player_2.live:1:18): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Region1() {
+  switch (active_child_[kRegion1]) {
+    case kRegion1_start:  // player_2.live:1:18
+      // player_2.live:1  start -> Game
+      if (entered_[kGame] == stamp_) return false;
+      if (!Fires(5)) return true;  // rule 15 ended the step
+      Deactivate(kRegion1_start, kRegion1);
+      ActivateMarked(kGame, kRegion1);
+      Activate(kGame_start, kGame);
       return true;
-    }
-    case 10: {  // player_2/(Game||Listen)/Game||Listen/region1/Game
-      if (Pass<10>()) return true;
-      if (active_child_[10] == 36) {
-        // row 6: Game -> end
-        if (entered_[11] == stamp_) {
-          return false;
-        }
-        if (MayFire(6)) Fire<6>();
-        return true;
-      }
-      return false;
-    }
+    case kGame:  // player_2.live:1:18
+      if (Pass_Game()) return true;
+      if (!(active_child_[kGame] == kGame_end)) return false;  // not completed (rule 7)
+      // player_2.live:1  Game -> end
+      if (entered_[kRegion1_end] == stamp_) return false;
+      if (!Fires(6)) return true;  // rule 15 ended the step
+      Exit_Game();
+      ActivateMarked(kRegion1_end, kRegion1);
+      return true;
     default:
       return false;
   }
 }
 
-// Rule 6 in region player_2/(Game||Listen)/Game||Listen/region1/Game: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<10>() {
-  switch (active_child_[10]) {
-    case 16: {  // player_2/(Game||Listen)/Game||Listen/region1/Game/start
-      // row 9: start -> (Play|NoPlay)
-      if (entered_[17] == stamp_) {
-        return false;
-      }
-      if (MayFire(9)) Fire<9>();
+// Rule 6 in player_2/(Game||Listen)/Game||Listen/region1/Game (player_2.live:1:18): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Game() {
+  switch (active_child_[kGame]) {
+    case kGame_start:  // player_2.live:2:8
+      // player_2.live:2  start -> (Play|NoPlay)
+      if (entered_[kPlay_or_NoPlay] == stamp_) return false;
+      if (!Fires(9)) return true;  // rule 15 ended the step
+      Deactivate(kGame_start, kGame);
+      ActivateMarked(kPlay_or_NoPlay, kGame);
+      Activate(kPlay_or_NoPlay_start, kPlay_or_NoPlay);
       return true;
-    }
-    case 17: {  // player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)
-      if (Pass<17>()) return true;
-      if (active_child_[17] == 22) {
-        // row 10: (Play|NoPlay) -> (Play|NoPlay)  [!gameState.gameOver]
-        if (Guard_0_3_2_1_2_2_to_0_3_2_1_2_2(*bb_, *this)) {
-          if (entered_[17] == stamp_) {
-            return false;
-          }
-          if (MayFire(10)) Fire<10>();
-          return true;
-        }
-        // row 11: (Play|NoPlay) -> end
-        if (entered_[36] == stamp_) {
-          return false;
-        }
-        if (MayFire(11)) Fire<11>();
+    case kPlay_or_NoPlay:  // player_2.live:2:8
+      if (Pass_Play_or_NoPlay()) return true;
+      if (!(active_child_[kPlay_or_NoPlay] == kPlay_or_NoPlay_end)) return false;  // not completed (rule 7)
+      // player_2.kse.yaml:33  (Play|NoPlay) -> (Play|NoPlay)  [!gameState.gameOver]
+      if (Guard_Play_or_NoPlay_to_Play_or_NoPlay(*bb_, *this)) {
+        if (entered_[kPlay_or_NoPlay] == stamp_) return false;
+        if (!Fires(10)) return true;  // rule 15 ended the step
+        Exit_Play_or_NoPlay();
+        ActivateMarked(kPlay_or_NoPlay, kGame);
+        Activate(kPlay_or_NoPlay_start, kPlay_or_NoPlay);
         return true;
       }
-      return false;
-    }
+      // player_2.live:2  (Play|NoPlay) -> end
+      if (entered_[kGame_end] == stamp_) return false;
+      if (!Fires(11)) return true;  // rule 15 ended the step
+      Exit_Play_or_NoPlay();
+      ActivateMarked(kGame_end, kGame);
+      return true;
     default:
       return false;
   }
 }
 
-// Rule 6 in region player_2/(Game||Listen)/Game||Listen/region2: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<12>() {
-  switch (active_child_[12]) {
-    case 13: {  // player_2/(Game||Listen)/Game||Listen/region2/start
-      // row 7: start -> Listen
-      if (entered_[14] == stamp_) {
-        return false;
-      }
-      if (MayFire(7)) Fire<7>();
+// Rule 6 in player_2/(Game||Listen)/Game||Listen/region2 (player_2.live:1:26): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Region2() {
+  switch (active_child_[kRegion2]) {
+    case kRegion2_start:  // player_2.live:1:26
+      // player_2.live:1  start -> Listen
+      if (entered_[kListen] == stamp_) return false;
+      if (!Fires(7)) return true;  // rule 15 ended the step
+      Deactivate(kRegion2_start, kRegion2);
+      ActivateMarked(kListen, kRegion2);
+      Activate(kListen_start, kListen);
       return true;
-    }
-    case 14: {  // player_2/(Game||Listen)/Game||Listen/region2/Listen
-      if (Pass<14>()) return true;
-      if (active_child_[14] == 47) {
-        // row 8: Listen -> end
-        if (entered_[15] == stamp_) {
-          return false;
-        }
-        if (MayFire(8)) Fire<8>();
-        return true;
-      }
-      return false;
-    }
+    case kListen:  // player_2.live:1:26
+      if (Pass_Listen()) return true;
+      if (!(active_child_[kListen] == kListen_end)) return false;  // not completed (rule 7)
+      // player_2.live:1  Listen -> end
+      if (entered_[kRegion2_end] == stamp_) return false;
+      if (!Fires(8)) return true;  // rule 15 ended the step
+      Exit_Listen();
+      ActivateMarked(kRegion2_end, kRegion2);
+      return true;
     default:
       return false;
   }
 }
 
-// Rule 6 in region player_2/(Game||Listen)/Game||Listen/region2/Listen: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<14>() {
-  switch (active_child_[14]) {
-    case 37: {  // player_2/(Game||Listen)/Game||Listen/region2/Listen/start
-      // row 29: start -> Hear
-      if (entered_[38] == stamp_) {
-        return false;
-      }
-      if (MayFire(29)) Fire<29>();
+// Rule 6 in player_2/(Game||Listen)/Game||Listen/region2/Listen (player_2.live:1:26): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Listen() {
+  switch (active_child_[kListen]) {
+    case kListen_start:  // player_2.live:4:10
+      // player_2.live:4  start -> Hear
+      if (entered_[kHear] == stamp_) return false;
+      if (!Fires(29)) return true;  // rule 15 ended the step
+      Deactivate(kListen_start, kListen);
+      ActivateMarked(kHear, kListen);
+      Activate(kHear_start, kHear);
       return true;
-    }
-    case 38: {  // player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear
-      if (Pass<38>()) return true;
-      if (active_child_[38] == 46) {
-        // row 30: Hear -> Hear  [!gameState.gameOver]
-        if (Guard_0_3_2_2_2_2_to_0_3_2_2_2_2(*bb_, *this)) {
-          if (entered_[38] == stamp_) {
-            return false;
-          }
-          if (MayFire(30)) Fire<30>();
-          return true;
-        }
-        // row 31: Hear -> end
-        if (entered_[47] == stamp_) {
-          return false;
-        }
-        if (MayFire(31)) Fire<31>();
+    case kHear:  // player_2.live:4:10
+      if (Pass_Hear()) return true;
+      if (!(active_child_[kHear] == kHear_end)) return false;  // not completed (rule 7)
+      // player_2.kse.yaml:40  Hear -> Hear  [!gameState.gameOver]
+      if (Guard_Hear_to_Hear(*bb_, *this)) {
+        if (entered_[kHear] == stamp_) return false;
+        if (!Fires(30)) return true;  // rule 15 ended the step
+        Exit_Hear();
+        ActivateMarked(kHear, kListen);
+        Activate(kHear_start, kHear);
         return true;
       }
-      return false;
-    }
+      // player_2.live:4  Hear -> end
+      if (entered_[kListen_end] == stamp_) return false;
+      if (!Fires(31)) return true;  // rule 15 ended the step
+      Exit_Hear();
+      ActivateMarked(kListen_end, kListen);
+      return true;
     default:
       return false;
   }
 }
 
-// Rule 6 in region player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay): per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<17>() {
-  switch (active_child_[17]) {
-    case 18: {  // player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/start
-      // row 12: start -> choice
-      {
-        chain_[0] = 12;
-        const Try t = Branches<19>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
+// Rule 6 in player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay) (player_2.live:2:8): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Play_or_NoPlay() {
+  switch (active_child_[kPlay_or_NoPlay]) {
+    case kPlay_or_NoPlay_start:  // player_2.live:2:9
+      // player_2.live:2  start -> choice
+      chain_[0] = 12;
+      if (const Try t = Branches_Play_or_NoPlay_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
       return false;
-    }
-    case 20: {  // player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play
-      if (Pass<20>()) return true;
-      if (active_child_[20] == 26) {
-        // row 15: Play -> end
-        if (entered_[22] == stamp_) {
-          return false;
-        }
-        if (MayFire(15)) Fire<15>();
+    case kPlay:  // player_2.live:2:9
+      if (Pass_Play()) return true;
+      if (!(active_child_[kPlay] == kPlay_end)) return false;  // not completed (rule 7)
+      // player_2.live:2  Play -> end
+      if (entered_[kPlay_or_NoPlay_end] == stamp_) return false;
+      if (!Fires(15)) return true;  // rule 15 ended the step
+      Exit_Play();
+      ActivateMarked(kPlay_or_NoPlay_end, kPlay_or_NoPlay);
+      return true;
+    case kNoPlay:  // player_2.live:2:16
+      // player_2.kse.yaml:23  NoPlay -> end  [gameState.playing]
+      if (Guard_NoPlay_to_Play_or_NoPlay_end(*bb_, *this)) {
+        if (entered_[kPlay_or_NoPlay_end] == stamp_) return false;
+        if (!Fires(16)) return true;  // rule 15 ended the step
+        Deactivate(kNoPlay, kPlay_or_NoPlay);
+        ActivateMarked(kPlay_or_NoPlay_end, kPlay_or_NoPlay);
         return true;
       }
       return false;
-    }
-    case 21: {  // player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/NoPlay
-      // row 16: NoPlay -> end  [gameState.playing]
-      if (Guard_0_3_2_1_2_2_4_to_0_3_2_1_2_2_5(*bb_, *this)) {
-        if (entered_[22] == stamp_) {
-          return false;
-        }
-        if (MayFire(16)) Fire<16>();
-        return true;
-      }
-      return false;
-    }
     default:
       return false;
   }
 }
 
-// Rule 6 in region player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<20>() {
-  switch (active_child_[20]) {
-    case 23: {  // player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/start
-      // row 17: start -> [StandUp]
-      if (entered_[24] == stamp_) {
-        return false;
-      }
-      if (MayFire(17)) Fire<17>();
+// Rule 6 in player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play (player_2.live:2:9): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Play() {
+  switch (active_child_[kPlay]) {
+    case kPlay_start:  // player_2.live:3:8
+      // player_2.live:3  start -> [StandUp]
+      if (entered_[kPlay_StandUp] == stamp_) return false;
+      if (!Fires(17)) return true;  // rule 15 ended the step
+      Deactivate(kPlay_start, kPlay);
+      ActivateMarked(kPlay_StandUp, kPlay);
+      Activate(kStandUp_start, kPlay_StandUp);
       return true;
-    }
-    case 24: {  // player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]
-      if (Pass<24>()) return true;
-      if (active_child_[24] == 30) {
-        // row 18: [StandUp] -> (Clear|Guard)
-        if (entered_[25] == stamp_) {
-          return false;
-        }
-        if (MayFire(18)) Fire<18>();
-        return true;
-      }
-      return false;
-    }
-    case 25: {  // player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)
-      if (Pass<25>()) return true;
-      if (active_child_[25] == 35) {
-        // row 19: (Clear|Guard) -> end
-        if (entered_[26] == stamp_) {
-          return false;
-        }
-        if (MayFire(19)) Fire<19>();
-        return true;
-      }
-      return false;
-    }
+    case kPlay_StandUp:  // player_2.live:3:8
+      if (Pass_Play_StandUp()) return true;
+      if (!(active_child_[kPlay_StandUp] == kStandUp_end)) return false;  // not completed (rule 7)
+      // player_2.live:3  [StandUp] -> (Clear|Guard)
+      if (entered_[kClear_or_Guard] == stamp_) return false;
+      if (!Fires(18)) return true;  // rule 15 ended the step
+      Exit_Play_StandUp();
+      ActivateMarked(kClear_or_Guard, kPlay);
+      Activate(kClear_or_Guard_start, kClear_or_Guard);
+      return true;
+    case kClear_or_Guard:  // player_2.live:3:18
+      if (Pass_Clear_or_Guard()) return true;
+      if (!(active_child_[kClear_or_Guard] == kClear_or_Guard_end)) return false;  // not completed (rule 7)
+      // player_2.live:3  (Clear|Guard) -> end
+      if (entered_[kPlay_end] == stamp_) return false;
+      if (!Fires(19)) return true;  // rule 15 ended the step
+      Exit_Clear_or_Guard();
+      ActivateMarked(kPlay_end, kPlay);
+      return true;
     default:
       return false;
   }
 }
 
-// Rule 6 in region player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<24>() {
-  switch (active_child_[24]) {
-    case 27: {  // player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/start
-      // row 20: start -> choice
-      {
-        chain_[0] = 20;
-        const Try t = Branches<28>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
+// Rule 6 in player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp] (player_2.live:3:8): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Play_StandUp() {
+  switch (active_child_[kPlay_StandUp]) {
+    case kStandUp_start:  // player_2.live:3:8
+      // player_2.live:3  start -> choice
+      chain_[0] = 20;
+      if (const Try t = Branches_StandUp_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
       return false;
-    }
-    case 29: {  // player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/StandUp
-      // row 23: StandUp -> end  [!theInertialSensor.fallen]
-      if (Guard_0_3_2_1_2_2_3_2_3_to_0_3_2_1_2_2_3_2_4(*bb_, *this)) {
-        if (entered_[30] == stamp_) {
-          return false;
-        }
-        if (MayFire(23)) Fire<23>();
+    case kStandUp_StandUp:  // player_2.live:3:9
+      // player_2.kse.yaml:26  StandUp -> end  [!theInertialSensor.fallen]
+      if (Guard_StandUp_StandUp_to_StandUp_end(*bb_, *this)) {
+        if (entered_[kStandUp_end] == stamp_) return false;
+        if (!Fires(23)) return true;  // rule 15 ended the step
+        Deactivate(kStandUp_StandUp, kPlay_StandUp);
+        ActivateMarked(kStandUp_end, kPlay_StandUp);
         return true;
       }
       return false;
-    }
     default:
       return false;
   }
 }
 
-// Rule 6 in region player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard): per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<25>() {
-  switch (active_child_[25]) {
-    case 31: {  // player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/start
-      // row 24: start -> choice
-      {
-        chain_[0] = 24;
-        const Try t = Branches<32>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
+// Rule 6 in player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard) (player_2.live:3:18): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Clear_or_Guard() {
+  switch (active_child_[kClear_or_Guard]) {
+    case kClear_or_Guard_start:  // player_2.live:3:19
+      // player_2.live:3  start -> choice
+      chain_[0] = 24;
+      if (const Try t = Branches_Clear_or_Guard_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
       return false;
-    }
-    case 33: {  // player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/Clear
-      // row 27: Clear -> end  [TimeoutCheck(renew) || strikerOnBall && !TimeoutCheck(strikerClaim) || supporterOnBall && !TimeoutCheck(supporterClaim) || !theBallPercept.ballFound || theBallPercept.fieldX > -7 || theInertialSensor.fallen || !gameState.playing]
-      if (Guard_0_3_2_1_2_2_3_3_3_to_0_3_2_1_2_2_3_3_5(*bb_, *this)) {
-        if (entered_[35] == stamp_) {
-          return false;
-        }
-        if (MayFire(27)) Fire<27>();
+    case kClear:  // player_2.live:3:19
+      // player_2.kse.yaml:32  Clear -> end  [TimeoutCheck(renew) || strikerOnBall && !TimeoutCheck(strikerClaim) || supporterOnBall && !TimeoutCheck(supporterClaim) || !theBallPercept.ballFound || theBallPercept.fieldX > -7 || theInertialSensor.fallen || !gameState.playing]
+      if (Guard_Clear_to_Clear_or_Guard_end(*bb_, *this)) {
+        if (entered_[kClear_or_Guard_end] == stamp_) return false;
+        if (!Fires(27)) return true;  // rule 15 ended the step
+        Deactivate(kClear, kClear_or_Guard);
+        ActivateMarked(kClear_or_Guard_end, kClear_or_Guard);
         return true;
       }
       return false;
-    }
-    case 34: {  // player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/Guard
-      // row 28: Guard -> end  [theInertialSensor.fallen || !gameState.playing || theBallPercept.ballFound && theBallPercept.selfLocalized && theBallPercept.fieldX < -9 && (!strikerOnBall || TimeoutCheck(strikerClaim)) && (!supporterOnBall || TimeoutCheck(supporterClaim))]
-      if (Guard_0_3_2_1_2_2_3_3_4_to_0_3_2_1_2_2_3_3_5(*bb_, *this)) {
-        if (entered_[35] == stamp_) {
-          return false;
-        }
-        if (MayFire(28)) Fire<28>();
+    case kGuard:  // player_2.live:3:27
+      // player_2.kse.yaml:30  Guard -> end  [theInertialSensor.fallen || !gameState.playing || theBallPercept.ballFound && theBallPercept.selfLocalized && theBallPercept.fieldX < -9 && (!strikerOnBall || TimeoutCheck(strikerClaim)) && (!supporterOnBall || TimeoutCheck(supporterClaim))]
+      if (Guard_Guard_to_Clear_or_Guard_end(*bb_, *this)) {
+        if (entered_[kClear_or_Guard_end] == stamp_) return false;
+        if (!Fires(28)) return true;  // rule 15 ended the step
+        Deactivate(kGuard, kClear_or_Guard);
+        ActivateMarked(kClear_or_Guard_end, kClear_or_Guard);
         return true;
       }
       return false;
-    }
     default:
       return false;
   }
 }
 
-// Rule 6 in region player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<38>() {
-  switch (active_child_[38]) {
-    case 39: {  // player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/start
-      // row 32: start -> choice
-      {
-        chain_[0] = 32;
-        const Try t = Branches<40>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
+// Rule 6 in player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear (player_2.live:4:10): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Hear() {
+  switch (active_child_[kHear]) {
+    case kHear_start:  // player_2.live:5:8
+      // player_2.live:5  start -> choice
+      chain_[0] = 32;
+      if (const Try t = Branches_Hear_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
       return false;
-    }
-    case 41: {  // player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/StrikerClaims
-      // row 38: StrikerClaims -> end
-      if (entered_[46] == stamp_) {
-        return false;
-      }
-      if (MayFire(38)) Fire<38>();
+    case kStrikerClaims:  // player_2.live:5:8
+      // player_2.live:5  StrikerClaims -> end
+      if (entered_[kHear_end] == stamp_) return false;
+      if (!Fires(38)) return true;  // rule 15 ended the step
+      Deactivate(kStrikerClaims, kHear);
+      ActivateMarked(kHear_end, kHear);
       return true;
-    }
-    case 42: {  // player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/StrikerFrees
-      // row 39: StrikerFrees -> end
-      if (entered_[46] == stamp_) {
-        return false;
-      }
-      if (MayFire(39)) Fire<39>();
+    case kStrikerFrees:  // player_2.live:5:24
+      // player_2.live:5  StrikerFrees -> end
+      if (entered_[kHear_end] == stamp_) return false;
+      if (!Fires(39)) return true;  // rule 15 ended the step
+      Deactivate(kStrikerFrees, kHear);
+      ActivateMarked(kHear_end, kHear);
       return true;
-    }
-    case 43: {  // player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/SupporterClaims
-      // row 40: SupporterClaims -> end
-      if (entered_[46] == stamp_) {
-        return false;
-      }
-      if (MayFire(40)) Fire<40>();
+    case kSupporterClaims:  // player_2.live:5:39
+      // player_2.live:5  SupporterClaims -> end
+      if (entered_[kHear_end] == stamp_) return false;
+      if (!Fires(40)) return true;  // rule 15 ended the step
+      Deactivate(kSupporterClaims, kHear);
+      ActivateMarked(kHear_end, kHear);
       return true;
-    }
-    case 44: {  // player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/SupporterFrees
-      // row 41: SupporterFrees -> end
-      if (entered_[46] == stamp_) {
-        return false;
-      }
-      if (MayFire(41)) Fire<41>();
+    case kSupporterFrees:  // player_2.live:5:57
+      // player_2.live:5  SupporterFrees -> end
+      if (entered_[kHear_end] == stamp_) return false;
+      if (!Fires(41)) return true;  // rule 15 ended the step
+      Deactivate(kSupporterFrees, kHear);
+      ActivateMarked(kHear_end, kHear);
       return true;
-    }
-    case 45: {  // player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/Over
-      // row 42: Over -> end
-      if (entered_[46] == stamp_) {
-        return false;
-      }
-      if (MayFire(42)) Fire<42>();
+    case kOver:  // player_2.live:5:74
+      // player_2.live:5  Over -> end
+      if (entered_[kHear_end] == stamp_) return false;
+      if (!Fires(42)) return true;  // rule 15 ended the step
+      Deactivate(kOver, kHear);
+      ActivateMarked(kHear_end, kHear);
       return true;
-    }
     default:
       return false;
   }
 }
 
-// The branches of player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<19>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 13: choice -> Play  [gameState.playing]
-  if (Guard_0_3_2_1_2_2_2_to_0_3_2_1_2_2_3(*bb_, *this)) {
-    chain_[depth] = 13;
-    chain_len_ = depth + 1;
-    return twice || entered_[20] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 14: choice -> NoPlay
-  {
-    chain_[depth] = 14;
-    chain_len_ = depth + 1;
-    return twice || entered_[21] == stamp_ || ran_activity_[17] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
+// The branches of player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/choice (player_2.live:2:9), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // player_2.kse.yaml:21  choice -> Play  [gameState.playing]
+  if (Guard_Play_or_NoPlay_choice_to_Play(*bb_, *this)) return Branch(depth, 13, twice || entered_[kPlay] == stamp_);
+  // player_2.kse.yaml:22  choice -> NoPlay
+  return Branch(depth, 14, twice || entered_[kNoPlay] == stamp_ || ran_activity_[kPlay_or_NoPlay] == stamp_);
+}
+
+// The branches of player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/choice (player_2.live:3:8), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_StandUp_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // player_2.kse.yaml:24  choice -> StandUp  [theInertialSensor.fallen]
+  if (Guard_StandUp_choice_to_StandUp_StandUp(*bb_, *this)) return Branch(depth, 21, twice || entered_[kStandUp_StandUp] == stamp_ || ran_activity_[kPlay_StandUp] == stamp_);
+  // player_2.kse.yaml:25  choice -> end
+  return Branch(depth, 22, twice || entered_[kStandUp_end] == stamp_);
+}
+
+// The branches of player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/choice (player_2.live:3:19), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_Clear_or_Guard_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // player_2.kse.yaml:28  choice -> Clear  [theBallPercept.ballFound && theBallPercept.selfLocalized && theBallPercept.fieldX < -9 && (!strikerOnBall || TimeoutCheck(strikerClaim)) && (!supporterOnBall || TimeoutCheck(supporterClaim))]/send inform(_, mine); TimeoutAction.renew.500
+  if (Guard_Clear_or_Guard_choice_to_Clear(*bb_, *this)) return Branch(depth, 25, twice || entered_[kClear] == stamp_ || ran_activity_[kClear_or_Guard] == stamp_);
+  // player_2.kse.yaml:29  choice -> Guard  /send inform(_, free)
+  return Branch(depth, 26, twice || entered_[kGuard] == stamp_ || ran_activity_[kClear_or_Guard] == stamp_);
+}
+
+// The branches of player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/choice (player_2.live:5:8), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_Hear_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // player_2.kse.yaml:35  choice -> StrikerClaims  inform(striker, _, mine)/strikerOnBall = true; TimeoutAction.strikerClaim.1000
+  if (pass_event_ == kEvent_inform && Guard_Hear_choice_to_StrikerClaims(*bb_, *this)) return Branch(depth, 33, twice || entered_[kStrikerClaims] == stamp_ || ran_activity_[kHear] == stamp_);
+  // player_2.kse.yaml:36  choice -> StrikerFrees  inform(striker, _, free)/strikerOnBall = false
+  if (pass_event_ == kEvent_inform && Guard_Hear_choice_to_StrikerFrees(*bb_, *this)) return Branch(depth, 34, twice || entered_[kStrikerFrees] == stamp_ || ran_activity_[kHear] == stamp_);
+  // player_2.kse.yaml:37  choice -> SupporterClaims  inform(supporter, _, mine)/supporterOnBall = true; TimeoutAction.supporterClaim.1000
+  if (pass_event_ == kEvent_inform && Guard_Hear_choice_to_SupporterClaims(*bb_, *this)) return Branch(depth, 35, twice || entered_[kSupporterClaims] == stamp_ || ran_activity_[kHear] == stamp_);
+  // player_2.kse.yaml:38  choice -> SupporterFrees  inform(supporter, _, free)/supporterOnBall = false
+  if (pass_event_ == kEvent_inform && Guard_Hear_choice_to_SupporterFrees(*bb_, *this)) return Branch(depth, 36, twice || entered_[kSupporterFrees] == stamp_ || ran_activity_[kHear] == stamp_);
+  // player_2.kse.yaml:39  choice -> Over  [gameState.gameOver]
+  if (Guard_Hear_choice_to_Over(*bb_, *this)) return Branch(depth, 37, twice || entered_[kOver] == stamp_ || ran_activity_[kHear] == stamp_);
   return Try::kNo;
 }
 
-// The branches of player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<28>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 21: choice -> StandUp  [theInertialSensor.fallen]
-  if (Guard_0_3_2_1_2_2_3_2_2_to_0_3_2_1_2_2_3_2_3(*bb_, *this)) {
-    chain_[depth] = 21;
-    chain_len_ = depth + 1;
-    return twice || entered_[29] == stamp_ || ran_activity_[24] == stamp_ ? Try::kDeferred : Try::kFire;
+// A compound transition (rule 9): its segments in order. True: the pass progressed.
+bool CompiledMachine::FireChain() {
+  if (!MayFire(chain_[0])) return true;
+  for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
+    Fired(chain_[k]);
+    switch (chain_[k]) {
+      case 12:  // player_2.live:2  start -> choice
+        Deactivate(kPlay_or_NoPlay_start, kPlay_or_NoPlay);
+        break;
+      case 13:  // player_2.kse.yaml:21  choice -> Play  [gameState.playing]
+        ActivateMarked(kPlay, kPlay_or_NoPlay);
+        Activate(kPlay_start, kPlay);
+        break;
+      case 14:  // player_2.kse.yaml:22  choice -> NoPlay
+        ActivateMarked(kNoPlay, kPlay_or_NoPlay);
+        RunActivity(&Act_NoPlay, kPlay_or_NoPlay);
+        break;
+      case 20:  // player_2.live:3  start -> choice
+        Deactivate(kStandUp_start, kPlay_StandUp);
+        break;
+      case 21:  // player_2.kse.yaml:24  choice -> StandUp  [theInertialSensor.fallen]
+        ActivateMarked(kStandUp_StandUp, kPlay_StandUp);
+        RunActivity(&Act_StandUp, kPlay_StandUp);
+        break;
+      case 22:  // player_2.kse.yaml:25  choice -> end
+        ActivateMarked(kStandUp_end, kPlay_StandUp);
+        break;
+      case 24:  // player_2.live:3  start -> choice
+        Deactivate(kClear_or_Guard_start, kClear_or_Guard);
+        break;
+      case 25:  // player_2.kse.yaml:28  choice -> Clear  [theBallPercept.ballFound && theBallPercept.selfLocalized && theBallPercept.fieldX < -9 && (!strikerOnBall || TimeoutCheck(strikerClaim)) && (!supporterOnBall || TimeoutCheck(supporterClaim))]/send inform(_, mine); TimeoutAction.renew.500
+        Action_Clear_or_Guard_choice_to_Clear(*bb_, *this);
+        ActivateMarked(kClear, kClear_or_Guard);
+        RunActivity(&Act_Clear, kClear_or_Guard);
+        break;
+      case 26:  // player_2.kse.yaml:29  choice -> Guard  /send inform(_, free)
+        Action_Clear_or_Guard_choice_to_Guard(*bb_, *this);
+        ActivateMarked(kGuard, kClear_or_Guard);
+        RunActivity(&Act_Guard, kClear_or_Guard);
+        break;
+      case 32:  // player_2.live:5  start -> choice
+        Deactivate(kHear_start, kHear);
+        break;
+      case 33:  // player_2.kse.yaml:35  choice -> StrikerClaims  inform(striker, _, mine)/strikerOnBall = true; TimeoutAction.strikerClaim.1000
+        Action_Hear_choice_to_StrikerClaims(*bb_, *this);
+        ActivateMarked(kStrikerClaims, kHear);
+        RunActivity(&Act_StrikerClaims, kHear);
+        break;
+      case 34:  // player_2.kse.yaml:36  choice -> StrikerFrees  inform(striker, _, free)/strikerOnBall = false
+        Action_Hear_choice_to_StrikerFrees(*bb_, *this);
+        ActivateMarked(kStrikerFrees, kHear);
+        RunActivity(&Act_StrikerFrees, kHear);
+        break;
+      case 35:  // player_2.kse.yaml:37  choice -> SupporterClaims  inform(supporter, _, mine)/supporterOnBall = true; TimeoutAction.supporterClaim.1000
+        Action_Hear_choice_to_SupporterClaims(*bb_, *this);
+        ActivateMarked(kSupporterClaims, kHear);
+        RunActivity(&Act_SupporterClaims, kHear);
+        break;
+      case 36:  // player_2.kse.yaml:38  choice -> SupporterFrees  inform(supporter, _, free)/supporterOnBall = false
+        Action_Hear_choice_to_SupporterFrees(*bb_, *this);
+        ActivateMarked(kSupporterFrees, kHear);
+        RunActivity(&Act_SupporterFrees, kHear);
+        break;
+      case 37:  // player_2.kse.yaml:39  choice -> Over  [gameState.gameOver]
+        ActivateMarked(kOver, kHear);
+        RunActivity(&Act_Over, kHear);
+        break;
+      default: break;
+    }
   }
-  // row 22: choice -> end
-  {
-    chain_[depth] = 22;
-    chain_len_ = depth + 1;
-    return twice || entered_[30] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
+  return true;
 }
 
-// The branches of player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<32>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 25: choice -> Clear  [theBallPercept.ballFound && theBallPercept.selfLocalized && theBallPercept.fieldX < -9 && (!strikerOnBall || TimeoutCheck(strikerClaim)) && (!supporterOnBall || TimeoutCheck(supporterClaim))]/send inform(_, mine); TimeoutAction.renew.500
-  if (Guard_0_3_2_1_2_2_3_3_2_to_0_3_2_1_2_2_3_3_3(*bb_, *this)) {
-    chain_[depth] = 25;
-    chain_len_ = depth + 1;
-    return twice || entered_[33] == stamp_ || ran_activity_[25] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 26: choice -> Guard  /send inform(_, free)
-  {
-    chain_[depth] = 26;
-    chain_len_ = depth + 1;
-    return twice || entered_[34] == stamp_ || ran_activity_[25] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
+void CompiledMachine::Exit_Player_2() {  // player_2.live:1:1  player_2
+  if (active_child_[kPlayer_2] == kPlayer_2_Game_and_Listen) Exit_Player_2_Game_and_Listen(); else DeactivateChild(kPlayer_2);
+  Deactivate(kPlayer_2, kNone);
 }
 
-// The branches of player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<40>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 33: choice -> StrikerClaims  inform(striker, _, mine)/strikerOnBall = true; TimeoutAction.strikerClaim.1000
-  if (pass_event_ == kEvent_inform && Guard_0_3_2_2_2_2_2_to_0_3_2_2_2_2_3(*bb_, *this)) {
-    chain_[depth] = 33;
-    chain_len_ = depth + 1;
-    return twice || entered_[41] == stamp_ || ran_activity_[38] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 34: choice -> StrikerFrees  inform(striker, _, free)/strikerOnBall = false
-  if (pass_event_ == kEvent_inform && Guard_0_3_2_2_2_2_2_to_0_3_2_2_2_2_4(*bb_, *this)) {
-    chain_[depth] = 34;
-    chain_len_ = depth + 1;
-    return twice || entered_[42] == stamp_ || ran_activity_[38] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 35: choice -> SupporterClaims  inform(supporter, _, mine)/supporterOnBall = true; TimeoutAction.supporterClaim.1000
-  if (pass_event_ == kEvent_inform && Guard_0_3_2_2_2_2_2_to_0_3_2_2_2_2_5(*bb_, *this)) {
-    chain_[depth] = 35;
-    chain_len_ = depth + 1;
-    return twice || entered_[43] == stamp_ || ran_activity_[38] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 36: choice -> SupporterFrees  inform(supporter, _, free)/supporterOnBall = false
-  if (pass_event_ == kEvent_inform && Guard_0_3_2_2_2_2_2_to_0_3_2_2_2_2_6(*bb_, *this)) {
-    chain_[depth] = 36;
-    chain_len_ = depth + 1;
-    return twice || entered_[44] == stamp_ || ran_activity_[38] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 37: choice -> Over  [gameState.gameOver]
-  if (Guard_0_3_2_2_2_2_2_to_0_3_2_2_2_2_7(*bb_, *this)) {
-    chain_[depth] = 37;
-    chain_len_ = depth + 1;
-    return twice || entered_[45] == stamp_ || ran_activity_[38] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
+void CompiledMachine::Exit_Player_2_Game_and_Listen() {  // player_2.live:1:17  player_2/(Game||Listen)
+  if (active_child_[kPlayer_2_Game_and_Listen] == kGame_and_Listen_Game_and_Listen) Exit_Game_and_Listen_Game_and_Listen(); else DeactivateChild(kPlayer_2_Game_and_Listen);
+  Deactivate(kPlayer_2_Game_and_Listen, kPlayer_2);
 }
 
-// row 0: start -> Init
-template <>
-inline void CompiledMachine::Fire<0>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 0);
-  Exit<1>();
-  Enter<2>();
+void CompiledMachine::Exit_Game_and_Listen_Game_and_Listen() {  // player_2.live:1:18  player_2/(Game||Listen)/Game||Listen
+  if (active_[kRegion2] != 0) Exit_Region2();
+  if (active_[kRegion1] != 0) Exit_Region1();
+  Deactivate(kGame_and_Listen_Game_and_Listen, kPlayer_2_Game_and_Listen);
 }
 
-// row 1: Init -> (Game||Listen)
-template <>
-inline void CompiledMachine::Fire<1>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 1);
-  Exit<2>();
-  Enter<3>();
-  Enter<5>();
+void CompiledMachine::Exit_Region1() {  // player_2.live:1:18  player_2/(Game||Listen)/Game||Listen/region1
+  if (active_child_[kRegion1] == kGame) Exit_Game(); else DeactivateChild(kRegion1);
+  Deactivate(kRegion1, kNone);
 }
 
-// row 2: (Game||Listen) -> end
-template <>
-inline void CompiledMachine::Fire<2>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 2);
-  Exit<3>();
-  Enter<4>();
+void CompiledMachine::Exit_Game() {  // player_2.live:1:18  player_2/(Game||Listen)/Game||Listen/region1/Game
+  if (active_child_[kGame] == kPlay_or_NoPlay) Exit_Play_or_NoPlay(); else DeactivateChild(kGame);
+  Deactivate(kGame, kRegion1);
 }
 
-// row 3: start -> Game||Listen
-template <>
-inline void CompiledMachine::Fire<3>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 3);
-  Exit<5>();
-  Enter<6>();
-  EnterDefault<8>();
-  EnterDefault<12>();
+void CompiledMachine::Exit_Region2() {  // player_2.live:1:26  player_2/(Game||Listen)/Game||Listen/region2
+  if (active_child_[kRegion2] == kListen) Exit_Listen(); else DeactivateChild(kRegion2);
+  Deactivate(kRegion2, kNone);
 }
 
-// row 4: Game||Listen -> end
-template <>
-inline void CompiledMachine::Fire<4>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 4);
-  Exit<6>();
-  Enter<7>();
+void CompiledMachine::Exit_Listen() {  // player_2.live:1:26  player_2/(Game||Listen)/Game||Listen/region2/Listen
+  if (active_child_[kListen] == kHear) Exit_Hear(); else DeactivateChild(kListen);
+  Deactivate(kListen, kRegion2);
 }
 
-// row 5: start -> Game
-template <>
-inline void CompiledMachine::Fire<5>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 5);
-  Exit<9>();
-  Enter<10>();
-  Enter<16>();
+void CompiledMachine::Exit_Play_or_NoPlay() {  // player_2.live:2:8  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)
+  if (active_child_[kPlay_or_NoPlay] == kPlay) Exit_Play(); else DeactivateChild(kPlay_or_NoPlay);
+  Deactivate(kPlay_or_NoPlay, kGame);
 }
 
-// row 6: Game -> end
-template <>
-inline void CompiledMachine::Fire<6>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 6);
-  Exit<10>();
-  Enter<11>();
-}
-
-// row 7: start -> Listen
-template <>
-inline void CompiledMachine::Fire<7>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 7);
-  Exit<13>();
-  Enter<14>();
-  Enter<37>();
-}
-
-// row 8: Listen -> end
-template <>
-inline void CompiledMachine::Fire<8>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 8);
-  Exit<14>();
-  Enter<15>();
-}
-
-// row 9: start -> (Play|NoPlay)
-template <>
-inline void CompiledMachine::Fire<9>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 9);
-  Exit<16>();
-  Enter<17>();
-  Enter<18>();
-}
-
-// row 10: (Play|NoPlay) -> (Play|NoPlay)  [!gameState.gameOver]
-template <>
-inline void CompiledMachine::Fire<10>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 10);
-  Exit<17>();
-  Enter<17>();
-  Enter<18>();
-}
-
-// row 11: (Play|NoPlay) -> end
-template <>
-inline void CompiledMachine::Fire<11>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 11);
-  Exit<17>();
-  Enter<36>();
-}
-
-// row 12: start -> choice
-template <>
-inline void CompiledMachine::Fire<12>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 12);
-  Exit<18>();
-}
-
-// row 13: choice -> Play  [gameState.playing]
-template <>
-inline void CompiledMachine::Fire<13>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 13);
-  Enter<20>();
-  Enter<23>();
-}
-
-// row 14: choice -> NoPlay
-template <>
-inline void CompiledMachine::Fire<14>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 14);
-  Enter<21>();
-}
-
-// row 15: Play -> end
-template <>
-inline void CompiledMachine::Fire<15>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 15);
-  Exit<20>();
-  Enter<22>();
-}
-
-// row 16: NoPlay -> end  [gameState.playing]
-template <>
-inline void CompiledMachine::Fire<16>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 16);
-  Exit<21>();
-  Enter<22>();
-}
-
-// row 17: start -> [StandUp]
-template <>
-inline void CompiledMachine::Fire<17>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 17);
-  Exit<23>();
-  Enter<24>();
-  Enter<27>();
-}
-
-// row 18: [StandUp] -> (Clear|Guard)
-template <>
-inline void CompiledMachine::Fire<18>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 18);
-  Exit<24>();
-  Enter<25>();
-  Enter<31>();
-}
-
-// row 19: (Clear|Guard) -> end
-template <>
-inline void CompiledMachine::Fire<19>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 19);
-  Exit<25>();
-  Enter<26>();
-}
-
-// row 20: start -> choice
-template <>
-inline void CompiledMachine::Fire<20>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 20);
-  Exit<27>();
-}
-
-// row 21: choice -> StandUp  [theInertialSensor.fallen]
-template <>
-inline void CompiledMachine::Fire<21>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 21);
-  Enter<29>();
-}
-
-// row 22: choice -> end
-template <>
-inline void CompiledMachine::Fire<22>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 22);
-  Enter<30>();
-}
-
-// row 23: StandUp -> end  [!theInertialSensor.fallen]
-template <>
-inline void CompiledMachine::Fire<23>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 23);
-  Exit<29>();
-  Enter<30>();
-}
-
-// row 24: start -> choice
-template <>
-inline void CompiledMachine::Fire<24>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 24);
-  Exit<31>();
-}
-
-// row 25: choice -> Clear  [theBallPercept.ballFound && theBallPercept.selfLocalized && theBallPercept.fieldX < -9 && (!strikerOnBall || TimeoutCheck(strikerClaim)) && (!supporterOnBall || TimeoutCheck(supporterClaim))]/send inform(_, mine); TimeoutAction.renew.500
-template <>
-inline void CompiledMachine::Fire<25>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 25);
-  Action_0_3_2_1_2_2_3_3_2_to_0_3_2_1_2_2_3_3_3(*bb_, *this);
-  Enter<33>();
-}
-
-// row 26: choice -> Guard  /send inform(_, free)
-template <>
-inline void CompiledMachine::Fire<26>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 26);
-  Action_0_3_2_1_2_2_3_3_2_to_0_3_2_1_2_2_3_3_4(*bb_, *this);
-  Enter<34>();
-}
-
-// row 27: Clear -> end  [TimeoutCheck(renew) || strikerOnBall && !TimeoutCheck(strikerClaim) || supporterOnBall && !TimeoutCheck(supporterClaim) || !theBallPercept.ballFound || theBallPercept.fieldX > -7 || theInertialSensor.fallen || !gameState.playing]
-template <>
-inline void CompiledMachine::Fire<27>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 27);
-  Exit<33>();
-  Enter<35>();
-}
-
-// row 28: Guard -> end  [theInertialSensor.fallen || !gameState.playing || theBallPercept.ballFound && theBallPercept.selfLocalized && theBallPercept.fieldX < -9 && (!strikerOnBall || TimeoutCheck(strikerClaim)) && (!supporterOnBall || TimeoutCheck(supporterClaim))]
-template <>
-inline void CompiledMachine::Fire<28>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 28);
-  Exit<34>();
-  Enter<35>();
-}
-
-// row 29: start -> Hear
-template <>
-inline void CompiledMachine::Fire<29>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 29);
-  Exit<37>();
-  Enter<38>();
-  Enter<39>();
-}
-
-// row 30: Hear -> Hear  [!gameState.gameOver]
-template <>
-inline void CompiledMachine::Fire<30>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 30);
-  Exit<38>();
-  Enter<38>();
-  Enter<39>();
-}
-
-// row 31: Hear -> end
-template <>
-inline void CompiledMachine::Fire<31>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 31);
-  Exit<38>();
-  Enter<47>();
-}
-
-// row 32: start -> choice
-template <>
-inline void CompiledMachine::Fire<32>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 32);
-  Exit<39>();
-}
-
-// row 33: choice -> StrikerClaims  inform(striker, _, mine)/strikerOnBall = true; TimeoutAction.strikerClaim.1000
-template <>
-inline void CompiledMachine::Fire<33>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 33);
-  Action_0_3_2_2_2_2_2_to_0_3_2_2_2_2_3(*bb_, *this);
-  Enter<41>();
-}
-
-// row 34: choice -> StrikerFrees  inform(striker, _, free)/strikerOnBall = false
-template <>
-inline void CompiledMachine::Fire<34>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 34);
-  Action_0_3_2_2_2_2_2_to_0_3_2_2_2_2_4(*bb_, *this);
-  Enter<42>();
-}
-
-// row 35: choice -> SupporterClaims  inform(supporter, _, mine)/supporterOnBall = true; TimeoutAction.supporterClaim.1000
-template <>
-inline void CompiledMachine::Fire<35>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 35);
-  Action_0_3_2_2_2_2_2_to_0_3_2_2_2_2_5(*bb_, *this);
-  Enter<43>();
-}
-
-// row 36: choice -> SupporterFrees  inform(supporter, _, free)/supporterOnBall = false
-template <>
-inline void CompiledMachine::Fire<36>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 36);
-  Action_0_3_2_2_2_2_2_to_0_3_2_2_2_2_6(*bb_, *this);
-  Enter<44>();
-}
-
-// row 37: choice -> Over  [gameState.gameOver]
-template <>
-inline void CompiledMachine::Fire<37>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 37);
-  Enter<45>();
-}
-
-// row 38: StrikerClaims -> end
-template <>
-inline void CompiledMachine::Fire<38>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 38);
-  Exit<41>();
-  Enter<46>();
-}
-
-// row 39: StrikerFrees -> end
-template <>
-inline void CompiledMachine::Fire<39>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 39);
-  Exit<42>();
-  Enter<46>();
-}
-
-// row 40: SupporterClaims -> end
-template <>
-inline void CompiledMachine::Fire<40>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 40);
-  Exit<43>();
-  Enter<46>();
-}
-
-// row 41: SupporterFrees -> end
-template <>
-inline void CompiledMachine::Fire<41>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 41);
-  Exit<44>();
-  Enter<46>();
-}
-
-// row 42: Over -> end
-template <>
-inline void CompiledMachine::Fire<42>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 42);
-  Exit<45>();
-  Enter<46>();
-}
-
-// Entering player_2.
-template <>
-inline void CompiledMachine::Enter<0>() {
-  active_[0] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 0);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<0>() {
-  Enter<0>();
-  Enter<1>();
-}
-
-// Exiting player_2, inner to outer.
-template <>
-inline void CompiledMachine::Exit<0>() {
-  switch (active_child_[0]) {
-    case 1:
-      Exit<1>();
+void CompiledMachine::Exit_Play() {  // player_2.live:2:9  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play
+  switch (active_child_[kPlay]) {
+    case kPlay_StandUp:
+      Exit_Play_StandUp();
       break;
-    case 2:
-      Exit<2>();
-      break;
-    case 3:
-      Exit<3>();
-      break;
-    case 4:
-      Exit<4>();
+    case kClear_or_Guard:
+      Exit_Clear_or_Guard();
       break;
     default:
-      break;
+      DeactivateChild(kPlay);  // a leaf
   }
-  active_[0] = 0;
-  if (observer_ != nullptr) observer_->OnExited(*this, 0);
+  Deactivate(kPlay, kPlay_or_NoPlay);
 }
 
-// Entering player_2/start.
-template <>
-inline void CompiledMachine::Enter<1>() {
-  active_[1] = 1;
-  active_child_[0] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 1);
+void CompiledMachine::Exit_Play_StandUp() {  // player_2.live:3:8  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]
+  DeactivateChild(kPlay_StandUp);
+  Deactivate(kPlay_StandUp, kPlay);
 }
 
-// Exiting player_2/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<1>() {
-  active_[1] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 1);
+void CompiledMachine::Exit_Clear_or_Guard() {  // player_2.live:3:18  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)
+  DeactivateChild(kClear_or_Guard);
+  Deactivate(kClear_or_Guard, kPlay);
 }
 
-// Entering player_2/Init.
-template <>
-inline void CompiledMachine::Enter<2>() {
-  active_[2] = 1;
-  entered_[2] = stamp_;
-  active_child_[0] = 2;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 2);
-  ran_activity_[0] = stamp_;
-  Act_Init(*bb_, *this);
+void CompiledMachine::Exit_Hear() {  // player_2.live:4:10  player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear
+  DeactivateChild(kHear);
+  Deactivate(kHear, kListen);
 }
-
-// Exiting player_2/Init, inner to outer.
-template <>
-inline void CompiledMachine::Exit<2>() {
-  active_[2] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 2);
-}
-
-// Entering player_2/(Game||Listen).
-template <>
-inline void CompiledMachine::Enter<3>() {
-  active_[3] = 1;
-  entered_[3] = stamp_;
-  active_child_[0] = 3;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 3);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<3>() {
-  Enter<3>();
-  Enter<5>();
-}
-
-// Exiting player_2/(Game||Listen), inner to outer.
-template <>
-inline void CompiledMachine::Exit<3>() {
-  switch (active_child_[3]) {
-    case 5:
-      Exit<5>();
-      break;
-    case 6:
-      Exit<6>();
-      break;
-    case 7:
-      Exit<7>();
-      break;
-    default:
-      break;
-  }
-  active_[3] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 3);
-}
-
-// Entering player_2/end.
-template <>
-inline void CompiledMachine::Enter<4>() {
-  active_[4] = 1;
-  entered_[4] = stamp_;
-  active_child_[0] = 4;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 4);
-  Finish();
-}
-
-// Exiting player_2/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<4>() {
-  active_[4] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 4);
-}
-
-// Entering player_2/(Game||Listen)/start.
-template <>
-inline void CompiledMachine::Enter<5>() {
-  active_[5] = 1;
-  active_child_[3] = 5;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 5);
-}
-
-// Exiting player_2/(Game||Listen)/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<5>() {
-  active_[5] = 0;
-  active_child_[3] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 5);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen.
-template <>
-inline void CompiledMachine::Enter<6>() {
-  active_[6] = 1;
-  entered_[6] = stamp_;
-  active_child_[3] = 6;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 6);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<6>() {
-  Enter<6>();
-  EnterDefault<8>();
-  EnterDefault<12>();
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen, inner to outer.
-template <>
-inline void CompiledMachine::Exit<6>() {
-  if (active_[12] != 0) Exit<12>();
-  if (active_[8] != 0) Exit<8>();
-  active_[6] = 0;
-  active_child_[3] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 6);
-}
-
-// Entering player_2/(Game||Listen)/end.
-template <>
-inline void CompiledMachine::Enter<7>() {
-  active_[7] = 1;
-  entered_[7] = stamp_;
-  active_child_[3] = 7;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 7);
-}
-
-// Exiting player_2/(Game||Listen)/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<7>() {
-  active_[7] = 0;
-  active_child_[3] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 7);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1.
-template <>
-inline void CompiledMachine::Enter<8>() {
-  active_[8] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 8);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<8>() {
-  Enter<8>();
-  Enter<9>();
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1, inner to outer.
-template <>
-inline void CompiledMachine::Exit<8>() {
-  switch (active_child_[8]) {
-    case 9:
-      Exit<9>();
-      break;
-    case 10:
-      Exit<10>();
-      break;
-    case 11:
-      Exit<11>();
-      break;
-    default:
-      break;
-  }
-  active_[8] = 0;
-  if (observer_ != nullptr) observer_->OnExited(*this, 8);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/start.
-template <>
-inline void CompiledMachine::Enter<9>() {
-  active_[9] = 1;
-  active_child_[8] = 9;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 9);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<9>() {
-  active_[9] = 0;
-  active_child_[8] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 9);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/Game.
-template <>
-inline void CompiledMachine::Enter<10>() {
-  active_[10] = 1;
-  entered_[10] = stamp_;
-  active_child_[8] = 10;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 10);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<10>() {
-  Enter<10>();
-  Enter<16>();
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/Game, inner to outer.
-template <>
-inline void CompiledMachine::Exit<10>() {
-  switch (active_child_[10]) {
-    case 16:
-      Exit<16>();
-      break;
-    case 17:
-      Exit<17>();
-      break;
-    case 36:
-      Exit<36>();
-      break;
-    default:
-      break;
-  }
-  active_[10] = 0;
-  active_child_[8] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 10);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/end.
-template <>
-inline void CompiledMachine::Enter<11>() {
-  active_[11] = 1;
-  entered_[11] = stamp_;
-  active_child_[8] = 11;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 11);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<11>() {
-  active_[11] = 0;
-  active_child_[8] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 11);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region2.
-template <>
-inline void CompiledMachine::Enter<12>() {
-  active_[12] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 12);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<12>() {
-  Enter<12>();
-  Enter<13>();
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region2, inner to outer.
-template <>
-inline void CompiledMachine::Exit<12>() {
-  switch (active_child_[12]) {
-    case 13:
-      Exit<13>();
-      break;
-    case 14:
-      Exit<14>();
-      break;
-    case 15:
-      Exit<15>();
-      break;
-    default:
-      break;
-  }
-  active_[12] = 0;
-  if (observer_ != nullptr) observer_->OnExited(*this, 12);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region2/start.
-template <>
-inline void CompiledMachine::Enter<13>() {
-  active_[13] = 1;
-  active_child_[12] = 13;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 13);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region2/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<13>() {
-  active_[13] = 0;
-  active_child_[12] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 13);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region2/Listen.
-template <>
-inline void CompiledMachine::Enter<14>() {
-  active_[14] = 1;
-  entered_[14] = stamp_;
-  active_child_[12] = 14;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 14);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<14>() {
-  Enter<14>();
-  Enter<37>();
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region2/Listen, inner to outer.
-template <>
-inline void CompiledMachine::Exit<14>() {
-  switch (active_child_[14]) {
-    case 37:
-      Exit<37>();
-      break;
-    case 38:
-      Exit<38>();
-      break;
-    case 47:
-      Exit<47>();
-      break;
-    default:
-      break;
-  }
-  active_[14] = 0;
-  active_child_[12] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 14);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region2/end.
-template <>
-inline void CompiledMachine::Enter<15>() {
-  active_[15] = 1;
-  entered_[15] = stamp_;
-  active_child_[12] = 15;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 15);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region2/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<15>() {
-  active_[15] = 0;
-  active_child_[12] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 15);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/Game/start.
-template <>
-inline void CompiledMachine::Enter<16>() {
-  active_[16] = 1;
-  active_child_[10] = 16;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 16);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/Game/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<16>() {
-  active_[16] = 0;
-  active_child_[10] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 16);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay).
-template <>
-inline void CompiledMachine::Enter<17>() {
-  active_[17] = 1;
-  entered_[17] = stamp_;
-  active_child_[10] = 17;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 17);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<17>() {
-  Enter<17>();
-  Enter<18>();
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay), inner to outer.
-template <>
-inline void CompiledMachine::Exit<17>() {
-  switch (active_child_[17]) {
-    case 18:
-      Exit<18>();
-      break;
-    case 20:
-      Exit<20>();
-      break;
-    case 21:
-      Exit<21>();
-      break;
-    case 22:
-      Exit<22>();
-      break;
-    default:
-      break;
-  }
-  active_[17] = 0;
-  active_child_[10] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 17);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/start.
-template <>
-inline void CompiledMachine::Enter<18>() {
-  active_[18] = 1;
-  active_child_[17] = 18;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 18);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<18>() {
-  active_[18] = 0;
-  active_child_[17] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 18);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play.
-template <>
-inline void CompiledMachine::Enter<20>() {
-  active_[20] = 1;
-  entered_[20] = stamp_;
-  active_child_[17] = 20;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 20);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<20>() {
-  Enter<20>();
-  Enter<23>();
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play, inner to outer.
-template <>
-inline void CompiledMachine::Exit<20>() {
-  switch (active_child_[20]) {
-    case 23:
-      Exit<23>();
-      break;
-    case 24:
-      Exit<24>();
-      break;
-    case 25:
-      Exit<25>();
-      break;
-    case 26:
-      Exit<26>();
-      break;
-    default:
-      break;
-  }
-  active_[20] = 0;
-  active_child_[17] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 20);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/NoPlay.
-template <>
-inline void CompiledMachine::Enter<21>() {
-  active_[21] = 1;
-  entered_[21] = stamp_;
-  active_child_[17] = 21;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 21);
-  ran_activity_[17] = stamp_;
-  Act_NoPlay(*bb_, *this);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/NoPlay, inner to outer.
-template <>
-inline void CompiledMachine::Exit<21>() {
-  active_[21] = 0;
-  active_child_[17] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 21);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/end.
-template <>
-inline void CompiledMachine::Enter<22>() {
-  active_[22] = 1;
-  entered_[22] = stamp_;
-  active_child_[17] = 22;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 22);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<22>() {
-  active_[22] = 0;
-  active_child_[17] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 22);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/start.
-template <>
-inline void CompiledMachine::Enter<23>() {
-  active_[23] = 1;
-  active_child_[20] = 23;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 23);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<23>() {
-  active_[23] = 0;
-  active_child_[20] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 23);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp].
-template <>
-inline void CompiledMachine::Enter<24>() {
-  active_[24] = 1;
-  entered_[24] = stamp_;
-  active_child_[20] = 24;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 24);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<24>() {
-  Enter<24>();
-  Enter<27>();
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp], inner to outer.
-template <>
-inline void CompiledMachine::Exit<24>() {
-  switch (active_child_[24]) {
-    case 27:
-      Exit<27>();
-      break;
-    case 29:
-      Exit<29>();
-      break;
-    case 30:
-      Exit<30>();
-      break;
-    default:
-      break;
-  }
-  active_[24] = 0;
-  active_child_[20] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 24);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard).
-template <>
-inline void CompiledMachine::Enter<25>() {
-  active_[25] = 1;
-  entered_[25] = stamp_;
-  active_child_[20] = 25;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 25);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<25>() {
-  Enter<25>();
-  Enter<31>();
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard), inner to outer.
-template <>
-inline void CompiledMachine::Exit<25>() {
-  switch (active_child_[25]) {
-    case 31:
-      Exit<31>();
-      break;
-    case 33:
-      Exit<33>();
-      break;
-    case 34:
-      Exit<34>();
-      break;
-    case 35:
-      Exit<35>();
-      break;
-    default:
-      break;
-  }
-  active_[25] = 0;
-  active_child_[20] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 25);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/end.
-template <>
-inline void CompiledMachine::Enter<26>() {
-  active_[26] = 1;
-  entered_[26] = stamp_;
-  active_child_[20] = 26;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 26);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<26>() {
-  active_[26] = 0;
-  active_child_[20] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 26);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/start.
-template <>
-inline void CompiledMachine::Enter<27>() {
-  active_[27] = 1;
-  active_child_[24] = 27;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 27);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<27>() {
-  active_[27] = 0;
-  active_child_[24] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 27);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/StandUp.
-template <>
-inline void CompiledMachine::Enter<29>() {
-  active_[29] = 1;
-  entered_[29] = stamp_;
-  active_child_[24] = 29;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 29);
-  ran_activity_[24] = stamp_;
-  Act_StandUp(*bb_, *this);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/StandUp, inner to outer.
-template <>
-inline void CompiledMachine::Exit<29>() {
-  active_[29] = 0;
-  active_child_[24] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 29);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/end.
-template <>
-inline void CompiledMachine::Enter<30>() {
-  active_[30] = 1;
-  entered_[30] = stamp_;
-  active_child_[24] = 30;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 30);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<30>() {
-  active_[30] = 0;
-  active_child_[24] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 30);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/start.
-template <>
-inline void CompiledMachine::Enter<31>() {
-  active_[31] = 1;
-  active_child_[25] = 31;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 31);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<31>() {
-  active_[31] = 0;
-  active_child_[25] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 31);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/Clear.
-template <>
-inline void CompiledMachine::Enter<33>() {
-  active_[33] = 1;
-  entered_[33] = stamp_;
-  active_child_[25] = 33;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 33);
-  ran_activity_[25] = stamp_;
-  Act_Clear(*bb_, *this);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/Clear, inner to outer.
-template <>
-inline void CompiledMachine::Exit<33>() {
-  active_[33] = 0;
-  active_child_[25] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 33);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/Guard.
-template <>
-inline void CompiledMachine::Enter<34>() {
-  active_[34] = 1;
-  entered_[34] = stamp_;
-  active_child_[25] = 34;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 34);
-  ran_activity_[25] = stamp_;
-  Act_Guard(*bb_, *this);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/Guard, inner to outer.
-template <>
-inline void CompiledMachine::Exit<34>() {
-  active_[34] = 0;
-  active_child_[25] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 34);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/end.
-template <>
-inline void CompiledMachine::Enter<35>() {
-  active_[35] = 1;
-  entered_[35] = stamp_;
-  active_child_[25] = 35;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 35);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<35>() {
-  active_[35] = 0;
-  active_child_[25] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 35);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region1/Game/end.
-template <>
-inline void CompiledMachine::Enter<36>() {
-  active_[36] = 1;
-  entered_[36] = stamp_;
-  active_child_[10] = 36;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 36);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region1/Game/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<36>() {
-  active_[36] = 0;
-  active_child_[10] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 36);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region2/Listen/start.
-template <>
-inline void CompiledMachine::Enter<37>() {
-  active_[37] = 1;
-  active_child_[14] = 37;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 37);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region2/Listen/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<37>() {
-  active_[37] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 37);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear.
-template <>
-inline void CompiledMachine::Enter<38>() {
-  active_[38] = 1;
-  entered_[38] = stamp_;
-  active_child_[14] = 38;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 38);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<38>() {
-  Enter<38>();
-  Enter<39>();
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear, inner to outer.
-template <>
-inline void CompiledMachine::Exit<38>() {
-  switch (active_child_[38]) {
-    case 39:
-      Exit<39>();
-      break;
-    case 41:
-      Exit<41>();
-      break;
-    case 42:
-      Exit<42>();
-      break;
-    case 43:
-      Exit<43>();
-      break;
-    case 44:
-      Exit<44>();
-      break;
-    case 45:
-      Exit<45>();
-      break;
-    case 46:
-      Exit<46>();
-      break;
-    default:
-      break;
-  }
-  active_[38] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 38);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/start.
-template <>
-inline void CompiledMachine::Enter<39>() {
-  active_[39] = 1;
-  active_child_[38] = 39;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 39);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<39>() {
-  active_[39] = 0;
-  active_child_[38] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 39);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/StrikerClaims.
-template <>
-inline void CompiledMachine::Enter<41>() {
-  active_[41] = 1;
-  entered_[41] = stamp_;
-  active_child_[38] = 41;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 41);
-  ran_activity_[38] = stamp_;
-  Act_StrikerClaims(*bb_, *this);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/StrikerClaims, inner to outer.
-template <>
-inline void CompiledMachine::Exit<41>() {
-  active_[41] = 0;
-  active_child_[38] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 41);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/StrikerFrees.
-template <>
-inline void CompiledMachine::Enter<42>() {
-  active_[42] = 1;
-  entered_[42] = stamp_;
-  active_child_[38] = 42;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 42);
-  ran_activity_[38] = stamp_;
-  Act_StrikerFrees(*bb_, *this);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/StrikerFrees, inner to outer.
-template <>
-inline void CompiledMachine::Exit<42>() {
-  active_[42] = 0;
-  active_child_[38] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 42);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/SupporterClaims.
-template <>
-inline void CompiledMachine::Enter<43>() {
-  active_[43] = 1;
-  entered_[43] = stamp_;
-  active_child_[38] = 43;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 43);
-  ran_activity_[38] = stamp_;
-  Act_SupporterClaims(*bb_, *this);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/SupporterClaims, inner to outer.
-template <>
-inline void CompiledMachine::Exit<43>() {
-  active_[43] = 0;
-  active_child_[38] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 43);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/SupporterFrees.
-template <>
-inline void CompiledMachine::Enter<44>() {
-  active_[44] = 1;
-  entered_[44] = stamp_;
-  active_child_[38] = 44;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 44);
-  ran_activity_[38] = stamp_;
-  Act_SupporterFrees(*bb_, *this);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/SupporterFrees, inner to outer.
-template <>
-inline void CompiledMachine::Exit<44>() {
-  active_[44] = 0;
-  active_child_[38] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 44);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/Over.
-template <>
-inline void CompiledMachine::Enter<45>() {
-  active_[45] = 1;
-  entered_[45] = stamp_;
-  active_child_[38] = 45;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 45);
-  ran_activity_[38] = stamp_;
-  Act_Over(*bb_, *this);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/Over, inner to outer.
-template <>
-inline void CompiledMachine::Exit<45>() {
-  active_[45] = 0;
-  active_child_[38] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 45);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/end.
-template <>
-inline void CompiledMachine::Enter<46>() {
-  active_[46] = 1;
-  entered_[46] = stamp_;
-  active_child_[38] = 46;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 46);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<46>() {
-  active_[46] = 0;
-  active_child_[38] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 46);
-}
-
-// Entering player_2/(Game||Listen)/Game||Listen/region2/Listen/end.
-template <>
-inline void CompiledMachine::Enter<47>() {
-  active_[47] = 1;
-  entered_[47] = stamp_;
-  active_child_[14] = 47;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 47);
-}
-
-// Exiting player_2/(Game||Listen)/Game||Listen/region2/Listen/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<47>() {
-  active_[47] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 47);
-}
-
 
 }  // namespace player_2

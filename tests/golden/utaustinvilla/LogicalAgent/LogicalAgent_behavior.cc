@@ -56,42 +56,40 @@ void Act_Walk([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
 // ---- Guards and actions: one function per annotated transition part. ----
 
 // LogicalAgent.kse.yaml:26  0.3.2.2TO0.3.2.3  choice -> Play  [playing]
-bool Guard_0_3_2_2_to_0_3_2_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Play_or_NoPlay_choice_to_Play(Blackboard& bb, const Engine& /*k*/) {
   return bb.playing;
 }
 
 // LogicalAgent.kse.yaml:35  0.3.2.3.2.2TO0.3.2.3.2.3  choice -> StandUp  [fallen]
-bool Guard_0_3_2_3_2_2_to_0_3_2_3_2_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_StandUp_choice_to_StandUp_StandUp(Blackboard& bb, const Engine& /*k*/) {
   return bb.fallen;
 }
 
 // LogicalAgent.kse.yaml:37  0.3.2.3.2.3TO0.3.2.3.2.4  StandUp -> end  /fallen = false
-void Action_0_3_2_3_2_3_to_0_3_2_3_2_4(Blackboard& bb, Engine& /*k*/) {
+void Action_StandUp_StandUp_to_StandUp_end(Blackboard& bb, Engine& /*k*/) {
   bb.fallen = false;
 }
 
 // LogicalAgent.kse.yaml:39  0.3.2.3.3.2TO0.3.2.3.3.3  choice -> PlayBall  [ballFound]/send inform(_, mine)
-bool Guard_0_3_2_3_3_2_to_0_3_2_3_3_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_PlayBall_or_ScanBall_choice_to_PlayBall(Blackboard& bb, const Engine& /*k*/) {
   return bb.ballFound;
 }
-
-// LogicalAgent.kse.yaml:39  0.3.2.3.3.2TO0.3.2.3.3.3  choice -> PlayBall  [ballFound]/send inform(_, mine)
-void Action_0_3_2_3_3_2_to_0_3_2_3_3_3(Blackboard& /*bb*/, Engine& k) {
+void Action_PlayBall_or_ScanBall_choice_to_PlayBall(Blackboard& /*bb*/, Engine& k) {
   k.Send(kse::rt::kAnyRole, kEvent_inform, kse::rt::Payload::Text("mine"));
 }
 
 // LogicalAgent.kse.yaml:40  0.3.2.3.3.2TO0.3.2.3.3.4  choice -> ScanBall  /send inform(_, free)
-void Action_0_3_2_3_3_2_to_0_3_2_3_3_4(Blackboard& /*bb*/, Engine& k) {
+void Action_PlayBall_or_ScanBall_choice_to_ScanBall(Blackboard& /*bb*/, Engine& k) {
   k.Send(kse::rt::kAnyRole, kEvent_inform, kse::rt::Payload::Text("free"));
 }
 
 // LogicalAgent.kse.yaml:46  0.3.2.3.3.3.2TO0.3.2.3.3.3.4  choice -> Walk  [ballFound == true && horizontalAngle < 0.1 && horizontalAngle > -0.1]
-bool Guard_0_3_2_3_3_3_2_to_0_3_2_3_3_3_4(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_PlayBall_choice_to_Walk(Blackboard& bb, const Engine& /*k*/) {
   return bb.ballFound == true && bb.horizontalAngle < 0.1 && bb.horizontalAngle > -0.1;
 }
 
 // LogicalAgent.kse.yaml:50  0.3.2TO0.3.2  (Play|NoPlay) -> (Play|NoPlay)  [!gameOver]
-bool Guard_0_3_2_to_0_3_2(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Play_or_NoPlay_to_Play_or_NoPlay(Blackboard& bb, const Engine& /*k*/) {
   return !bb.gameOver;
 }
 
@@ -132,35 +130,35 @@ constexpr kse::rt::State<Blackboard> kStates[] = {
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
-  // source target event     guard                                  action                              origin
-  {1,       2,     kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:22 0.1TO0.2"},
-  {2,       3,     kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:23 0.2TO0.3"},
-  {3,       4,     kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:24 0.3TO0.4"},
-  {5,       6,     kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:49 0.3.1TO0.3.2"},
-  {6,       6,     kNoEvent, &Guard_0_3_2_to_0_3_2,                 nullptr,                            "LogicalAgent.kse.yaml:50 0.3.2TO0.3.2"},
-  {6,       30,    kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:51 0.3.2TO0.3.3"},
-  {7,       8,     kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:25 0.3.2.1TO0.3.2.2"},
-  {8,       9,     kNoEvent, &Guard_0_3_2_2_to_0_3_2_3,             nullptr,                            "LogicalAgent.kse.yaml:26 0.3.2.2TO0.3.2.3"},
-  {8,       10,    kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:27 0.3.2.2TO0.3.2.4"},
-  {9,       11,    kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:29 0.3.2.3TO0.3.2.5"},
-  {10,      11,    kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:28 0.3.2.4TO0.3.2.5"},
-  {12,      13,    kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:30 0.3.2.3.1TO0.3.2.3.2"},
-  {13,      14,    kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:31 0.3.2.3.2TO0.3.2.3.3"},
-  {14,      15,    kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:32 0.3.2.3.3TO0.3.2.3.4"},
-  {16,      17,    kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:33 0.3.2.3.2.1TO0.3.2.3.2.2"},
-  {17,      18,    kNoEvent, &Guard_0_3_2_3_2_2_to_0_3_2_3_2_3,     nullptr,                            "LogicalAgent.kse.yaml:35 0.3.2.3.2.2TO0.3.2.3.2.3"},
-  {17,      19,    kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:36 0.3.2.3.2.2TO0.3.2.3.2.4"},
-  {18,      19,    kNoEvent, nullptr,                               &Action_0_3_2_3_2_3_to_0_3_2_3_2_4, "LogicalAgent.kse.yaml:37 0.3.2.3.2.3TO0.3.2.3.2.4"},
-  {20,      21,    kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:38 0.3.2.3.3.1TO0.3.2.3.3.2"},
-  {21,      22,    kNoEvent, &Guard_0_3_2_3_3_2_to_0_3_2_3_3_3,     &Action_0_3_2_3_3_2_to_0_3_2_3_3_3, "LogicalAgent.kse.yaml:39 0.3.2.3.3.2TO0.3.2.3.3.3"},
-  {21,      23,    kNoEvent, nullptr,                               &Action_0_3_2_3_3_2_to_0_3_2_3_3_4, "LogicalAgent.kse.yaml:40 0.3.2.3.3.2TO0.3.2.3.3.4"},
-  {22,      24,    kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:42 0.3.2.3.3.3TO0.3.2.3.3.5"},
-  {23,      24,    kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:41 0.3.2.3.3.4TO0.3.2.3.3.5"},
-  {25,      26,    kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:43 0.3.2.3.3.3.1TO0.3.2.3.3.3.2"},
-  {26,      27,    kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:45 0.3.2.3.3.3.2TO0.3.2.3.3.3.3"},
-  {26,      28,    kNoEvent, &Guard_0_3_2_3_3_3_2_to_0_3_2_3_3_3_4, nullptr,                            "LogicalAgent.kse.yaml:46 0.3.2.3.3.3.2TO0.3.2.3.3.3.4"},
-  {27,      29,    kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:48 0.3.2.3.3.3.3TO0.3.2.3.3.3.5"},
-  {28,      29,    kNoEvent, nullptr,                               nullptr,                            "LogicalAgent.kse.yaml:47 0.3.2.3.3.3.4TO0.3.2.3.3.3.5"},
+  // source target event     guard                                           action                                           origin
+  {1,       2,     kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:22 0.1TO0.2"},
+  {2,       3,     kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:23 0.2TO0.3"},
+  {3,       4,     kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:24 0.3TO0.4"},
+  {5,       6,     kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:49 0.3.1TO0.3.2"},
+  {6,       6,     kNoEvent, &Guard_Play_or_NoPlay_to_Play_or_NoPlay,        nullptr,                                         "LogicalAgent.kse.yaml:50 0.3.2TO0.3.2"},
+  {6,       30,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:51 0.3.2TO0.3.3"},
+  {7,       8,     kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:25 0.3.2.1TO0.3.2.2"},
+  {8,       9,     kNoEvent, &Guard_Play_or_NoPlay_choice_to_Play,           nullptr,                                         "LogicalAgent.kse.yaml:26 0.3.2.2TO0.3.2.3"},
+  {8,       10,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:27 0.3.2.2TO0.3.2.4"},
+  {9,       11,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:29 0.3.2.3TO0.3.2.5"},
+  {10,      11,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:28 0.3.2.4TO0.3.2.5"},
+  {12,      13,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:30 0.3.2.3.1TO0.3.2.3.2"},
+  {13,      14,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:31 0.3.2.3.2TO0.3.2.3.3"},
+  {14,      15,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:32 0.3.2.3.3TO0.3.2.3.4"},
+  {16,      17,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:33 0.3.2.3.2.1TO0.3.2.3.2.2"},
+  {17,      18,    kNoEvent, &Guard_StandUp_choice_to_StandUp_StandUp,       nullptr,                                         "LogicalAgent.kse.yaml:35 0.3.2.3.2.2TO0.3.2.3.2.3"},
+  {17,      19,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:36 0.3.2.3.2.2TO0.3.2.3.2.4"},
+  {18,      19,    kNoEvent, nullptr,                                        &Action_StandUp_StandUp_to_StandUp_end,          "LogicalAgent.kse.yaml:37 0.3.2.3.2.3TO0.3.2.3.2.4"},
+  {20,      21,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:38 0.3.2.3.3.1TO0.3.2.3.3.2"},
+  {21,      22,    kNoEvent, &Guard_PlayBall_or_ScanBall_choice_to_PlayBall, &Action_PlayBall_or_ScanBall_choice_to_PlayBall, "LogicalAgent.kse.yaml:39 0.3.2.3.3.2TO0.3.2.3.3.3"},
+  {21,      23,    kNoEvent, nullptr,                                        &Action_PlayBall_or_ScanBall_choice_to_ScanBall, "LogicalAgent.kse.yaml:40 0.3.2.3.3.2TO0.3.2.3.3.4"},
+  {22,      24,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:42 0.3.2.3.3.3TO0.3.2.3.3.5"},
+  {23,      24,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:41 0.3.2.3.3.4TO0.3.2.3.3.5"},
+  {25,      26,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:43 0.3.2.3.3.3.1TO0.3.2.3.3.3.2"},
+  {26,      27,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:45 0.3.2.3.3.3.2TO0.3.2.3.3.3.3"},
+  {26,      28,    kNoEvent, &Guard_PlayBall_choice_to_Walk,                 nullptr,                                         "LogicalAgent.kse.yaml:46 0.3.2.3.3.3.2TO0.3.2.3.3.3.4"},
+  {27,      29,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:48 0.3.2.3.3.3.3TO0.3.2.3.3.3.5"},
+  {28,      29,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:47 0.3.2.3.3.3.4TO0.3.2.3.3.3.5"},
 };
 // clang-format on
 
@@ -332,125 +330,58 @@ std::string GetValue([[maybe_unused]] const Blackboard& bb, [[maybe_unused]] std
   return {};
 }
 
-// ---- The compiled step: the rules of docs/semantics.md as straight-line code. ----
-// The same rules as the table engine kse::rt::Machine<Blackboard> over kChart (tests/step_equivalence
-// compares them); every id below is a row of kStates or kTransitions. The specializations are
-// `inline` so that the compiler folds each region's pass into its parent's (one call per level saved).
+// ---- The compiled step: the chart's step plan (docs/semantics.md) as plain code, the rules of the table
+// engine kse::rt::Machine<Blackboard> (tests/step_equivalence compares them); numbers are kTransitions rows. ----
 
-template <> inline bool CompiledMachine::Pass<0>();
-template <> inline bool CompiledMachine::Pass<3>();
-template <> inline bool CompiledMachine::Pass<6>();
-template <> inline bool CompiledMachine::Pass<9>();
-template <> inline bool CompiledMachine::Pass<13>();
-template <> inline bool CompiledMachine::Pass<14>();
-template <> inline bool CompiledMachine::Pass<22>();
-template <> inline CompiledMachine::Try CompiledMachine::Branches<8>(int, bool);
-template <> inline CompiledMachine::Try CompiledMachine::Branches<17>(int, bool);
-template <> inline CompiledMachine::Try CompiledMachine::Branches<21>(int, bool);
-template <> inline CompiledMachine::Try CompiledMachine::Branches<26>(int, bool);
-template <> inline void CompiledMachine::Enter<0>();
-template <> inline void CompiledMachine::EnterDefault<0>();
-template <> inline void CompiledMachine::Exit<0>();
-template <> inline void CompiledMachine::Enter<1>();
-template <> inline void CompiledMachine::Exit<1>();
-template <> inline void CompiledMachine::Enter<2>();
-template <> inline void CompiledMachine::Exit<2>();
-template <> inline void CompiledMachine::Enter<3>();
-template <> inline void CompiledMachine::EnterDefault<3>();
-template <> inline void CompiledMachine::Exit<3>();
-template <> inline void CompiledMachine::Enter<4>();
-template <> inline void CompiledMachine::Exit<4>();
-template <> inline void CompiledMachine::Enter<5>();
-template <> inline void CompiledMachine::Exit<5>();
-template <> inline void CompiledMachine::Enter<6>();
-template <> inline void CompiledMachine::EnterDefault<6>();
-template <> inline void CompiledMachine::Exit<6>();
-template <> inline void CompiledMachine::Enter<7>();
-template <> inline void CompiledMachine::Exit<7>();
-template <> inline void CompiledMachine::Enter<9>();
-template <> inline void CompiledMachine::EnterDefault<9>();
-template <> inline void CompiledMachine::Exit<9>();
-template <> inline void CompiledMachine::Enter<10>();
-template <> inline void CompiledMachine::Exit<10>();
-template <> inline void CompiledMachine::Enter<11>();
-template <> inline void CompiledMachine::Exit<11>();
-template <> inline void CompiledMachine::Enter<12>();
-template <> inline void CompiledMachine::Exit<12>();
-template <> inline void CompiledMachine::Enter<13>();
-template <> inline void CompiledMachine::EnterDefault<13>();
-template <> inline void CompiledMachine::Exit<13>();
-template <> inline void CompiledMachine::Enter<14>();
-template <> inline void CompiledMachine::EnterDefault<14>();
-template <> inline void CompiledMachine::Exit<14>();
-template <> inline void CompiledMachine::Enter<15>();
-template <> inline void CompiledMachine::Exit<15>();
-template <> inline void CompiledMachine::Enter<16>();
-template <> inline void CompiledMachine::Exit<16>();
-template <> inline void CompiledMachine::Enter<18>();
-template <> inline void CompiledMachine::Exit<18>();
-template <> inline void CompiledMachine::Enter<19>();
-template <> inline void CompiledMachine::Exit<19>();
-template <> inline void CompiledMachine::Enter<20>();
-template <> inline void CompiledMachine::Exit<20>();
-template <> inline void CompiledMachine::Enter<22>();
-template <> inline void CompiledMachine::EnterDefault<22>();
-template <> inline void CompiledMachine::Exit<22>();
-template <> inline void CompiledMachine::Enter<23>();
-template <> inline void CompiledMachine::Exit<23>();
-template <> inline void CompiledMachine::Enter<24>();
-template <> inline void CompiledMachine::Exit<24>();
-template <> inline void CompiledMachine::Enter<25>();
-template <> inline void CompiledMachine::Exit<25>();
-template <> inline void CompiledMachine::Enter<27>();
-template <> inline void CompiledMachine::Exit<27>();
-template <> inline void CompiledMachine::Enter<28>();
-template <> inline void CompiledMachine::Exit<28>();
-template <> inline void CompiledMachine::Enter<29>();
-template <> inline void CompiledMachine::Exit<29>();
-template <> inline void CompiledMachine::Enter<30>();
-template <> inline void CompiledMachine::Exit<30>();
-template <> inline void CompiledMachine::Fire<0>();
-template <> inline void CompiledMachine::Fire<1>();
-template <> inline void CompiledMachine::Fire<2>();
-template <> inline void CompiledMachine::Fire<3>();
-template <> inline void CompiledMachine::Fire<4>();
-template <> inline void CompiledMachine::Fire<5>();
-template <> inline void CompiledMachine::Fire<6>();
-template <> inline void CompiledMachine::Fire<7>();
-template <> inline void CompiledMachine::Fire<8>();
-template <> inline void CompiledMachine::Fire<9>();
-template <> inline void CompiledMachine::Fire<10>();
-template <> inline void CompiledMachine::Fire<11>();
-template <> inline void CompiledMachine::Fire<12>();
-template <> inline void CompiledMachine::Fire<13>();
-template <> inline void CompiledMachine::Fire<14>();
-template <> inline void CompiledMachine::Fire<15>();
-template <> inline void CompiledMachine::Fire<16>();
-template <> inline void CompiledMachine::Fire<17>();
-template <> inline void CompiledMachine::Fire<18>();
-template <> inline void CompiledMachine::Fire<19>();
-template <> inline void CompiledMachine::Fire<20>();
-template <> inline void CompiledMachine::Fire<21>();
-template <> inline void CompiledMachine::Fire<22>();
-template <> inline void CompiledMachine::Fire<23>();
-template <> inline void CompiledMachine::Fire<24>();
-template <> inline void CompiledMachine::Fire<25>();
-template <> inline void CompiledMachine::Fire<26>();
-template <> inline void CompiledMachine::Fire<27>();
+// The states: rows of kStates.
+enum : kse::rt::StateId {
+  kLogicalAgent = 0,  // LogicalAgent.live:1:1  LogicalAgent
+  kLogicalAgent_start = 1,  // LogicalAgent.live:1:16  LogicalAgent/start
+  kInit = 2,  // LogicalAgent.live:1:16  LogicalAgent/Init
+  kPlay_or_NoPlay_plus = 3,  // LogicalAgent.live:1:21  LogicalAgent/(Play|NoPlay)+
+  kLogicalAgent_end = 4,  // LogicalAgent.live:1:16  LogicalAgent/end
+  kPlay_or_NoPlay_plus_start = 5,  // LogicalAgent.live:1:21  LogicalAgent/(Play|NoPlay)+/start
+  kPlay_or_NoPlay = 6,  // LogicalAgent.live:1:21  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)
+  kPlay_or_NoPlay_start = 7,  // LogicalAgent.live:1:22  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/start
+  kPlay_or_NoPlay_choice = 8,  // LogicalAgent.live:1:22  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/choice
+  kPlay = 9,  // LogicalAgent.live:1:22  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play
+  kNoPlay = 10,  // LogicalAgent.live:1:29  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/NoPlay
+  kPlay_or_NoPlay_end = 11,  // LogicalAgent.live:1:22  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/end
+  kPlay_start = 12,  // LogicalAgent.live:2:8  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/start
+  kPlay_StandUp = 13,  // LogicalAgent.live:2:8  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]
+  kPlayBall_or_ScanBall = 14,  // LogicalAgent.live:2:18  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)
+  kPlay_end = 15,  // LogicalAgent.live:2:8  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/end
+  kStandUp_start = 16,  // LogicalAgent.live:2:8  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/start
+  kStandUp_choice = 17,  // LogicalAgent.live:2:8  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/choice
+  kStandUp_StandUp = 18,  // LogicalAgent.live:2:9  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/StandUp
+  kStandUp_end = 19,  // LogicalAgent.live:2:8  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/end
+  kPlayBall_or_ScanBall_start = 20,  // LogicalAgent.live:2:19  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/start
+  kPlayBall_or_ScanBall_choice = 21,  // LogicalAgent.live:2:19  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/choice
+  kPlayBall = 22,  // LogicalAgent.live:2:19  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall
+  kScanBall = 23,  // LogicalAgent.live:2:30  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/ScanBall
+  kPlayBall_or_ScanBall_end = 24,  // LogicalAgent.live:2:19  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/end
+  kPlayBall_start = 25,  // LogicalAgent.live:3:12  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/start
+  kPlayBall_choice = 26,  // LogicalAgent.live:3:12  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/choice
+  kTurn = 27,  // LogicalAgent.live:3:12  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/Turn
+  kWalk = 28,  // LogicalAgent.live:3:19  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/Walk
+  kPlayBall_end = 29,  // LogicalAgent.live:3:12  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/end
+  kPlay_or_NoPlay_plus_end = 30,  // LogicalAgent.live:1:21  LogicalAgent/(Play|NoPlay)+/end
+};
 
 CompiledMachine::CompiledMachine(Blackboard& bb, kse::rt::Clock& clock, const kse::rt::Options& options)
     : kse::rt::CompiledMachine<Blackboard>(kChart, bb, clock, options) {}
 
 void CompiledMachine::Start() {
   if (!MayStart()) return;
-  if (active_[0] != 0) Exit<0>();  // a finished run still shows root/END
+  if (active_[kLogicalAgent] != 0) Exit_LogicalAgent();  // a finished run still shows its END
   Started();
-  EnterDefault<0>();
+  Activate(kLogicalAgent, kNone);
+  Activate(kLogicalAgent_start, kLogicalAgent);
 }
 
 void CompiledMachine::Stop() {
   if (!MayStop()) return;
-  if (active_[0] != 0) Exit<0>();
+  if (active_[kLogicalAgent] != 0) Exit_LogicalAgent();
   Stopped();
 }
 
@@ -458,1249 +389,354 @@ void CompiledMachine::Stop() {
 kse::rt::StepResult CompiledMachine::Step() {
   kse::rt::StepResult result;
   if (!BeginCompiledStep(&result)) return result;
-  do {
-    BeginPass();
-  } while (EndPass(Pass<0>()));
+  do BeginPass(); while (EndPass(Pass_LogicalAgent()));
   return EndCompiledStep();
 }
 
-// A compound transition (rule 9): its segments in order, each exit, action and entry.
-void CompiledMachine::FireChain() {
-  if (!MayFire(chain_[0])) return;
-  for (int k = 0; k < chain_len_; ++k) {
+// Rule 6 in LogicalAgent (LogicalAgent.live:1:1): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_LogicalAgent() {
+  switch (active_child_[kLogicalAgent]) {
+    case kLogicalAgent_start:  // LogicalAgent.live:1:16
+      // LogicalAgent.kse.yaml:22  start -> Init
+      if (entered_[kInit] == stamp_ || ran_activity_[kLogicalAgent] == stamp_) return false;
+      if (!Fires(0)) return true;  // rule 15 ended the step
+      Deactivate(kLogicalAgent_start, kLogicalAgent);
+      ActivateMarked(kInit, kLogicalAgent);
+      RunActivity(&Act_Init, kLogicalAgent);
+      return true;
+    case kInit:  // LogicalAgent.live:1:16
+      // LogicalAgent.kse.yaml:23  Init -> (Play|NoPlay)+
+      if (entered_[kPlay_or_NoPlay_plus] == stamp_) return false;
+      if (!Fires(1)) return true;  // rule 15 ended the step
+      Deactivate(kInit, kLogicalAgent);
+      ActivateMarked(kPlay_or_NoPlay_plus, kLogicalAgent);
+      Activate(kPlay_or_NoPlay_plus_start, kPlay_or_NoPlay_plus);
+      return true;
+    case kPlay_or_NoPlay_plus:  // LogicalAgent.live:1:21
+      if (Pass_Play_or_NoPlay_plus()) return true;
+      if (!(active_child_[kPlay_or_NoPlay_plus] == kPlay_or_NoPlay_plus_end)) return false;  // not completed (rule 7)
+      // LogicalAgent.kse.yaml:24  (Play|NoPlay)+ -> end
+      if (entered_[kLogicalAgent_end] == stamp_) return false;
+      if (!Fires(2)) return true;  // rule 15 ended the step
+      Exit_Play_or_NoPlay_plus();
+      ActivateMarked(kLogicalAgent_end, kLogicalAgent);
+      Finish();
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in LogicalAgent/(Play|NoPlay)+ (LogicalAgent.live:1:21): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Play_or_NoPlay_plus() {
+  switch (active_child_[kPlay_or_NoPlay_plus]) {
+    case kPlay_or_NoPlay_plus_start:  // LogicalAgent.live:1:21
+      // LogicalAgent.kse.yaml:49  start -> (Play|NoPlay)
+      if (entered_[kPlay_or_NoPlay] == stamp_) return false;
+      if (!Fires(3)) return true;  // rule 15 ended the step
+      Deactivate(kPlay_or_NoPlay_plus_start, kPlay_or_NoPlay_plus);
+      ActivateMarked(kPlay_or_NoPlay, kPlay_or_NoPlay_plus);
+      Activate(kPlay_or_NoPlay_start, kPlay_or_NoPlay);
+      return true;
+    case kPlay_or_NoPlay:  // LogicalAgent.live:1:21
+      if (Pass_Play_or_NoPlay()) return true;
+      if (!(active_child_[kPlay_or_NoPlay] == kPlay_or_NoPlay_end)) return false;  // not completed (rule 7)
+      // LogicalAgent.kse.yaml:50  (Play|NoPlay) -> (Play|NoPlay)  [!gameOver]
+      if (Guard_Play_or_NoPlay_to_Play_or_NoPlay(*bb_, *this)) {
+        if (entered_[kPlay_or_NoPlay] == stamp_) return false;
+        if (!Fires(4)) return true;  // rule 15 ended the step
+        Exit_Play_or_NoPlay();
+        ActivateMarked(kPlay_or_NoPlay, kPlay_or_NoPlay_plus);
+        Activate(kPlay_or_NoPlay_start, kPlay_or_NoPlay);
+        return true;
+      }
+      // LogicalAgent.kse.yaml:51  (Play|NoPlay) -> end
+      if (entered_[kPlay_or_NoPlay_plus_end] == stamp_) return false;
+      if (!Fires(5)) return true;  // rule 15 ended the step
+      Exit_Play_or_NoPlay();
+      ActivateMarked(kPlay_or_NoPlay_plus_end, kPlay_or_NoPlay_plus);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in LogicalAgent/(Play|NoPlay)+/(Play|NoPlay) (LogicalAgent.live:1:21): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Play_or_NoPlay() {
+  switch (active_child_[kPlay_or_NoPlay]) {
+    case kPlay_or_NoPlay_start:  // LogicalAgent.live:1:22
+      // LogicalAgent.kse.yaml:25  start -> choice
+      chain_[0] = 6;
+      if (const Try t = Branches_Play_or_NoPlay_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
+      return false;
+    case kPlay:  // LogicalAgent.live:1:22
+      if (Pass_Play()) return true;
+      if (!(active_child_[kPlay] == kPlay_end)) return false;  // not completed (rule 7)
+      // LogicalAgent.kse.yaml:29  Play -> end
+      if (entered_[kPlay_or_NoPlay_end] == stamp_) return false;
+      if (!Fires(9)) return true;  // rule 15 ended the step
+      Exit_Play();
+      ActivateMarked(kPlay_or_NoPlay_end, kPlay_or_NoPlay);
+      return true;
+    case kNoPlay:  // LogicalAgent.live:1:29
+      // LogicalAgent.kse.yaml:28  NoPlay -> end
+      if (entered_[kPlay_or_NoPlay_end] == stamp_) return false;
+      if (!Fires(10)) return true;  // rule 15 ended the step
+      Deactivate(kNoPlay, kPlay_or_NoPlay);
+      ActivateMarked(kPlay_or_NoPlay_end, kPlay_or_NoPlay);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play (LogicalAgent.live:1:22): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Play() {
+  switch (active_child_[kPlay]) {
+    case kPlay_start:  // LogicalAgent.live:2:8
+      // LogicalAgent.kse.yaml:30  start -> [StandUp]
+      if (entered_[kPlay_StandUp] == stamp_) return false;
+      if (!Fires(11)) return true;  // rule 15 ended the step
+      Deactivate(kPlay_start, kPlay);
+      ActivateMarked(kPlay_StandUp, kPlay);
+      Activate(kStandUp_start, kPlay_StandUp);
+      return true;
+    case kPlay_StandUp:  // LogicalAgent.live:2:8
+      if (Pass_Play_StandUp()) return true;
+      if (!(active_child_[kPlay_StandUp] == kStandUp_end)) return false;  // not completed (rule 7)
+      // LogicalAgent.kse.yaml:31  [StandUp] -> (PlayBall|ScanBall)
+      if (entered_[kPlayBall_or_ScanBall] == stamp_) return false;
+      if (!Fires(12)) return true;  // rule 15 ended the step
+      Exit_Play_StandUp();
+      ActivateMarked(kPlayBall_or_ScanBall, kPlay);
+      Activate(kPlayBall_or_ScanBall_start, kPlayBall_or_ScanBall);
+      return true;
+    case kPlayBall_or_ScanBall:  // LogicalAgent.live:2:18
+      if (Pass_PlayBall_or_ScanBall()) return true;
+      if (!(active_child_[kPlayBall_or_ScanBall] == kPlayBall_or_ScanBall_end)) return false;  // not completed (rule 7)
+      // LogicalAgent.kse.yaml:32  (PlayBall|ScanBall) -> end
+      if (entered_[kPlay_end] == stamp_) return false;
+      if (!Fires(13)) return true;  // rule 15 ended the step
+      Exit_PlayBall_or_ScanBall();
+      ActivateMarked(kPlay_end, kPlay);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp] (LogicalAgent.live:2:8): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Play_StandUp() {
+  switch (active_child_[kPlay_StandUp]) {
+    case kStandUp_start:  // LogicalAgent.live:2:8
+      // LogicalAgent.kse.yaml:33  start -> choice
+      chain_[0] = 14;
+      if (const Try t = Branches_StandUp_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
+      return false;
+    case kStandUp_StandUp:  // LogicalAgent.live:2:9
+      // LogicalAgent.kse.yaml:37  StandUp -> end  /fallen = false
+      if (entered_[kStandUp_end] == stamp_) return false;
+      if (!Fires(17)) return true;  // rule 15 ended the step
+      Deactivate(kStandUp_StandUp, kPlay_StandUp);
+      Action_StandUp_StandUp_to_StandUp_end(*bb_, *this);
+      ActivateMarked(kStandUp_end, kPlay_StandUp);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall) (LogicalAgent.live:2:18): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_PlayBall_or_ScanBall() {
+  switch (active_child_[kPlayBall_or_ScanBall]) {
+    case kPlayBall_or_ScanBall_start:  // LogicalAgent.live:2:19
+      // LogicalAgent.kse.yaml:38  start -> choice
+      chain_[0] = 18;
+      if (const Try t = Branches_PlayBall_or_ScanBall_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
+      return false;
+    case kPlayBall:  // LogicalAgent.live:2:19
+      if (Pass_PlayBall()) return true;
+      if (!(active_child_[kPlayBall] == kPlayBall_end)) return false;  // not completed (rule 7)
+      // LogicalAgent.kse.yaml:42  PlayBall -> end
+      if (entered_[kPlayBall_or_ScanBall_end] == stamp_) return false;
+      if (!Fires(21)) return true;  // rule 15 ended the step
+      Exit_PlayBall();
+      ActivateMarked(kPlayBall_or_ScanBall_end, kPlayBall_or_ScanBall);
+      return true;
+    case kScanBall:  // LogicalAgent.live:2:30
+      // LogicalAgent.kse.yaml:41  ScanBall -> end
+      if (entered_[kPlayBall_or_ScanBall_end] == stamp_) return false;
+      if (!Fires(22)) return true;  // rule 15 ended the step
+      Deactivate(kScanBall, kPlayBall_or_ScanBall);
+      ActivateMarked(kPlayBall_or_ScanBall_end, kPlayBall_or_ScanBall);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall (LogicalAgent.live:2:19): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_PlayBall() {
+  switch (active_child_[kPlayBall]) {
+    case kPlayBall_start:  // LogicalAgent.live:3:12
+      // LogicalAgent.kse.yaml:43  start -> choice
+      chain_[0] = 23;
+      if (const Try t = Branches_PlayBall_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
+      return false;
+    case kTurn:  // LogicalAgent.live:3:12
+      // LogicalAgent.kse.yaml:48  Turn -> end
+      if (entered_[kPlayBall_end] == stamp_) return false;
+      if (!Fires(26)) return true;  // rule 15 ended the step
+      Deactivate(kTurn, kPlayBall);
+      ActivateMarked(kPlayBall_end, kPlayBall);
+      return true;
+    case kWalk:  // LogicalAgent.live:3:19
+      // LogicalAgent.kse.yaml:47  Walk -> end
+      if (entered_[kPlayBall_end] == stamp_) return false;
+      if (!Fires(27)) return true;  // rule 15 ended the step
+      Deactivate(kWalk, kPlayBall);
+      ActivateMarked(kPlayBall_end, kPlayBall);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// The branches of LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/choice (LogicalAgent.live:1:22), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // LogicalAgent.kse.yaml:26  choice -> Play  [playing]
+  if (Guard_Play_or_NoPlay_choice_to_Play(*bb_, *this)) return Branch(depth, 7, twice || entered_[kPlay] == stamp_);
+  // LogicalAgent.kse.yaml:27  choice -> NoPlay
+  return Branch(depth, 8, twice || entered_[kNoPlay] == stamp_ || ran_activity_[kPlay_or_NoPlay] == stamp_);
+}
+
+// The branches of LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/choice (LogicalAgent.live:2:8), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_StandUp_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // LogicalAgent.kse.yaml:35  choice -> StandUp  [fallen]
+  if (Guard_StandUp_choice_to_StandUp_StandUp(*bb_, *this)) return Branch(depth, 15, twice || entered_[kStandUp_StandUp] == stamp_ || ran_activity_[kPlay_StandUp] == stamp_);
+  // LogicalAgent.kse.yaml:36  choice -> end
+  return Branch(depth, 16, twice || entered_[kStandUp_end] == stamp_);
+}
+
+// The branches of LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/choice (LogicalAgent.live:2:19), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_PlayBall_or_ScanBall_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // LogicalAgent.kse.yaml:39  choice -> PlayBall  [ballFound]/send inform(_, mine)
+  if (Guard_PlayBall_or_ScanBall_choice_to_PlayBall(*bb_, *this)) return Branch(depth, 19, twice || entered_[kPlayBall] == stamp_);
+  // LogicalAgent.kse.yaml:40  choice -> ScanBall  /send inform(_, free)
+  return Branch(depth, 20, twice || entered_[kScanBall] == stamp_ || ran_activity_[kPlayBall_or_ScanBall] == stamp_);
+}
+
+// The branches of LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/choice (LogicalAgent.live:3:12), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_PlayBall_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // LogicalAgent.kse.yaml:46  choice -> Walk  [ballFound == true && horizontalAngle < 0.1 && horizontalAngle > -0.1]
+  if (Guard_PlayBall_choice_to_Walk(*bb_, *this)) return Branch(depth, 25, twice || entered_[kWalk] == stamp_ || ran_activity_[kPlayBall] == stamp_);
+  // LogicalAgent.kse.yaml:45  choice -> Turn
+  return Branch(depth, 24, twice || entered_[kTurn] == stamp_ || ran_activity_[kPlayBall] == stamp_);
+}
+
+// A compound transition (rule 9): its segments in order. True: the pass progressed.
+bool CompiledMachine::FireChain() {
+  if (!MayFire(chain_[0])) return true;
+  for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
+    Fired(chain_[k]);
     switch (chain_[k]) {
-      case 6:
-        Fire<6>();
+      case 6:  // LogicalAgent.kse.yaml:25  start -> choice
+        Deactivate(kPlay_or_NoPlay_start, kPlay_or_NoPlay);
         break;
-      case 7:
-        Fire<7>();
+      case 7:  // LogicalAgent.kse.yaml:26  choice -> Play  [playing]
+        ActivateMarked(kPlay, kPlay_or_NoPlay);
+        Activate(kPlay_start, kPlay);
         break;
-      case 8:
-        Fire<8>();
+      case 8:  // LogicalAgent.kse.yaml:27  choice -> NoPlay
+        ActivateMarked(kNoPlay, kPlay_or_NoPlay);
+        RunActivity(&Act_NoPlay, kPlay_or_NoPlay);
         break;
-      case 14:
-        Fire<14>();
+      case 14:  // LogicalAgent.kse.yaml:33  start -> choice
+        Deactivate(kStandUp_start, kPlay_StandUp);
         break;
-      case 15:
-        Fire<15>();
+      case 15:  // LogicalAgent.kse.yaml:35  choice -> StandUp  [fallen]
+        ActivateMarked(kStandUp_StandUp, kPlay_StandUp);
+        RunActivity(&Act_StandUp, kPlay_StandUp);
         break;
-      case 16:
-        Fire<16>();
+      case 16:  // LogicalAgent.kse.yaml:36  choice -> end
+        ActivateMarked(kStandUp_end, kPlay_StandUp);
         break;
-      case 18:
-        Fire<18>();
+      case 18:  // LogicalAgent.kse.yaml:38  start -> choice
+        Deactivate(kPlayBall_or_ScanBall_start, kPlayBall_or_ScanBall);
         break;
-      case 19:
-        Fire<19>();
+      case 19:  // LogicalAgent.kse.yaml:39  choice -> PlayBall  [ballFound]/send inform(_, mine)
+        Action_PlayBall_or_ScanBall_choice_to_PlayBall(*bb_, *this);
+        ActivateMarked(kPlayBall, kPlayBall_or_ScanBall);
+        Activate(kPlayBall_start, kPlayBall);
         break;
-      case 20:
-        Fire<20>();
+      case 20:  // LogicalAgent.kse.yaml:40  choice -> ScanBall  /send inform(_, free)
+        Action_PlayBall_or_ScanBall_choice_to_ScanBall(*bb_, *this);
+        ActivateMarked(kScanBall, kPlayBall_or_ScanBall);
+        RunActivity(&Act_ScanBall, kPlayBall_or_ScanBall);
         break;
-      case 23:
-        Fire<23>();
+      case 23:  // LogicalAgent.kse.yaml:43  start -> choice
+        Deactivate(kPlayBall_start, kPlayBall);
         break;
-      case 24:
-        Fire<24>();
+      case 24:  // LogicalAgent.kse.yaml:45  choice -> Turn
+        ActivateMarked(kTurn, kPlayBall);
+        RunActivity(&Act_Turn, kPlayBall);
         break;
-      case 25:
-        Fire<25>();
+      case 25:  // LogicalAgent.kse.yaml:46  choice -> Walk  [ballFound == true && horizontalAngle < 0.1 && horizontalAngle > -0.1]
+        ActivateMarked(kWalk, kPlayBall);
+        RunActivity(&Act_Walk, kPlayBall);
         break;
-      default:
-        break;
+      default: break;
     }
-    if (!running_) return;  // the root reached its END
   }
+  return true;
 }
 
-// Rule 6 in region LogicalAgent: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<0>() {
-  switch (active_child_[0]) {
-    case 1: {  // LogicalAgent/start
-      // row 0: start -> Init
-      if (entered_[2] == stamp_ || ran_activity_[0] == stamp_) {
-        return false;
-      }
-      if (MayFire(0)) Fire<0>();
-      return true;
-    }
-    case 2: {  // LogicalAgent/Init
-      // row 1: Init -> (Play|NoPlay)+
-      if (entered_[3] == stamp_) {
-        return false;
-      }
-      if (MayFire(1)) Fire<1>();
-      return true;
-    }
-    case 3: {  // LogicalAgent/(Play|NoPlay)+
-      if (Pass<3>()) return true;
-      if (active_child_[3] == 30) {
-        // row 2: (Play|NoPlay)+ -> end
-        if (entered_[4] == stamp_) {
-          return false;
-        }
-        if (MayFire(2)) Fire<2>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
+void CompiledMachine::Exit_LogicalAgent() {  // LogicalAgent.live:1:1  LogicalAgent
+  if (active_child_[kLogicalAgent] == kPlay_or_NoPlay_plus) Exit_Play_or_NoPlay_plus(); else DeactivateChild(kLogicalAgent);
+  Deactivate(kLogicalAgent, kNone);
 }
 
-// Rule 6 in region LogicalAgent/(Play|NoPlay)+: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<3>() {
-  switch (active_child_[3]) {
-    case 5: {  // LogicalAgent/(Play|NoPlay)+/start
-      // row 3: start -> (Play|NoPlay)
-      if (entered_[6] == stamp_) {
-        return false;
-      }
-      if (MayFire(3)) Fire<3>();
-      return true;
-    }
-    case 6: {  // LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)
-      if (Pass<6>()) return true;
-      if (active_child_[6] == 11) {
-        // row 4: (Play|NoPlay) -> (Play|NoPlay)  [!gameOver]
-        if (Guard_0_3_2_to_0_3_2(*bb_, *this)) {
-          if (entered_[6] == stamp_) {
-            return false;
-          }
-          if (MayFire(4)) Fire<4>();
-          return true;
-        }
-        // row 5: (Play|NoPlay) -> end
-        if (entered_[30] == stamp_) {
-          return false;
-        }
-        if (MayFire(5)) Fire<5>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
+void CompiledMachine::Exit_Play_or_NoPlay_plus() {  // LogicalAgent.live:1:21  LogicalAgent/(Play|NoPlay)+
+  if (active_child_[kPlay_or_NoPlay_plus] == kPlay_or_NoPlay) Exit_Play_or_NoPlay(); else DeactivateChild(kPlay_or_NoPlay_plus);
+  Deactivate(kPlay_or_NoPlay_plus, kLogicalAgent);
 }
 
-// Rule 6 in region LogicalAgent/(Play|NoPlay)+/(Play|NoPlay): per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<6>() {
-  switch (active_child_[6]) {
-    case 7: {  // LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/start
-      // row 6: start -> choice
-      {
-        chain_[0] = 6;
-        const Try t = Branches<8>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
-      return false;
-    }
-    case 9: {  // LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play
-      if (Pass<9>()) return true;
-      if (active_child_[9] == 15) {
-        // row 9: Play -> end
-        if (entered_[11] == stamp_) {
-          return false;
-        }
-        if (MayFire(9)) Fire<9>();
-        return true;
-      }
-      return false;
-    }
-    case 10: {  // LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/NoPlay
-      // row 10: NoPlay -> end
-      if (entered_[11] == stamp_) {
-        return false;
-      }
-      if (MayFire(10)) Fire<10>();
-      return true;
-    }
-    default:
-      return false;
-  }
+void CompiledMachine::Exit_Play_or_NoPlay() {  // LogicalAgent.live:1:21  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)
+  if (active_child_[kPlay_or_NoPlay] == kPlay) Exit_Play(); else DeactivateChild(kPlay_or_NoPlay);
+  Deactivate(kPlay_or_NoPlay, kPlay_or_NoPlay_plus);
 }
 
-// Rule 6 in region LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<9>() {
-  switch (active_child_[9]) {
-    case 12: {  // LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/start
-      // row 11: start -> [StandUp]
-      if (entered_[13] == stamp_) {
-        return false;
-      }
-      if (MayFire(11)) Fire<11>();
-      return true;
-    }
-    case 13: {  // LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]
-      if (Pass<13>()) return true;
-      if (active_child_[13] == 19) {
-        // row 12: [StandUp] -> (PlayBall|ScanBall)
-        if (entered_[14] == stamp_) {
-          return false;
-        }
-        if (MayFire(12)) Fire<12>();
-        return true;
-      }
-      return false;
-    }
-    case 14: {  // LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)
-      if (Pass<14>()) return true;
-      if (active_child_[14] == 24) {
-        // row 13: (PlayBall|ScanBall) -> end
-        if (entered_[15] == stamp_) {
-          return false;
-        }
-        if (MayFire(13)) Fire<13>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<13>() {
-  switch (active_child_[13]) {
-    case 16: {  // LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/start
-      // row 14: start -> choice
-      {
-        chain_[0] = 14;
-        const Try t = Branches<17>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
-      return false;
-    }
-    case 18: {  // LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/StandUp
-      // row 17: StandUp -> end  /fallen = false
-      if (entered_[19] == stamp_) {
-        return false;
-      }
-      if (MayFire(17)) Fire<17>();
-      return true;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall): per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<14>() {
-  switch (active_child_[14]) {
-    case 20: {  // LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/start
-      // row 18: start -> choice
-      {
-        chain_[0] = 18;
-        const Try t = Branches<21>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
-      return false;
-    }
-    case 22: {  // LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall
-      if (Pass<22>()) return true;
-      if (active_child_[22] == 29) {
-        // row 21: PlayBall -> end
-        if (entered_[24] == stamp_) {
-          return false;
-        }
-        if (MayFire(21)) Fire<21>();
-        return true;
-      }
-      return false;
-    }
-    case 23: {  // LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/ScanBall
-      // row 22: ScanBall -> end
-      if (entered_[24] == stamp_) {
-        return false;
-      }
-      if (MayFire(22)) Fire<22>();
-      return true;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<22>() {
-  switch (active_child_[22]) {
-    case 25: {  // LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/start
-      // row 23: start -> choice
-      {
-        chain_[0] = 23;
-        const Try t = Branches<26>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
-      return false;
-    }
-    case 27: {  // LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/Turn
-      // row 26: Turn -> end
-      if (entered_[29] == stamp_) {
-        return false;
-      }
-      if (MayFire(26)) Fire<26>();
-      return true;
-    }
-    case 28: {  // LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/Walk
-      // row 27: Walk -> end
-      if (entered_[29] == stamp_) {
-        return false;
-      }
-      if (MayFire(27)) Fire<27>();
-      return true;
-    }
-    default:
-      return false;
-  }
-}
-
-// The branches of LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<8>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 7: choice -> Play  [playing]
-  if (Guard_0_3_2_2_to_0_3_2_3(*bb_, *this)) {
-    chain_[depth] = 7;
-    chain_len_ = depth + 1;
-    return twice || entered_[9] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 8: choice -> NoPlay
-  {
-    chain_[depth] = 8;
-    chain_len_ = depth + 1;
-    return twice || entered_[10] == stamp_ || ran_activity_[6] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
-}
-
-// The branches of LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<17>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 15: choice -> StandUp  [fallen]
-  if (Guard_0_3_2_3_2_2_to_0_3_2_3_2_3(*bb_, *this)) {
-    chain_[depth] = 15;
-    chain_len_ = depth + 1;
-    return twice || entered_[18] == stamp_ || ran_activity_[13] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 16: choice -> end
-  {
-    chain_[depth] = 16;
-    chain_len_ = depth + 1;
-    return twice || entered_[19] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
-}
-
-// The branches of LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<21>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 19: choice -> PlayBall  [ballFound]/send inform(_, mine)
-  if (Guard_0_3_2_3_3_2_to_0_3_2_3_3_3(*bb_, *this)) {
-    chain_[depth] = 19;
-    chain_len_ = depth + 1;
-    return twice || entered_[22] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 20: choice -> ScanBall  /send inform(_, free)
-  {
-    chain_[depth] = 20;
-    chain_len_ = depth + 1;
-    return twice || entered_[23] == stamp_ || ran_activity_[14] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
-}
-
-// The branches of LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<26>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 25: choice -> Walk  [ballFound == true && horizontalAngle < 0.1 && horizontalAngle > -0.1]
-  if (Guard_0_3_2_3_3_3_2_to_0_3_2_3_3_3_4(*bb_, *this)) {
-    chain_[depth] = 25;
-    chain_len_ = depth + 1;
-    return twice || entered_[28] == stamp_ || ran_activity_[22] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 24: choice -> Turn
-  {
-    chain_[depth] = 24;
-    chain_len_ = depth + 1;
-    return twice || entered_[27] == stamp_ || ran_activity_[22] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
-}
-
-// row 0: start -> Init
-template <>
-inline void CompiledMachine::Fire<0>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 0);
-  Exit<1>();
-  Enter<2>();
-}
-
-// row 1: Init -> (Play|NoPlay)+
-template <>
-inline void CompiledMachine::Fire<1>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 1);
-  Exit<2>();
-  Enter<3>();
-  Enter<5>();
-}
-
-// row 2: (Play|NoPlay)+ -> end
-template <>
-inline void CompiledMachine::Fire<2>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 2);
-  Exit<3>();
-  Enter<4>();
-}
-
-// row 3: start -> (Play|NoPlay)
-template <>
-inline void CompiledMachine::Fire<3>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 3);
-  Exit<5>();
-  Enter<6>();
-  Enter<7>();
-}
-
-// row 4: (Play|NoPlay) -> (Play|NoPlay)  [!gameOver]
-template <>
-inline void CompiledMachine::Fire<4>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 4);
-  Exit<6>();
-  Enter<6>();
-  Enter<7>();
-}
-
-// row 5: (Play|NoPlay) -> end
-template <>
-inline void CompiledMachine::Fire<5>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 5);
-  Exit<6>();
-  Enter<30>();
-}
-
-// row 6: start -> choice
-template <>
-inline void CompiledMachine::Fire<6>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 6);
-  Exit<7>();
-}
-
-// row 7: choice -> Play  [playing]
-template <>
-inline void CompiledMachine::Fire<7>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 7);
-  Enter<9>();
-  Enter<12>();
-}
-
-// row 8: choice -> NoPlay
-template <>
-inline void CompiledMachine::Fire<8>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 8);
-  Enter<10>();
-}
-
-// row 9: Play -> end
-template <>
-inline void CompiledMachine::Fire<9>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 9);
-  Exit<9>();
-  Enter<11>();
-}
-
-// row 10: NoPlay -> end
-template <>
-inline void CompiledMachine::Fire<10>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 10);
-  Exit<10>();
-  Enter<11>();
-}
-
-// row 11: start -> [StandUp]
-template <>
-inline void CompiledMachine::Fire<11>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 11);
-  Exit<12>();
-  Enter<13>();
-  Enter<16>();
-}
-
-// row 12: [StandUp] -> (PlayBall|ScanBall)
-template <>
-inline void CompiledMachine::Fire<12>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 12);
-  Exit<13>();
-  Enter<14>();
-  Enter<20>();
-}
-
-// row 13: (PlayBall|ScanBall) -> end
-template <>
-inline void CompiledMachine::Fire<13>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 13);
-  Exit<14>();
-  Enter<15>();
-}
-
-// row 14: start -> choice
-template <>
-inline void CompiledMachine::Fire<14>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 14);
-  Exit<16>();
-}
-
-// row 15: choice -> StandUp  [fallen]
-template <>
-inline void CompiledMachine::Fire<15>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 15);
-  Enter<18>();
-}
-
-// row 16: choice -> end
-template <>
-inline void CompiledMachine::Fire<16>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 16);
-  Enter<19>();
-}
-
-// row 17: StandUp -> end  /fallen = false
-template <>
-inline void CompiledMachine::Fire<17>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 17);
-  Exit<18>();
-  Action_0_3_2_3_2_3_to_0_3_2_3_2_4(*bb_, *this);
-  Enter<19>();
-}
-
-// row 18: start -> choice
-template <>
-inline void CompiledMachine::Fire<18>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 18);
-  Exit<20>();
-}
-
-// row 19: choice -> PlayBall  [ballFound]/send inform(_, mine)
-template <>
-inline void CompiledMachine::Fire<19>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 19);
-  Action_0_3_2_3_3_2_to_0_3_2_3_3_3(*bb_, *this);
-  Enter<22>();
-  Enter<25>();
-}
-
-// row 20: choice -> ScanBall  /send inform(_, free)
-template <>
-inline void CompiledMachine::Fire<20>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 20);
-  Action_0_3_2_3_3_2_to_0_3_2_3_3_4(*bb_, *this);
-  Enter<23>();
-}
-
-// row 21: PlayBall -> end
-template <>
-inline void CompiledMachine::Fire<21>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 21);
-  Exit<22>();
-  Enter<24>();
-}
-
-// row 22: ScanBall -> end
-template <>
-inline void CompiledMachine::Fire<22>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 22);
-  Exit<23>();
-  Enter<24>();
-}
-
-// row 23: start -> choice
-template <>
-inline void CompiledMachine::Fire<23>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 23);
-  Exit<25>();
-}
-
-// row 24: choice -> Turn
-template <>
-inline void CompiledMachine::Fire<24>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 24);
-  Enter<27>();
-}
-
-// row 25: choice -> Walk  [ballFound == true && horizontalAngle < 0.1 && horizontalAngle > -0.1]
-template <>
-inline void CompiledMachine::Fire<25>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 25);
-  Enter<28>();
-}
-
-// row 26: Turn -> end
-template <>
-inline void CompiledMachine::Fire<26>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 26);
-  Exit<27>();
-  Enter<29>();
-}
-
-// row 27: Walk -> end
-template <>
-inline void CompiledMachine::Fire<27>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 27);
-  Exit<28>();
-  Enter<29>();
-}
-
-// Entering LogicalAgent.
-template <>
-inline void CompiledMachine::Enter<0>() {
-  active_[0] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 0);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<0>() {
-  Enter<0>();
-  Enter<1>();
-}
-
-// Exiting LogicalAgent, inner to outer.
-template <>
-inline void CompiledMachine::Exit<0>() {
-  switch (active_child_[0]) {
-    case 1:
-      Exit<1>();
+void CompiledMachine::Exit_Play() {  // LogicalAgent.live:1:22  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play
+  switch (active_child_[kPlay]) {
+    case kPlay_StandUp:
+      Exit_Play_StandUp();
       break;
-    case 2:
-      Exit<2>();
-      break;
-    case 3:
-      Exit<3>();
-      break;
-    case 4:
-      Exit<4>();
+    case kPlayBall_or_ScanBall:
+      Exit_PlayBall_or_ScanBall();
       break;
     default:
-      break;
+      DeactivateChild(kPlay);  // a leaf
   }
-  active_[0] = 0;
-  if (observer_ != nullptr) observer_->OnExited(*this, 0);
+  Deactivate(kPlay, kPlay_or_NoPlay);
 }
 
-// Entering LogicalAgent/start.
-template <>
-inline void CompiledMachine::Enter<1>() {
-  active_[1] = 1;
-  active_child_[0] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 1);
+void CompiledMachine::Exit_Play_StandUp() {  // LogicalAgent.live:2:8  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]
+  DeactivateChild(kPlay_StandUp);
+  Deactivate(kPlay_StandUp, kPlay);
 }
 
-// Exiting LogicalAgent/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<1>() {
-  active_[1] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 1);
+void CompiledMachine::Exit_PlayBall_or_ScanBall() {  // LogicalAgent.live:2:18  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)
+  if (active_child_[kPlayBall_or_ScanBall] == kPlayBall) Exit_PlayBall(); else DeactivateChild(kPlayBall_or_ScanBall);
+  Deactivate(kPlayBall_or_ScanBall, kPlay);
 }
 
-// Entering LogicalAgent/Init.
-template <>
-inline void CompiledMachine::Enter<2>() {
-  active_[2] = 1;
-  entered_[2] = stamp_;
-  active_child_[0] = 2;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 2);
-  ran_activity_[0] = stamp_;
-  Act_Init(*bb_, *this);
+void CompiledMachine::Exit_PlayBall() {  // LogicalAgent.live:2:19  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall
+  DeactivateChild(kPlayBall);
+  Deactivate(kPlayBall, kPlayBall_or_ScanBall);
 }
-
-// Exiting LogicalAgent/Init, inner to outer.
-template <>
-inline void CompiledMachine::Exit<2>() {
-  active_[2] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 2);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+.
-template <>
-inline void CompiledMachine::Enter<3>() {
-  active_[3] = 1;
-  entered_[3] = stamp_;
-  active_child_[0] = 3;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 3);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<3>() {
-  Enter<3>();
-  Enter<5>();
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+, inner to outer.
-template <>
-inline void CompiledMachine::Exit<3>() {
-  switch (active_child_[3]) {
-    case 5:
-      Exit<5>();
-      break;
-    case 6:
-      Exit<6>();
-      break;
-    case 30:
-      Exit<30>();
-      break;
-    default:
-      break;
-  }
-  active_[3] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 3);
-}
-
-// Entering LogicalAgent/end.
-template <>
-inline void CompiledMachine::Enter<4>() {
-  active_[4] = 1;
-  entered_[4] = stamp_;
-  active_child_[0] = 4;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 4);
-  Finish();
-}
-
-// Exiting LogicalAgent/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<4>() {
-  active_[4] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 4);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/start.
-template <>
-inline void CompiledMachine::Enter<5>() {
-  active_[5] = 1;
-  active_child_[3] = 5;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 5);
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<5>() {
-  active_[5] = 0;
-  active_child_[3] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 5);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay).
-template <>
-inline void CompiledMachine::Enter<6>() {
-  active_[6] = 1;
-  entered_[6] = stamp_;
-  active_child_[3] = 6;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 6);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<6>() {
-  Enter<6>();
-  Enter<7>();
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay), inner to outer.
-template <>
-inline void CompiledMachine::Exit<6>() {
-  switch (active_child_[6]) {
-    case 7:
-      Exit<7>();
-      break;
-    case 9:
-      Exit<9>();
-      break;
-    case 10:
-      Exit<10>();
-      break;
-    case 11:
-      Exit<11>();
-      break;
-    default:
-      break;
-  }
-  active_[6] = 0;
-  active_child_[3] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 6);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/start.
-template <>
-inline void CompiledMachine::Enter<7>() {
-  active_[7] = 1;
-  active_child_[6] = 7;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 7);
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<7>() {
-  active_[7] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 7);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play.
-template <>
-inline void CompiledMachine::Enter<9>() {
-  active_[9] = 1;
-  entered_[9] = stamp_;
-  active_child_[6] = 9;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 9);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<9>() {
-  Enter<9>();
-  Enter<12>();
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play, inner to outer.
-template <>
-inline void CompiledMachine::Exit<9>() {
-  switch (active_child_[9]) {
-    case 12:
-      Exit<12>();
-      break;
-    case 13:
-      Exit<13>();
-      break;
-    case 14:
-      Exit<14>();
-      break;
-    case 15:
-      Exit<15>();
-      break;
-    default:
-      break;
-  }
-  active_[9] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 9);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/NoPlay.
-template <>
-inline void CompiledMachine::Enter<10>() {
-  active_[10] = 1;
-  entered_[10] = stamp_;
-  active_child_[6] = 10;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 10);
-  ran_activity_[6] = stamp_;
-  Act_NoPlay(*bb_, *this);
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/NoPlay, inner to outer.
-template <>
-inline void CompiledMachine::Exit<10>() {
-  active_[10] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 10);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/end.
-template <>
-inline void CompiledMachine::Enter<11>() {
-  active_[11] = 1;
-  entered_[11] = stamp_;
-  active_child_[6] = 11;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 11);
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<11>() {
-  active_[11] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 11);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/start.
-template <>
-inline void CompiledMachine::Enter<12>() {
-  active_[12] = 1;
-  active_child_[9] = 12;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 12);
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<12>() {
-  active_[12] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 12);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp].
-template <>
-inline void CompiledMachine::Enter<13>() {
-  active_[13] = 1;
-  entered_[13] = stamp_;
-  active_child_[9] = 13;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 13);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<13>() {
-  Enter<13>();
-  Enter<16>();
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp], inner to outer.
-template <>
-inline void CompiledMachine::Exit<13>() {
-  switch (active_child_[13]) {
-    case 16:
-      Exit<16>();
-      break;
-    case 18:
-      Exit<18>();
-      break;
-    case 19:
-      Exit<19>();
-      break;
-    default:
-      break;
-  }
-  active_[13] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 13);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall).
-template <>
-inline void CompiledMachine::Enter<14>() {
-  active_[14] = 1;
-  entered_[14] = stamp_;
-  active_child_[9] = 14;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 14);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<14>() {
-  Enter<14>();
-  Enter<20>();
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall), inner to outer.
-template <>
-inline void CompiledMachine::Exit<14>() {
-  switch (active_child_[14]) {
-    case 20:
-      Exit<20>();
-      break;
-    case 22:
-      Exit<22>();
-      break;
-    case 23:
-      Exit<23>();
-      break;
-    case 24:
-      Exit<24>();
-      break;
-    default:
-      break;
-  }
-  active_[14] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 14);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/end.
-template <>
-inline void CompiledMachine::Enter<15>() {
-  active_[15] = 1;
-  entered_[15] = stamp_;
-  active_child_[9] = 15;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 15);
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<15>() {
-  active_[15] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 15);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/start.
-template <>
-inline void CompiledMachine::Enter<16>() {
-  active_[16] = 1;
-  active_child_[13] = 16;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 16);
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<16>() {
-  active_[16] = 0;
-  active_child_[13] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 16);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/StandUp.
-template <>
-inline void CompiledMachine::Enter<18>() {
-  active_[18] = 1;
-  entered_[18] = stamp_;
-  active_child_[13] = 18;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 18);
-  ran_activity_[13] = stamp_;
-  Act_StandUp(*bb_, *this);
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/StandUp, inner to outer.
-template <>
-inline void CompiledMachine::Exit<18>() {
-  active_[18] = 0;
-  active_child_[13] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 18);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/end.
-template <>
-inline void CompiledMachine::Enter<19>() {
-  active_[19] = 1;
-  entered_[19] = stamp_;
-  active_child_[13] = 19;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 19);
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<19>() {
-  active_[19] = 0;
-  active_child_[13] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 19);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/start.
-template <>
-inline void CompiledMachine::Enter<20>() {
-  active_[20] = 1;
-  active_child_[14] = 20;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 20);
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<20>() {
-  active_[20] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 20);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall.
-template <>
-inline void CompiledMachine::Enter<22>() {
-  active_[22] = 1;
-  entered_[22] = stamp_;
-  active_child_[14] = 22;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 22);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<22>() {
-  Enter<22>();
-  Enter<25>();
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall, inner to outer.
-template <>
-inline void CompiledMachine::Exit<22>() {
-  switch (active_child_[22]) {
-    case 25:
-      Exit<25>();
-      break;
-    case 27:
-      Exit<27>();
-      break;
-    case 28:
-      Exit<28>();
-      break;
-    case 29:
-      Exit<29>();
-      break;
-    default:
-      break;
-  }
-  active_[22] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 22);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/ScanBall.
-template <>
-inline void CompiledMachine::Enter<23>() {
-  active_[23] = 1;
-  entered_[23] = stamp_;
-  active_child_[14] = 23;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 23);
-  ran_activity_[14] = stamp_;
-  Act_ScanBall(*bb_, *this);
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/ScanBall, inner to outer.
-template <>
-inline void CompiledMachine::Exit<23>() {
-  active_[23] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 23);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/end.
-template <>
-inline void CompiledMachine::Enter<24>() {
-  active_[24] = 1;
-  entered_[24] = stamp_;
-  active_child_[14] = 24;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 24);
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<24>() {
-  active_[24] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 24);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/start.
-template <>
-inline void CompiledMachine::Enter<25>() {
-  active_[25] = 1;
-  active_child_[22] = 25;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 25);
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<25>() {
-  active_[25] = 0;
-  active_child_[22] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 25);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/Turn.
-template <>
-inline void CompiledMachine::Enter<27>() {
-  active_[27] = 1;
-  entered_[27] = stamp_;
-  active_child_[22] = 27;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 27);
-  ran_activity_[22] = stamp_;
-  Act_Turn(*bb_, *this);
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/Turn, inner to outer.
-template <>
-inline void CompiledMachine::Exit<27>() {
-  active_[27] = 0;
-  active_child_[22] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 27);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/Walk.
-template <>
-inline void CompiledMachine::Enter<28>() {
-  active_[28] = 1;
-  entered_[28] = stamp_;
-  active_child_[22] = 28;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 28);
-  ran_activity_[22] = stamp_;
-  Act_Walk(*bb_, *this);
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/Walk, inner to outer.
-template <>
-inline void CompiledMachine::Exit<28>() {
-  active_[28] = 0;
-  active_child_[22] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 28);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/end.
-template <>
-inline void CompiledMachine::Enter<29>() {
-  active_[29] = 1;
-  entered_[29] = stamp_;
-  active_child_[22] = 29;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 29);
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<29>() {
-  active_[29] = 0;
-  active_child_[22] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 29);
-}
-
-// Entering LogicalAgent/(Play|NoPlay)+/end.
-template <>
-inline void CompiledMachine::Enter<30>() {
-  active_[30] = 1;
-  entered_[30] = stamp_;
-  active_child_[3] = 30;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 30);
-}
-
-// Exiting LogicalAgent/(Play|NoPlay)+/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<30>() {
-  active_[30] = 0;
-  active_child_[3] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 30);
-}
-
 
 }  // namespace LogicalAgent

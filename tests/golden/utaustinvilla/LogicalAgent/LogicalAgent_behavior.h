@@ -74,20 +74,27 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
   }
 
  private:
-  // One explicit specialization per region, state, CONDITION or transition row (LogicalAgent_behavior.cc).
-  template <int kRegion>
-  bool Pass();
-  template <int kCondition>
-  Try Branches(int depth, bool twice);
-  template <int kState>
-  void Enter();
-  template <int kState>
-  void EnterDefault();
-  template <int kState>
-  void Exit();
-  template <int kRow>
-  void Fire();
-  void FireChain();
+  // The step's pieces (LogicalAgent_behavior.cc): per region its pass, per CONDITION its branches,
+  // per composite state its exit.
+  bool Pass_LogicalAgent();
+  bool Pass_Play_or_NoPlay_plus();
+  bool Pass_Play_or_NoPlay();
+  bool Pass_Play();
+  bool Pass_Play_StandUp();
+  bool Pass_PlayBall_or_ScanBall();
+  bool Pass_PlayBall();
+  Try Branches_Play_or_NoPlay_choice(int depth, bool twice);
+  Try Branches_StandUp_choice(int depth, bool twice);
+  Try Branches_PlayBall_or_ScanBall_choice(int depth, bool twice);
+  Try Branches_PlayBall_choice(int depth, bool twice);
+  void Exit_LogicalAgent();
+  void Exit_Play_or_NoPlay_plus();
+  void Exit_Play_or_NoPlay();
+  void Exit_Play();
+  void Exit_Play_StandUp();
+  void Exit_PlayBall_or_ScanBall();
+  void Exit_PlayBall();
+  bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

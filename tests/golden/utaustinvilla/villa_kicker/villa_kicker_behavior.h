@@ -62,20 +62,19 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
   }
 
  private:
-  // One explicit specialization per region, state, CONDITION or transition row (villa_kicker_behavior.cc).
-  template <int kRegion>
-  bool Pass();
-  template <int kCondition>
-  Try Branches(int depth, bool twice);
-  template <int kState>
-  void Enter();
-  template <int kState>
-  void EnterDefault();
-  template <int kState>
-  void Exit();
-  template <int kRow>
-  void Fire();
-  void FireChain();
+  // The step's pieces (villa_kicker_behavior.cc): per region its pass, per CONDITION its branches,
+  // per composite state its exit.
+  bool Pass_Villa_kicker();
+  bool Pass_Play_or_Wait_plus();
+  bool Pass_Play_or_Wait();
+  bool Pass_Play();
+  Try Branches_Play_or_Wait_choice(int depth, bool twice);
+  Try Branches_Play_choice(int depth, bool twice);
+  void Exit_Villa_kicker();
+  void Exit_Play_or_Wait_plus();
+  void Exit_Play_or_Wait();
+  void Exit_Play();
+  bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

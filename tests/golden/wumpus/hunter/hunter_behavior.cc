@@ -67,42 +67,42 @@ void Act_giveUp([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
 // ---- Guards and actions: one function per annotated transition part. ----
 
 // hunter.kse.yaml:38  0.2TO0.3  init -> Hunt~  /climbed = false
-void Action_0_2_to_0_3(Blackboard& bb, Engine& /*k*/) {
+void Action_Init_to_Hunt_forever(Blackboard& bb, Engine& /*k*/) {
   bb.climbed = false;
 }
 
 // hunter.kse.yaml:45  0.3.2.3.2TO0.3.2.3.3  choice -> grab  [knowledge.GlitterHere() && !knowledge.HasGold()]
-bool Guard_0_3_2_3_2_to_0_3_2_3_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Choice_to_Grab(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.GlitterHere() && !bb.knowledge.HasGold();
 }
 
 // hunter.kse.yaml:46  0.3.2.3.2TO0.3.2.3.4  choice -> climb  [knowledge.HasGold() && knowledge.AtHome()]
-bool Guard_0_3_2_3_2_to_0_3_2_3_4(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Choice_to_Climb(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.HasGold() && bb.knowledge.AtHome();
 }
 
 // hunter.kse.yaml:47  0.3.2.3.2TO0.3.2.3.5  choice -> goHome  [knowledge.HasGold()]
-bool Guard_0_3_2_3_2_to_0_3_2_3_5(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Choice_to_GoHome(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.HasGold();
 }
 
 // hunter.kse.yaml:48  0.3.2.3.2TO0.3.2.3.6  choice -> fetchGold  [knowledge.GoldWithinReach()]
-bool Guard_0_3_2_3_2_to_0_3_2_3_6(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Choice_to_FetchGold(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.GoldWithinReach();
 }
 
 // hunter.kse.yaml:49  0.3.2.3.2TO0.3.2.3.7  choice -> explore  [knowledge.SafeUnvisitedReachable()]
-bool Guard_0_3_2_3_2_to_0_3_2_3_7(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Choice_to_Explore(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.SafeUnvisitedReachable();
 }
 
 // hunter.kse.yaml:50  0.3.2.3.2TO0.3.2.3.8  choice -> shoot  [knowledge.ShotWorthIt()]
-bool Guard_0_3_2_3_2_to_0_3_2_3_8(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Choice_to_Shoot(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.ShotWorthIt();
 }
 
 // hunter.kse.yaml:62  0.3.2TO0.3.2  Hunt -> Hunt  [!climbed]
-bool Guard_0_3_2_to_0_3_2(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Hunt_to_Hunt(Blackboard& bb, const Engine& /*k*/) {
   return !bb.climbed;
 }
 
@@ -133,30 +133,30 @@ constexpr kse::rt::State<Blackboard> kStates[] = {
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
-  // source target event     guard                          action              origin
-  {1,       2,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:37 0.1TO0.2"},
-  {2,       3,     kNoEvent, nullptr,                       &Action_0_2_to_0_3, "hunter.kse.yaml:38 0.2TO0.3"},
-  {3,       4,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:39 0.3TO0.4"},
-  {5,       6,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:61 0.3.1TO0.3.2"},
-  {6,       6,     kNoEvent, &Guard_0_3_2_to_0_3_2,         nullptr,            "hunter.kse.yaml:62 0.3.2TO0.3.2"},
-  {7,       8,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:40 0.3.2.1TO0.3.2.2"},
-  {8,       9,     kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:41 0.3.2.2TO0.3.2.3"},
-  {9,       10,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:42 0.3.2.3TO0.3.2.4"},
-  {11,      12,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:43 0.3.2.3.1TO0.3.2.3.2"},
-  {12,      13,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_3, nullptr,            "hunter.kse.yaml:45 0.3.2.3.2TO0.3.2.3.3"},
-  {12,      14,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_4, nullptr,            "hunter.kse.yaml:46 0.3.2.3.2TO0.3.2.3.4"},
-  {12,      15,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_5, nullptr,            "hunter.kse.yaml:47 0.3.2.3.2TO0.3.2.3.5"},
-  {12,      16,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_6, nullptr,            "hunter.kse.yaml:48 0.3.2.3.2TO0.3.2.3.6"},
-  {12,      17,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_7, nullptr,            "hunter.kse.yaml:49 0.3.2.3.2TO0.3.2.3.7"},
-  {12,      18,    kNoEvent, &Guard_0_3_2_3_2_to_0_3_2_3_8, nullptr,            "hunter.kse.yaml:50 0.3.2.3.2TO0.3.2.3.8"},
-  {12,      19,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:52 0.3.2.3.2TO0.3.2.3.9"},
-  {13,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:59 0.3.2.3.3TO0.3.2.3.10"},
-  {14,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:58 0.3.2.3.4TO0.3.2.3.10"},
-  {15,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:57 0.3.2.3.5TO0.3.2.3.10"},
-  {16,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:56 0.3.2.3.6TO0.3.2.3.10"},
-  {17,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:55 0.3.2.3.7TO0.3.2.3.10"},
-  {18,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:54 0.3.2.3.8TO0.3.2.3.10"},
-  {19,      20,    kNoEvent, nullptr,                       nullptr,            "hunter.kse.yaml:53 0.3.2.3.9TO0.3.2.3.10"},
+  // source target event     guard                       action                        origin
+  {1,       2,     kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:37 0.1TO0.2"},
+  {2,       3,     kNoEvent, nullptr,                    &Action_Init_to_Hunt_forever, "hunter.kse.yaml:38 0.2TO0.3"},
+  {3,       4,     kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:39 0.3TO0.4"},
+  {5,       6,     kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:61 0.3.1TO0.3.2"},
+  {6,       6,     kNoEvent, &Guard_Hunt_to_Hunt,        nullptr,                      "hunter.kse.yaml:62 0.3.2TO0.3.2"},
+  {7,       8,     kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:40 0.3.2.1TO0.3.2.2"},
+  {8,       9,     kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:41 0.3.2.2TO0.3.2.3"},
+  {9,       10,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:42 0.3.2.3TO0.3.2.4"},
+  {11,      12,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:43 0.3.2.3.1TO0.3.2.3.2"},
+  {12,      13,    kNoEvent, &Guard_Choice_to_Grab,      nullptr,                      "hunter.kse.yaml:45 0.3.2.3.2TO0.3.2.3.3"},
+  {12,      14,    kNoEvent, &Guard_Choice_to_Climb,     nullptr,                      "hunter.kse.yaml:46 0.3.2.3.2TO0.3.2.3.4"},
+  {12,      15,    kNoEvent, &Guard_Choice_to_GoHome,    nullptr,                      "hunter.kse.yaml:47 0.3.2.3.2TO0.3.2.3.5"},
+  {12,      16,    kNoEvent, &Guard_Choice_to_FetchGold, nullptr,                      "hunter.kse.yaml:48 0.3.2.3.2TO0.3.2.3.6"},
+  {12,      17,    kNoEvent, &Guard_Choice_to_Explore,   nullptr,                      "hunter.kse.yaml:49 0.3.2.3.2TO0.3.2.3.7"},
+  {12,      18,    kNoEvent, &Guard_Choice_to_Shoot,     nullptr,                      "hunter.kse.yaml:50 0.3.2.3.2TO0.3.2.3.8"},
+  {12,      19,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:52 0.3.2.3.2TO0.3.2.3.9"},
+  {13,      20,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:59 0.3.2.3.3TO0.3.2.3.10"},
+  {14,      20,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:58 0.3.2.3.4TO0.3.2.3.10"},
+  {15,      20,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:57 0.3.2.3.5TO0.3.2.3.10"},
+  {16,      20,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:56 0.3.2.3.6TO0.3.2.3.10"},
+  {17,      20,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:55 0.3.2.3.7TO0.3.2.3.10"},
+  {18,      20,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:54 0.3.2.3.8TO0.3.2.3.10"},
+  {19,      20,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:53 0.3.2.3.9TO0.3.2.3.10"},
 };
 // clang-format on
 
@@ -234,97 +234,48 @@ std::string GetValue([[maybe_unused]] const Blackboard& bb, [[maybe_unused]] std
   return {};
 }
 
-// ---- The compiled step: the rules of docs/semantics.md as straight-line code. ----
-// The same rules as the table engine kse::rt::Machine<Blackboard> over kChart (tests/step_equivalence
-// compares them); every id below is a row of kStates or kTransitions. The specializations are
-// `inline` so that the compiler folds each region's pass into its parent's (one call per level saved).
+// ---- The compiled step: the chart's step plan (docs/semantics.md) as plain code, the rules of the table
+// engine kse::rt::Machine<Blackboard> (tests/step_equivalence compares them); numbers are kTransitions rows. ----
 
-template <> inline bool CompiledMachine::Pass<0>();
-template <> inline bool CompiledMachine::Pass<3>();
-template <> inline bool CompiledMachine::Pass<6>();
-template <> inline bool CompiledMachine::Pass<9>();
-template <> inline CompiledMachine::Try CompiledMachine::Branches<12>(int, bool);
-template <> inline void CompiledMachine::Enter<0>();
-template <> inline void CompiledMachine::EnterDefault<0>();
-template <> inline void CompiledMachine::Exit<0>();
-template <> inline void CompiledMachine::Enter<1>();
-template <> inline void CompiledMachine::Exit<1>();
-template <> inline void CompiledMachine::Enter<2>();
-template <> inline void CompiledMachine::Exit<2>();
-template <> inline void CompiledMachine::Enter<3>();
-template <> inline void CompiledMachine::EnterDefault<3>();
-template <> inline void CompiledMachine::Exit<3>();
-template <> inline void CompiledMachine::Enter<4>();
-template <> inline void CompiledMachine::Exit<4>();
-template <> inline void CompiledMachine::Enter<5>();
-template <> inline void CompiledMachine::Exit<5>();
-template <> inline void CompiledMachine::Enter<6>();
-template <> inline void CompiledMachine::EnterDefault<6>();
-template <> inline void CompiledMachine::Exit<6>();
-template <> inline void CompiledMachine::Enter<7>();
-template <> inline void CompiledMachine::Exit<7>();
-template <> inline void CompiledMachine::Enter<8>();
-template <> inline void CompiledMachine::Exit<8>();
-template <> inline void CompiledMachine::Enter<9>();
-template <> inline void CompiledMachine::EnterDefault<9>();
-template <> inline void CompiledMachine::Exit<9>();
-template <> inline void CompiledMachine::Enter<10>();
-template <> inline void CompiledMachine::Exit<10>();
-template <> inline void CompiledMachine::Enter<11>();
-template <> inline void CompiledMachine::Exit<11>();
-template <> inline void CompiledMachine::Enter<13>();
-template <> inline void CompiledMachine::Exit<13>();
-template <> inline void CompiledMachine::Enter<14>();
-template <> inline void CompiledMachine::Exit<14>();
-template <> inline void CompiledMachine::Enter<15>();
-template <> inline void CompiledMachine::Exit<15>();
-template <> inline void CompiledMachine::Enter<16>();
-template <> inline void CompiledMachine::Exit<16>();
-template <> inline void CompiledMachine::Enter<17>();
-template <> inline void CompiledMachine::Exit<17>();
-template <> inline void CompiledMachine::Enter<18>();
-template <> inline void CompiledMachine::Exit<18>();
-template <> inline void CompiledMachine::Enter<19>();
-template <> inline void CompiledMachine::Exit<19>();
-template <> inline void CompiledMachine::Enter<20>();
-template <> inline void CompiledMachine::Exit<20>();
-template <> inline void CompiledMachine::Fire<0>();
-template <> inline void CompiledMachine::Fire<1>();
-template <> inline void CompiledMachine::Fire<2>();
-template <> inline void CompiledMachine::Fire<3>();
-template <> inline void CompiledMachine::Fire<4>();
-template <> inline void CompiledMachine::Fire<5>();
-template <> inline void CompiledMachine::Fire<6>();
-template <> inline void CompiledMachine::Fire<7>();
-template <> inline void CompiledMachine::Fire<8>();
-template <> inline void CompiledMachine::Fire<9>();
-template <> inline void CompiledMachine::Fire<10>();
-template <> inline void CompiledMachine::Fire<11>();
-template <> inline void CompiledMachine::Fire<12>();
-template <> inline void CompiledMachine::Fire<13>();
-template <> inline void CompiledMachine::Fire<14>();
-template <> inline void CompiledMachine::Fire<15>();
-template <> inline void CompiledMachine::Fire<16>();
-template <> inline void CompiledMachine::Fire<17>();
-template <> inline void CompiledMachine::Fire<18>();
-template <> inline void CompiledMachine::Fire<19>();
-template <> inline void CompiledMachine::Fire<20>();
-template <> inline void CompiledMachine::Fire<21>();
-template <> inline void CompiledMachine::Fire<22>();
+// The states: rows of kStates.
+enum : kse::rt::StateId {
+  kHunter = 0,  // hunter.live:1:1  hunter
+  kHunter_start = 1,  // hunter.live:1:10  hunter/start
+  kInit = 2,  // hunter.live:1:10  hunter/init
+  kHunt_forever = 3,  // hunter.live:1:15  hunter/Hunt~
+  kHunter_end = 4,  // hunter.live:1:10  hunter/end
+  kHunt_forever_start = 5,  // hunter.live:1:15  hunter/Hunt~/start
+  kHunt = 6,  // hunter.live:1:15  hunter/Hunt~/Hunt
+  kHunt_start = 7,  // hunter.live:2:8  hunter/Hunt~/Hunt/start
+  kSense = 8,  // hunter.live:2:8  hunter/Hunt~/Hunt/sense
+  kAct = 9,  // hunter.live:2:14  hunter/Hunt~/Hunt/Act
+  kHunt_end = 10,  // hunter.live:2:8  hunter/Hunt~/Hunt/end
+  kAct_start = 11,  // hunter.live:3:7  hunter/Hunt~/Hunt/Act/start
+  kChoice = 12,  // hunter.live:3:7  hunter/Hunt~/Hunt/Act/choice
+  kGrab = 13,  // hunter.live:3:7  hunter/Hunt~/Hunt/Act/grab
+  kClimb = 14,  // hunter.live:3:14  hunter/Hunt~/Hunt/Act/climb
+  kGoHome = 15,  // hunter.live:3:22  hunter/Hunt~/Hunt/Act/goHome
+  kFetchGold = 16,  // hunter.live:3:31  hunter/Hunt~/Hunt/Act/fetchGold
+  kExplore = 17,  // hunter.live:3:43  hunter/Hunt~/Hunt/Act/explore
+  kShoot = 18,  // hunter.live:3:53  hunter/Hunt~/Hunt/Act/shoot
+  kGiveUp = 19,  // hunter.live:3:61  hunter/Hunt~/Hunt/Act/giveUp
+  kAct_end = 20,  // hunter.live:3:7  hunter/Hunt~/Hunt/Act/end
+};
 
 CompiledMachine::CompiledMachine(Blackboard& bb, kse::rt::Clock& clock, const kse::rt::Options& options)
     : kse::rt::CompiledMachine<Blackboard>(kChart, bb, clock, options) {}
 
 void CompiledMachine::Start() {
   if (!MayStart()) return;
-  if (active_[0] != 0) Exit<0>();  // a finished run still shows root/END
+  if (active_[kHunter] != 0) Exit_Hunter();  // a finished run still shows its END
   Started();
-  EnterDefault<0>();
+  Activate(kHunter, kNone);
+  Activate(kHunter_start, kHunter);
 }
 
 void CompiledMachine::Stop() {
   if (!MayStop()) return;
-  if (active_[0] != 0) Exit<0>();
+  if (active_[kHunter] != 0) Exit_Hunter();
   Stopped();
 }
 
@@ -332,907 +283,242 @@ void CompiledMachine::Stop() {
 kse::rt::StepResult CompiledMachine::Step() {
   kse::rt::StepResult result;
   if (!BeginCompiledStep(&result)) return result;
-  do {
-    BeginPass();
-  } while (EndPass(Pass<0>()));
+  do BeginPass(); while (EndPass(Pass_Hunter()));
   return EndCompiledStep();
 }
 
-// A compound transition (rule 9): its segments in order, each exit, action and entry.
-void CompiledMachine::FireChain() {
-  if (!MayFire(chain_[0])) return;
-  for (int k = 0; k < chain_len_; ++k) {
-    switch (chain_[k]) {
-      case 8:
-        Fire<8>();
-        break;
-      case 9:
-        Fire<9>();
-        break;
-      case 10:
-        Fire<10>();
-        break;
-      case 11:
-        Fire<11>();
-        break;
-      case 12:
-        Fire<12>();
-        break;
-      case 13:
-        Fire<13>();
-        break;
-      case 14:
-        Fire<14>();
-        break;
-      case 15:
-        Fire<15>();
-        break;
-      default:
-        break;
-    }
-    if (!running_) return;  // the root reached its END
-  }
-}
-
-// Rule 6 in region hunter: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<0>() {
-  switch (active_child_[0]) {
-    case 1: {  // hunter/start
-      // row 0: start -> init
-      if (entered_[2] == stamp_ || ran_activity_[0] == stamp_) {
-        return false;
-      }
-      if (MayFire(0)) Fire<0>();
+// Rule 6 in hunter (hunter.live:1:1): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Hunter() {
+  switch (active_child_[kHunter]) {
+    case kHunter_start:  // hunter.live:1:10
+      // hunter.kse.yaml:37  start -> init
+      if (entered_[kInit] == stamp_ || ran_activity_[kHunter] == stamp_) return false;
+      if (!Fires(0)) return true;  // rule 15 ended the step
+      Deactivate(kHunter_start, kHunter);
+      ActivateMarked(kInit, kHunter);
+      RunActivity(&Act_init, kHunter);
       return true;
-    }
-    case 2: {  // hunter/init
-      // row 1: init -> Hunt~  /climbed = false
-      if (entered_[3] == stamp_) {
-        return false;
-      }
-      if (MayFire(1)) Fire<1>();
+    case kInit:  // hunter.live:1:10
+      // hunter.kse.yaml:38  init -> Hunt~  /climbed = false
+      if (entered_[kHunt_forever] == stamp_) return false;
+      if (!Fires(1)) return true;  // rule 15 ended the step
+      Deactivate(kInit, kHunter);
+      Action_Init_to_Hunt_forever(*bb_, *this);
+      ActivateMarked(kHunt_forever, kHunter);
+      Activate(kHunt_forever_start, kHunt_forever);
       return true;
-    }
-    case 3: {  // hunter/Hunt~
-      if (Pass<3>()) return true;
+    case kHunt_forever:  // hunter.live:1:15
+      if (Pass_Hunt_forever()) return true;
       return false;
-    }
     default:
       return false;
   }
 }
 
-// Rule 6 in region hunter/Hunt~: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<3>() {
-  switch (active_child_[3]) {
-    case 5: {  // hunter/Hunt~/start
-      // row 3: start -> Hunt
-      if (entered_[6] == stamp_) {
-        return false;
-      }
-      if (MayFire(3)) Fire<3>();
+// Rule 6 in hunter/Hunt~ (hunter.live:1:15): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Hunt_forever() {
+  switch (active_child_[kHunt_forever]) {
+    case kHunt_forever_start:  // hunter.live:1:15
+      // hunter.kse.yaml:61  start -> Hunt
+      if (entered_[kHunt] == stamp_) return false;
+      if (!Fires(3)) return true;  // rule 15 ended the step
+      Deactivate(kHunt_forever_start, kHunt_forever);
+      ActivateMarked(kHunt, kHunt_forever);
+      Activate(kHunt_start, kHunt);
       return true;
-    }
-    case 6: {  // hunter/Hunt~/Hunt
-      if (Pass<6>()) return true;
-      if (active_child_[6] == 10) {
-        // row 4: Hunt -> Hunt  [!climbed]
-        if (Guard_0_3_2_to_0_3_2(*bb_, *this)) {
-          if (entered_[6] == stamp_) {
-            return false;
-          }
-          if (MayFire(4)) Fire<4>();
-          return true;
-        }
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
-}
-
-// Rule 6 in region hunter/Hunt~/Hunt: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<6>() {
-  switch (active_child_[6]) {
-    case 7: {  // hunter/Hunt~/Hunt/start
-      // row 5: start -> sense
-      if (entered_[8] == stamp_ || ran_activity_[6] == stamp_) {
-        return false;
-      }
-      if (MayFire(5)) Fire<5>();
-      return true;
-    }
-    case 8: {  // hunter/Hunt~/Hunt/sense
-      // row 6: sense -> Act
-      if (entered_[9] == stamp_) {
-        return false;
-      }
-      if (MayFire(6)) Fire<6>();
-      return true;
-    }
-    case 9: {  // hunter/Hunt~/Hunt/Act
-      if (Pass<9>()) return true;
-      if (active_child_[9] == 20) {
-        // row 7: Act -> end
-        if (entered_[10] == stamp_) {
-          return false;
-        }
-        if (MayFire(7)) Fire<7>();
+    case kHunt:  // hunter.live:1:15
+      if (Pass_Hunt()) return true;
+      if (!(active_child_[kHunt] == kHunt_end)) return false;  // not completed (rule 7)
+      // hunter.kse.yaml:62  Hunt -> Hunt  [!climbed]
+      if (Guard_Hunt_to_Hunt(*bb_, *this)) {
+        if (entered_[kHunt] == stamp_) return false;
+        if (!Fires(4)) return true;  // rule 15 ended the step
+        Exit_Hunt();
+        ActivateMarked(kHunt, kHunt_forever);
+        Activate(kHunt_start, kHunt);
         return true;
       }
       return false;
-    }
     default:
       return false;
   }
 }
 
-// Rule 6 in region hunter/Hunt~/Hunt/Act: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<9>() {
-  switch (active_child_[9]) {
-    case 11: {  // hunter/Hunt~/Hunt/Act/start
-      // row 8: start -> choice
-      {
-        chain_[0] = 8;
-        const Try t = Branches<12>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
-      return false;
-    }
-    case 13: {  // hunter/Hunt~/Hunt/Act/grab
-      // row 16: grab -> end
-      if (entered_[20] == stamp_) {
-        return false;
-      }
-      if (MayFire(16)) Fire<16>();
+// Rule 6 in hunter/Hunt~/Hunt (hunter.live:1:15): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Hunt() {
+  switch (active_child_[kHunt]) {
+    case kHunt_start:  // hunter.live:2:8
+      // hunter.kse.yaml:40  start -> sense
+      if (entered_[kSense] == stamp_ || ran_activity_[kHunt] == stamp_) return false;
+      if (!Fires(5)) return true;  // rule 15 ended the step
+      Deactivate(kHunt_start, kHunt);
+      ActivateMarked(kSense, kHunt);
+      RunActivity(&Act_sense, kHunt);
       return true;
-    }
-    case 14: {  // hunter/Hunt~/Hunt/Act/climb
-      // row 17: climb -> end
-      if (entered_[20] == stamp_) {
-        return false;
-      }
-      if (MayFire(17)) Fire<17>();
+    case kSense:  // hunter.live:2:8
+      // hunter.kse.yaml:41  sense -> Act
+      if (entered_[kAct] == stamp_) return false;
+      if (!Fires(6)) return true;  // rule 15 ended the step
+      Deactivate(kSense, kHunt);
+      ActivateMarked(kAct, kHunt);
+      Activate(kAct_start, kAct);
       return true;
-    }
-    case 15: {  // hunter/Hunt~/Hunt/Act/goHome
-      // row 18: goHome -> end
-      if (entered_[20] == stamp_) {
-        return false;
-      }
-      if (MayFire(18)) Fire<18>();
+    case kAct:  // hunter.live:2:14
+      if (Pass_Act()) return true;
+      if (!(active_child_[kAct] == kAct_end)) return false;  // not completed (rule 7)
+      // hunter.kse.yaml:42  Act -> end
+      if (entered_[kHunt_end] == stamp_) return false;
+      if (!Fires(7)) return true;  // rule 15 ended the step
+      Exit_Act();
+      ActivateMarked(kHunt_end, kHunt);
       return true;
-    }
-    case 16: {  // hunter/Hunt~/Hunt/Act/fetchGold
-      // row 19: fetchGold -> end
-      if (entered_[20] == stamp_) {
-        return false;
-      }
-      if (MayFire(19)) Fire<19>();
-      return true;
-    }
-    case 17: {  // hunter/Hunt~/Hunt/Act/explore
-      // row 20: explore -> end
-      if (entered_[20] == stamp_) {
-        return false;
-      }
-      if (MayFire(20)) Fire<20>();
-      return true;
-    }
-    case 18: {  // hunter/Hunt~/Hunt/Act/shoot
-      // row 21: shoot -> end
-      if (entered_[20] == stamp_) {
-        return false;
-      }
-      if (MayFire(21)) Fire<21>();
-      return true;
-    }
-    case 19: {  // hunter/Hunt~/Hunt/Act/giveUp
-      // row 22: giveUp -> end
-      if (entered_[20] == stamp_) {
-        return false;
-      }
-      if (MayFire(22)) Fire<22>();
-      return true;
-    }
     default:
       return false;
   }
 }
 
-// The branches of hunter/Hunt~/Hunt/Act/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<12>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 9: choice -> grab  [knowledge.GlitterHere() && !knowledge.HasGold()]
-  if (Guard_0_3_2_3_2_to_0_3_2_3_3(*bb_, *this)) {
-    chain_[depth] = 9;
-    chain_len_ = depth + 1;
-    return twice || entered_[13] == stamp_ || ran_activity_[9] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 10: choice -> climb  [knowledge.HasGold() && knowledge.AtHome()]
-  if (Guard_0_3_2_3_2_to_0_3_2_3_4(*bb_, *this)) {
-    chain_[depth] = 10;
-    chain_len_ = depth + 1;
-    return twice || entered_[14] == stamp_ || ran_activity_[9] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 11: choice -> goHome  [knowledge.HasGold()]
-  if (Guard_0_3_2_3_2_to_0_3_2_3_5(*bb_, *this)) {
-    chain_[depth] = 11;
-    chain_len_ = depth + 1;
-    return twice || entered_[15] == stamp_ || ran_activity_[9] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 12: choice -> fetchGold  [knowledge.GoldWithinReach()]
-  if (Guard_0_3_2_3_2_to_0_3_2_3_6(*bb_, *this)) {
-    chain_[depth] = 12;
-    chain_len_ = depth + 1;
-    return twice || entered_[16] == stamp_ || ran_activity_[9] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 13: choice -> explore  [knowledge.SafeUnvisitedReachable()]
-  if (Guard_0_3_2_3_2_to_0_3_2_3_7(*bb_, *this)) {
-    chain_[depth] = 13;
-    chain_len_ = depth + 1;
-    return twice || entered_[17] == stamp_ || ran_activity_[9] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 14: choice -> shoot  [knowledge.ShotWorthIt()]
-  if (Guard_0_3_2_3_2_to_0_3_2_3_8(*bb_, *this)) {
-    chain_[depth] = 14;
-    chain_len_ = depth + 1;
-    return twice || entered_[18] == stamp_ || ran_activity_[9] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 15: choice -> giveUp
-  {
-    chain_[depth] = 15;
-    chain_len_ = depth + 1;
-    return twice || entered_[19] == stamp_ || ran_activity_[9] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
-}
-
-// row 0: start -> init
-template <>
-inline void CompiledMachine::Fire<0>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 0);
-  Exit<1>();
-  Enter<2>();
-}
-
-// row 1: init -> Hunt~  /climbed = false
-template <>
-inline void CompiledMachine::Fire<1>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 1);
-  Exit<2>();
-  Action_0_2_to_0_3(*bb_, *this);
-  Enter<3>();
-  Enter<5>();
-}
-
-// row 2: Hunt~ -> end
-template <>
-inline void CompiledMachine::Fire<2>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 2);
-  Exit<3>();
-  Enter<4>();
-}
-
-// row 3: start -> Hunt
-template <>
-inline void CompiledMachine::Fire<3>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 3);
-  Exit<5>();
-  Enter<6>();
-  Enter<7>();
-}
-
-// row 4: Hunt -> Hunt  [!climbed]
-template <>
-inline void CompiledMachine::Fire<4>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 4);
-  Exit<6>();
-  Enter<6>();
-  Enter<7>();
-}
-
-// row 5: start -> sense
-template <>
-inline void CompiledMachine::Fire<5>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 5);
-  Exit<7>();
-  Enter<8>();
-}
-
-// row 6: sense -> Act
-template <>
-inline void CompiledMachine::Fire<6>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 6);
-  Exit<8>();
-  Enter<9>();
-  Enter<11>();
-}
-
-// row 7: Act -> end
-template <>
-inline void CompiledMachine::Fire<7>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 7);
-  Exit<9>();
-  Enter<10>();
-}
-
-// row 8: start -> choice
-template <>
-inline void CompiledMachine::Fire<8>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 8);
-  Exit<11>();
-}
-
-// row 9: choice -> grab  [knowledge.GlitterHere() && !knowledge.HasGold()]
-template <>
-inline void CompiledMachine::Fire<9>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 9);
-  Enter<13>();
-}
-
-// row 10: choice -> climb  [knowledge.HasGold() && knowledge.AtHome()]
-template <>
-inline void CompiledMachine::Fire<10>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 10);
-  Enter<14>();
-}
-
-// row 11: choice -> goHome  [knowledge.HasGold()]
-template <>
-inline void CompiledMachine::Fire<11>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 11);
-  Enter<15>();
-}
-
-// row 12: choice -> fetchGold  [knowledge.GoldWithinReach()]
-template <>
-inline void CompiledMachine::Fire<12>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 12);
-  Enter<16>();
-}
-
-// row 13: choice -> explore  [knowledge.SafeUnvisitedReachable()]
-template <>
-inline void CompiledMachine::Fire<13>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 13);
-  Enter<17>();
-}
-
-// row 14: choice -> shoot  [knowledge.ShotWorthIt()]
-template <>
-inline void CompiledMachine::Fire<14>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 14);
-  Enter<18>();
-}
-
-// row 15: choice -> giveUp
-template <>
-inline void CompiledMachine::Fire<15>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 15);
-  Enter<19>();
-}
-
-// row 16: grab -> end
-template <>
-inline void CompiledMachine::Fire<16>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 16);
-  Exit<13>();
-  Enter<20>();
-}
-
-// row 17: climb -> end
-template <>
-inline void CompiledMachine::Fire<17>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 17);
-  Exit<14>();
-  Enter<20>();
-}
-
-// row 18: goHome -> end
-template <>
-inline void CompiledMachine::Fire<18>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 18);
-  Exit<15>();
-  Enter<20>();
-}
-
-// row 19: fetchGold -> end
-template <>
-inline void CompiledMachine::Fire<19>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 19);
-  Exit<16>();
-  Enter<20>();
-}
-
-// row 20: explore -> end
-template <>
-inline void CompiledMachine::Fire<20>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 20);
-  Exit<17>();
-  Enter<20>();
-}
-
-// row 21: shoot -> end
-template <>
-inline void CompiledMachine::Fire<21>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 21);
-  Exit<18>();
-  Enter<20>();
-}
-
-// row 22: giveUp -> end
-template <>
-inline void CompiledMachine::Fire<22>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 22);
-  Exit<19>();
-  Enter<20>();
-}
-
-// Entering hunter.
-template <>
-inline void CompiledMachine::Enter<0>() {
-  active_[0] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 0);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<0>() {
-  Enter<0>();
-  Enter<1>();
-}
-
-// Exiting hunter, inner to outer.
-template <>
-inline void CompiledMachine::Exit<0>() {
-  switch (active_child_[0]) {
-    case 1:
-      Exit<1>();
-      break;
-    case 2:
-      Exit<2>();
-      break;
-    case 3:
-      Exit<3>();
-      break;
-    case 4:
-      Exit<4>();
-      break;
+// Rule 6 in hunter/Hunt~/Hunt/Act (hunter.live:2:14): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Act() {
+  switch (active_child_[kAct]) {
+    case kAct_start:  // hunter.live:3:7
+      // hunter.kse.yaml:43  start -> choice
+      chain_[0] = 8;
+      if (const Try t = Branches_Choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
+      return false;
+    case kGrab:  // hunter.live:3:7
+      // hunter.kse.yaml:59  grab -> end
+      if (entered_[kAct_end] == stamp_) return false;
+      if (!Fires(16)) return true;  // rule 15 ended the step
+      Deactivate(kGrab, kAct);
+      ActivateMarked(kAct_end, kAct);
+      return true;
+    case kClimb:  // hunter.live:3:14
+      // hunter.kse.yaml:58  climb -> end
+      if (entered_[kAct_end] == stamp_) return false;
+      if (!Fires(17)) return true;  // rule 15 ended the step
+      Deactivate(kClimb, kAct);
+      ActivateMarked(kAct_end, kAct);
+      return true;
+    case kGoHome:  // hunter.live:3:22
+      // hunter.kse.yaml:57  goHome -> end
+      if (entered_[kAct_end] == stamp_) return false;
+      if (!Fires(18)) return true;  // rule 15 ended the step
+      Deactivate(kGoHome, kAct);
+      ActivateMarked(kAct_end, kAct);
+      return true;
+    case kFetchGold:  // hunter.live:3:31
+      // hunter.kse.yaml:56  fetchGold -> end
+      if (entered_[kAct_end] == stamp_) return false;
+      if (!Fires(19)) return true;  // rule 15 ended the step
+      Deactivate(kFetchGold, kAct);
+      ActivateMarked(kAct_end, kAct);
+      return true;
+    case kExplore:  // hunter.live:3:43
+      // hunter.kse.yaml:55  explore -> end
+      if (entered_[kAct_end] == stamp_) return false;
+      if (!Fires(20)) return true;  // rule 15 ended the step
+      Deactivate(kExplore, kAct);
+      ActivateMarked(kAct_end, kAct);
+      return true;
+    case kShoot:  // hunter.live:3:53
+      // hunter.kse.yaml:54  shoot -> end
+      if (entered_[kAct_end] == stamp_) return false;
+      if (!Fires(21)) return true;  // rule 15 ended the step
+      Deactivate(kShoot, kAct);
+      ActivateMarked(kAct_end, kAct);
+      return true;
+    case kGiveUp:  // hunter.live:3:61
+      // hunter.kse.yaml:53  giveUp -> end
+      if (entered_[kAct_end] == stamp_) return false;
+      if (!Fires(22)) return true;  // rule 15 ended the step
+      Deactivate(kGiveUp, kAct);
+      ActivateMarked(kAct_end, kAct);
+      return true;
     default:
-      break;
+      return false;
   }
-  active_[0] = 0;
-  if (observer_ != nullptr) observer_->OnExited(*this, 0);
 }
 
-// Entering hunter/start.
-template <>
-inline void CompiledMachine::Enter<1>() {
-  active_[1] = 1;
-  active_child_[0] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 1);
+// The branches of hunter/Hunt~/Hunt/Act/choice (hunter.live:3:7), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_Choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // hunter.kse.yaml:45  choice -> grab  [knowledge.GlitterHere() && !knowledge.HasGold()]
+  if (Guard_Choice_to_Grab(*bb_, *this)) return Branch(depth, 9, twice || entered_[kGrab] == stamp_ || ran_activity_[kAct] == stamp_);
+  // hunter.kse.yaml:46  choice -> climb  [knowledge.HasGold() && knowledge.AtHome()]
+  if (Guard_Choice_to_Climb(*bb_, *this)) return Branch(depth, 10, twice || entered_[kClimb] == stamp_ || ran_activity_[kAct] == stamp_);
+  // hunter.kse.yaml:47  choice -> goHome  [knowledge.HasGold()]
+  if (Guard_Choice_to_GoHome(*bb_, *this)) return Branch(depth, 11, twice || entered_[kGoHome] == stamp_ || ran_activity_[kAct] == stamp_);
+  // hunter.kse.yaml:48  choice -> fetchGold  [knowledge.GoldWithinReach()]
+  if (Guard_Choice_to_FetchGold(*bb_, *this)) return Branch(depth, 12, twice || entered_[kFetchGold] == stamp_ || ran_activity_[kAct] == stamp_);
+  // hunter.kse.yaml:49  choice -> explore  [knowledge.SafeUnvisitedReachable()]
+  if (Guard_Choice_to_Explore(*bb_, *this)) return Branch(depth, 13, twice || entered_[kExplore] == stamp_ || ran_activity_[kAct] == stamp_);
+  // hunter.kse.yaml:50  choice -> shoot  [knowledge.ShotWorthIt()]
+  if (Guard_Choice_to_Shoot(*bb_, *this)) return Branch(depth, 14, twice || entered_[kShoot] == stamp_ || ran_activity_[kAct] == stamp_);
+  // hunter.kse.yaml:52  choice -> giveUp
+  return Branch(depth, 15, twice || entered_[kGiveUp] == stamp_ || ran_activity_[kAct] == stamp_);
 }
 
-// Exiting hunter/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<1>() {
-  active_[1] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 1);
-}
-
-// Entering hunter/init.
-template <>
-inline void CompiledMachine::Enter<2>() {
-  active_[2] = 1;
-  entered_[2] = stamp_;
-  active_child_[0] = 2;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 2);
-  ran_activity_[0] = stamp_;
-  Act_init(*bb_, *this);
-}
-
-// Exiting hunter/init, inner to outer.
-template <>
-inline void CompiledMachine::Exit<2>() {
-  active_[2] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 2);
-}
-
-// Entering hunter/Hunt~.
-template <>
-inline void CompiledMachine::Enter<3>() {
-  active_[3] = 1;
-  entered_[3] = stamp_;
-  active_child_[0] = 3;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 3);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<3>() {
-  Enter<3>();
-  Enter<5>();
-}
-
-// Exiting hunter/Hunt~, inner to outer.
-template <>
-inline void CompiledMachine::Exit<3>() {
-  switch (active_child_[3]) {
-    case 5:
-      Exit<5>();
-      break;
-    case 6:
-      Exit<6>();
-      break;
-    default:
-      break;
+// A compound transition (rule 9): its segments in order. True: the pass progressed.
+bool CompiledMachine::FireChain() {
+  if (!MayFire(chain_[0])) return true;
+  for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
+    Fired(chain_[k]);
+    switch (chain_[k]) {
+      case 8:  // hunter.kse.yaml:43  start -> choice
+        Deactivate(kAct_start, kAct);
+        break;
+      case 9:  // hunter.kse.yaml:45  choice -> grab  [knowledge.GlitterHere() && !knowledge.HasGold()]
+        ActivateMarked(kGrab, kAct);
+        RunActivity(&Act_grab, kAct);
+        break;
+      case 10:  // hunter.kse.yaml:46  choice -> climb  [knowledge.HasGold() && knowledge.AtHome()]
+        ActivateMarked(kClimb, kAct);
+        RunActivity(&Act_climb, kAct);
+        break;
+      case 11:  // hunter.kse.yaml:47  choice -> goHome  [knowledge.HasGold()]
+        ActivateMarked(kGoHome, kAct);
+        RunActivity(&Act_goHome, kAct);
+        break;
+      case 12:  // hunter.kse.yaml:48  choice -> fetchGold  [knowledge.GoldWithinReach()]
+        ActivateMarked(kFetchGold, kAct);
+        RunActivity(&Act_fetchGold, kAct);
+        break;
+      case 13:  // hunter.kse.yaml:49  choice -> explore  [knowledge.SafeUnvisitedReachable()]
+        ActivateMarked(kExplore, kAct);
+        RunActivity(&Act_explore, kAct);
+        break;
+      case 14:  // hunter.kse.yaml:50  choice -> shoot  [knowledge.ShotWorthIt()]
+        ActivateMarked(kShoot, kAct);
+        RunActivity(&Act_shoot, kAct);
+        break;
+      case 15:  // hunter.kse.yaml:52  choice -> giveUp
+        ActivateMarked(kGiveUp, kAct);
+        RunActivity(&Act_giveUp, kAct);
+        break;
+      default: break;
+    }
   }
-  active_[3] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 3);
+  return true;
 }
 
-// Entering hunter/end.
-template <>
-inline void CompiledMachine::Enter<4>() {
-  active_[4] = 1;
-  entered_[4] = stamp_;
-  active_child_[0] = 4;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 4);
-  Finish();
+void CompiledMachine::Exit_Hunter() {  // hunter.live:1:1  hunter
+  if (active_child_[kHunter] == kHunt_forever) Exit_Hunt_forever(); else DeactivateChild(kHunter);
+  Deactivate(kHunter, kNone);
 }
 
-// Exiting hunter/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<4>() {
-  active_[4] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 4);
+void CompiledMachine::Exit_Hunt_forever() {  // hunter.live:1:15  hunter/Hunt~
+  if (active_child_[kHunt_forever] == kHunt) Exit_Hunt(); else DeactivateChild(kHunt_forever);
+  Deactivate(kHunt_forever, kHunter);
 }
 
-// Entering hunter/Hunt~/start.
-template <>
-inline void CompiledMachine::Enter<5>() {
-  active_[5] = 1;
-  active_child_[3] = 5;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 5);
+void CompiledMachine::Exit_Hunt() {  // hunter.live:1:15  hunter/Hunt~/Hunt
+  if (active_child_[kHunt] == kAct) Exit_Act(); else DeactivateChild(kHunt);
+  Deactivate(kHunt, kHunt_forever);
 }
 
-// Exiting hunter/Hunt~/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<5>() {
-  active_[5] = 0;
-  active_child_[3] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 5);
+void CompiledMachine::Exit_Act() {  // hunter.live:2:14  hunter/Hunt~/Hunt/Act
+  DeactivateChild(kAct);
+  Deactivate(kAct, kHunt);
 }
-
-// Entering hunter/Hunt~/Hunt.
-template <>
-inline void CompiledMachine::Enter<6>() {
-  active_[6] = 1;
-  entered_[6] = stamp_;
-  active_child_[3] = 6;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 6);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<6>() {
-  Enter<6>();
-  Enter<7>();
-}
-
-// Exiting hunter/Hunt~/Hunt, inner to outer.
-template <>
-inline void CompiledMachine::Exit<6>() {
-  switch (active_child_[6]) {
-    case 7:
-      Exit<7>();
-      break;
-    case 8:
-      Exit<8>();
-      break;
-    case 9:
-      Exit<9>();
-      break;
-    case 10:
-      Exit<10>();
-      break;
-    default:
-      break;
-  }
-  active_[6] = 0;
-  active_child_[3] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 6);
-}
-
-// Entering hunter/Hunt~/Hunt/start.
-template <>
-inline void CompiledMachine::Enter<7>() {
-  active_[7] = 1;
-  active_child_[6] = 7;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 7);
-}
-
-// Exiting hunter/Hunt~/Hunt/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<7>() {
-  active_[7] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 7);
-}
-
-// Entering hunter/Hunt~/Hunt/sense.
-template <>
-inline void CompiledMachine::Enter<8>() {
-  active_[8] = 1;
-  entered_[8] = stamp_;
-  active_child_[6] = 8;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 8);
-  ran_activity_[6] = stamp_;
-  Act_sense(*bb_, *this);
-}
-
-// Exiting hunter/Hunt~/Hunt/sense, inner to outer.
-template <>
-inline void CompiledMachine::Exit<8>() {
-  active_[8] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 8);
-}
-
-// Entering hunter/Hunt~/Hunt/Act.
-template <>
-inline void CompiledMachine::Enter<9>() {
-  active_[9] = 1;
-  entered_[9] = stamp_;
-  active_child_[6] = 9;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 9);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<9>() {
-  Enter<9>();
-  Enter<11>();
-}
-
-// Exiting hunter/Hunt~/Hunt/Act, inner to outer.
-template <>
-inline void CompiledMachine::Exit<9>() {
-  switch (active_child_[9]) {
-    case 11:
-      Exit<11>();
-      break;
-    case 13:
-      Exit<13>();
-      break;
-    case 14:
-      Exit<14>();
-      break;
-    case 15:
-      Exit<15>();
-      break;
-    case 16:
-      Exit<16>();
-      break;
-    case 17:
-      Exit<17>();
-      break;
-    case 18:
-      Exit<18>();
-      break;
-    case 19:
-      Exit<19>();
-      break;
-    case 20:
-      Exit<20>();
-      break;
-    default:
-      break;
-  }
-  active_[9] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 9);
-}
-
-// Entering hunter/Hunt~/Hunt/end.
-template <>
-inline void CompiledMachine::Enter<10>() {
-  active_[10] = 1;
-  entered_[10] = stamp_;
-  active_child_[6] = 10;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 10);
-}
-
-// Exiting hunter/Hunt~/Hunt/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<10>() {
-  active_[10] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 10);
-}
-
-// Entering hunter/Hunt~/Hunt/Act/start.
-template <>
-inline void CompiledMachine::Enter<11>() {
-  active_[11] = 1;
-  active_child_[9] = 11;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 11);
-}
-
-// Exiting hunter/Hunt~/Hunt/Act/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<11>() {
-  active_[11] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 11);
-}
-
-// Entering hunter/Hunt~/Hunt/Act/grab.
-template <>
-inline void CompiledMachine::Enter<13>() {
-  active_[13] = 1;
-  entered_[13] = stamp_;
-  active_child_[9] = 13;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 13);
-  ran_activity_[9] = stamp_;
-  Act_grab(*bb_, *this);
-}
-
-// Exiting hunter/Hunt~/Hunt/Act/grab, inner to outer.
-template <>
-inline void CompiledMachine::Exit<13>() {
-  active_[13] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 13);
-}
-
-// Entering hunter/Hunt~/Hunt/Act/climb.
-template <>
-inline void CompiledMachine::Enter<14>() {
-  active_[14] = 1;
-  entered_[14] = stamp_;
-  active_child_[9] = 14;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 14);
-  ran_activity_[9] = stamp_;
-  Act_climb(*bb_, *this);
-}
-
-// Exiting hunter/Hunt~/Hunt/Act/climb, inner to outer.
-template <>
-inline void CompiledMachine::Exit<14>() {
-  active_[14] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 14);
-}
-
-// Entering hunter/Hunt~/Hunt/Act/goHome.
-template <>
-inline void CompiledMachine::Enter<15>() {
-  active_[15] = 1;
-  entered_[15] = stamp_;
-  active_child_[9] = 15;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 15);
-  ran_activity_[9] = stamp_;
-  Act_goHome(*bb_, *this);
-}
-
-// Exiting hunter/Hunt~/Hunt/Act/goHome, inner to outer.
-template <>
-inline void CompiledMachine::Exit<15>() {
-  active_[15] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 15);
-}
-
-// Entering hunter/Hunt~/Hunt/Act/fetchGold.
-template <>
-inline void CompiledMachine::Enter<16>() {
-  active_[16] = 1;
-  entered_[16] = stamp_;
-  active_child_[9] = 16;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 16);
-  ran_activity_[9] = stamp_;
-  Act_fetchGold(*bb_, *this);
-}
-
-// Exiting hunter/Hunt~/Hunt/Act/fetchGold, inner to outer.
-template <>
-inline void CompiledMachine::Exit<16>() {
-  active_[16] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 16);
-}
-
-// Entering hunter/Hunt~/Hunt/Act/explore.
-template <>
-inline void CompiledMachine::Enter<17>() {
-  active_[17] = 1;
-  entered_[17] = stamp_;
-  active_child_[9] = 17;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 17);
-  ran_activity_[9] = stamp_;
-  Act_explore(*bb_, *this);
-}
-
-// Exiting hunter/Hunt~/Hunt/Act/explore, inner to outer.
-template <>
-inline void CompiledMachine::Exit<17>() {
-  active_[17] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 17);
-}
-
-// Entering hunter/Hunt~/Hunt/Act/shoot.
-template <>
-inline void CompiledMachine::Enter<18>() {
-  active_[18] = 1;
-  entered_[18] = stamp_;
-  active_child_[9] = 18;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 18);
-  ran_activity_[9] = stamp_;
-  Act_shoot(*bb_, *this);
-}
-
-// Exiting hunter/Hunt~/Hunt/Act/shoot, inner to outer.
-template <>
-inline void CompiledMachine::Exit<18>() {
-  active_[18] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 18);
-}
-
-// Entering hunter/Hunt~/Hunt/Act/giveUp.
-template <>
-inline void CompiledMachine::Enter<19>() {
-  active_[19] = 1;
-  entered_[19] = stamp_;
-  active_child_[9] = 19;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 19);
-  ran_activity_[9] = stamp_;
-  Act_giveUp(*bb_, *this);
-}
-
-// Exiting hunter/Hunt~/Hunt/Act/giveUp, inner to outer.
-template <>
-inline void CompiledMachine::Exit<19>() {
-  active_[19] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 19);
-}
-
-// Entering hunter/Hunt~/Hunt/Act/end.
-template <>
-inline void CompiledMachine::Enter<20>() {
-  active_[20] = 1;
-  entered_[20] = stamp_;
-  active_child_[9] = 20;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 20);
-}
-
-// Exiting hunter/Hunt~/Hunt/Act/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<20>() {
-  active_[20] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 20);
-}
-
 
 }  // namespace hunter

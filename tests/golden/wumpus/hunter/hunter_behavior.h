@@ -51,20 +51,18 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
   }
 
  private:
-  // One explicit specialization per region, state, CONDITION or transition row (hunter_behavior.cc).
-  template <int kRegion>
-  bool Pass();
-  template <int kCondition>
-  Try Branches(int depth, bool twice);
-  template <int kState>
-  void Enter();
-  template <int kState>
-  void EnterDefault();
-  template <int kState>
-  void Exit();
-  template <int kRow>
-  void Fire();
-  void FireChain();
+  // The step's pieces (hunter_behavior.cc): per region its pass, per CONDITION its branches,
+  // per composite state its exit.
+  bool Pass_Hunter();
+  bool Pass_Hunt_forever();
+  bool Pass_Hunt();
+  bool Pass_Act();
+  Try Branches_Choice(int depth, bool twice);
+  void Exit_Hunter();
+  void Exit_Hunt_forever();
+  void Exit_Hunt();
+  void Exit_Act();
+  bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

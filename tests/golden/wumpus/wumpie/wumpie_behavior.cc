@@ -66,7 +66,7 @@ void Act_climb([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
 // ---- Guards and actions: one function per annotated transition part. ----
 
 // wumpie.kse.yaml:24  0.2TO0.3  init -> (Play|NoPlay)+  /posX = 1; posY = 1; dir = 0; gold = false; arrow = true; climbed = false; turnedLeft = false; turnedRight = false
-void Action_0_2_to_0_3(Blackboard& bb, Engine& /*k*/) {
+void Action_Init_to_Play_or_NoPlay_plus(Blackboard& bb, Engine& /*k*/) {
   bb.posX = 1;
   bb.posY = 1;
   bb.dir = 0;
@@ -78,12 +78,12 @@ void Action_0_2_to_0_3(Blackboard& bb, Engine& /*k*/) {
 }
 
 // wumpie.kse.yaml:28  0.3.2.2TO0.3.2.3  choice -> Play  [!climbed]
-bool Guard_0_3_2_2_to_0_3_2_3(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Play_or_NoPlay_choice_to_Play(Blackboard& bb, const Engine& /*k*/) {
   return !bb.climbed;
 }
 
 // wumpie.kse.yaml:38  0.3.2.3.3.2TO0.3.2.3.3.3  choice -> forward  /posX += (dir + 1) % 2 * (1 - dir); posY += dir % 2 * (2 - dir); turnedLeft = false; turnedRight = false
-void Action_0_3_2_3_3_2_to_0_3_2_3_3_3(Blackboard& bb, Engine& /*k*/) {
+void Action_Move_choice_to_Forward(Blackboard& bb, Engine& /*k*/) {
   bb.posX += (bb.dir + 1) % 2 * (1 - bb.dir);
   bb.posY += bb.dir % 2 * (2 - bb.dir);
   bb.turnedLeft = false;
@@ -91,23 +91,19 @@ void Action_0_3_2_3_3_2_to_0_3_2_3_3_3(Blackboard& bb, Engine& /*k*/) {
 }
 
 // wumpie.kse.yaml:41  0.3.2.3.3.2TO0.3.2.3.3.4  choice -> turnLeft  [!percept.Bump && (gold && !(posX == 1 && posY == 1) && !(posY > 1 && dir == 3) && !(posY == 1 && dir == 2) || !gold && !percept.Glitter && percept.Breeze && !turnedLeft && !turnedRight)]/dir = (dir + 1) % 4; turnedLeft = true
-bool Guard_0_3_2_3_3_2_to_0_3_2_3_3_4(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Move_choice_to_TurnLeft(Blackboard& bb, const Engine& /*k*/) {
   return !bb.percept.Bump && ((bb.gold && !(bb.posX == 1 && bb.posY == 1) && !(bb.posY > 1 && bb.dir == 3) && !(bb.posY == 1 && bb.dir == 2)) || (!bb.gold && !bb.percept.Glitter && bb.percept.Breeze && !bb.turnedLeft && !bb.turnedRight));
 }
-
-// wumpie.kse.yaml:41  0.3.2.3.3.2TO0.3.2.3.3.4  choice -> turnLeft  [!percept.Bump && (gold && !(posX == 1 && posY == 1) && !(posY > 1 && dir == 3) && !(posY == 1 && dir == 2) || !gold && !percept.Glitter && percept.Breeze && !turnedLeft && !turnedRight)]/dir = (dir + 1) % 4; turnedLeft = true
-void Action_0_3_2_3_3_2_to_0_3_2_3_3_4(Blackboard& bb, Engine& /*k*/) {
+void Action_Move_choice_to_TurnLeft(Blackboard& bb, Engine& /*k*/) {
   bb.dir = (bb.dir + 1) % 4;
   bb.turnedLeft = true;
 }
 
 // wumpie.kse.yaml:43  0.3.2.3.3.2TO0.3.2.3.3.5  choice -> turnRight  [percept.Bump]/posX -= (dir + 1) % 2 * (1 - dir); posY -= dir % 2 * (2 - dir); dir = (dir + 3) % 4; turnedRight = true
-bool Guard_0_3_2_3_3_2_to_0_3_2_3_3_5(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Move_choice_to_TurnRight(Blackboard& bb, const Engine& /*k*/) {
   return bb.percept.Bump;
 }
-
-// wumpie.kse.yaml:43  0.3.2.3.3.2TO0.3.2.3.3.5  choice -> turnRight  [percept.Bump]/posX -= (dir + 1) % 2 * (1 - dir); posY -= dir % 2 * (2 - dir); dir = (dir + 3) % 4; turnedRight = true
-void Action_0_3_2_3_3_2_to_0_3_2_3_3_5(Blackboard& bb, Engine& /*k*/) {
+void Action_Move_choice_to_TurnRight(Blackboard& bb, Engine& /*k*/) {
   bb.posX -= (bb.dir + 1) % 2 * (1 - bb.dir);
   bb.posY -= bb.dir % 2 * (2 - bb.dir);
   bb.dir = (bb.dir + 3) % 4;
@@ -115,37 +111,31 @@ void Action_0_3_2_3_3_2_to_0_3_2_3_3_5(Blackboard& bb, Engine& /*k*/) {
 }
 
 // wumpie.kse.yaml:44  0.3.2.3.3.2TO0.3.2.3.3.6  choice -> grab  [percept.Glitter && !gold && !percept.Bump]/gold = true
-bool Guard_0_3_2_3_3_2_to_0_3_2_3_3_6(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Move_choice_to_Grab(Blackboard& bb, const Engine& /*k*/) {
   return bb.percept.Glitter && !bb.gold && !bb.percept.Bump;
 }
-
-// wumpie.kse.yaml:44  0.3.2.3.3.2TO0.3.2.3.3.6  choice -> grab  [percept.Glitter && !gold && !percept.Bump]/gold = true
-void Action_0_3_2_3_3_2_to_0_3_2_3_3_6(Blackboard& bb, Engine& /*k*/) {
+void Action_Move_choice_to_Grab(Blackboard& bb, Engine& /*k*/) {
   bb.gold = true;
 }
 
 // wumpie.kse.yaml:46  0.3.2.3.3.2TO0.3.2.3.3.7  choice -> shoot  [percept.Stench && arrow && !gold && !percept.Glitter && !percept.Bump && !(percept.Breeze && !turnedLeft && !turnedRight)]/arrow = false
-bool Guard_0_3_2_3_3_2_to_0_3_2_3_3_7(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Move_choice_to_Shoot(Blackboard& bb, const Engine& /*k*/) {
   return bb.percept.Stench && bb.arrow && !bb.gold && !bb.percept.Glitter && !bb.percept.Bump && !(bb.percept.Breeze && !bb.turnedLeft && !bb.turnedRight);
 }
-
-// wumpie.kse.yaml:46  0.3.2.3.3.2TO0.3.2.3.3.7  choice -> shoot  [percept.Stench && arrow && !gold && !percept.Glitter && !percept.Bump && !(percept.Breeze && !turnedLeft && !turnedRight)]/arrow = false
-void Action_0_3_2_3_3_2_to_0_3_2_3_3_7(Blackboard& bb, Engine& /*k*/) {
+void Action_Move_choice_to_Shoot(Blackboard& bb, Engine& /*k*/) {
   bb.arrow = false;
 }
 
 // wumpie.kse.yaml:48  0.3.2.3.3.2TO0.3.2.3.3.8  choice -> climb  [gold && posX == 1 && posY == 1 && !percept.Bump]/climbed = true
-bool Guard_0_3_2_3_3_2_to_0_3_2_3_3_8(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Move_choice_to_Climb(Blackboard& bb, const Engine& /*k*/) {
   return bb.gold && bb.posX == 1 && bb.posY == 1 && !bb.percept.Bump;
 }
-
-// wumpie.kse.yaml:48  0.3.2.3.3.2TO0.3.2.3.3.8  choice -> climb  [gold && posX == 1 && posY == 1 && !percept.Bump]/climbed = true
-void Action_0_3_2_3_3_2_to_0_3_2_3_3_8(Blackboard& bb, Engine& /*k*/) {
+void Action_Move_choice_to_Climb(Blackboard& bb, Engine& /*k*/) {
   bb.climbed = true;
 }
 
 // wumpie.kse.yaml:57  0.3.2TO0.3.2  (Play|NoPlay) -> (Play|NoPlay)  [!climbed]
-bool Guard_0_3_2_to_0_3_2(Blackboard& bb, const Engine& /*k*/) {
+bool Guard_Play_or_NoPlay_to_Play_or_NoPlay(Blackboard& bb, const Engine& /*k*/) {
   return !bb.climbed;
 }
 
@@ -181,34 +171,34 @@ constexpr kse::rt::State<Blackboard> kStates[] = {
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
-  // source target event     guard                              action                              origin
-  {1,       2,     kNoEvent, nullptr,                           nullptr,                            "wumpie.kse.yaml:22 0.1TO0.2"},
-  {2,       3,     kNoEvent, nullptr,                           &Action_0_2_to_0_3,                 "wumpie.kse.yaml:24 0.2TO0.3"},
-  {3,       4,     kNoEvent, nullptr,                           nullptr,                            "wumpie.kse.yaml:25 0.3TO0.4"},
-  {5,       6,     kNoEvent, nullptr,                           nullptr,                            "wumpie.kse.yaml:55 0.3.1TO0.3.2"},
-  {6,       6,     kNoEvent, &Guard_0_3_2_to_0_3_2,             nullptr,                            "wumpie.kse.yaml:57 0.3.2TO0.3.2"},
-  {6,       25,    kNoEvent, nullptr,                           nullptr,                            "wumpie.kse.yaml:58 0.3.2TO0.3.3"},
-  {7,       8,     kNoEvent, nullptr,                           nullptr,                            "wumpie.kse.yaml:26 0.3.2.1TO0.3.2.2"},
-  {8,       9,     kNoEvent, &Guard_0_3_2_2_to_0_3_2_3,         nullptr,                            "wumpie.kse.yaml:28 0.3.2.2TO0.3.2.3"},
-  {8,       10,    kNoEvent, nullptr,                           nullptr,                            "wumpie.kse.yaml:29 0.3.2.2TO0.3.2.4"},
-  {9,       11,    kNoEvent, nullptr,                           nullptr,                            "wumpie.kse.yaml:31 0.3.2.3TO0.3.2.5"},
-  {10,      11,    kNoEvent, nullptr,                           nullptr,                            "wumpie.kse.yaml:30 0.3.2.4TO0.3.2.5"},
-  {12,      13,    kNoEvent, nullptr,                           nullptr,                            "wumpie.kse.yaml:32 0.3.2.3.1TO0.3.2.3.2"},
-  {13,      14,    kNoEvent, nullptr,                           nullptr,                            "wumpie.kse.yaml:33 0.3.2.3.2TO0.3.2.3.3"},
-  {14,      15,    kNoEvent, nullptr,                           nullptr,                            "wumpie.kse.yaml:34 0.3.2.3.3TO0.3.2.3.4"},
-  {16,      17,    kNoEvent, nullptr,                           nullptr,                            "wumpie.kse.yaml:35 0.3.2.3.3.1TO0.3.2.3.3.2"},
-  {17,      18,    kNoEvent, nullptr,                           &Action_0_3_2_3_3_2_to_0_3_2_3_3_3, "wumpie.kse.yaml:38 0.3.2.3.3.2TO0.3.2.3.3.3"},
-  {17,      19,    kNoEvent, &Guard_0_3_2_3_3_2_to_0_3_2_3_3_4, &Action_0_3_2_3_3_2_to_0_3_2_3_3_4, "wumpie.kse.yaml:41 0.3.2.3.3.2TO0.3.2.3.3.4"},
-  {17,      20,    kNoEvent, &Guard_0_3_2_3_3_2_to_0_3_2_3_3_5, &Action_0_3_2_3_3_2_to_0_3_2_3_3_5, "wumpie.kse.yaml:43 0.3.2.3.3.2TO0.3.2.3.3.5"},
-  {17,      21,    kNoEvent, &Guard_0_3_2_3_3_2_to_0_3_2_3_3_6, &Action_0_3_2_3_3_2_to_0_3_2_3_3_6, "wumpie.kse.yaml:44 0.3.2.3.3.2TO0.3.2.3.3.6"},
-  {17,      22,    kNoEvent, &Guard_0_3_2_3_3_2_to_0_3_2_3_3_7, &Action_0_3_2_3_3_2_to_0_3_2_3_3_7, "wumpie.kse.yaml:46 0.3.2.3.3.2TO0.3.2.3.3.7"},
-  {17,      23,    kNoEvent, &Guard_0_3_2_3_3_2_to_0_3_2_3_3_8, &Action_0_3_2_3_3_2_to_0_3_2_3_3_8, "wumpie.kse.yaml:48 0.3.2.3.3.2TO0.3.2.3.3.8"},
-  {18,      24,    kNoEvent, nullptr,                           nullptr,                            "wumpie.kse.yaml:54 0.3.2.3.3.3TO0.3.2.3.3.9"},
-  {19,      24,    kNoEvent, nullptr,                           nullptr,                            "wumpie.kse.yaml:53 0.3.2.3.3.4TO0.3.2.3.3.9"},
-  {20,      24,    kNoEvent, nullptr,                           nullptr,                            "wumpie.kse.yaml:52 0.3.2.3.3.5TO0.3.2.3.3.9"},
-  {21,      24,    kNoEvent, nullptr,                           nullptr,                            "wumpie.kse.yaml:51 0.3.2.3.3.6TO0.3.2.3.3.9"},
-  {22,      24,    kNoEvent, nullptr,                           nullptr,                            "wumpie.kse.yaml:50 0.3.2.3.3.7TO0.3.2.3.3.9"},
-  {23,      24,    kNoEvent, nullptr,                           nullptr,                            "wumpie.kse.yaml:49 0.3.2.3.3.8TO0.3.2.3.3.9"},
+  // source target event     guard                                    action                               origin
+  {1,       2,     kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:22 0.1TO0.2"},
+  {2,       3,     kNoEvent, nullptr,                                 &Action_Init_to_Play_or_NoPlay_plus, "wumpie.kse.yaml:24 0.2TO0.3"},
+  {3,       4,     kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:25 0.3TO0.4"},
+  {5,       6,     kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:55 0.3.1TO0.3.2"},
+  {6,       6,     kNoEvent, &Guard_Play_or_NoPlay_to_Play_or_NoPlay, nullptr,                             "wumpie.kse.yaml:57 0.3.2TO0.3.2"},
+  {6,       25,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:58 0.3.2TO0.3.3"},
+  {7,       8,     kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:26 0.3.2.1TO0.3.2.2"},
+  {8,       9,     kNoEvent, &Guard_Play_or_NoPlay_choice_to_Play,    nullptr,                             "wumpie.kse.yaml:28 0.3.2.2TO0.3.2.3"},
+  {8,       10,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:29 0.3.2.2TO0.3.2.4"},
+  {9,       11,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:31 0.3.2.3TO0.3.2.5"},
+  {10,      11,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:30 0.3.2.4TO0.3.2.5"},
+  {12,      13,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:32 0.3.2.3.1TO0.3.2.3.2"},
+  {13,      14,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:33 0.3.2.3.2TO0.3.2.3.3"},
+  {14,      15,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:34 0.3.2.3.3TO0.3.2.3.4"},
+  {16,      17,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:35 0.3.2.3.3.1TO0.3.2.3.3.2"},
+  {17,      18,    kNoEvent, nullptr,                                 &Action_Move_choice_to_Forward,      "wumpie.kse.yaml:38 0.3.2.3.3.2TO0.3.2.3.3.3"},
+  {17,      19,    kNoEvent, &Guard_Move_choice_to_TurnLeft,          &Action_Move_choice_to_TurnLeft,     "wumpie.kse.yaml:41 0.3.2.3.3.2TO0.3.2.3.3.4"},
+  {17,      20,    kNoEvent, &Guard_Move_choice_to_TurnRight,         &Action_Move_choice_to_TurnRight,    "wumpie.kse.yaml:43 0.3.2.3.3.2TO0.3.2.3.3.5"},
+  {17,      21,    kNoEvent, &Guard_Move_choice_to_Grab,              &Action_Move_choice_to_Grab,         "wumpie.kse.yaml:44 0.3.2.3.3.2TO0.3.2.3.3.6"},
+  {17,      22,    kNoEvent, &Guard_Move_choice_to_Shoot,             &Action_Move_choice_to_Shoot,        "wumpie.kse.yaml:46 0.3.2.3.3.2TO0.3.2.3.3.7"},
+  {17,      23,    kNoEvent, &Guard_Move_choice_to_Climb,             &Action_Move_choice_to_Climb,        "wumpie.kse.yaml:48 0.3.2.3.3.2TO0.3.2.3.3.8"},
+  {18,      24,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:54 0.3.2.3.3.3TO0.3.2.3.3.9"},
+  {19,      24,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:53 0.3.2.3.3.4TO0.3.2.3.3.9"},
+  {20,      24,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:52 0.3.2.3.3.5TO0.3.2.3.3.9"},
+  {21,      24,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:51 0.3.2.3.3.6TO0.3.2.3.3.9"},
+  {22,      24,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:50 0.3.2.3.3.7TO0.3.2.3.3.9"},
+  {23,      24,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:49 0.3.2.3.3.8TO0.3.2.3.3.9"},
 };
 // clang-format on
 
@@ -307,112 +297,53 @@ std::string GetValue([[maybe_unused]] const Blackboard& bb, [[maybe_unused]] std
   return {};
 }
 
-// ---- The compiled step: the rules of docs/semantics.md as straight-line code. ----
-// The same rules as the table engine kse::rt::Machine<Blackboard> over kChart (tests/step_equivalence
-// compares them); every id below is a row of kStates or kTransitions. The specializations are
-// `inline` so that the compiler folds each region's pass into its parent's (one call per level saved).
+// ---- The compiled step: the chart's step plan (docs/semantics.md) as plain code, the rules of the table
+// engine kse::rt::Machine<Blackboard> (tests/step_equivalence compares them); numbers are kTransitions rows. ----
 
-template <> inline bool CompiledMachine::Pass<0>();
-template <> inline bool CompiledMachine::Pass<3>();
-template <> inline bool CompiledMachine::Pass<6>();
-template <> inline bool CompiledMachine::Pass<9>();
-template <> inline bool CompiledMachine::Pass<14>();
-template <> inline CompiledMachine::Try CompiledMachine::Branches<8>(int, bool);
-template <> inline CompiledMachine::Try CompiledMachine::Branches<17>(int, bool);
-template <> inline void CompiledMachine::Enter<0>();
-template <> inline void CompiledMachine::EnterDefault<0>();
-template <> inline void CompiledMachine::Exit<0>();
-template <> inline void CompiledMachine::Enter<1>();
-template <> inline void CompiledMachine::Exit<1>();
-template <> inline void CompiledMachine::Enter<2>();
-template <> inline void CompiledMachine::Exit<2>();
-template <> inline void CompiledMachine::Enter<3>();
-template <> inline void CompiledMachine::EnterDefault<3>();
-template <> inline void CompiledMachine::Exit<3>();
-template <> inline void CompiledMachine::Enter<4>();
-template <> inline void CompiledMachine::Exit<4>();
-template <> inline void CompiledMachine::Enter<5>();
-template <> inline void CompiledMachine::Exit<5>();
-template <> inline void CompiledMachine::Enter<6>();
-template <> inline void CompiledMachine::EnterDefault<6>();
-template <> inline void CompiledMachine::Exit<6>();
-template <> inline void CompiledMachine::Enter<7>();
-template <> inline void CompiledMachine::Exit<7>();
-template <> inline void CompiledMachine::Enter<9>();
-template <> inline void CompiledMachine::EnterDefault<9>();
-template <> inline void CompiledMachine::Exit<9>();
-template <> inline void CompiledMachine::Enter<10>();
-template <> inline void CompiledMachine::Exit<10>();
-template <> inline void CompiledMachine::Enter<11>();
-template <> inline void CompiledMachine::Exit<11>();
-template <> inline void CompiledMachine::Enter<12>();
-template <> inline void CompiledMachine::Exit<12>();
-template <> inline void CompiledMachine::Enter<13>();
-template <> inline void CompiledMachine::Exit<13>();
-template <> inline void CompiledMachine::Enter<14>();
-template <> inline void CompiledMachine::EnterDefault<14>();
-template <> inline void CompiledMachine::Exit<14>();
-template <> inline void CompiledMachine::Enter<15>();
-template <> inline void CompiledMachine::Exit<15>();
-template <> inline void CompiledMachine::Enter<16>();
-template <> inline void CompiledMachine::Exit<16>();
-template <> inline void CompiledMachine::Enter<18>();
-template <> inline void CompiledMachine::Exit<18>();
-template <> inline void CompiledMachine::Enter<19>();
-template <> inline void CompiledMachine::Exit<19>();
-template <> inline void CompiledMachine::Enter<20>();
-template <> inline void CompiledMachine::Exit<20>();
-template <> inline void CompiledMachine::Enter<21>();
-template <> inline void CompiledMachine::Exit<21>();
-template <> inline void CompiledMachine::Enter<22>();
-template <> inline void CompiledMachine::Exit<22>();
-template <> inline void CompiledMachine::Enter<23>();
-template <> inline void CompiledMachine::Exit<23>();
-template <> inline void CompiledMachine::Enter<24>();
-template <> inline void CompiledMachine::Exit<24>();
-template <> inline void CompiledMachine::Enter<25>();
-template <> inline void CompiledMachine::Exit<25>();
-template <> inline void CompiledMachine::Fire<0>();
-template <> inline void CompiledMachine::Fire<1>();
-template <> inline void CompiledMachine::Fire<2>();
-template <> inline void CompiledMachine::Fire<3>();
-template <> inline void CompiledMachine::Fire<4>();
-template <> inline void CompiledMachine::Fire<5>();
-template <> inline void CompiledMachine::Fire<6>();
-template <> inline void CompiledMachine::Fire<7>();
-template <> inline void CompiledMachine::Fire<8>();
-template <> inline void CompiledMachine::Fire<9>();
-template <> inline void CompiledMachine::Fire<10>();
-template <> inline void CompiledMachine::Fire<11>();
-template <> inline void CompiledMachine::Fire<12>();
-template <> inline void CompiledMachine::Fire<13>();
-template <> inline void CompiledMachine::Fire<14>();
-template <> inline void CompiledMachine::Fire<15>();
-template <> inline void CompiledMachine::Fire<16>();
-template <> inline void CompiledMachine::Fire<17>();
-template <> inline void CompiledMachine::Fire<18>();
-template <> inline void CompiledMachine::Fire<19>();
-template <> inline void CompiledMachine::Fire<20>();
-template <> inline void CompiledMachine::Fire<21>();
-template <> inline void CompiledMachine::Fire<22>();
-template <> inline void CompiledMachine::Fire<23>();
-template <> inline void CompiledMachine::Fire<24>();
-template <> inline void CompiledMachine::Fire<25>();
-template <> inline void CompiledMachine::Fire<26>();
+// The states: rows of kStates.
+enum : kse::rt::StateId {
+  kWumpie = 0,  // wumpie.live:1:1  wumpie
+  kWumpie_start = 1,  // wumpie.live:1:10  wumpie/start
+  kInit = 2,  // wumpie.live:1:10  wumpie/init
+  kPlay_or_NoPlay_plus = 3,  // wumpie.live:1:15  wumpie/(Play|NoPlay)+
+  kWumpie_end = 4,  // wumpie.live:1:10  wumpie/end
+  kPlay_or_NoPlay_plus_start = 5,  // wumpie.live:1:15  wumpie/(Play|NoPlay)+/start
+  kPlay_or_NoPlay = 6,  // wumpie.live:1:15  wumpie/(Play|NoPlay)+/(Play|NoPlay)
+  kPlay_or_NoPlay_start = 7,  // wumpie.live:1:16  wumpie/(Play|NoPlay)+/(Play|NoPlay)/start
+  kPlay_or_NoPlay_choice = 8,  // wumpie.live:1:16  wumpie/(Play|NoPlay)+/(Play|NoPlay)/choice
+  kPlay = 9,  // wumpie.live:1:16  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play
+  kNoPlay = 10,  // wumpie.live:1:23  wumpie/(Play|NoPlay)+/(Play|NoPlay)/NoPlay
+  kPlay_or_NoPlay_end = 11,  // wumpie.live:1:16  wumpie/(Play|NoPlay)+/(Play|NoPlay)/end
+  kPlay_start = 12,  // wumpie.live:2:8  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/start
+  kPercept = 13,  // wumpie.live:2:8  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/percept
+  kMove = 14,  // wumpie.live:2:16  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move
+  kPlay_end = 15,  // wumpie.live:2:8  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/end
+  kMove_start = 16,  // wumpie.live:3:8  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/start
+  kMove_choice = 17,  // wumpie.live:3:8  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/choice
+  kForward = 18,  // wumpie.live:3:8  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/forward
+  kTurnLeft = 19,  // wumpie.live:3:18  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/turnLeft
+  kTurnRight = 20,  // wumpie.live:3:29  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/turnRight
+  kGrab = 21,  // wumpie.live:3:41  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/grab
+  kShoot = 22,  // wumpie.live:3:48  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/shoot
+  kClimb = 23,  // wumpie.live:3:56  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/climb
+  kMove_end = 24,  // wumpie.live:3:8  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/end
+  kPlay_or_NoPlay_plus_end = 25,  // wumpie.live:1:15  wumpie/(Play|NoPlay)+/end
+};
 
 CompiledMachine::CompiledMachine(Blackboard& bb, kse::rt::Clock& clock, const kse::rt::Options& options)
     : kse::rt::CompiledMachine<Blackboard>(kChart, bb, clock, options) {}
 
 void CompiledMachine::Start() {
   if (!MayStart()) return;
-  if (active_[0] != 0) Exit<0>();  // a finished run still shows root/END
+  if (active_[kWumpie] != 0) Exit_Wumpie();  // a finished run still shows its END
   Started();
-  EnterDefault<0>();
+  Activate(kWumpie, kNone);
+  Activate(kWumpie_start, kWumpie);
 }
 
 void CompiledMachine::Stop() {
   if (!MayStop()) return;
-  if (active_[0] != 0) Exit<0>();
+  if (active_[kWumpie] != 0) Exit_Wumpie();
   Stopped();
 }
 
@@ -420,1103 +351,301 @@ void CompiledMachine::Stop() {
 kse::rt::StepResult CompiledMachine::Step() {
   kse::rt::StepResult result;
   if (!BeginCompiledStep(&result)) return result;
-  do {
-    BeginPass();
-  } while (EndPass(Pass<0>()));
+  do BeginPass(); while (EndPass(Pass_Wumpie()));
   return EndCompiledStep();
 }
 
-// A compound transition (rule 9): its segments in order, each exit, action and entry.
-void CompiledMachine::FireChain() {
-  if (!MayFire(chain_[0])) return;
-  for (int k = 0; k < chain_len_; ++k) {
+// Rule 6 in wumpie (wumpie.live:1:1): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Wumpie() {
+  switch (active_child_[kWumpie]) {
+    case kWumpie_start:  // wumpie.live:1:10
+      // wumpie.kse.yaml:22  start -> init
+      if (entered_[kInit] == stamp_ || ran_activity_[kWumpie] == stamp_) return false;
+      if (!Fires(0)) return true;  // rule 15 ended the step
+      Deactivate(kWumpie_start, kWumpie);
+      ActivateMarked(kInit, kWumpie);
+      RunActivity(&Act_init, kWumpie);
+      return true;
+    case kInit:  // wumpie.live:1:10
+      // wumpie.kse.yaml:24  init -> (Play|NoPlay)+  /posX = 1; posY = 1; dir = 0; gold = false; arrow = true; climbed = false; turnedLeft = false; turnedRight = false
+      if (entered_[kPlay_or_NoPlay_plus] == stamp_) return false;
+      if (!Fires(1)) return true;  // rule 15 ended the step
+      Deactivate(kInit, kWumpie);
+      Action_Init_to_Play_or_NoPlay_plus(*bb_, *this);
+      ActivateMarked(kPlay_or_NoPlay_plus, kWumpie);
+      Activate(kPlay_or_NoPlay_plus_start, kPlay_or_NoPlay_plus);
+      return true;
+    case kPlay_or_NoPlay_plus:  // wumpie.live:1:15
+      if (Pass_Play_or_NoPlay_plus()) return true;
+      if (!(active_child_[kPlay_or_NoPlay_plus] == kPlay_or_NoPlay_plus_end)) return false;  // not completed (rule 7)
+      // wumpie.kse.yaml:25  (Play|NoPlay)+ -> end
+      if (entered_[kWumpie_end] == stamp_) return false;
+      if (!Fires(2)) return true;  // rule 15 ended the step
+      Exit_Play_or_NoPlay_plus();
+      ActivateMarked(kWumpie_end, kWumpie);
+      Finish();
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in wumpie/(Play|NoPlay)+ (wumpie.live:1:15): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Play_or_NoPlay_plus() {
+  switch (active_child_[kPlay_or_NoPlay_plus]) {
+    case kPlay_or_NoPlay_plus_start:  // wumpie.live:1:15
+      // wumpie.kse.yaml:55  start -> (Play|NoPlay)
+      if (entered_[kPlay_or_NoPlay] == stamp_) return false;
+      if (!Fires(3)) return true;  // rule 15 ended the step
+      Deactivate(kPlay_or_NoPlay_plus_start, kPlay_or_NoPlay_plus);
+      ActivateMarked(kPlay_or_NoPlay, kPlay_or_NoPlay_plus);
+      Activate(kPlay_or_NoPlay_start, kPlay_or_NoPlay);
+      return true;
+    case kPlay_or_NoPlay:  // wumpie.live:1:15
+      if (Pass_Play_or_NoPlay()) return true;
+      if (!(active_child_[kPlay_or_NoPlay] == kPlay_or_NoPlay_end)) return false;  // not completed (rule 7)
+      // wumpie.kse.yaml:57  (Play|NoPlay) -> (Play|NoPlay)  [!climbed]
+      if (Guard_Play_or_NoPlay_to_Play_or_NoPlay(*bb_, *this)) {
+        if (entered_[kPlay_or_NoPlay] == stamp_) return false;
+        if (!Fires(4)) return true;  // rule 15 ended the step
+        Exit_Play_or_NoPlay();
+        ActivateMarked(kPlay_or_NoPlay, kPlay_or_NoPlay_plus);
+        Activate(kPlay_or_NoPlay_start, kPlay_or_NoPlay);
+        return true;
+      }
+      // wumpie.kse.yaml:58  (Play|NoPlay) -> end
+      if (entered_[kPlay_or_NoPlay_plus_end] == stamp_) return false;
+      if (!Fires(5)) return true;  // rule 15 ended the step
+      Exit_Play_or_NoPlay();
+      ActivateMarked(kPlay_or_NoPlay_plus_end, kPlay_or_NoPlay_plus);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in wumpie/(Play|NoPlay)+/(Play|NoPlay) (wumpie.live:1:15): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Play_or_NoPlay() {
+  switch (active_child_[kPlay_or_NoPlay]) {
+    case kPlay_or_NoPlay_start:  // wumpie.live:1:16
+      // wumpie.kse.yaml:26  start -> choice
+      chain_[0] = 6;
+      if (const Try t = Branches_Play_or_NoPlay_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
+      return false;
+    case kPlay:  // wumpie.live:1:16
+      if (Pass_Play()) return true;
+      if (!(active_child_[kPlay] == kPlay_end)) return false;  // not completed (rule 7)
+      // wumpie.kse.yaml:31  Play -> end
+      if (entered_[kPlay_or_NoPlay_end] == stamp_) return false;
+      if (!Fires(9)) return true;  // rule 15 ended the step
+      Exit_Play();
+      ActivateMarked(kPlay_or_NoPlay_end, kPlay_or_NoPlay);
+      return true;
+    case kNoPlay:  // wumpie.live:1:23
+      // wumpie.kse.yaml:30  NoPlay -> end
+      if (entered_[kPlay_or_NoPlay_end] == stamp_) return false;
+      if (!Fires(10)) return true;  // rule 15 ended the step
+      Deactivate(kNoPlay, kPlay_or_NoPlay);
+      ActivateMarked(kPlay_or_NoPlay_end, kPlay_or_NoPlay);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play (wumpie.live:1:16): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Play() {
+  switch (active_child_[kPlay]) {
+    case kPlay_start:  // wumpie.live:2:8
+      // wumpie.kse.yaml:32  start -> percept
+      if (entered_[kPercept] == stamp_ || ran_activity_[kPlay] == stamp_) return false;
+      if (!Fires(11)) return true;  // rule 15 ended the step
+      Deactivate(kPlay_start, kPlay);
+      ActivateMarked(kPercept, kPlay);
+      RunActivity(&Act_percept, kPlay);
+      return true;
+    case kPercept:  // wumpie.live:2:8
+      // wumpie.kse.yaml:33  percept -> Move
+      if (entered_[kMove] == stamp_) return false;
+      if (!Fires(12)) return true;  // rule 15 ended the step
+      Deactivate(kPercept, kPlay);
+      ActivateMarked(kMove, kPlay);
+      Activate(kMove_start, kMove);
+      return true;
+    case kMove:  // wumpie.live:2:16
+      if (Pass_Move()) return true;
+      if (!(active_child_[kMove] == kMove_end)) return false;  // not completed (rule 7)
+      // wumpie.kse.yaml:34  Move -> end
+      if (entered_[kPlay_end] == stamp_) return false;
+      if (!Fires(13)) return true;  // rule 15 ended the step
+      Exit_Move();
+      ActivateMarked(kPlay_end, kPlay);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Rule 6 in wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move (wumpie.live:2:16): per active child, its event, inner, eventless steps.
+bool CompiledMachine::Pass_Move() {
+  switch (active_child_[kMove]) {
+    case kMove_start:  // wumpie.live:3:8
+      // wumpie.kse.yaml:35  start -> choice
+      chain_[0] = 14;
+      if (const Try t = Branches_Move_choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
+      return false;
+    case kForward:  // wumpie.live:3:8
+      // wumpie.kse.yaml:54  forward -> end
+      if (entered_[kMove_end] == stamp_) return false;
+      if (!Fires(21)) return true;  // rule 15 ended the step
+      Deactivate(kForward, kMove);
+      ActivateMarked(kMove_end, kMove);
+      return true;
+    case kTurnLeft:  // wumpie.live:3:18
+      // wumpie.kse.yaml:53  turnLeft -> end
+      if (entered_[kMove_end] == stamp_) return false;
+      if (!Fires(22)) return true;  // rule 15 ended the step
+      Deactivate(kTurnLeft, kMove);
+      ActivateMarked(kMove_end, kMove);
+      return true;
+    case kTurnRight:  // wumpie.live:3:29
+      // wumpie.kse.yaml:52  turnRight -> end
+      if (entered_[kMove_end] == stamp_) return false;
+      if (!Fires(23)) return true;  // rule 15 ended the step
+      Deactivate(kTurnRight, kMove);
+      ActivateMarked(kMove_end, kMove);
+      return true;
+    case kGrab:  // wumpie.live:3:41
+      // wumpie.kse.yaml:51  grab -> end
+      if (entered_[kMove_end] == stamp_) return false;
+      if (!Fires(24)) return true;  // rule 15 ended the step
+      Deactivate(kGrab, kMove);
+      ActivateMarked(kMove_end, kMove);
+      return true;
+    case kShoot:  // wumpie.live:3:48
+      // wumpie.kse.yaml:50  shoot -> end
+      if (entered_[kMove_end] == stamp_) return false;
+      if (!Fires(25)) return true;  // rule 15 ended the step
+      Deactivate(kShoot, kMove);
+      ActivateMarked(kMove_end, kMove);
+      return true;
+    case kClimb:  // wumpie.live:3:56
+      // wumpie.kse.yaml:49  climb -> end
+      if (entered_[kMove_end] == stamp_) return false;
+      if (!Fires(26)) return true;  // rule 15 ended the step
+      Deactivate(kClimb, kMove);
+      ActivateMarked(kMove_end, kMove);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// The branches of wumpie/(Play|NoPlay)+/(Play|NoPlay)/choice (wumpie.live:1:16), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // wumpie.kse.yaml:28  choice -> Play  [!climbed]
+  if (Guard_Play_or_NoPlay_choice_to_Play(*bb_, *this)) return Branch(depth, 7, twice || entered_[kPlay] == stamp_);
+  // wumpie.kse.yaml:29  choice -> NoPlay
+  return Branch(depth, 8, twice || entered_[kNoPlay] == stamp_ || ran_activity_[kPlay_or_NoPlay] == stamp_);
+}
+
+// The branches of wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/choice (wumpie.live:3:8), after the segments in chain_[0..depth) (rule 9).
+CompiledMachine::Try CompiledMachine::Branches_Move_choice(int depth, bool twice) {
+  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
+  // wumpie.kse.yaml:41  choice -> turnLeft  [!percept.Bump && (gold && !(posX == 1 && posY == 1) && !(posY > 1 && dir == 3) && !(posY == 1 && dir == 2) || !gold && !percept.Glitter && percept.Breeze && !turnedLeft && !turnedRight)]/dir = (dir + 1) % 4; turnedLeft = true
+  if (Guard_Move_choice_to_TurnLeft(*bb_, *this)) return Branch(depth, 16, twice || entered_[kTurnLeft] == stamp_ || ran_activity_[kMove] == stamp_);
+  // wumpie.kse.yaml:43  choice -> turnRight  [percept.Bump]/posX -= (dir + 1) % 2 * (1 - dir); posY -= dir % 2 * (2 - dir); dir = (dir + 3) % 4; turnedRight = true
+  if (Guard_Move_choice_to_TurnRight(*bb_, *this)) return Branch(depth, 17, twice || entered_[kTurnRight] == stamp_ || ran_activity_[kMove] == stamp_);
+  // wumpie.kse.yaml:44  choice -> grab  [percept.Glitter && !gold && !percept.Bump]/gold = true
+  if (Guard_Move_choice_to_Grab(*bb_, *this)) return Branch(depth, 18, twice || entered_[kGrab] == stamp_ || ran_activity_[kMove] == stamp_);
+  // wumpie.kse.yaml:46  choice -> shoot  [percept.Stench && arrow && !gold && !percept.Glitter && !percept.Bump && !(percept.Breeze && !turnedLeft && !turnedRight)]/arrow = false
+  if (Guard_Move_choice_to_Shoot(*bb_, *this)) return Branch(depth, 19, twice || entered_[kShoot] == stamp_ || ran_activity_[kMove] == stamp_);
+  // wumpie.kse.yaml:48  choice -> climb  [gold && posX == 1 && posY == 1 && !percept.Bump]/climbed = true
+  if (Guard_Move_choice_to_Climb(*bb_, *this)) return Branch(depth, 20, twice || entered_[kClimb] == stamp_ || ran_activity_[kMove] == stamp_);
+  // wumpie.kse.yaml:38  choice -> forward  /posX += (dir + 1) % 2 * (1 - dir); posY += dir % 2 * (2 - dir); turnedLeft = false; turnedRight = false
+  return Branch(depth, 15, twice || entered_[kForward] == stamp_ || ran_activity_[kMove] == stamp_);
+}
+
+// A compound transition (rule 9): its segments in order. True: the pass progressed.
+bool CompiledMachine::FireChain() {
+  if (!MayFire(chain_[0])) return true;
+  for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
+    Fired(chain_[k]);
     switch (chain_[k]) {
-      case 6:
-        Fire<6>();
+      case 6:  // wumpie.kse.yaml:26  start -> choice
+        Deactivate(kPlay_or_NoPlay_start, kPlay_or_NoPlay);
         break;
-      case 7:
-        Fire<7>();
+      case 7:  // wumpie.kse.yaml:28  choice -> Play  [!climbed]
+        ActivateMarked(kPlay, kPlay_or_NoPlay);
+        Activate(kPlay_start, kPlay);
         break;
-      case 8:
-        Fire<8>();
+      case 8:  // wumpie.kse.yaml:29  choice -> NoPlay
+        ActivateMarked(kNoPlay, kPlay_or_NoPlay);
+        RunActivity(&Act_NoPlay, kPlay_or_NoPlay);
         break;
-      case 14:
-        Fire<14>();
+      case 14:  // wumpie.kse.yaml:35  start -> choice
+        Deactivate(kMove_start, kMove);
         break;
-      case 15:
-        Fire<15>();
+      case 15:  // wumpie.kse.yaml:38  choice -> forward  /posX += (dir + 1) % 2 * (1 - dir); posY += dir % 2 * (2 - dir); turnedLeft = false; turnedRight = false
+        Action_Move_choice_to_Forward(*bb_, *this);
+        ActivateMarked(kForward, kMove);
+        RunActivity(&Act_forward, kMove);
         break;
-      case 16:
-        Fire<16>();
+      case 16:  // wumpie.kse.yaml:41  choice -> turnLeft  [!percept.Bump && (gold && !(posX == 1 && posY == 1) && !(posY > 1 && dir == 3) && !(posY == 1 && dir == 2) || !gold && !percept.Glitter && percept.Breeze && !turnedLeft && !turnedRight)]/dir = (dir + 1) % 4; turnedLeft = true
+        Action_Move_choice_to_TurnLeft(*bb_, *this);
+        ActivateMarked(kTurnLeft, kMove);
+        RunActivity(&Act_turnLeft, kMove);
         break;
-      case 17:
-        Fire<17>();
+      case 17:  // wumpie.kse.yaml:43  choice -> turnRight  [percept.Bump]/posX -= (dir + 1) % 2 * (1 - dir); posY -= dir % 2 * (2 - dir); dir = (dir + 3) % 4; turnedRight = true
+        Action_Move_choice_to_TurnRight(*bb_, *this);
+        ActivateMarked(kTurnRight, kMove);
+        RunActivity(&Act_turnRight, kMove);
         break;
-      case 18:
-        Fire<18>();
+      case 18:  // wumpie.kse.yaml:44  choice -> grab  [percept.Glitter && !gold && !percept.Bump]/gold = true
+        Action_Move_choice_to_Grab(*bb_, *this);
+        ActivateMarked(kGrab, kMove);
+        RunActivity(&Act_grab, kMove);
         break;
-      case 19:
-        Fire<19>();
+      case 19:  // wumpie.kse.yaml:46  choice -> shoot  [percept.Stench && arrow && !gold && !percept.Glitter && !percept.Bump && !(percept.Breeze && !turnedLeft && !turnedRight)]/arrow = false
+        Action_Move_choice_to_Shoot(*bb_, *this);
+        ActivateMarked(kShoot, kMove);
+        RunActivity(&Act_shoot, kMove);
         break;
-      case 20:
-        Fire<20>();
+      case 20:  // wumpie.kse.yaml:48  choice -> climb  [gold && posX == 1 && posY == 1 && !percept.Bump]/climbed = true
+        Action_Move_choice_to_Climb(*bb_, *this);
+        ActivateMarked(kClimb, kMove);
+        RunActivity(&Act_climb, kMove);
         break;
-      default:
-        break;
+      default: break;
     }
-    if (!running_) return;  // the root reached its END
   }
+  return true;
 }
 
-// Rule 6 in region wumpie: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<0>() {
-  switch (active_child_[0]) {
-    case 1: {  // wumpie/start
-      // row 0: start -> init
-      if (entered_[2] == stamp_ || ran_activity_[0] == stamp_) {
-        return false;
-      }
-      if (MayFire(0)) Fire<0>();
-      return true;
-    }
-    case 2: {  // wumpie/init
-      // row 1: init -> (Play|NoPlay)+  /posX = 1; posY = 1; dir = 0; gold = false; arrow = true; climbed = false; turnedLeft = false; turnedRight = false
-      if (entered_[3] == stamp_) {
-        return false;
-      }
-      if (MayFire(1)) Fire<1>();
-      return true;
-    }
-    case 3: {  // wumpie/(Play|NoPlay)+
-      if (Pass<3>()) return true;
-      if (active_child_[3] == 25) {
-        // row 2: (Play|NoPlay)+ -> end
-        if (entered_[4] == stamp_) {
-          return false;
-        }
-        if (MayFire(2)) Fire<2>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
+void CompiledMachine::Exit_Wumpie() {  // wumpie.live:1:1  wumpie
+  if (active_child_[kWumpie] == kPlay_or_NoPlay_plus) Exit_Play_or_NoPlay_plus(); else DeactivateChild(kWumpie);
+  Deactivate(kWumpie, kNone);
 }
 
-// Rule 6 in region wumpie/(Play|NoPlay)+: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<3>() {
-  switch (active_child_[3]) {
-    case 5: {  // wumpie/(Play|NoPlay)+/start
-      // row 3: start -> (Play|NoPlay)
-      if (entered_[6] == stamp_) {
-        return false;
-      }
-      if (MayFire(3)) Fire<3>();
-      return true;
-    }
-    case 6: {  // wumpie/(Play|NoPlay)+/(Play|NoPlay)
-      if (Pass<6>()) return true;
-      if (active_child_[6] == 11) {
-        // row 4: (Play|NoPlay) -> (Play|NoPlay)  [!climbed]
-        if (Guard_0_3_2_to_0_3_2(*bb_, *this)) {
-          if (entered_[6] == stamp_) {
-            return false;
-          }
-          if (MayFire(4)) Fire<4>();
-          return true;
-        }
-        // row 5: (Play|NoPlay) -> end
-        if (entered_[25] == stamp_) {
-          return false;
-        }
-        if (MayFire(5)) Fire<5>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
+void CompiledMachine::Exit_Play_or_NoPlay_plus() {  // wumpie.live:1:15  wumpie/(Play|NoPlay)+
+  if (active_child_[kPlay_or_NoPlay_plus] == kPlay_or_NoPlay) Exit_Play_or_NoPlay(); else DeactivateChild(kPlay_or_NoPlay_plus);
+  Deactivate(kPlay_or_NoPlay_plus, kWumpie);
 }
 
-// Rule 6 in region wumpie/(Play|NoPlay)+/(Play|NoPlay): per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<6>() {
-  switch (active_child_[6]) {
-    case 7: {  // wumpie/(Play|NoPlay)+/(Play|NoPlay)/start
-      // row 6: start -> choice
-      {
-        chain_[0] = 6;
-        const Try t = Branches<8>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
-      return false;
-    }
-    case 9: {  // wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play
-      if (Pass<9>()) return true;
-      if (active_child_[9] == 15) {
-        // row 9: Play -> end
-        if (entered_[11] == stamp_) {
-          return false;
-        }
-        if (MayFire(9)) Fire<9>();
-        return true;
-      }
-      return false;
-    }
-    case 10: {  // wumpie/(Play|NoPlay)+/(Play|NoPlay)/NoPlay
-      // row 10: NoPlay -> end
-      if (entered_[11] == stamp_) {
-        return false;
-      }
-      if (MayFire(10)) Fire<10>();
-      return true;
-    }
-    default:
-      return false;
-  }
+void CompiledMachine::Exit_Play_or_NoPlay() {  // wumpie.live:1:15  wumpie/(Play|NoPlay)+/(Play|NoPlay)
+  if (active_child_[kPlay_or_NoPlay] == kPlay) Exit_Play(); else DeactivateChild(kPlay_or_NoPlay);
+  Deactivate(kPlay_or_NoPlay, kPlay_or_NoPlay_plus);
 }
 
-// Rule 6 in region wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<9>() {
-  switch (active_child_[9]) {
-    case 12: {  // wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/start
-      // row 11: start -> percept
-      if (entered_[13] == stamp_ || ran_activity_[9] == stamp_) {
-        return false;
-      }
-      if (MayFire(11)) Fire<11>();
-      return true;
-    }
-    case 13: {  // wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/percept
-      // row 12: percept -> Move
-      if (entered_[14] == stamp_) {
-        return false;
-      }
-      if (MayFire(12)) Fire<12>();
-      return true;
-    }
-    case 14: {  // wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move
-      if (Pass<14>()) return true;
-      if (active_child_[14] == 24) {
-        // row 13: Move -> end
-        if (entered_[15] == stamp_) {
-          return false;
-        }
-        if (MayFire(13)) Fire<13>();
-        return true;
-      }
-      return false;
-    }
-    default:
-      return false;
-  }
+void CompiledMachine::Exit_Play() {  // wumpie.live:1:16  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play
+  if (active_child_[kPlay] == kMove) Exit_Move(); else DeactivateChild(kPlay);
+  Deactivate(kPlay, kPlay_or_NoPlay);
 }
 
-// Rule 6 in region wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move: per active child, its event transitions, its inside,
-// then its eventless transitions once it has completed.
-template <>
-inline bool CompiledMachine::Pass<14>() {
-  switch (active_child_[14]) {
-    case 16: {  // wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/start
-      // row 14: start -> choice
-      {
-        chain_[0] = 14;
-        const Try t = Branches<17>(1, false);
-        if (t == Try::kDeferred) {
-          return false;
-        }
-        if (t == Try::kFire) {
-          FireChain();
-          return true;
-        }
-      }
-      return false;
-    }
-    case 18: {  // wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/forward
-      // row 21: forward -> end
-      if (entered_[24] == stamp_) {
-        return false;
-      }
-      if (MayFire(21)) Fire<21>();
-      return true;
-    }
-    case 19: {  // wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/turnLeft
-      // row 22: turnLeft -> end
-      if (entered_[24] == stamp_) {
-        return false;
-      }
-      if (MayFire(22)) Fire<22>();
-      return true;
-    }
-    case 20: {  // wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/turnRight
-      // row 23: turnRight -> end
-      if (entered_[24] == stamp_) {
-        return false;
-      }
-      if (MayFire(23)) Fire<23>();
-      return true;
-    }
-    case 21: {  // wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/grab
-      // row 24: grab -> end
-      if (entered_[24] == stamp_) {
-        return false;
-      }
-      if (MayFire(24)) Fire<24>();
-      return true;
-    }
-    case 22: {  // wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/shoot
-      // row 25: shoot -> end
-      if (entered_[24] == stamp_) {
-        return false;
-      }
-      if (MayFire(25)) Fire<25>();
-      return true;
-    }
-    case 23: {  // wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/climb
-      // row 26: climb -> end
-      if (entered_[24] == stamp_) {
-        return false;
-      }
-      if (MayFire(26)) Fire<26>();
-      return true;
-    }
-    default:
-      return false;
-  }
+void CompiledMachine::Exit_Move() {  // wumpie.live:2:16  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move
+  DeactivateChild(kMove);
+  Deactivate(kMove, kPlay);
 }
-
-// The branches of wumpie/(Play|NoPlay)+/(Play|NoPlay)/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<8>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 7: choice -> Play  [!climbed]
-  if (Guard_0_3_2_2_to_0_3_2_3(*bb_, *this)) {
-    chain_[depth] = 7;
-    chain_len_ = depth + 1;
-    return twice || entered_[9] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 8: choice -> NoPlay
-  {
-    chain_[depth] = 8;
-    chain_len_ = depth + 1;
-    return twice || entered_[10] == stamp_ || ran_activity_[6] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
-}
-
-// The branches of wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/choice (rule 9), after the segments in chain_[0..depth).
-template <>
-inline CompiledMachine::Try CompiledMachine::Branches<17>(int depth, [[maybe_unused]] bool twice) {
-  if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than any template makes
-  // row 16: choice -> turnLeft  [!percept.Bump && (gold && !(posX == 1 && posY == 1) && !(posY > 1 && dir == 3) && !(posY == 1 && dir == 2) || !gold && !percept.Glitter && percept.Breeze && !turnedLeft && !turnedRight)]/dir = (dir + 1) % 4; turnedLeft = true
-  if (Guard_0_3_2_3_3_2_to_0_3_2_3_3_4(*bb_, *this)) {
-    chain_[depth] = 16;
-    chain_len_ = depth + 1;
-    return twice || entered_[19] == stamp_ || ran_activity_[14] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 17: choice -> turnRight  [percept.Bump]/posX -= (dir + 1) % 2 * (1 - dir); posY -= dir % 2 * (2 - dir); dir = (dir + 3) % 4; turnedRight = true
-  if (Guard_0_3_2_3_3_2_to_0_3_2_3_3_5(*bb_, *this)) {
-    chain_[depth] = 17;
-    chain_len_ = depth + 1;
-    return twice || entered_[20] == stamp_ || ran_activity_[14] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 18: choice -> grab  [percept.Glitter && !gold && !percept.Bump]/gold = true
-  if (Guard_0_3_2_3_3_2_to_0_3_2_3_3_6(*bb_, *this)) {
-    chain_[depth] = 18;
-    chain_len_ = depth + 1;
-    return twice || entered_[21] == stamp_ || ran_activity_[14] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 19: choice -> shoot  [percept.Stench && arrow && !gold && !percept.Glitter && !percept.Bump && !(percept.Breeze && !turnedLeft && !turnedRight)]/arrow = false
-  if (Guard_0_3_2_3_3_2_to_0_3_2_3_3_7(*bb_, *this)) {
-    chain_[depth] = 19;
-    chain_len_ = depth + 1;
-    return twice || entered_[22] == stamp_ || ran_activity_[14] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 20: choice -> climb  [gold && posX == 1 && posY == 1 && !percept.Bump]/climbed = true
-  if (Guard_0_3_2_3_3_2_to_0_3_2_3_3_8(*bb_, *this)) {
-    chain_[depth] = 20;
-    chain_len_ = depth + 1;
-    return twice || entered_[23] == stamp_ || ran_activity_[14] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  // row 15: choice -> forward  /posX += (dir + 1) % 2 * (1 - dir); posY += dir % 2 * (2 - dir); turnedLeft = false; turnedRight = false
-  {
-    chain_[depth] = 15;
-    chain_len_ = depth + 1;
-    return twice || entered_[18] == stamp_ || ran_activity_[14] == stamp_ ? Try::kDeferred : Try::kFire;
-  }
-  return Try::kNo;
-}
-
-// row 0: start -> init
-template <>
-inline void CompiledMachine::Fire<0>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 0);
-  Exit<1>();
-  Enter<2>();
-}
-
-// row 1: init -> (Play|NoPlay)+  /posX = 1; posY = 1; dir = 0; gold = false; arrow = true; climbed = false; turnedLeft = false; turnedRight = false
-template <>
-inline void CompiledMachine::Fire<1>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 1);
-  Exit<2>();
-  Action_0_2_to_0_3(*bb_, *this);
-  Enter<3>();
-  Enter<5>();
-}
-
-// row 2: (Play|NoPlay)+ -> end
-template <>
-inline void CompiledMachine::Fire<2>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 2);
-  Exit<3>();
-  Enter<4>();
-}
-
-// row 3: start -> (Play|NoPlay)
-template <>
-inline void CompiledMachine::Fire<3>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 3);
-  Exit<5>();
-  Enter<6>();
-  Enter<7>();
-}
-
-// row 4: (Play|NoPlay) -> (Play|NoPlay)  [!climbed]
-template <>
-inline void CompiledMachine::Fire<4>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 4);
-  Exit<6>();
-  Enter<6>();
-  Enter<7>();
-}
-
-// row 5: (Play|NoPlay) -> end
-template <>
-inline void CompiledMachine::Fire<5>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 5);
-  Exit<6>();
-  Enter<25>();
-}
-
-// row 6: start -> choice
-template <>
-inline void CompiledMachine::Fire<6>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 6);
-  Exit<7>();
-}
-
-// row 7: choice -> Play  [!climbed]
-template <>
-inline void CompiledMachine::Fire<7>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 7);
-  Enter<9>();
-  Enter<12>();
-}
-
-// row 8: choice -> NoPlay
-template <>
-inline void CompiledMachine::Fire<8>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 8);
-  Enter<10>();
-}
-
-// row 9: Play -> end
-template <>
-inline void CompiledMachine::Fire<9>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 9);
-  Exit<9>();
-  Enter<11>();
-}
-
-// row 10: NoPlay -> end
-template <>
-inline void CompiledMachine::Fire<10>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 10);
-  Exit<10>();
-  Enter<11>();
-}
-
-// row 11: start -> percept
-template <>
-inline void CompiledMachine::Fire<11>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 11);
-  Exit<12>();
-  Enter<13>();
-}
-
-// row 12: percept -> Move
-template <>
-inline void CompiledMachine::Fire<12>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 12);
-  Exit<13>();
-  Enter<14>();
-  Enter<16>();
-}
-
-// row 13: Move -> end
-template <>
-inline void CompiledMachine::Fire<13>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 13);
-  Exit<14>();
-  Enter<15>();
-}
-
-// row 14: start -> choice
-template <>
-inline void CompiledMachine::Fire<14>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 14);
-  Exit<16>();
-}
-
-// row 15: choice -> forward  /posX += (dir + 1) % 2 * (1 - dir); posY += dir % 2 * (2 - dir); turnedLeft = false; turnedRight = false
-template <>
-inline void CompiledMachine::Fire<15>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 15);
-  Action_0_3_2_3_3_2_to_0_3_2_3_3_3(*bb_, *this);
-  Enter<18>();
-}
-
-// row 16: choice -> turnLeft  [!percept.Bump && (gold && !(posX == 1 && posY == 1) && !(posY > 1 && dir == 3) && !(posY == 1 && dir == 2) || !gold && !percept.Glitter && percept.Breeze && !turnedLeft && !turnedRight)]/dir = (dir + 1) % 4; turnedLeft = true
-template <>
-inline void CompiledMachine::Fire<16>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 16);
-  Action_0_3_2_3_3_2_to_0_3_2_3_3_4(*bb_, *this);
-  Enter<19>();
-}
-
-// row 17: choice -> turnRight  [percept.Bump]/posX -= (dir + 1) % 2 * (1 - dir); posY -= dir % 2 * (2 - dir); dir = (dir + 3) % 4; turnedRight = true
-template <>
-inline void CompiledMachine::Fire<17>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 17);
-  Action_0_3_2_3_3_2_to_0_3_2_3_3_5(*bb_, *this);
-  Enter<20>();
-}
-
-// row 18: choice -> grab  [percept.Glitter && !gold && !percept.Bump]/gold = true
-template <>
-inline void CompiledMachine::Fire<18>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 18);
-  Action_0_3_2_3_3_2_to_0_3_2_3_3_6(*bb_, *this);
-  Enter<21>();
-}
-
-// row 19: choice -> shoot  [percept.Stench && arrow && !gold && !percept.Glitter && !percept.Bump && !(percept.Breeze && !turnedLeft && !turnedRight)]/arrow = false
-template <>
-inline void CompiledMachine::Fire<19>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 19);
-  Action_0_3_2_3_3_2_to_0_3_2_3_3_7(*bb_, *this);
-  Enter<22>();
-}
-
-// row 20: choice -> climb  [gold && posX == 1 && posY == 1 && !percept.Bump]/climbed = true
-template <>
-inline void CompiledMachine::Fire<20>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 20);
-  Action_0_3_2_3_3_2_to_0_3_2_3_3_8(*bb_, *this);
-  Enter<23>();
-}
-
-// row 21: forward -> end
-template <>
-inline void CompiledMachine::Fire<21>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 21);
-  Exit<18>();
-  Enter<24>();
-}
-
-// row 22: turnLeft -> end
-template <>
-inline void CompiledMachine::Fire<22>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 22);
-  Exit<19>();
-  Enter<24>();
-}
-
-// row 23: turnRight -> end
-template <>
-inline void CompiledMachine::Fire<23>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 23);
-  Exit<20>();
-  Enter<24>();
-}
-
-// row 24: grab -> end
-template <>
-inline void CompiledMachine::Fire<24>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 24);
-  Exit<21>();
-  Enter<24>();
-}
-
-// row 25: shoot -> end
-template <>
-inline void CompiledMachine::Fire<25>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 25);
-  Exit<22>();
-  Enter<24>();
-}
-
-// row 26: climb -> end
-template <>
-inline void CompiledMachine::Fire<26>() {
-  if (observer_ != nullptr) observer_->OnTransition(*this, 26);
-  Exit<23>();
-  Enter<24>();
-}
-
-// Entering wumpie.
-template <>
-inline void CompiledMachine::Enter<0>() {
-  active_[0] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 0);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<0>() {
-  Enter<0>();
-  Enter<1>();
-}
-
-// Exiting wumpie, inner to outer.
-template <>
-inline void CompiledMachine::Exit<0>() {
-  switch (active_child_[0]) {
-    case 1:
-      Exit<1>();
-      break;
-    case 2:
-      Exit<2>();
-      break;
-    case 3:
-      Exit<3>();
-      break;
-    case 4:
-      Exit<4>();
-      break;
-    default:
-      break;
-  }
-  active_[0] = 0;
-  if (observer_ != nullptr) observer_->OnExited(*this, 0);
-}
-
-// Entering wumpie/start.
-template <>
-inline void CompiledMachine::Enter<1>() {
-  active_[1] = 1;
-  active_child_[0] = 1;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 1);
-}
-
-// Exiting wumpie/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<1>() {
-  active_[1] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 1);
-}
-
-// Entering wumpie/init.
-template <>
-inline void CompiledMachine::Enter<2>() {
-  active_[2] = 1;
-  entered_[2] = stamp_;
-  active_child_[0] = 2;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 2);
-  ran_activity_[0] = stamp_;
-  Act_init(*bb_, *this);
-}
-
-// Exiting wumpie/init, inner to outer.
-template <>
-inline void CompiledMachine::Exit<2>() {
-  active_[2] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 2);
-}
-
-// Entering wumpie/(Play|NoPlay)+.
-template <>
-inline void CompiledMachine::Enter<3>() {
-  active_[3] = 1;
-  entered_[3] = stamp_;
-  active_child_[0] = 3;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 3);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<3>() {
-  Enter<3>();
-  Enter<5>();
-}
-
-// Exiting wumpie/(Play|NoPlay)+, inner to outer.
-template <>
-inline void CompiledMachine::Exit<3>() {
-  switch (active_child_[3]) {
-    case 5:
-      Exit<5>();
-      break;
-    case 6:
-      Exit<6>();
-      break;
-    case 25:
-      Exit<25>();
-      break;
-    default:
-      break;
-  }
-  active_[3] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 3);
-}
-
-// Entering wumpie/end.
-template <>
-inline void CompiledMachine::Enter<4>() {
-  active_[4] = 1;
-  entered_[4] = stamp_;
-  active_child_[0] = 4;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 4);
-  Finish();
-}
-
-// Exiting wumpie/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<4>() {
-  active_[4] = 0;
-  active_child_[0] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 4);
-}
-
-// Entering wumpie/(Play|NoPlay)+/start.
-template <>
-inline void CompiledMachine::Enter<5>() {
-  active_[5] = 1;
-  active_child_[3] = 5;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 5);
-}
-
-// Exiting wumpie/(Play|NoPlay)+/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<5>() {
-  active_[5] = 0;
-  active_child_[3] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 5);
-}
-
-// Entering wumpie/(Play|NoPlay)+/(Play|NoPlay).
-template <>
-inline void CompiledMachine::Enter<6>() {
-  active_[6] = 1;
-  entered_[6] = stamp_;
-  active_child_[3] = 6;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 6);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<6>() {
-  Enter<6>();
-  Enter<7>();
-}
-
-// Exiting wumpie/(Play|NoPlay)+/(Play|NoPlay), inner to outer.
-template <>
-inline void CompiledMachine::Exit<6>() {
-  switch (active_child_[6]) {
-    case 7:
-      Exit<7>();
-      break;
-    case 9:
-      Exit<9>();
-      break;
-    case 10:
-      Exit<10>();
-      break;
-    case 11:
-      Exit<11>();
-      break;
-    default:
-      break;
-  }
-  active_[6] = 0;
-  active_child_[3] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 6);
-}
-
-// Entering wumpie/(Play|NoPlay)+/(Play|NoPlay)/start.
-template <>
-inline void CompiledMachine::Enter<7>() {
-  active_[7] = 1;
-  active_child_[6] = 7;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 7);
-}
-
-// Exiting wumpie/(Play|NoPlay)+/(Play|NoPlay)/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<7>() {
-  active_[7] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 7);
-}
-
-// Entering wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play.
-template <>
-inline void CompiledMachine::Enter<9>() {
-  active_[9] = 1;
-  entered_[9] = stamp_;
-  active_child_[6] = 9;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 9);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<9>() {
-  Enter<9>();
-  Enter<12>();
-}
-
-// Exiting wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play, inner to outer.
-template <>
-inline void CompiledMachine::Exit<9>() {
-  switch (active_child_[9]) {
-    case 12:
-      Exit<12>();
-      break;
-    case 13:
-      Exit<13>();
-      break;
-    case 14:
-      Exit<14>();
-      break;
-    case 15:
-      Exit<15>();
-      break;
-    default:
-      break;
-  }
-  active_[9] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 9);
-}
-
-// Entering wumpie/(Play|NoPlay)+/(Play|NoPlay)/NoPlay.
-template <>
-inline void CompiledMachine::Enter<10>() {
-  active_[10] = 1;
-  entered_[10] = stamp_;
-  active_child_[6] = 10;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 10);
-  ran_activity_[6] = stamp_;
-  Act_NoPlay(*bb_, *this);
-}
-
-// Exiting wumpie/(Play|NoPlay)+/(Play|NoPlay)/NoPlay, inner to outer.
-template <>
-inline void CompiledMachine::Exit<10>() {
-  active_[10] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 10);
-}
-
-// Entering wumpie/(Play|NoPlay)+/(Play|NoPlay)/end.
-template <>
-inline void CompiledMachine::Enter<11>() {
-  active_[11] = 1;
-  entered_[11] = stamp_;
-  active_child_[6] = 11;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 11);
-}
-
-// Exiting wumpie/(Play|NoPlay)+/(Play|NoPlay)/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<11>() {
-  active_[11] = 0;
-  active_child_[6] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 11);
-}
-
-// Entering wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/start.
-template <>
-inline void CompiledMachine::Enter<12>() {
-  active_[12] = 1;
-  active_child_[9] = 12;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 12);
-}
-
-// Exiting wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<12>() {
-  active_[12] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 12);
-}
-
-// Entering wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/percept.
-template <>
-inline void CompiledMachine::Enter<13>() {
-  active_[13] = 1;
-  entered_[13] = stamp_;
-  active_child_[9] = 13;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 13);
-  ran_activity_[9] = stamp_;
-  Act_percept(*bb_, *this);
-}
-
-// Exiting wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/percept, inner to outer.
-template <>
-inline void CompiledMachine::Exit<13>() {
-  active_[13] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 13);
-}
-
-// Entering wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move.
-template <>
-inline void CompiledMachine::Enter<14>() {
-  active_[14] = 1;
-  entered_[14] = stamp_;
-  active_child_[9] = 14;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 14);
-}
-
-template <>
-inline void CompiledMachine::EnterDefault<14>() {
-  Enter<14>();
-  Enter<16>();
-}
-
-// Exiting wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move, inner to outer.
-template <>
-inline void CompiledMachine::Exit<14>() {
-  switch (active_child_[14]) {
-    case 16:
-      Exit<16>();
-      break;
-    case 18:
-      Exit<18>();
-      break;
-    case 19:
-      Exit<19>();
-      break;
-    case 20:
-      Exit<20>();
-      break;
-    case 21:
-      Exit<21>();
-      break;
-    case 22:
-      Exit<22>();
-      break;
-    case 23:
-      Exit<23>();
-      break;
-    case 24:
-      Exit<24>();
-      break;
-    default:
-      break;
-  }
-  active_[14] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 14);
-}
-
-// Entering wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/end.
-template <>
-inline void CompiledMachine::Enter<15>() {
-  active_[15] = 1;
-  entered_[15] = stamp_;
-  active_child_[9] = 15;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 15);
-}
-
-// Exiting wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<15>() {
-  active_[15] = 0;
-  active_child_[9] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 15);
-}
-
-// Entering wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/start.
-template <>
-inline void CompiledMachine::Enter<16>() {
-  active_[16] = 1;
-  active_child_[14] = 16;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 16);
-}
-
-// Exiting wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/start, inner to outer.
-template <>
-inline void CompiledMachine::Exit<16>() {
-  active_[16] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 16);
-}
-
-// Entering wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/forward.
-template <>
-inline void CompiledMachine::Enter<18>() {
-  active_[18] = 1;
-  entered_[18] = stamp_;
-  active_child_[14] = 18;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 18);
-  ran_activity_[14] = stamp_;
-  Act_forward(*bb_, *this);
-}
-
-// Exiting wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/forward, inner to outer.
-template <>
-inline void CompiledMachine::Exit<18>() {
-  active_[18] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 18);
-}
-
-// Entering wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/turnLeft.
-template <>
-inline void CompiledMachine::Enter<19>() {
-  active_[19] = 1;
-  entered_[19] = stamp_;
-  active_child_[14] = 19;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 19);
-  ran_activity_[14] = stamp_;
-  Act_turnLeft(*bb_, *this);
-}
-
-// Exiting wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/turnLeft, inner to outer.
-template <>
-inline void CompiledMachine::Exit<19>() {
-  active_[19] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 19);
-}
-
-// Entering wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/turnRight.
-template <>
-inline void CompiledMachine::Enter<20>() {
-  active_[20] = 1;
-  entered_[20] = stamp_;
-  active_child_[14] = 20;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 20);
-  ran_activity_[14] = stamp_;
-  Act_turnRight(*bb_, *this);
-}
-
-// Exiting wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/turnRight, inner to outer.
-template <>
-inline void CompiledMachine::Exit<20>() {
-  active_[20] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 20);
-}
-
-// Entering wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/grab.
-template <>
-inline void CompiledMachine::Enter<21>() {
-  active_[21] = 1;
-  entered_[21] = stamp_;
-  active_child_[14] = 21;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 21);
-  ran_activity_[14] = stamp_;
-  Act_grab(*bb_, *this);
-}
-
-// Exiting wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/grab, inner to outer.
-template <>
-inline void CompiledMachine::Exit<21>() {
-  active_[21] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 21);
-}
-
-// Entering wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/shoot.
-template <>
-inline void CompiledMachine::Enter<22>() {
-  active_[22] = 1;
-  entered_[22] = stamp_;
-  active_child_[14] = 22;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 22);
-  ran_activity_[14] = stamp_;
-  Act_shoot(*bb_, *this);
-}
-
-// Exiting wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/shoot, inner to outer.
-template <>
-inline void CompiledMachine::Exit<22>() {
-  active_[22] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 22);
-}
-
-// Entering wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/climb.
-template <>
-inline void CompiledMachine::Enter<23>() {
-  active_[23] = 1;
-  entered_[23] = stamp_;
-  active_child_[14] = 23;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 23);
-  ran_activity_[14] = stamp_;
-  Act_climb(*bb_, *this);
-}
-
-// Exiting wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/climb, inner to outer.
-template <>
-inline void CompiledMachine::Exit<23>() {
-  active_[23] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 23);
-}
-
-// Entering wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/end.
-template <>
-inline void CompiledMachine::Enter<24>() {
-  active_[24] = 1;
-  entered_[24] = stamp_;
-  active_child_[14] = 24;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 24);
-}
-
-// Exiting wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<24>() {
-  active_[24] = 0;
-  active_child_[14] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 24);
-}
-
-// Entering wumpie/(Play|NoPlay)+/end.
-template <>
-inline void CompiledMachine::Enter<25>() {
-  active_[25] = 1;
-  entered_[25] = stamp_;
-  active_child_[3] = 25;
-  if (observer_ != nullptr) observer_->OnEntered(*this, 25);
-}
-
-// Exiting wumpie/(Play|NoPlay)+/end, inner to outer.
-template <>
-inline void CompiledMachine::Exit<25>() {
-  active_[25] = 0;
-  active_child_[3] = kNone;
-  if (observer_ != nullptr) observer_->OnExited(*this, 25);
-}
-
 
 }  // namespace wumpie

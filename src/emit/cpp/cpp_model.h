@@ -74,9 +74,10 @@ std::string PrintSkeleton(const Plan& plan, const ActivityPlan& activity);
 std::string PrintCompiledStep(const Statechart& chart, const Plan& plan);
 /// CompiledMachine's private declarations (cpp_step.cc): one line per function PrintCompiledStep defines.
 std::string PrintCompiledStepDeclarations(const Statechart& chart, const Plan& plan);
-/// Charts up to this many states get a compiled step; larger ones run the table engine. g++ -O2
-/// spends about 20 ms per state on the compiled step (a ring of 1000 states: 22 s, W4's bound is 3 s),
-/// against a row of constant data for the table engine (docs/performance.md).
+/// Charts up to this many states get a compiled step; larger ones run the table engine. The step is
+/// plain functions, one `switch` per region, a function per child in a large region, yet g++ -O2
+/// still spends about 12 ms per state on it (W4, a ring of 1000 states: 12.4 CPU s, 374 MiB, against
+/// 3 s), where the table engine's chart is a row of constant data (docs/performance.md).
 inline constexpr size_t kMaxCompiledStates = 256;
 /// A chart without a step plan (not through the step-plan pass) runs the table engine too.
 inline bool CompilesStep(const Statechart& chart) {

@@ -161,50 +161,70 @@ class StepWriter {
     return false;
   }
 
+  /// Rule 6 at one active child `c` of a region: its event candidates, its inside, then its
+  /// eventless candidates once it has completed. The code returns whether the pass fired.
+  void WriteChild(StateId c, const std::string& in) {
+    bool returned = WritePhase(c, Phase::kEvent, in);
+    if (!returned && Kind(c) == StateKind::kOr && At(c).pass_may_fire) {
+      Line(in, "if (Pass_" + Name(c) + "()) return true;");
+    } else if (!returned && Kind(c) == StateKind::kAnd) {
+      std::vector<StateId> regions;
+      for (StateId r : Children(c)) {
+        if (At(r).pass_may_fire) regions.push_back(r);
+      }
+      if (!regions.empty()) {
+        Line(in, "{");
+        Line(in, "  // Every region in model order; a transition out of the AND ends the pass.");
+        Line(in, "  bool any = false;");
+        for (StateId r : regions) {
+          Line(in, "  if (Pass_" + Name(r) + "()) any = true;");
+          Line(in, "  if (livelock_ || active_[" + K(c) + "] == 0) return true;");
+        }
+        Line(in, "  if (any) return true;");
+        Line(in, "}");
+      }
+    }
+    const std::string completed = Completed(c);
+    if (!returned && !Candidates(c, Phase::kEventless).empty() && !completed.empty()) {
+      if (completed != "true") Line(in, "if (!(" + completed + ")) return false;  // not completed (rule 7)");
+      returned = WritePhase(c, Phase::kEventless, in);
+    }
+    if (!returned) Line(in, "return false;");
+  }
+
+  /// A region of more than this many children gets one function per child (Try_S5) beside its
+  /// `switch`: g++ -O2 takes time superlinear in a function's size (W4's ring of 1000 states in one
+  /// function: 36 CPU s), and linear in the number of small ones.
+  static constexpr size_t kInlineChildren = 32;
+  bool SplitRegion(StateId region) const { return Children(region).size() > kInlineChildren; }
+
   void WritePass(StateId region) {
     out_ += "// Rule 6 in " + Path(region) + " (" + StateOrigin(region) + "): per active child, its event, inner, eventless steps.\n";
     Line("", "bool CompiledMachine::Pass_" + Name(region) + "() {");
     Line("  ", "switch (active_child_[" + K(region) + "]) {");
+    const bool split = SplitRegion(region);
     for (StateId c : Children(region)) {
       if (!At(c).visited_by_pass) continue;
+      if (split) {
+        Line("    ", "case " + K(c) + ": return Try_" + Name(c) + "();");
+        continue;
+      }
       Line("    ", "case " + K(c) + ":  // " + StateOrigin(c));
-      const std::string in = "      ";
-      bool returned = WritePhase(c, Phase::kEvent, in);
-      if (!returned && Kind(c) == StateKind::kOr && At(c).pass_may_fire) {
-        Line(in, "if (Pass_" + Name(c) + "()) return true;");
-      } else if (!returned && Kind(c) == StateKind::kAnd) {
-        std::vector<StateId> regions;
-        for (StateId r : Children(c)) {
-          if (At(r).pass_may_fire) regions.push_back(r);
-        }
-        if (!regions.empty()) {
-          Line(in, "{");
-          Line(in, "  // Every region in model order; a transition out of the AND ends the pass.");
-          Line(in, "  bool any = false;");
-          for (StateId r : regions) {
-            Line(in, "  if (Pass_" + Name(r) + "()) any = true;");
-            Line(in, "  if (livelock_ || active_[" + K(c) + "] == 0) return true;");
-          }
-          Line(in, "  if (any) return true;");
-          Line(in, "}");
-        }
-      }
-      const std::string completed = Completed(c);
-      if (!returned && !Candidates(c, Phase::kEventless).empty() && !completed.empty()) {
-        if (completed == "true") {
-          returned = WritePhase(c, Phase::kEventless, in);
-        } else {
-          Line(in, "if (!(" + completed + ")) return false;  // not completed (rule 7)");
-          returned = WritePhase(c, Phase::kEventless, in);
-        }
-      }
-      if (!returned) Line(in, "return false;");
+      WriteChild(c, "      ");
     }
     Line("    ", "default:");
     Line("    ", "  return false;");
     Line("  ", "}");
     Line("", "}");
     Line("", "");
+    if (!split) return;
+    for (StateId c : Children(region)) {
+      if (!At(c).visited_by_pass) continue;
+      Line("", "bool CompiledMachine::Try_" + Name(c) + "() {  // " + StateOrigin(c) + "  " + Path(c));
+      WriteChild(c, "  ");
+      Line("", "}");
+      Line("", "");
+    }
   }
 
   void WriteBranches(StateId cond) {
@@ -304,7 +324,13 @@ class StepWriter {
 std::string StepWriter::Declarations() {
   std::string out = "  // The step's pieces (" + plan_.behavior_source + "): per region its pass, per CONDITION its branches,\n"
                     "  // per composite state its exit.\n";
-  for (StateId s : Regions()) out += "  bool Pass_" + Name(s) + "();\n";
+  for (StateId s : Regions()) {
+    out += "  bool Pass_" + Name(s) + "();\n";
+    if (!SplitRegion(s)) continue;
+    for (StateId c : Children(s)) {
+      if (At(c).visited_by_pass) out += "  bool Try_" + Name(c) + "();\n";
+    }
+  }
   for (StateId s : OfKind(false)) out += "  Try Branches_" + Name(s) + "(int depth, bool twice);\n";
   for (StateId s : OfKind(true)) out += "  void Exit_" + Name(s) + "();\n";
   if (steps_.any_condition) out += "  bool FireChain();\n";

@@ -35,10 +35,10 @@ TEST(CppEmitter, WritesTheBehaviorFilesGlueAndCMakeLists) {
   // The compiled step: states as enumerators with their origin, functions named after them, no
   // numeric template specializations.
   EXPECT_TRUE(Contains(source, "  kWork = 3,  // demo.live:"));
-  EXPECT_TRUE(Contains(source, "bool CompiledMachine::Pass_Demo() {"));
+  EXPECT_TRUE(Contains(source, "KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Demo() {"));
   EXPECT_TRUE(Contains(source, "    case kWork:  // demo.live:"));
   EXPECT_FALSE(Contains(source, "template <>"));
-  EXPECT_TRUE(Contains(header, "  bool Pass_Demo();\n"));
+  EXPECT_TRUE(Contains(header, "  inline bool Pass_Demo();\n"));
   EXPECT_TRUE(Contains(source, "\"demo/Work/step\"},"));
   EXPECT_TRUE(Contains(out.files().at("demo_glue.cc"), "demo::Behavior behavior;"));
   EXPECT_TRUE(Contains(out.files().at("CMakeLists.txt"), "\"activities/demo_idle.cc\""));

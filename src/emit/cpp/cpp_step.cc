@@ -200,7 +200,9 @@ class StepWriter {
 
   void WritePass(StateId region) {
     out_ += "// Rule 6 in " + Path(region) + " (" + StateOrigin(region) + "): per active child, its event, inner, eventless steps.\n";
-    Line("", "bool CompiledMachine::Pass_" + Name(region) + "() {");
+    // Each region's pass is called from one place (its parent's pass, or Step): always inlined, it
+    // costs no code and saves a call per level (W2: the root's pass folded into Step).
+    Line("", "KSE_RT_STEP_INLINE bool CompiledMachine::Pass_" + Name(region) + "() {");
     Line("  ", "switch (active_child_[" + K(region) + "]) {");
     const bool split = SplitRegion(region);
     for (StateId c : Children(region)) {
@@ -230,7 +232,7 @@ class StepWriter {
   void WriteBranches(StateId cond) {
     const std::vector<int>& branches = Candidates(cond, Phase::kBranch);
     out_ += "// The branches of " + Path(cond) + " (" + StateOrigin(cond) + "), after the segments in chain_[0..depth) (rule 9).\n";
-    Line("", "CompiledMachine::Try CompiledMachine::Branches_" + Name(cond) + "(int depth, " +
+    Line("", "inline CompiledMachine::Try CompiledMachine::Branches_" + Name(cond) + "(int depth, " +
                  (branches.empty() ? "[[maybe_unused]] " : "") + "bool twice) {");
     Line("  ", "if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound");
     bool returned = false;
@@ -261,7 +263,7 @@ class StepWriter {
 
   /// Exiting a composite state: its active descendants inner to outer, then itself.
   void WriteExit(StateId s) {
-    Line("", "void CompiledMachine::Exit_" + Name(s) + "() {  // " + StateOrigin(s) + "  " + Path(s));
+    Line("", "inline void CompiledMachine::Exit_" + Name(s) + "() {  // " + StateOrigin(s) + "  " + Path(s));
     if (Kind(s) == StateKind::kOr) {
       std::vector<StateId> composite;
       for (StateId c : Children(s)) {
@@ -323,17 +325,17 @@ class StepWriter {
 
 std::string StepWriter::Declarations() {
   std::string out = "  // The step's pieces (" + plan_.behavior_source + "): per region its pass, per CONDITION its branches,\n"
-                    "  // per composite state its exit.\n";
+                    "  // per composite state its exit; `inline`, so that g++ folds a region's pass into its parent's.\n";
   for (StateId s : Regions()) {
-    out += "  bool Pass_" + Name(s) + "();\n";
+    out += "  inline bool Pass_" + Name(s) + "();\n";
     if (!SplitRegion(s)) continue;
     for (StateId c : Children(s)) {
       if (At(c).visited_by_pass) out += "  bool Try_" + Name(c) + "();\n";
     }
   }
-  for (StateId s : OfKind(false)) out += "  Try Branches_" + Name(s) + "(int depth, bool twice);\n";
-  for (StateId s : OfKind(true)) out += "  void Exit_" + Name(s) + "();\n";
-  if (steps_.any_condition) out += "  bool FireChain();\n";
+  for (StateId s : OfKind(false)) out += "  inline Try Branches_" + Name(s) + "(int depth, bool twice);\n";
+  for (StateId s : OfKind(true)) out += "  inline void Exit_" + Name(s) + "();\n";
+  if (steps_.any_condition) out += "  inline bool FireChain();\n";
   return out;
 }
 
@@ -380,7 +382,7 @@ std::string StepWriter::Write() {
   for (StateId s : OfKind(false)) WriteBranches(s);
   if (steps_.any_condition) {
     out_ += "// A compound transition (rule 9): its segments in order. True: the pass progressed.\n";
-    Line("", "bool CompiledMachine::FireChain() {");
+    Line("", "inline bool CompiledMachine::FireChain() {");
     Line("  ", "if (!MayFire(chain_[0])) return true;");
     Line("  ", "for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END");
     Line("  ", "  Fired(chain_[k]);");

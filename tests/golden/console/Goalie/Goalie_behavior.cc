@@ -583,7 +583,7 @@ kse::rt::StepResult CompiledMachine::Step() {
 }
 
 // Rule 6 in Goalie (Goalie.live:1:1): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Goalie() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Goalie() {
   switch (active_child_[kGoalie]) {
     case kGoalie_start:  // Goalie.live:1:10
       // Goalie.kse.yaml:86  start -> (NonPlaying|Playing)
@@ -618,7 +618,7 @@ bool CompiledMachine::Pass_Goalie() {
 }
 
 // Rule 6 in Goalie/(NonPlaying|Playing) (Goalie.live:1:10): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_NonPlaying_or_Playing() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_NonPlaying_or_Playing() {
   switch (active_child_[kNonPlaying_or_Playing]) {
     case kNonPlaying_or_Playing_start:  // Goalie.live:1:11
       // Goalie.kse.yaml:22  start -> choice
@@ -649,7 +649,7 @@ bool CompiledMachine::Pass_NonPlaying_or_Playing() {
 }
 
 // Rule 6 in Goalie/(NonPlaying|Playing)/NonPlaying (Goalie.live:1:11): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_NonPlaying() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_NonPlaying() {
   switch (active_child_[kNonPlaying]) {
     case kNonPlaying_start:  // Goalie.live:2:14
       // Goalie.kse.yaml:27  start -> NoPLay
@@ -682,7 +682,7 @@ bool CompiledMachine::Pass_NonPlaying() {
 }
 
 // Rule 6 in Goalie/(NonPlaying|Playing)/Playing (Goalie.live:1:24): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Playing() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Playing() {
   switch (active_child_[kPlaying]) {
     case kPlaying_start:  // Goalie.live:3:11
       // Goalie.kse.yaml:38  start -> [Localize+]
@@ -727,7 +727,7 @@ bool CompiledMachine::Pass_Playing() {
 }
 
 // Rule 6 in Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+] (Goalie.live:2:21): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_NonPlaying_GoToPosition_plus() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_NonPlaying_GoToPosition_plus() {
   switch (active_child_[kNonPlaying_GoToPosition_plus]) {
     case kNonPlaying_GoToPosition_plus_start:  // Goalie.live:2:21
       // Goalie.kse.yaml:33  start -> choice
@@ -749,7 +749,7 @@ bool CompiledMachine::Pass_NonPlaying_GoToPosition_plus() {
 }
 
 // Rule 6 in Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+ (Goalie.live:2:22): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_NonPlaying_GoToPosition_plus_GoToPosition_plus() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_NonPlaying_GoToPosition_plus_GoToPosition_plus() {
   switch (active_child_[kNonPlaying_GoToPosition_plus_GoToPosition_plus]) {
     case kNonPlaying_GoToPosition_plus_GoToPosition_plus_start:  // Goalie.live:2:22
       // Goalie.kse.yaml:30  start -> GoToPosition  /TimeoutAction.walk.100
@@ -786,7 +786,7 @@ bool CompiledMachine::Pass_NonPlaying_GoToPosition_plus_GoToPosition_plus() {
 }
 
 // Rule 6 in Goalie/(NonPlaying|Playing)/Playing/[Localize+] (Goalie.live:3:11): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Playing_Localize_plus() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Playing_Localize_plus() {
   switch (active_child_[kPlaying_Localize_plus]) {
     case kPlaying_Localize_plus_start:  // Goalie.live:3:11
       // Goalie.kse.yaml:45  start -> choice
@@ -808,7 +808,7 @@ bool CompiledMachine::Pass_Playing_Localize_plus() {
 }
 
 // Rule 6 in Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+] (Goalie.live:3:23): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Playing_GoToPosition_plus() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Playing_GoToPosition_plus() {
   switch (active_child_[kPlaying_GoToPosition_plus]) {
     case kPlaying_GoToPosition_plus_start:  // Goalie.live:3:23
       // Goalie.kse.yaml:52  start -> choice
@@ -830,7 +830,7 @@ bool CompiledMachine::Pass_Playing_GoToPosition_plus() {
 }
 
 // Rule 6 in Goalie/(NonPlaying|Playing)/Playing/MakeAction (Goalie.live:3:39): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_MakeAction() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_MakeAction() {
   switch (active_child_[kMakeAction]) {
     case kMakeAction_start:  // Goalie.live:4:14
       // Goalie.kse.yaml:56  start -> choice
@@ -879,7 +879,7 @@ bool CompiledMachine::Pass_MakeAction() {
 }
 
 // Rule 6 in Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+ (Goalie.live:3:12): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Localize_plus_Localize_plus() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Localize_plus_Localize_plus() {
   switch (active_child_[kLocalize_plus_Localize_plus]) {
     case kLocalize_plus_Localize_plus_start:  // Goalie.live:3:12
       // Goalie.kse.yaml:42  start -> Localize  /TimeoutAction.localize.200
@@ -916,7 +916,7 @@ bool CompiledMachine::Pass_Localize_plus_Localize_plus() {
 }
 
 // Rule 6 in Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+ (Goalie.live:3:24): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Playing_GoToPosition_plus_GoToPosition_plus() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Playing_GoToPosition_plus_GoToPosition_plus() {
   switch (active_child_[kPlaying_GoToPosition_plus_GoToPosition_plus]) {
     case kPlaying_GoToPosition_plus_GoToPosition_plus_start:  // Goalie.live:3:24
       // Goalie.kse.yaml:49  start -> GoToPosition  /TimeoutAction.walk.100
@@ -953,7 +953,7 @@ bool CompiledMachine::Pass_Playing_GoToPosition_plus_GoToPosition_plus() {
 }
 
 // Rule 6 in Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+ (Goalie.live:4:14): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Scan_plus() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Scan_plus() {
   switch (active_child_[kScan_plus]) {
     case kScan_plus_start:  // Goalie.live:4:14
       // Goalie.kse.yaml:66  start -> Scan  /TimeoutAction.scan.250
@@ -990,7 +990,7 @@ bool CompiledMachine::Pass_Scan_plus() {
 }
 
 // Rule 6 in Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+ (Goalie.live:4:22): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_ApproachBall_plus() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_ApproachBall_plus() {
   switch (active_child_[kApproachBall_plus]) {
     case kApproachBall_plus_start:  // Goalie.live:4:22
       // Goalie.kse.yaml:69  start -> ApproachBall  /TimeoutAction.approach.100
@@ -1027,7 +1027,7 @@ bool CompiledMachine::Pass_ApproachBall_plus() {
 }
 
 // Rule 6 in Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+ (Goalie.live:4:38): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Kick_plus() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Kick_plus() {
   switch (active_child_[kKick_plus]) {
     case kKick_plus_start:  // Goalie.live:4:38
       // Goalie.kse.yaml:72  start -> Kick  /kicks += 1
@@ -1064,7 +1064,7 @@ bool CompiledMachine::Pass_Kick_plus() {
 }
 
 // Rule 6 in Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall (Goalie.live:4:46): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_FollowBall() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_FollowBall() {
   switch (active_child_[kFollowBall]) {
     case kFollowBall_start:  // Goalie.live:5:14
       // Goalie.kse.yaml:75  start -> Stare+
@@ -1099,7 +1099,7 @@ bool CompiledMachine::Pass_FollowBall() {
 }
 
 // Rule 6 in Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+ (Goalie.live:5:14): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Stare_plus() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Stare_plus() {
   switch (active_child_[kStare_plus]) {
     case kStare_plus_start:  // Goalie.live:5:14
       // Goalie.kse.yaml:78  start -> Stare  /TimeoutAction.stare.100
@@ -1136,7 +1136,7 @@ bool CompiledMachine::Pass_Stare_plus() {
 }
 
 // Rule 6 in Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction] (Goalie.live:5:21): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_FollowBall_SpecialAction() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_FollowBall_SpecialAction() {
   switch (active_child_[kFollowBall_SpecialAction]) {
     case kSpecialAction_start:  // Goalie.live:5:21
       // Goalie.kse.yaml:81  start -> choice
@@ -1156,7 +1156,7 @@ bool CompiledMachine::Pass_FollowBall_SpecialAction() {
 }
 
 // The branches of Goalie/(NonPlaying|Playing)/choice (Goalie.live:1:11), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_NonPlaying_or_Playing_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_NonPlaying_or_Playing_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // Goalie.kse.yaml:23  choice -> NonPlaying  [!playing]
   if (Guard_NonPlaying_or_Playing_choice_to_NonPlaying(*bb_, *this)) return Branch(depth, 4, twice || entered_[kNonPlaying] == stamp_);
@@ -1165,7 +1165,7 @@ CompiledMachine::Try CompiledMachine::Branches_NonPlaying_or_Playing_choice(int 
 }
 
 // The branches of Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/choice (Goalie.live:2:21), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_NonPlaying_GoToPosition_plus_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_NonPlaying_GoToPosition_plus_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // Goalie.kse.yaml:35  choice -> GoToPosition+  [ready && !atPosition]
   if (Guard_NonPlaying_GoToPosition_plus_choice_to_NonPlaying_GoToPosition_plus_GoToPosition_plus(*bb_, *this)) return Branch(depth, 12, twice || entered_[kNonPlaying_GoToPosition_plus_GoToPosition_plus] == stamp_);
@@ -1174,7 +1174,7 @@ CompiledMachine::Try CompiledMachine::Branches_NonPlaying_GoToPosition_plus_choi
 }
 
 // The branches of Goalie/(NonPlaying|Playing)/Playing/[Localize+]/choice (Goalie.live:3:11), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Localize_plus_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Localize_plus_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // Goalie.kse.yaml:46  choice -> Localize+  [!localized]
   if (Guard_Localize_plus_choice_to_Localize_plus_Localize_plus(*bb_, *this)) return Branch(depth, 23, twice || entered_[kLocalize_plus_Localize_plus] == stamp_);
@@ -1183,7 +1183,7 @@ CompiledMachine::Try CompiledMachine::Branches_Localize_plus_choice(int depth, b
 }
 
 // The branches of Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/choice (Goalie.live:3:23), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Playing_GoToPosition_plus_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Playing_GoToPosition_plus_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // Goalie.kse.yaml:53  choice -> GoToPosition+  [!atPosition]
   if (Guard_Playing_GoToPosition_plus_choice_to_Playing_GoToPosition_plus_GoToPosition_plus(*bb_, *this)) return Branch(depth, 30, twice || entered_[kPlaying_GoToPosition_plus_GoToPosition_plus] == stamp_);
@@ -1192,7 +1192,7 @@ CompiledMachine::Try CompiledMachine::Branches_Playing_GoToPosition_plus_choice(
 }
 
 // The branches of Goalie/(NonPlaying|Playing)/Playing/MakeAction/choice (Goalie.live:4:14), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_MakeAction_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_MakeAction_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // Goalie.kse.yaml:58  choice -> Scan+  [!ballSeen]
   if (Guard_MakeAction_choice_to_Scan_plus(*bb_, *this)) return Branch(depth, 37, twice || entered_[kScan_plus] == stamp_);
@@ -1205,7 +1205,7 @@ CompiledMachine::Try CompiledMachine::Branches_MakeAction_choice(int depth, bool
 }
 
 // The branches of Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]/choice (Goalie.live:5:21), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_SpecialAction_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_SpecialAction_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // Goalie.kse.yaml:83  choice -> SpecialAction  [ballApproaching]
   if (Guard_SpecialAction_choice_to_SpecialAction_SpecialAction(*bb_, *this)) return Branch(depth, 61, twice || entered_[kSpecialAction_SpecialAction] == stamp_ || ran_activity_[kFollowBall_SpecialAction] == stamp_);
@@ -1214,7 +1214,7 @@ CompiledMachine::Try CompiledMachine::Branches_SpecialAction_choice(int depth, b
 }
 
 // A compound transition (rule 9): its segments in order. True: the pass progressed.
-bool CompiledMachine::FireChain() {
+inline bool CompiledMachine::FireChain() {
   if (!MayFire(chain_[0])) return true;
   for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
     Fired(chain_[k]);
@@ -1296,12 +1296,12 @@ bool CompiledMachine::FireChain() {
   return true;
 }
 
-void CompiledMachine::Exit_Goalie() {  // Goalie.live:1:1  Goalie
+inline void CompiledMachine::Exit_Goalie() {  // Goalie.live:1:1  Goalie
   if (active_child_[kGoalie] == kNonPlaying_or_Playing) Exit_NonPlaying_or_Playing(); else DeactivateChild(kGoalie);
   Deactivate(kGoalie, kNone);
 }
 
-void CompiledMachine::Exit_NonPlaying_or_Playing() {  // Goalie.live:1:10  Goalie/(NonPlaying|Playing)
+inline void CompiledMachine::Exit_NonPlaying_or_Playing() {  // Goalie.live:1:10  Goalie/(NonPlaying|Playing)
   switch (active_child_[kNonPlaying_or_Playing]) {
     case kNonPlaying:
       Exit_NonPlaying();
@@ -1315,12 +1315,12 @@ void CompiledMachine::Exit_NonPlaying_or_Playing() {  // Goalie.live:1:10  Goali
   Deactivate(kNonPlaying_or_Playing, kGoalie);
 }
 
-void CompiledMachine::Exit_NonPlaying() {  // Goalie.live:1:11  Goalie/(NonPlaying|Playing)/NonPlaying
+inline void CompiledMachine::Exit_NonPlaying() {  // Goalie.live:1:11  Goalie/(NonPlaying|Playing)/NonPlaying
   if (active_child_[kNonPlaying] == kNonPlaying_GoToPosition_plus) Exit_NonPlaying_GoToPosition_plus(); else DeactivateChild(kNonPlaying);
   Deactivate(kNonPlaying, kNonPlaying_or_Playing);
 }
 
-void CompiledMachine::Exit_Playing() {  // Goalie.live:1:24  Goalie/(NonPlaying|Playing)/Playing
+inline void CompiledMachine::Exit_Playing() {  // Goalie.live:1:24  Goalie/(NonPlaying|Playing)/Playing
   switch (active_child_[kPlaying]) {
     case kPlaying_Localize_plus:
       Exit_Playing_Localize_plus();
@@ -1337,27 +1337,27 @@ void CompiledMachine::Exit_Playing() {  // Goalie.live:1:24  Goalie/(NonPlaying|
   Deactivate(kPlaying, kNonPlaying_or_Playing);
 }
 
-void CompiledMachine::Exit_NonPlaying_GoToPosition_plus() {  // Goalie.live:2:21  Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]
+inline void CompiledMachine::Exit_NonPlaying_GoToPosition_plus() {  // Goalie.live:2:21  Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]
   if (active_child_[kNonPlaying_GoToPosition_plus] == kNonPlaying_GoToPosition_plus_GoToPosition_plus) Exit_NonPlaying_GoToPosition_plus_GoToPosition_plus(); else DeactivateChild(kNonPlaying_GoToPosition_plus);
   Deactivate(kNonPlaying_GoToPosition_plus, kNonPlaying);
 }
 
-void CompiledMachine::Exit_NonPlaying_GoToPosition_plus_GoToPosition_plus() {  // Goalie.live:2:22  Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+
+inline void CompiledMachine::Exit_NonPlaying_GoToPosition_plus_GoToPosition_plus() {  // Goalie.live:2:22  Goalie/(NonPlaying|Playing)/NonPlaying/[GoToPosition+]/GoToPosition+
   DeactivateChild(kNonPlaying_GoToPosition_plus_GoToPosition_plus);
   Deactivate(kNonPlaying_GoToPosition_plus_GoToPosition_plus, kNonPlaying_GoToPosition_plus);
 }
 
-void CompiledMachine::Exit_Playing_Localize_plus() {  // Goalie.live:3:11  Goalie/(NonPlaying|Playing)/Playing/[Localize+]
+inline void CompiledMachine::Exit_Playing_Localize_plus() {  // Goalie.live:3:11  Goalie/(NonPlaying|Playing)/Playing/[Localize+]
   if (active_child_[kPlaying_Localize_plus] == kLocalize_plus_Localize_plus) Exit_Localize_plus_Localize_plus(); else DeactivateChild(kPlaying_Localize_plus);
   Deactivate(kPlaying_Localize_plus, kPlaying);
 }
 
-void CompiledMachine::Exit_Playing_GoToPosition_plus() {  // Goalie.live:3:23  Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]
+inline void CompiledMachine::Exit_Playing_GoToPosition_plus() {  // Goalie.live:3:23  Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]
   if (active_child_[kPlaying_GoToPosition_plus] == kPlaying_GoToPosition_plus_GoToPosition_plus) Exit_Playing_GoToPosition_plus_GoToPosition_plus(); else DeactivateChild(kPlaying_GoToPosition_plus);
   Deactivate(kPlaying_GoToPosition_plus, kPlaying);
 }
 
-void CompiledMachine::Exit_MakeAction() {  // Goalie.live:3:39  Goalie/(NonPlaying|Playing)/Playing/MakeAction
+inline void CompiledMachine::Exit_MakeAction() {  // Goalie.live:3:39  Goalie/(NonPlaying|Playing)/Playing/MakeAction
   switch (active_child_[kMakeAction]) {
     case kScan_plus:
       Exit_Scan_plus();
@@ -1377,32 +1377,32 @@ void CompiledMachine::Exit_MakeAction() {  // Goalie.live:3:39  Goalie/(NonPlayi
   Deactivate(kMakeAction, kPlaying);
 }
 
-void CompiledMachine::Exit_Localize_plus_Localize_plus() {  // Goalie.live:3:12  Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+
+inline void CompiledMachine::Exit_Localize_plus_Localize_plus() {  // Goalie.live:3:12  Goalie/(NonPlaying|Playing)/Playing/[Localize+]/Localize+
   DeactivateChild(kLocalize_plus_Localize_plus);
   Deactivate(kLocalize_plus_Localize_plus, kPlaying_Localize_plus);
 }
 
-void CompiledMachine::Exit_Playing_GoToPosition_plus_GoToPosition_plus() {  // Goalie.live:3:24  Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+
+inline void CompiledMachine::Exit_Playing_GoToPosition_plus_GoToPosition_plus() {  // Goalie.live:3:24  Goalie/(NonPlaying|Playing)/Playing/[GoToPosition+]/GoToPosition+
   DeactivateChild(kPlaying_GoToPosition_plus_GoToPosition_plus);
   Deactivate(kPlaying_GoToPosition_plus_GoToPosition_plus, kPlaying_GoToPosition_plus);
 }
 
-void CompiledMachine::Exit_Scan_plus() {  // Goalie.live:4:14  Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+
+inline void CompiledMachine::Exit_Scan_plus() {  // Goalie.live:4:14  Goalie/(NonPlaying|Playing)/Playing/MakeAction/Scan+
   DeactivateChild(kScan_plus);
   Deactivate(kScan_plus, kMakeAction);
 }
 
-void CompiledMachine::Exit_ApproachBall_plus() {  // Goalie.live:4:22  Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+
+inline void CompiledMachine::Exit_ApproachBall_plus() {  // Goalie.live:4:22  Goalie/(NonPlaying|Playing)/Playing/MakeAction/ApproachBall+
   DeactivateChild(kApproachBall_plus);
   Deactivate(kApproachBall_plus, kMakeAction);
 }
 
-void CompiledMachine::Exit_Kick_plus() {  // Goalie.live:4:38  Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+
+inline void CompiledMachine::Exit_Kick_plus() {  // Goalie.live:4:38  Goalie/(NonPlaying|Playing)/Playing/MakeAction/Kick+
   DeactivateChild(kKick_plus);
   Deactivate(kKick_plus, kMakeAction);
 }
 
-void CompiledMachine::Exit_FollowBall() {  // Goalie.live:4:46  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall
+inline void CompiledMachine::Exit_FollowBall() {  // Goalie.live:4:46  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall
   switch (active_child_[kFollowBall]) {
     case kStare_plus:
       Exit_Stare_plus();
@@ -1416,12 +1416,12 @@ void CompiledMachine::Exit_FollowBall() {  // Goalie.live:4:46  Goalie/(NonPlayi
   Deactivate(kFollowBall, kMakeAction);
 }
 
-void CompiledMachine::Exit_Stare_plus() {  // Goalie.live:5:14  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+
+inline void CompiledMachine::Exit_Stare_plus() {  // Goalie.live:5:14  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/Stare+
   DeactivateChild(kStare_plus);
   Deactivate(kStare_plus, kFollowBall);
 }
 
-void CompiledMachine::Exit_FollowBall_SpecialAction() {  // Goalie.live:5:21  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]
+inline void CompiledMachine::Exit_FollowBall_SpecialAction() {  // Goalie.live:5:21  Goalie/(NonPlaying|Playing)/Playing/MakeAction/FollowBall/[SpecialAction]
   DeactivateChild(kFollowBall_SpecialAction);
   Deactivate(kFollowBall_SpecialAction, kFollowBall);
 }

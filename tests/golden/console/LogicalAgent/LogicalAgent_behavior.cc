@@ -300,7 +300,7 @@ kse::rt::StepResult CompiledMachine::Step() {
 }
 
 // Rule 6 in LogicalAgent (LogicalAgent.live:1:1): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_LogicalAgent() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_LogicalAgent() {
   switch (active_child_[kLogicalAgent]) {
     case kLogicalAgent_start:  // LogicalAgent.live:1:16
       // LogicalAgent.kse.yaml:22  start -> Init
@@ -334,7 +334,7 @@ bool CompiledMachine::Pass_LogicalAgent() {
 }
 
 // Rule 6 in LogicalAgent/(Play|NoPlay)+ (LogicalAgent.live:1:21): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play_or_NoPlay_plus() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play_or_NoPlay_plus() {
   switch (active_child_[kPlay_or_NoPlay_plus]) {
     case kPlay_or_NoPlay_plus_start:  // LogicalAgent.live:1:21
       // LogicalAgent.kse.yaml:49  start -> (Play|NoPlay)
@@ -368,7 +368,7 @@ bool CompiledMachine::Pass_Play_or_NoPlay_plus() {
 }
 
 // Rule 6 in LogicalAgent/(Play|NoPlay)+/(Play|NoPlay) (LogicalAgent.live:1:21): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play_or_NoPlay() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play_or_NoPlay() {
   switch (active_child_[kPlay_or_NoPlay]) {
     case kPlay_or_NoPlay_start:  // LogicalAgent.live:1:22
       // LogicalAgent.kse.yaml:25  start -> choice
@@ -397,7 +397,7 @@ bool CompiledMachine::Pass_Play_or_NoPlay() {
 }
 
 // Rule 6 in LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play (LogicalAgent.live:1:22): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play() {
   switch (active_child_[kPlay]) {
     case kPlay_start:  // LogicalAgent.live:2:8
       // LogicalAgent.kse.yaml:30  start -> [StandUp]
@@ -432,7 +432,7 @@ bool CompiledMachine::Pass_Play() {
 }
 
 // Rule 6 in LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp] (LogicalAgent.live:2:8): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play_StandUp() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play_StandUp() {
   switch (active_child_[kPlay_StandUp]) {
     case kStandUp_start:  // LogicalAgent.live:2:8
       // LogicalAgent.kse.yaml:33  start -> choice
@@ -453,7 +453,7 @@ bool CompiledMachine::Pass_Play_StandUp() {
 }
 
 // Rule 6 in LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall) (LogicalAgent.live:2:18): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_PlayBall_or_ScanBall() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_PlayBall_or_ScanBall() {
   switch (active_child_[kPlayBall_or_ScanBall]) {
     case kPlayBall_or_ScanBall_start:  // LogicalAgent.live:2:19
       // LogicalAgent.kse.yaml:38  start -> choice
@@ -482,7 +482,7 @@ bool CompiledMachine::Pass_PlayBall_or_ScanBall() {
 }
 
 // Rule 6 in LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall (LogicalAgent.live:2:19): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_PlayBall() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_PlayBall() {
   switch (active_child_[kPlayBall]) {
     case kPlayBall_start:  // LogicalAgent.live:3:12
       // LogicalAgent.kse.yaml:43  start -> choice
@@ -509,7 +509,7 @@ bool CompiledMachine::Pass_PlayBall() {
 }
 
 // The branches of LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/choice (LogicalAgent.live:1:22), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // LogicalAgent.kse.yaml:26  choice -> Play  [playing]
   if (Guard_Play_or_NoPlay_choice_to_Play(*bb_, *this)) return Branch(depth, 7, twice || entered_[kPlay] == stamp_);
@@ -518,7 +518,7 @@ CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, 
 }
 
 // The branches of LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/choice (LogicalAgent.live:2:8), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_StandUp_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_StandUp_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // LogicalAgent.kse.yaml:35  choice -> StandUp  [fallen]
   if (Guard_StandUp_choice_to_StandUp_StandUp(*bb_, *this)) return Branch(depth, 15, twice || entered_[kStandUp_StandUp] == stamp_ || ran_activity_[kPlay_StandUp] == stamp_);
@@ -527,7 +527,7 @@ CompiledMachine::Try CompiledMachine::Branches_StandUp_choice(int depth, bool tw
 }
 
 // The branches of LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/choice (LogicalAgent.live:2:19), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_PlayBall_or_ScanBall_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_PlayBall_or_ScanBall_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // LogicalAgent.kse.yaml:39  choice -> PlayBall  [ballFound]/send inform(_, mine)
   if (Guard_PlayBall_or_ScanBall_choice_to_PlayBall(*bb_, *this)) return Branch(depth, 19, twice || entered_[kPlayBall] == stamp_);
@@ -536,7 +536,7 @@ CompiledMachine::Try CompiledMachine::Branches_PlayBall_or_ScanBall_choice(int d
 }
 
 // The branches of LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/choice (LogicalAgent.live:3:12), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_PlayBall_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_PlayBall_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // LogicalAgent.kse.yaml:46  choice -> Walk  [ballFound == true && horizontalAngle < 0.1 && horizontalAngle > -0.1]
   if (Guard_PlayBall_choice_to_Walk(*bb_, *this)) return Branch(depth, 25, twice || entered_[kWalk] == stamp_ || ran_activity_[kPlayBall] == stamp_);
@@ -545,7 +545,7 @@ CompiledMachine::Try CompiledMachine::Branches_PlayBall_choice(int depth, bool t
 }
 
 // A compound transition (rule 9): its segments in order. True: the pass progressed.
-bool CompiledMachine::FireChain() {
+inline bool CompiledMachine::FireChain() {
   if (!MayFire(chain_[0])) return true;
   for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
     Fired(chain_[k]);
@@ -601,22 +601,22 @@ bool CompiledMachine::FireChain() {
   return true;
 }
 
-void CompiledMachine::Exit_LogicalAgent() {  // LogicalAgent.live:1:1  LogicalAgent
+inline void CompiledMachine::Exit_LogicalAgent() {  // LogicalAgent.live:1:1  LogicalAgent
   if (active_child_[kLogicalAgent] == kPlay_or_NoPlay_plus) Exit_Play_or_NoPlay_plus(); else DeactivateChild(kLogicalAgent);
   Deactivate(kLogicalAgent, kNone);
 }
 
-void CompiledMachine::Exit_Play_or_NoPlay_plus() {  // LogicalAgent.live:1:21  LogicalAgent/(Play|NoPlay)+
+inline void CompiledMachine::Exit_Play_or_NoPlay_plus() {  // LogicalAgent.live:1:21  LogicalAgent/(Play|NoPlay)+
   if (active_child_[kPlay_or_NoPlay_plus] == kPlay_or_NoPlay) Exit_Play_or_NoPlay(); else DeactivateChild(kPlay_or_NoPlay_plus);
   Deactivate(kPlay_or_NoPlay_plus, kLogicalAgent);
 }
 
-void CompiledMachine::Exit_Play_or_NoPlay() {  // LogicalAgent.live:1:21  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)
+inline void CompiledMachine::Exit_Play_or_NoPlay() {  // LogicalAgent.live:1:21  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)
   if (active_child_[kPlay_or_NoPlay] == kPlay) Exit_Play(); else DeactivateChild(kPlay_or_NoPlay);
   Deactivate(kPlay_or_NoPlay, kPlay_or_NoPlay_plus);
 }
 
-void CompiledMachine::Exit_Play() {  // LogicalAgent.live:1:22  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play
+inline void CompiledMachine::Exit_Play() {  // LogicalAgent.live:1:22  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play
   switch (active_child_[kPlay]) {
     case kPlay_StandUp:
       Exit_Play_StandUp();
@@ -630,17 +630,17 @@ void CompiledMachine::Exit_Play() {  // LogicalAgent.live:1:22  LogicalAgent/(Pl
   Deactivate(kPlay, kPlay_or_NoPlay);
 }
 
-void CompiledMachine::Exit_Play_StandUp() {  // LogicalAgent.live:2:8  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]
+inline void CompiledMachine::Exit_Play_StandUp() {  // LogicalAgent.live:2:8  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]
   DeactivateChild(kPlay_StandUp);
   Deactivate(kPlay_StandUp, kPlay);
 }
 
-void CompiledMachine::Exit_PlayBall_or_ScanBall() {  // LogicalAgent.live:2:18  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)
+inline void CompiledMachine::Exit_PlayBall_or_ScanBall() {  // LogicalAgent.live:2:18  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)
   if (active_child_[kPlayBall_or_ScanBall] == kPlayBall) Exit_PlayBall(); else DeactivateChild(kPlayBall_or_ScanBall);
   Deactivate(kPlayBall_or_ScanBall, kPlay);
 }
 
-void CompiledMachine::Exit_PlayBall() {  // LogicalAgent.live:2:19  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall
+inline void CompiledMachine::Exit_PlayBall() {  // LogicalAgent.live:2:19  LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall
   DeactivateChild(kPlayBall);
   Deactivate(kPlayBall, kPlayBall_or_ScanBall);
 }

@@ -205,7 +205,7 @@ kse::rt::StepResult CompiledMachine::Step() {
 }
 
 // Rule 6 in behavior (behavior.live:1:1): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Behavior() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Behavior() {
   switch (active_child_[kBehavior]) {
     case kBehavior_start:  // behavior.live:1:12
       // behavior.kse.yaml:26  start -> (play|NoPlay)  /TimeoutAction.behavior.250
@@ -245,7 +245,7 @@ bool CompiledMachine::Pass_Behavior() {
 }
 
 // Rule 6 in behavior/(play|NoPlay) (behavior.live:1:12): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play_or_NoPlay() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play_or_NoPlay() {
   switch (active_child_[kPlay_or_NoPlay]) {
     case kPlay_or_NoPlay_start:  // behavior.live:1:13
       // behavior.kse.yaml:14  start -> choice
@@ -274,7 +274,7 @@ bool CompiledMachine::Pass_Play_or_NoPlay() {
 }
 
 // Rule 6 in behavior/(play|NoPlay)/play (behavior.live:1:13): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play() {
   switch (active_child_[kPlay]) {
     case kPlay_start:  // behavior.live:2:8
       // behavior.kse.yaml:19  start -> choice
@@ -301,7 +301,7 @@ bool CompiledMachine::Pass_Play() {
 }
 
 // The branches of behavior/(play|NoPlay)/choice (behavior.live:1:13), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // behavior.kse.yaml:15  choice -> play  [playing]
   if (Guard_Play_or_NoPlay_choice_to_Play(*bb_, *this)) return Branch(depth, 4, twice || entered_[kPlay] == stamp_);
@@ -310,7 +310,7 @@ CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, 
 }
 
 // The branches of behavior/(play|NoPlay)/play/choice (behavior.live:2:8), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Play_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Play_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // behavior.kse.yaml:21  choice -> SitDown  [!ballSeen]
   if (Guard_Play_choice_to_SitDown(*bb_, *this)) return Branch(depth, 9, twice || entered_[kSitDown] == stamp_ || ran_activity_[kPlay] == stamp_);
@@ -319,7 +319,7 @@ CompiledMachine::Try CompiledMachine::Branches_Play_choice(int depth, bool twice
 }
 
 // A compound transition (rule 9): its segments in order. True: the pass progressed.
-bool CompiledMachine::FireChain() {
+inline bool CompiledMachine::FireChain() {
   if (!MayFire(chain_[0])) return true;
   for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
     Fired(chain_[k]);
@@ -352,17 +352,17 @@ bool CompiledMachine::FireChain() {
   return true;
 }
 
-void CompiledMachine::Exit_Behavior() {  // behavior.live:1:1  behavior
+inline void CompiledMachine::Exit_Behavior() {  // behavior.live:1:1  behavior
   if (active_child_[kBehavior] == kPlay_or_NoPlay) Exit_Play_or_NoPlay(); else DeactivateChild(kBehavior);
   Deactivate(kBehavior, kNone);
 }
 
-void CompiledMachine::Exit_Play_or_NoPlay() {  // behavior.live:1:12  behavior/(play|NoPlay)
+inline void CompiledMachine::Exit_Play_or_NoPlay() {  // behavior.live:1:12  behavior/(play|NoPlay)
   if (active_child_[kPlay_or_NoPlay] == kPlay) Exit_Play(); else DeactivateChild(kPlay_or_NoPlay);
   Deactivate(kPlay_or_NoPlay, kBehavior);
 }
 
-void CompiledMachine::Exit_Play() {  // behavior.live:1:13  behavior/(play|NoPlay)/play
+inline void CompiledMachine::Exit_Play() {  // behavior.live:1:13  behavior/(play|NoPlay)/play
   DeactivateChild(kPlay);
   Deactivate(kPlay, kPlay_or_NoPlay);
 }

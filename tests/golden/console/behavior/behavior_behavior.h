@@ -48,16 +48,16 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
 
  private:
   // The step's pieces (behavior_behavior.cc): per region its pass, per CONDITION its branches,
-  // per composite state its exit.
-  bool Pass_Behavior();
-  bool Pass_Play_or_NoPlay();
-  bool Pass_Play();
-  Try Branches_Play_or_NoPlay_choice(int depth, bool twice);
-  Try Branches_Play_choice(int depth, bool twice);
-  void Exit_Behavior();
-  void Exit_Play_or_NoPlay();
-  void Exit_Play();
-  bool FireChain();
+  // per composite state its exit; `inline`, so that g++ folds a region's pass into its parent's.
+  inline bool Pass_Behavior();
+  inline bool Pass_Play_or_NoPlay();
+  inline bool Pass_Play();
+  inline Try Branches_Play_or_NoPlay_choice(int depth, bool twice);
+  inline Try Branches_Play_choice(int depth, bool twice);
+  inline void Exit_Behavior();
+  inline void Exit_Play_or_NoPlay();
+  inline void Exit_Play();
+  inline bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

@@ -383,7 +383,7 @@ kse::rt::StepResult CompiledMachine::Step() {
 }
 
 // Rule 6 in macro_bot (macro_bot.live:1:1): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Macro_bot() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Macro_bot() {
   switch (active_child_[kMacro_bot]) {
     case kMacro_bot_start:  // macro_bot.live:1:13
       // macro_bot.kse.yaml:15  start -> gatherIdleWorkers~||Produce~||Supply~
@@ -424,7 +424,7 @@ bool CompiledMachine::Pass_Macro_bot() {
 }
 
 // Rule 6 in macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1 (macro_bot.live:1:13): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Region1() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Region1() {
   switch (active_child_[kRegion1]) {
     case kRegion1_start:  // macro_bot.live:1:13
       // macro_bot.kse.yaml:17  start -> gatherIdleWorkers~
@@ -443,7 +443,7 @@ bool CompiledMachine::Pass_Region1() {
 }
 
 // Rule 6 in macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~ (macro_bot.live:1:13): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_GatherIdleWorkers_forever() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_GatherIdleWorkers_forever() {
   switch (active_child_[kGatherIdleWorkers_forever]) {
     case kGatherIdleWorkers_forever_start:  // macro_bot.live:1:13
       // macro_bot.kse.yaml:23  start -> gatherIdleWorkers
@@ -470,7 +470,7 @@ bool CompiledMachine::Pass_GatherIdleWorkers_forever() {
 }
 
 // Rule 6 in macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2 (macro_bot.live:1:35): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Region2() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Region2() {
   switch (active_child_[kRegion2]) {
     case kRegion2_start:  // macro_bot.live:1:35
       // macro_bot.kse.yaml:19  start -> Produce~
@@ -489,7 +489,7 @@ bool CompiledMachine::Pass_Region2() {
 }
 
 // Rule 6 in macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~ (macro_bot.live:1:35): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Produce_forever() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Produce_forever() {
   switch (active_child_[kProduce_forever]) {
     case kProduce_forever_start:  // macro_bot.live:1:35
       // macro_bot.kse.yaml:30  start -> Produce  /TimeoutAction.produce.336
@@ -520,7 +520,7 @@ bool CompiledMachine::Pass_Produce_forever() {
 }
 
 // Rule 6 in macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3 (macro_bot.live:1:47): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Region3() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Region3() {
   switch (active_child_[kRegion3]) {
     case kRegion3_start:  // macro_bot.live:1:47
       // macro_bot.kse.yaml:21  start -> Supply~
@@ -539,7 +539,7 @@ bool CompiledMachine::Pass_Region3() {
 }
 
 // Rule 6 in macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~ (macro_bot.live:1:47): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Supply_forever() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Supply_forever() {
   switch (active_child_[kSupply_forever]) {
     case kSupply_forever_start:  // macro_bot.live:1:47
       // macro_bot.kse.yaml:37  start -> Supply  /TimeoutAction.supply.336
@@ -570,7 +570,7 @@ bool CompiledMachine::Pass_Supply_forever() {
 }
 
 // Rule 6 in macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce (macro_bot.live:1:35): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Produce() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Produce() {
   switch (active_child_[kProduce]) {
     case kProduce_start:  // macro_bot.live:2:11
       // macro_bot.kse.yaml:25  start -> choice
@@ -597,7 +597,7 @@ bool CompiledMachine::Pass_Produce() {
 }
 
 // Rule 6 in macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply (macro_bot.live:1:47): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Supply() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Supply() {
   switch (active_child_[kSupply]) {
     case kSupply_start:  // macro_bot.live:3:10
       // macro_bot.kse.yaml:32  start -> choice
@@ -624,7 +624,7 @@ bool CompiledMachine::Pass_Supply() {
 }
 
 // The branches of macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/choice (macro_bot.live:2:11), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Produce_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Produce_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // macro_bot.kse.yaml:26  choice -> trainWorker  [workers() + workersInTraining() < targetWorkers && !(supplyLeft() + pendingSupply() <= supplyMargin && pendingSupply() == 0 && minerals() < 150)]
   if (Guard_Produce_choice_to_TrainWorker(*bb_, *this)) return Branch(depth, 13, twice || entered_[kTrainWorker] == stamp_ || ran_activity_[kProduce] == stamp_);
@@ -633,7 +633,7 @@ CompiledMachine::Try CompiledMachine::Branches_Produce_choice(int depth, bool tw
 }
 
 // The branches of macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/choice (macro_bot.live:3:10), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Supply_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Supply_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // macro_bot.kse.yaml:33  choice -> buildSupply  [supplyTotal() < 200 && supplyLeft() + pendingSupply() <= supplyMargin && minerals() >= 100]
   if (Guard_Supply_choice_to_BuildSupply(*bb_, *this)) return Branch(depth, 20, twice || entered_[kBuildSupply] == stamp_ || ran_activity_[kSupply] == stamp_);
@@ -642,7 +642,7 @@ CompiledMachine::Try CompiledMachine::Branches_Supply_choice(int depth, bool twi
 }
 
 // A compound transition (rule 9): its segments in order. True: the pass progressed.
-bool CompiledMachine::FireChain() {
+inline bool CompiledMachine::FireChain() {
   if (!MayFire(chain_[0])) return true;
   for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
     Fired(chain_[k]);
@@ -675,54 +675,54 @@ bool CompiledMachine::FireChain() {
   return true;
 }
 
-void CompiledMachine::Exit_Macro_bot() {  // macro_bot.live:1:1  macro_bot
+inline void CompiledMachine::Exit_Macro_bot() {  // macro_bot.live:1:1  macro_bot
   if (active_child_[kMacro_bot] == kGatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever) Exit_GatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever(); else DeactivateChild(kMacro_bot);
   Deactivate(kMacro_bot, kNone);
 }
 
-void CompiledMachine::Exit_GatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever() {  // macro_bot.live:1:13  macro_bot/gatherIdleWorkers~||Produce~||Supply~
+inline void CompiledMachine::Exit_GatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever() {  // macro_bot.live:1:13  macro_bot/gatherIdleWorkers~||Produce~||Supply~
   if (active_[kRegion3] != 0) Exit_Region3();
   if (active_[kRegion2] != 0) Exit_Region2();
   if (active_[kRegion1] != 0) Exit_Region1();
   Deactivate(kGatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever, kMacro_bot);
 }
 
-void CompiledMachine::Exit_Region1() {  // macro_bot.live:1:13  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1
+inline void CompiledMachine::Exit_Region1() {  // macro_bot.live:1:13  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1
   if (active_child_[kRegion1] == kGatherIdleWorkers_forever) Exit_GatherIdleWorkers_forever(); else DeactivateChild(kRegion1);
   Deactivate(kRegion1, kNone);
 }
 
-void CompiledMachine::Exit_GatherIdleWorkers_forever() {  // macro_bot.live:1:13  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~
+inline void CompiledMachine::Exit_GatherIdleWorkers_forever() {  // macro_bot.live:1:13  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~
   DeactivateChild(kGatherIdleWorkers_forever);
   Deactivate(kGatherIdleWorkers_forever, kRegion1);
 }
 
-void CompiledMachine::Exit_Region2() {  // macro_bot.live:1:35  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2
+inline void CompiledMachine::Exit_Region2() {  // macro_bot.live:1:35  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2
   if (active_child_[kRegion2] == kProduce_forever) Exit_Produce_forever(); else DeactivateChild(kRegion2);
   Deactivate(kRegion2, kNone);
 }
 
-void CompiledMachine::Exit_Produce_forever() {  // macro_bot.live:1:35  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~
+inline void CompiledMachine::Exit_Produce_forever() {  // macro_bot.live:1:35  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~
   if (active_child_[kProduce_forever] == kProduce) Exit_Produce(); else DeactivateChild(kProduce_forever);
   Deactivate(kProduce_forever, kRegion2);
 }
 
-void CompiledMachine::Exit_Region3() {  // macro_bot.live:1:47  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3
+inline void CompiledMachine::Exit_Region3() {  // macro_bot.live:1:47  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3
   if (active_child_[kRegion3] == kSupply_forever) Exit_Supply_forever(); else DeactivateChild(kRegion3);
   Deactivate(kRegion3, kNone);
 }
 
-void CompiledMachine::Exit_Supply_forever() {  // macro_bot.live:1:47  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~
+inline void CompiledMachine::Exit_Supply_forever() {  // macro_bot.live:1:47  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~
   if (active_child_[kSupply_forever] == kSupply) Exit_Supply(); else DeactivateChild(kSupply_forever);
   Deactivate(kSupply_forever, kRegion3);
 }
 
-void CompiledMachine::Exit_Produce() {  // macro_bot.live:1:35  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce
+inline void CompiledMachine::Exit_Produce() {  // macro_bot.live:1:35  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce
   DeactivateChild(kProduce);
   Deactivate(kProduce, kProduce_forever);
 }
 
-void CompiledMachine::Exit_Supply() {  // macro_bot.live:1:47  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply
+inline void CompiledMachine::Exit_Supply() {  // macro_bot.live:1:47  macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply
   DeactivateChild(kSupply);
   Deactivate(kSupply, kSupply_forever);
 }

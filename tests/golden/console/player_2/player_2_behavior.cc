@@ -582,7 +582,7 @@ kse::rt::StepResult CompiledMachine::Step() {
 }
 
 // Rule 6 in player_2 (player_2.live:1:1): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Player_2() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Player_2() {
   switch (active_child_[kPlayer_2]) {
     case kPlayer_2_start:  // player_2.live:1:12
       // player_2.live:1  start -> Init
@@ -616,7 +616,7 @@ bool CompiledMachine::Pass_Player_2() {
 }
 
 // Rule 6 in player_2/(Game||Listen) (player_2.live:1:17): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Player_2_Game_and_Listen() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Player_2_Game_and_Listen() {
   switch (active_child_[kPlayer_2_Game_and_Listen]) {
     case kGame_and_Listen_start:  // player_2.live:1:18
       // player_2.live:1  start -> Game||Listen
@@ -652,7 +652,7 @@ bool CompiledMachine::Pass_Player_2_Game_and_Listen() {
 }
 
 // Rule 6 in player_2/(Game||Listen)/Game||Listen/region1 (player_2.live:1:18): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Region1() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Region1() {
   switch (active_child_[kRegion1]) {
     case kRegion1_start:  // player_2.live:1:18
       // player_2.live:1  start -> Game
@@ -677,7 +677,7 @@ bool CompiledMachine::Pass_Region1() {
 }
 
 // Rule 6 in player_2/(Game||Listen)/Game||Listen/region1/Game (player_2.live:1:18): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Game() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Game() {
   switch (active_child_[kGame]) {
     case kGame_start:  // player_2.live:2:8
       // player_2.live:2  start -> (Play|NoPlay)
@@ -711,7 +711,7 @@ bool CompiledMachine::Pass_Game() {
 }
 
 // Rule 6 in player_2/(Game||Listen)/Game||Listen/region2 (player_2.live:1:26): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Region2() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Region2() {
   switch (active_child_[kRegion2]) {
     case kRegion2_start:  // player_2.live:1:26
       // player_2.live:1  start -> Listen
@@ -736,7 +736,7 @@ bool CompiledMachine::Pass_Region2() {
 }
 
 // Rule 6 in player_2/(Game||Listen)/Game||Listen/region2/Listen (player_2.live:1:26): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Listen() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Listen() {
   switch (active_child_[kListen]) {
     case kListen_start:  // player_2.live:4:10
       // player_2.live:4  start -> Hear
@@ -770,7 +770,7 @@ bool CompiledMachine::Pass_Listen() {
 }
 
 // Rule 6 in player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay) (player_2.live:2:8): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play_or_NoPlay() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play_or_NoPlay() {
   switch (active_child_[kPlay_or_NoPlay]) {
     case kPlay_or_NoPlay_start:  // player_2.live:2:9
       // player_2.live:2  start -> choice
@@ -802,7 +802,7 @@ bool CompiledMachine::Pass_Play_or_NoPlay() {
 }
 
 // Rule 6 in player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play (player_2.live:2:9): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play() {
   switch (active_child_[kPlay]) {
     case kPlay_start:  // player_2.live:3:8
       // player_2.live:3  start -> [StandUp]
@@ -837,7 +837,7 @@ bool CompiledMachine::Pass_Play() {
 }
 
 // Rule 6 in player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp] (player_2.live:3:8): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play_StandUp() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play_StandUp() {
   switch (active_child_[kPlay_StandUp]) {
     case kStandUp_start:  // player_2.live:3:8
       // player_2.live:3  start -> choice
@@ -860,7 +860,7 @@ bool CompiledMachine::Pass_Play_StandUp() {
 }
 
 // Rule 6 in player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard) (player_2.live:3:18): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Clear_or_Guard() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Clear_or_Guard() {
   switch (active_child_[kClear_or_Guard]) {
     case kClear_or_Guard_start:  // player_2.live:3:19
       // player_2.live:3  start -> choice
@@ -893,7 +893,7 @@ bool CompiledMachine::Pass_Clear_or_Guard() {
 }
 
 // Rule 6 in player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear (player_2.live:4:10): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Hear() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Hear() {
   switch (active_child_[kHear]) {
     case kHear_start:  // player_2.live:5:8
       // player_2.live:5  start -> choice
@@ -941,7 +941,7 @@ bool CompiledMachine::Pass_Hear() {
 }
 
 // The branches of player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/choice (player_2.live:2:9), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // player_2.kse.yaml:21  choice -> Play  [gameState.playing]
   if (Guard_Play_or_NoPlay_choice_to_Play(*bb_, *this)) return Branch(depth, 13, twice || entered_[kPlay] == stamp_);
@@ -950,7 +950,7 @@ CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, 
 }
 
 // The branches of player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/choice (player_2.live:3:8), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_StandUp_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_StandUp_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // player_2.kse.yaml:24  choice -> StandUp  [theInertialSensor.fallen]
   if (Guard_StandUp_choice_to_StandUp_StandUp(*bb_, *this)) return Branch(depth, 21, twice || entered_[kStandUp_StandUp] == stamp_ || ran_activity_[kPlay_StandUp] == stamp_);
@@ -959,7 +959,7 @@ CompiledMachine::Try CompiledMachine::Branches_StandUp_choice(int depth, bool tw
 }
 
 // The branches of player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/choice (player_2.live:3:19), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Clear_or_Guard_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Clear_or_Guard_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // player_2.kse.yaml:28  choice -> Clear  [theBallPercept.ballFound && theBallPercept.selfLocalized && theBallPercept.fieldX < -9 && (!strikerOnBall || TimeoutCheck(strikerClaim)) && (!supporterOnBall || TimeoutCheck(supporterClaim))]/send inform(_, mine); TimeoutAction.renew.500
   if (Guard_Clear_or_Guard_choice_to_Clear(*bb_, *this)) return Branch(depth, 25, twice || entered_[kClear] == stamp_ || ran_activity_[kClear_or_Guard] == stamp_);
@@ -968,7 +968,7 @@ CompiledMachine::Try CompiledMachine::Branches_Clear_or_Guard_choice(int depth, 
 }
 
 // The branches of player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/choice (player_2.live:5:8), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Hear_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Hear_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // player_2.kse.yaml:35  choice -> StrikerClaims  inform(striker, _, mine)/strikerOnBall = true; TimeoutAction.strikerClaim.1000
   if (pass_event_ == kEvent_inform && Guard_Hear_choice_to_StrikerClaims(*bb_, *this)) return Branch(depth, 33, twice || entered_[kStrikerClaims] == stamp_ || ran_activity_[kHear] == stamp_);
@@ -984,7 +984,7 @@ CompiledMachine::Try CompiledMachine::Branches_Hear_choice(int depth, bool twice
 }
 
 // A compound transition (rule 9): its segments in order. True: the pass progressed.
-bool CompiledMachine::FireChain() {
+inline bool CompiledMachine::FireChain() {
   if (!MayFire(chain_[0])) return true;
   for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
     Fired(chain_[k]);
@@ -1056,48 +1056,48 @@ bool CompiledMachine::FireChain() {
   return true;
 }
 
-void CompiledMachine::Exit_Player_2() {  // player_2.live:1:1  player_2
+inline void CompiledMachine::Exit_Player_2() {  // player_2.live:1:1  player_2
   if (active_child_[kPlayer_2] == kPlayer_2_Game_and_Listen) Exit_Player_2_Game_and_Listen(); else DeactivateChild(kPlayer_2);
   Deactivate(kPlayer_2, kNone);
 }
 
-void CompiledMachine::Exit_Player_2_Game_and_Listen() {  // player_2.live:1:17  player_2/(Game||Listen)
+inline void CompiledMachine::Exit_Player_2_Game_and_Listen() {  // player_2.live:1:17  player_2/(Game||Listen)
   if (active_child_[kPlayer_2_Game_and_Listen] == kGame_and_Listen_Game_and_Listen) Exit_Game_and_Listen_Game_and_Listen(); else DeactivateChild(kPlayer_2_Game_and_Listen);
   Deactivate(kPlayer_2_Game_and_Listen, kPlayer_2);
 }
 
-void CompiledMachine::Exit_Game_and_Listen_Game_and_Listen() {  // player_2.live:1:18  player_2/(Game||Listen)/Game||Listen
+inline void CompiledMachine::Exit_Game_and_Listen_Game_and_Listen() {  // player_2.live:1:18  player_2/(Game||Listen)/Game||Listen
   if (active_[kRegion2] != 0) Exit_Region2();
   if (active_[kRegion1] != 0) Exit_Region1();
   Deactivate(kGame_and_Listen_Game_and_Listen, kPlayer_2_Game_and_Listen);
 }
 
-void CompiledMachine::Exit_Region1() {  // player_2.live:1:18  player_2/(Game||Listen)/Game||Listen/region1
+inline void CompiledMachine::Exit_Region1() {  // player_2.live:1:18  player_2/(Game||Listen)/Game||Listen/region1
   if (active_child_[kRegion1] == kGame) Exit_Game(); else DeactivateChild(kRegion1);
   Deactivate(kRegion1, kNone);
 }
 
-void CompiledMachine::Exit_Game() {  // player_2.live:1:18  player_2/(Game||Listen)/Game||Listen/region1/Game
+inline void CompiledMachine::Exit_Game() {  // player_2.live:1:18  player_2/(Game||Listen)/Game||Listen/region1/Game
   if (active_child_[kGame] == kPlay_or_NoPlay) Exit_Play_or_NoPlay(); else DeactivateChild(kGame);
   Deactivate(kGame, kRegion1);
 }
 
-void CompiledMachine::Exit_Region2() {  // player_2.live:1:26  player_2/(Game||Listen)/Game||Listen/region2
+inline void CompiledMachine::Exit_Region2() {  // player_2.live:1:26  player_2/(Game||Listen)/Game||Listen/region2
   if (active_child_[kRegion2] == kListen) Exit_Listen(); else DeactivateChild(kRegion2);
   Deactivate(kRegion2, kNone);
 }
 
-void CompiledMachine::Exit_Listen() {  // player_2.live:1:26  player_2/(Game||Listen)/Game||Listen/region2/Listen
+inline void CompiledMachine::Exit_Listen() {  // player_2.live:1:26  player_2/(Game||Listen)/Game||Listen/region2/Listen
   if (active_child_[kListen] == kHear) Exit_Hear(); else DeactivateChild(kListen);
   Deactivate(kListen, kRegion2);
 }
 
-void CompiledMachine::Exit_Play_or_NoPlay() {  // player_2.live:2:8  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)
+inline void CompiledMachine::Exit_Play_or_NoPlay() {  // player_2.live:2:8  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)
   if (active_child_[kPlay_or_NoPlay] == kPlay) Exit_Play(); else DeactivateChild(kPlay_or_NoPlay);
   Deactivate(kPlay_or_NoPlay, kGame);
 }
 
-void CompiledMachine::Exit_Play() {  // player_2.live:2:9  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play
+inline void CompiledMachine::Exit_Play() {  // player_2.live:2:9  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play
   switch (active_child_[kPlay]) {
     case kPlay_StandUp:
       Exit_Play_StandUp();
@@ -1111,17 +1111,17 @@ void CompiledMachine::Exit_Play() {  // player_2.live:2:9  player_2/(Game||Liste
   Deactivate(kPlay, kPlay_or_NoPlay);
 }
 
-void CompiledMachine::Exit_Play_StandUp() {  // player_2.live:3:8  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]
+inline void CompiledMachine::Exit_Play_StandUp() {  // player_2.live:3:8  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]
   DeactivateChild(kPlay_StandUp);
   Deactivate(kPlay_StandUp, kPlay);
 }
 
-void CompiledMachine::Exit_Clear_or_Guard() {  // player_2.live:3:18  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)
+inline void CompiledMachine::Exit_Clear_or_Guard() {  // player_2.live:3:18  player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)
   DeactivateChild(kClear_or_Guard);
   Deactivate(kClear_or_Guard, kPlay);
 }
 
-void CompiledMachine::Exit_Hear() {  // player_2.live:4:10  player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear
+inline void CompiledMachine::Exit_Hear() {  // player_2.live:4:10  player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear
   DeactivateChild(kHear);
   Deactivate(kHear, kListen);
 }

@@ -286,7 +286,7 @@ kse::rt::StepResult CompiledMachine::Step() {
 }
 
 // Rule 6 in starcraft_bot (starcraft_bot.live:1:1): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Starcraft_bot() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Starcraft_bot() {
   switch (active_child_[kStarcraft_bot]) {
     case kStarcraft_bot_start:  // starcraft_bot.live:1:17
       // starcraft_bot.kse.yaml:27  start -> (Play|NoPlay)
@@ -325,7 +325,7 @@ bool CompiledMachine::Pass_Starcraft_bot() {
 }
 
 // Rule 6 in starcraft_bot/(Play|NoPlay) (starcraft_bot.live:1:17): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play_or_NoPlay() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play_or_NoPlay() {
   switch (active_child_[kPlay_or_NoPlay]) {
     case kPlay_or_NoPlay_start:  // starcraft_bot.live:1:18
       // starcraft_bot.kse.yaml:16  start -> choice
@@ -354,7 +354,7 @@ bool CompiledMachine::Pass_Play_or_NoPlay() {
 }
 
 // Rule 6 in starcraft_bot/(Play|NoPlay)/Play (starcraft_bot.live:1:18): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play() {
   switch (active_child_[kPlay]) {
     case kPlay_start:  // starcraft_bot.live:2:8
       // starcraft_bot.kse.yaml:21  start -> choice
@@ -381,7 +381,7 @@ bool CompiledMachine::Pass_Play() {
 }
 
 // The branches of starcraft_bot/(Play|NoPlay)/choice (starcraft_bot.live:1:18), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // starcraft_bot.kse.yaml:17  choice -> Play  [game.workers > 0]
   if (Guard_Play_or_NoPlay_choice_to_Play(*bb_, *this)) return Branch(depth, 4, twice || entered_[kPlay] == stamp_);
@@ -390,7 +390,7 @@ CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, 
 }
 
 // The branches of starcraft_bot/(Play|NoPlay)/Play/choice (starcraft_bot.live:2:8), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Play_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Play_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // starcraft_bot.kse.yaml:23  choice -> doStuff  [idleWorkers() > 0]/ordersGiven += idleWorkers()
   if (Guard_Play_choice_to_DoStuff(*bb_, *this)) return Branch(depth, 9, twice || entered_[kDoStuff] == stamp_ || ran_activity_[kPlay] == stamp_);
@@ -399,7 +399,7 @@ CompiledMachine::Try CompiledMachine::Branches_Play_choice(int depth, bool twice
 }
 
 // A compound transition (rule 9): its segments in order. True: the pass progressed.
-bool CompiledMachine::FireChain() {
+inline bool CompiledMachine::FireChain() {
   if (!MayFire(chain_[0])) return true;
   for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
     Fired(chain_[k]);
@@ -433,17 +433,17 @@ bool CompiledMachine::FireChain() {
   return true;
 }
 
-void CompiledMachine::Exit_Starcraft_bot() {  // starcraft_bot.live:1:1  starcraft_bot
+inline void CompiledMachine::Exit_Starcraft_bot() {  // starcraft_bot.live:1:1  starcraft_bot
   if (active_child_[kStarcraft_bot] == kPlay_or_NoPlay) Exit_Play_or_NoPlay(); else DeactivateChild(kStarcraft_bot);
   Deactivate(kStarcraft_bot, kNone);
 }
 
-void CompiledMachine::Exit_Play_or_NoPlay() {  // starcraft_bot.live:1:17  starcraft_bot/(Play|NoPlay)
+inline void CompiledMachine::Exit_Play_or_NoPlay() {  // starcraft_bot.live:1:17  starcraft_bot/(Play|NoPlay)
   if (active_child_[kPlay_or_NoPlay] == kPlay) Exit_Play(); else DeactivateChild(kPlay_or_NoPlay);
   Deactivate(kPlay_or_NoPlay, kStarcraft_bot);
 }
 
-void CompiledMachine::Exit_Play() {  // starcraft_bot.live:1:18  starcraft_bot/(Play|NoPlay)/Play
+inline void CompiledMachine::Exit_Play() {  // starcraft_bot.live:1:18  starcraft_bot/(Play|NoPlay)/Play
   DeactivateChild(kPlay);
   Deactivate(kPlay, kPlay_or_NoPlay);
 }

@@ -62,18 +62,18 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
 
  private:
   // The step's pieces (villa_kicker_behavior.cc): per region its pass, per CONDITION its branches,
-  // per composite state its exit.
-  bool Pass_Villa_kicker();
-  bool Pass_Play_or_Wait_plus();
-  bool Pass_Play_or_Wait();
-  bool Pass_Play();
-  Try Branches_Play_or_Wait_choice(int depth, bool twice);
-  Try Branches_Play_choice(int depth, bool twice);
-  void Exit_Villa_kicker();
-  void Exit_Play_or_Wait_plus();
-  void Exit_Play_or_Wait();
-  void Exit_Play();
-  bool FireChain();
+  // per composite state its exit; `inline`, so that g++ folds a region's pass into its parent's.
+  inline bool Pass_Villa_kicker();
+  inline bool Pass_Play_or_Wait_plus();
+  inline bool Pass_Play_or_Wait();
+  inline bool Pass_Play();
+  inline Try Branches_Play_or_Wait_choice(int depth, bool twice);
+  inline Try Branches_Play_choice(int depth, bool twice);
+  inline void Exit_Villa_kicker();
+  inline void Exit_Play_or_Wait_plus();
+  inline void Exit_Play_or_Wait();
+  inline void Exit_Play();
+  inline bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

@@ -356,7 +356,7 @@ kse::rt::StepResult CompiledMachine::Step() {
 }
 
 // Rule 6 in wumpie (wumpie.live:1:1): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Wumpie() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Wumpie() {
   switch (active_child_[kWumpie]) {
     case kWumpie_start:  // wumpie.live:1:10
       // wumpie.kse.yaml:22  start -> init
@@ -391,7 +391,7 @@ bool CompiledMachine::Pass_Wumpie() {
 }
 
 // Rule 6 in wumpie/(Play|NoPlay)+ (wumpie.live:1:15): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play_or_NoPlay_plus() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play_or_NoPlay_plus() {
   switch (active_child_[kPlay_or_NoPlay_plus]) {
     case kPlay_or_NoPlay_plus_start:  // wumpie.live:1:15
       // wumpie.kse.yaml:55  start -> (Play|NoPlay)
@@ -425,7 +425,7 @@ bool CompiledMachine::Pass_Play_or_NoPlay_plus() {
 }
 
 // Rule 6 in wumpie/(Play|NoPlay)+/(Play|NoPlay) (wumpie.live:1:15): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play_or_NoPlay() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play_or_NoPlay() {
   switch (active_child_[kPlay_or_NoPlay]) {
     case kPlay_or_NoPlay_start:  // wumpie.live:1:16
       // wumpie.kse.yaml:26  start -> choice
@@ -454,7 +454,7 @@ bool CompiledMachine::Pass_Play_or_NoPlay() {
 }
 
 // Rule 6 in wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play (wumpie.live:1:16): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play() {
   switch (active_child_[kPlay]) {
     case kPlay_start:  // wumpie.live:2:8
       // wumpie.kse.yaml:32  start -> percept
@@ -487,7 +487,7 @@ bool CompiledMachine::Pass_Play() {
 }
 
 // Rule 6 in wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move (wumpie.live:2:16): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Move() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Move() {
   switch (active_child_[kMove]) {
     case kMove_start:  // wumpie.live:3:8
       // wumpie.kse.yaml:35  start -> choice
@@ -542,7 +542,7 @@ bool CompiledMachine::Pass_Move() {
 }
 
 // The branches of wumpie/(Play|NoPlay)+/(Play|NoPlay)/choice (wumpie.live:1:16), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // wumpie.kse.yaml:28  choice -> Play  [!climbed]
   if (Guard_Play_or_NoPlay_choice_to_Play(*bb_, *this)) return Branch(depth, 7, twice || entered_[kPlay] == stamp_);
@@ -551,7 +551,7 @@ CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, 
 }
 
 // The branches of wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/choice (wumpie.live:3:8), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Move_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Move_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // wumpie.kse.yaml:41  choice -> turnLeft  [!percept.Bump && (gold && !(posX == 1 && posY == 1) && !(posY > 1 && dir == 3) && !(posY == 1 && dir == 2) || !gold && !percept.Glitter && percept.Breeze && !turnedLeft && !turnedRight)]/dir = (dir + 1) % 4; turnedLeft = true
   if (Guard_Move_choice_to_TurnLeft(*bb_, *this)) return Branch(depth, 16, twice || entered_[kTurnLeft] == stamp_ || ran_activity_[kMove] == stamp_);
@@ -568,7 +568,7 @@ CompiledMachine::Try CompiledMachine::Branches_Move_choice(int depth, bool twice
 }
 
 // A compound transition (rule 9): its segments in order. True: the pass progressed.
-bool CompiledMachine::FireChain() {
+inline bool CompiledMachine::FireChain() {
   if (!MayFire(chain_[0])) return true;
   for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
     Fired(chain_[k]);
@@ -623,27 +623,27 @@ bool CompiledMachine::FireChain() {
   return true;
 }
 
-void CompiledMachine::Exit_Wumpie() {  // wumpie.live:1:1  wumpie
+inline void CompiledMachine::Exit_Wumpie() {  // wumpie.live:1:1  wumpie
   if (active_child_[kWumpie] == kPlay_or_NoPlay_plus) Exit_Play_or_NoPlay_plus(); else DeactivateChild(kWumpie);
   Deactivate(kWumpie, kNone);
 }
 
-void CompiledMachine::Exit_Play_or_NoPlay_plus() {  // wumpie.live:1:15  wumpie/(Play|NoPlay)+
+inline void CompiledMachine::Exit_Play_or_NoPlay_plus() {  // wumpie.live:1:15  wumpie/(Play|NoPlay)+
   if (active_child_[kPlay_or_NoPlay_plus] == kPlay_or_NoPlay) Exit_Play_or_NoPlay(); else DeactivateChild(kPlay_or_NoPlay_plus);
   Deactivate(kPlay_or_NoPlay_plus, kWumpie);
 }
 
-void CompiledMachine::Exit_Play_or_NoPlay() {  // wumpie.live:1:15  wumpie/(Play|NoPlay)+/(Play|NoPlay)
+inline void CompiledMachine::Exit_Play_or_NoPlay() {  // wumpie.live:1:15  wumpie/(Play|NoPlay)+/(Play|NoPlay)
   if (active_child_[kPlay_or_NoPlay] == kPlay) Exit_Play(); else DeactivateChild(kPlay_or_NoPlay);
   Deactivate(kPlay_or_NoPlay, kPlay_or_NoPlay_plus);
 }
 
-void CompiledMachine::Exit_Play() {  // wumpie.live:1:16  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play
+inline void CompiledMachine::Exit_Play() {  // wumpie.live:1:16  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play
   if (active_child_[kPlay] == kMove) Exit_Move(); else DeactivateChild(kPlay);
   Deactivate(kPlay, kPlay_or_NoPlay);
 }
 
-void CompiledMachine::Exit_Move() {  // wumpie.live:2:16  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move
+inline void CompiledMachine::Exit_Move() {  // wumpie.live:2:16  wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move
   DeactivateChild(kMove);
   Deactivate(kMove, kPlay);
 }

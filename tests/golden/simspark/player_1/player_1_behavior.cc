@@ -564,7 +564,7 @@ kse::rt::StepResult CompiledMachine::Step() {
 }
 
 // Rule 6 in player_1 (player_1.live:1:1): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Player_1() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Player_1() {
   switch (active_child_[kPlayer_1]) {
     case kPlayer_1_start:  // player_1.live:1:12
       // player_1.live:1  start -> Init
@@ -598,7 +598,7 @@ bool CompiledMachine::Pass_Player_1() {
 }
 
 // Rule 6 in player_1/(Game||Listen) (player_1.live:1:17): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Player_1_Game_and_Listen() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Player_1_Game_and_Listen() {
   switch (active_child_[kPlayer_1_Game_and_Listen]) {
     case kGame_and_Listen_start:  // player_1.live:1:18
       // player_1.live:1  start -> Game||Listen
@@ -634,7 +634,7 @@ bool CompiledMachine::Pass_Player_1_Game_and_Listen() {
 }
 
 // Rule 6 in player_1/(Game||Listen)/Game||Listen/region1 (player_1.live:1:18): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Region1() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Region1() {
   switch (active_child_[kRegion1]) {
     case kRegion1_start:  // player_1.live:1:18
       // player_1.live:1  start -> Game
@@ -659,7 +659,7 @@ bool CompiledMachine::Pass_Region1() {
 }
 
 // Rule 6 in player_1/(Game||Listen)/Game||Listen/region1/Game (player_1.live:1:18): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Game() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Game() {
   switch (active_child_[kGame]) {
     case kGame_start:  // player_1.live:2:8
       // player_1.live:2  start -> (Play|NoPlay)
@@ -693,7 +693,7 @@ bool CompiledMachine::Pass_Game() {
 }
 
 // Rule 6 in player_1/(Game||Listen)/Game||Listen/region2 (player_1.live:1:26): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Region2() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Region2() {
   switch (active_child_[kRegion2]) {
     case kRegion2_start:  // player_1.live:1:26
       // player_1.live:1  start -> Listen
@@ -718,7 +718,7 @@ bool CompiledMachine::Pass_Region2() {
 }
 
 // Rule 6 in player_1/(Game||Listen)/Game||Listen/region2/Listen (player_1.live:1:26): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Listen() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Listen() {
   switch (active_child_[kListen]) {
     case kListen_start:  // player_1.live:4:10
       // player_1.live:4  start -> Hear
@@ -752,7 +752,7 @@ bool CompiledMachine::Pass_Listen() {
 }
 
 // Rule 6 in player_1/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay) (player_1.live:2:8): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play_or_NoPlay() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play_or_NoPlay() {
   switch (active_child_[kPlay_or_NoPlay]) {
     case kPlay_or_NoPlay_start:  // player_1.live:2:9
       // player_1.live:2  start -> choice
@@ -784,7 +784,7 @@ bool CompiledMachine::Pass_Play_or_NoPlay() {
 }
 
 // Rule 6 in player_1/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play (player_1.live:2:9): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play() {
   switch (active_child_[kPlay]) {
     case kPlay_start:  // player_1.live:3:8
       // player_1.live:3  start -> [StandUp]
@@ -819,7 +819,7 @@ bool CompiledMachine::Pass_Play() {
 }
 
 // Rule 6 in player_1/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp] (player_1.live:3:8): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play_StandUp() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play_StandUp() {
   switch (active_child_[kPlay_StandUp]) {
     case kStandUp_start:  // player_1.live:3:8
       // player_1.live:3  start -> choice
@@ -842,7 +842,7 @@ bool CompiledMachine::Pass_Play_StandUp() {
 }
 
 // Rule 6 in player_1/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Attack|Support|Search) (player_1.live:3:18): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Attack_or_Support_or_Search() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Attack_or_Support_or_Search() {
   switch (active_child_[kAttack_or_Support_or_Search]) {
     case kAttack_or_Support_or_Search_start:  // player_1.live:3:19
       // player_1.live:3  start -> choice
@@ -885,7 +885,7 @@ bool CompiledMachine::Pass_Attack_or_Support_or_Search() {
 }
 
 // Rule 6 in player_1/(Game||Listen)/Game||Listen/region2/Listen/Hear (player_1.live:4:10): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Hear() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Hear() {
   switch (active_child_[kHear]) {
     case kHear_start:  // player_1.live:5:8
       // player_1.live:5  start -> choice
@@ -919,7 +919,7 @@ bool CompiledMachine::Pass_Hear() {
 }
 
 // The branches of player_1/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/choice (player_1.live:2:9), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // player_1.kse.yaml:21  choice -> Play  [gameState.playing]
   if (Guard_Play_or_NoPlay_choice_to_Play(*bb_, *this)) return Branch(depth, 13, twice || entered_[kPlay] == stamp_);
@@ -928,7 +928,7 @@ CompiledMachine::Try CompiledMachine::Branches_Play_or_NoPlay_choice(int depth, 
 }
 
 // The branches of player_1/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/choice (player_1.live:3:8), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_StandUp_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_StandUp_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // player_1.kse.yaml:24  choice -> StandUp  [theInertialSensor.fallen]
   if (Guard_StandUp_choice_to_StandUp_StandUp(*bb_, *this)) return Branch(depth, 21, twice || entered_[kStandUp_StandUp] == stamp_ || ran_activity_[kPlay_StandUp] == stamp_);
@@ -937,7 +937,7 @@ CompiledMachine::Try CompiledMachine::Branches_StandUp_choice(int depth, bool tw
 }
 
 // The branches of player_1/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Attack|Support|Search)/choice (player_1.live:3:19), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Attack_or_Support_or_Search_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Attack_or_Support_or_Search_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // player_1.kse.yaml:28  choice -> Attack  [theBallPercept.ballFound && theBallPercept.distance < 2.5 && (!strikerOnBall || TimeoutCheck(strikerClaim))]/send inform(_, mine); TimeoutAction.renew.500
   if (Guard_Attack_or_Support_or_Search_choice_to_Attack(*bb_, *this)) return Branch(depth, 25, twice || entered_[kAttack] == stamp_ || ran_activity_[kAttack_or_Support_or_Search] == stamp_);
@@ -948,7 +948,7 @@ CompiledMachine::Try CompiledMachine::Branches_Attack_or_Support_or_Search_choic
 }
 
 // The branches of player_1/(Game||Listen)/Game||Listen/region2/Listen/Hear/choice (player_1.live:5:8), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Hear_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Hear_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // player_1.kse.yaml:37  choice -> StrikerClaims  inform(striker, _, mine)/strikerOnBall = true; TimeoutAction.strikerClaim.1000
   if (pass_event_ == kEvent_inform && Guard_Hear_choice_to_StrikerClaims(*bb_, *this)) return Branch(depth, 35, twice || entered_[kStrikerClaims] == stamp_ || ran_activity_[kHear] == stamp_);
@@ -960,7 +960,7 @@ CompiledMachine::Try CompiledMachine::Branches_Hear_choice(int depth, bool twice
 }
 
 // A compound transition (rule 9): its segments in order. True: the pass progressed.
-bool CompiledMachine::FireChain() {
+inline bool CompiledMachine::FireChain() {
   if (!MayFire(chain_[0])) return true;
   for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
     Fired(chain_[k]);
@@ -1027,48 +1027,48 @@ bool CompiledMachine::FireChain() {
   return true;
 }
 
-void CompiledMachine::Exit_Player_1() {  // player_1.live:1:1  player_1
+inline void CompiledMachine::Exit_Player_1() {  // player_1.live:1:1  player_1
   if (active_child_[kPlayer_1] == kPlayer_1_Game_and_Listen) Exit_Player_1_Game_and_Listen(); else DeactivateChild(kPlayer_1);
   Deactivate(kPlayer_1, kNone);
 }
 
-void CompiledMachine::Exit_Player_1_Game_and_Listen() {  // player_1.live:1:17  player_1/(Game||Listen)
+inline void CompiledMachine::Exit_Player_1_Game_and_Listen() {  // player_1.live:1:17  player_1/(Game||Listen)
   if (active_child_[kPlayer_1_Game_and_Listen] == kGame_and_Listen_Game_and_Listen) Exit_Game_and_Listen_Game_and_Listen(); else DeactivateChild(kPlayer_1_Game_and_Listen);
   Deactivate(kPlayer_1_Game_and_Listen, kPlayer_1);
 }
 
-void CompiledMachine::Exit_Game_and_Listen_Game_and_Listen() {  // player_1.live:1:18  player_1/(Game||Listen)/Game||Listen
+inline void CompiledMachine::Exit_Game_and_Listen_Game_and_Listen() {  // player_1.live:1:18  player_1/(Game||Listen)/Game||Listen
   if (active_[kRegion2] != 0) Exit_Region2();
   if (active_[kRegion1] != 0) Exit_Region1();
   Deactivate(kGame_and_Listen_Game_and_Listen, kPlayer_1_Game_and_Listen);
 }
 
-void CompiledMachine::Exit_Region1() {  // player_1.live:1:18  player_1/(Game||Listen)/Game||Listen/region1
+inline void CompiledMachine::Exit_Region1() {  // player_1.live:1:18  player_1/(Game||Listen)/Game||Listen/region1
   if (active_child_[kRegion1] == kGame) Exit_Game(); else DeactivateChild(kRegion1);
   Deactivate(kRegion1, kNone);
 }
 
-void CompiledMachine::Exit_Game() {  // player_1.live:1:18  player_1/(Game||Listen)/Game||Listen/region1/Game
+inline void CompiledMachine::Exit_Game() {  // player_1.live:1:18  player_1/(Game||Listen)/Game||Listen/region1/Game
   if (active_child_[kGame] == kPlay_or_NoPlay) Exit_Play_or_NoPlay(); else DeactivateChild(kGame);
   Deactivate(kGame, kRegion1);
 }
 
-void CompiledMachine::Exit_Region2() {  // player_1.live:1:26  player_1/(Game||Listen)/Game||Listen/region2
+inline void CompiledMachine::Exit_Region2() {  // player_1.live:1:26  player_1/(Game||Listen)/Game||Listen/region2
   if (active_child_[kRegion2] == kListen) Exit_Listen(); else DeactivateChild(kRegion2);
   Deactivate(kRegion2, kNone);
 }
 
-void CompiledMachine::Exit_Listen() {  // player_1.live:1:26  player_1/(Game||Listen)/Game||Listen/region2/Listen
+inline void CompiledMachine::Exit_Listen() {  // player_1.live:1:26  player_1/(Game||Listen)/Game||Listen/region2/Listen
   if (active_child_[kListen] == kHear) Exit_Hear(); else DeactivateChild(kListen);
   Deactivate(kListen, kRegion2);
 }
 
-void CompiledMachine::Exit_Play_or_NoPlay() {  // player_1.live:2:8  player_1/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)
+inline void CompiledMachine::Exit_Play_or_NoPlay() {  // player_1.live:2:8  player_1/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)
   if (active_child_[kPlay_or_NoPlay] == kPlay) Exit_Play(); else DeactivateChild(kPlay_or_NoPlay);
   Deactivate(kPlay_or_NoPlay, kGame);
 }
 
-void CompiledMachine::Exit_Play() {  // player_1.live:2:9  player_1/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play
+inline void CompiledMachine::Exit_Play() {  // player_1.live:2:9  player_1/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play
   switch (active_child_[kPlay]) {
     case kPlay_StandUp:
       Exit_Play_StandUp();
@@ -1082,17 +1082,17 @@ void CompiledMachine::Exit_Play() {  // player_1.live:2:9  player_1/(Game||Liste
   Deactivate(kPlay, kPlay_or_NoPlay);
 }
 
-void CompiledMachine::Exit_Play_StandUp() {  // player_1.live:3:8  player_1/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]
+inline void CompiledMachine::Exit_Play_StandUp() {  // player_1.live:3:8  player_1/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]
   DeactivateChild(kPlay_StandUp);
   Deactivate(kPlay_StandUp, kPlay);
 }
 
-void CompiledMachine::Exit_Attack_or_Support_or_Search() {  // player_1.live:3:18  player_1/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Attack|Support|Search)
+inline void CompiledMachine::Exit_Attack_or_Support_or_Search() {  // player_1.live:3:18  player_1/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Attack|Support|Search)
   DeactivateChild(kAttack_or_Support_or_Search);
   Deactivate(kAttack_or_Support_or_Search, kPlay);
 }
 
-void CompiledMachine::Exit_Hear() {  // player_1.live:4:10  player_1/(Game||Listen)/Game||Listen/region2/Listen/Hear
+inline void CompiledMachine::Exit_Hear() {  // player_1.live:4:10  player_1/(Game||Listen)/Game||Listen/region2/Listen/Hear
   DeactivateChild(kHear);
   Deactivate(kHear, kListen);
 }

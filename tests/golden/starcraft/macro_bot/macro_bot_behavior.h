@@ -70,29 +70,29 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
 
  private:
   // The step's pieces (macro_bot_behavior.cc): per region its pass, per CONDITION its branches,
-  // per composite state its exit.
-  bool Pass_Macro_bot();
-  bool Pass_Region1();
-  bool Pass_GatherIdleWorkers_forever();
-  bool Pass_Region2();
-  bool Pass_Produce_forever();
-  bool Pass_Region3();
-  bool Pass_Supply_forever();
-  bool Pass_Produce();
-  bool Pass_Supply();
-  Try Branches_Produce_choice(int depth, bool twice);
-  Try Branches_Supply_choice(int depth, bool twice);
-  void Exit_Macro_bot();
-  void Exit_GatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever();
-  void Exit_Region1();
-  void Exit_GatherIdleWorkers_forever();
-  void Exit_Region2();
-  void Exit_Produce_forever();
-  void Exit_Region3();
-  void Exit_Supply_forever();
-  void Exit_Produce();
-  void Exit_Supply();
-  bool FireChain();
+  // per composite state its exit; `inline`, so that g++ folds a region's pass into its parent's.
+  inline bool Pass_Macro_bot();
+  inline bool Pass_Region1();
+  inline bool Pass_GatherIdleWorkers_forever();
+  inline bool Pass_Region2();
+  inline bool Pass_Produce_forever();
+  inline bool Pass_Region3();
+  inline bool Pass_Supply_forever();
+  inline bool Pass_Produce();
+  inline bool Pass_Supply();
+  inline Try Branches_Produce_choice(int depth, bool twice);
+  inline Try Branches_Supply_choice(int depth, bool twice);
+  inline void Exit_Macro_bot();
+  inline void Exit_GatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever();
+  inline void Exit_Region1();
+  inline void Exit_GatherIdleWorkers_forever();
+  inline void Exit_Region2();
+  inline void Exit_Produce_forever();
+  inline void Exit_Region3();
+  inline void Exit_Supply_forever();
+  inline void Exit_Produce();
+  inline void Exit_Supply();
+  inline bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

@@ -75,26 +75,26 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
 
  private:
   // The step's pieces (LogicalAgent_behavior.cc): per region its pass, per CONDITION its branches,
-  // per composite state its exit.
-  bool Pass_LogicalAgent();
-  bool Pass_Play_or_NoPlay_plus();
-  bool Pass_Play_or_NoPlay();
-  bool Pass_Play();
-  bool Pass_Play_StandUp();
-  bool Pass_PlayBall_or_ScanBall();
-  bool Pass_PlayBall();
-  Try Branches_Play_or_NoPlay_choice(int depth, bool twice);
-  Try Branches_StandUp_choice(int depth, bool twice);
-  Try Branches_PlayBall_or_ScanBall_choice(int depth, bool twice);
-  Try Branches_PlayBall_choice(int depth, bool twice);
-  void Exit_LogicalAgent();
-  void Exit_Play_or_NoPlay_plus();
-  void Exit_Play_or_NoPlay();
-  void Exit_Play();
-  void Exit_Play_StandUp();
-  void Exit_PlayBall_or_ScanBall();
-  void Exit_PlayBall();
-  bool FireChain();
+  // per composite state its exit; `inline`, so that g++ folds a region's pass into its parent's.
+  inline bool Pass_LogicalAgent();
+  inline bool Pass_Play_or_NoPlay_plus();
+  inline bool Pass_Play_or_NoPlay();
+  inline bool Pass_Play();
+  inline bool Pass_Play_StandUp();
+  inline bool Pass_PlayBall_or_ScanBall();
+  inline bool Pass_PlayBall();
+  inline Try Branches_Play_or_NoPlay_choice(int depth, bool twice);
+  inline Try Branches_StandUp_choice(int depth, bool twice);
+  inline Try Branches_PlayBall_or_ScanBall_choice(int depth, bool twice);
+  inline Try Branches_PlayBall_choice(int depth, bool twice);
+  inline void Exit_LogicalAgent();
+  inline void Exit_Play_or_NoPlay_plus();
+  inline void Exit_Play_or_NoPlay();
+  inline void Exit_Play();
+  inline void Exit_Play_StandUp();
+  inline void Exit_PlayBall_or_ScanBall();
+  inline void Exit_PlayBall();
+  inline bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

@@ -66,35 +66,35 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
 
  private:
   // The step's pieces (player_2_behavior.cc): per region its pass, per CONDITION its branches,
-  // per composite state its exit.
-  bool Pass_Player_2();
-  bool Pass_Player_2_Game_and_Listen();
-  bool Pass_Region1();
-  bool Pass_Game();
-  bool Pass_Region2();
-  bool Pass_Listen();
-  bool Pass_Play_or_NoPlay();
-  bool Pass_Play();
-  bool Pass_Play_StandUp();
-  bool Pass_Clear_or_Guard();
-  bool Pass_Hear();
-  Try Branches_Play_or_NoPlay_choice(int depth, bool twice);
-  Try Branches_StandUp_choice(int depth, bool twice);
-  Try Branches_Clear_or_Guard_choice(int depth, bool twice);
-  Try Branches_Hear_choice(int depth, bool twice);
-  void Exit_Player_2();
-  void Exit_Player_2_Game_and_Listen();
-  void Exit_Game_and_Listen_Game_and_Listen();
-  void Exit_Region1();
-  void Exit_Game();
-  void Exit_Region2();
-  void Exit_Listen();
-  void Exit_Play_or_NoPlay();
-  void Exit_Play();
-  void Exit_Play_StandUp();
-  void Exit_Clear_or_Guard();
-  void Exit_Hear();
-  bool FireChain();
+  // per composite state its exit; `inline`, so that g++ folds a region's pass into its parent's.
+  inline bool Pass_Player_2();
+  inline bool Pass_Player_2_Game_and_Listen();
+  inline bool Pass_Region1();
+  inline bool Pass_Game();
+  inline bool Pass_Region2();
+  inline bool Pass_Listen();
+  inline bool Pass_Play_or_NoPlay();
+  inline bool Pass_Play();
+  inline bool Pass_Play_StandUp();
+  inline bool Pass_Clear_or_Guard();
+  inline bool Pass_Hear();
+  inline Try Branches_Play_or_NoPlay_choice(int depth, bool twice);
+  inline Try Branches_StandUp_choice(int depth, bool twice);
+  inline Try Branches_Clear_or_Guard_choice(int depth, bool twice);
+  inline Try Branches_Hear_choice(int depth, bool twice);
+  inline void Exit_Player_2();
+  inline void Exit_Player_2_Game_and_Listen();
+  inline void Exit_Game_and_Listen_Game_and_Listen();
+  inline void Exit_Region1();
+  inline void Exit_Game();
+  inline void Exit_Region2();
+  inline void Exit_Listen();
+  inline void Exit_Play_or_NoPlay();
+  inline void Exit_Play();
+  inline void Exit_Play_StandUp();
+  inline void Exit_Clear_or_Guard();
+  inline void Exit_Hear();
+  inline bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

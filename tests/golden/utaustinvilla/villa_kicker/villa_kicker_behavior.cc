@@ -357,7 +357,7 @@ kse::rt::StepResult CompiledMachine::Step() {
 }
 
 // Rule 6 in villa_kicker (villa_kicker.live:1:1): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Villa_kicker() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Villa_kicker() {
   switch (active_child_[kVilla_kicker]) {
     case kVilla_kicker_start:  // villa_kicker.live:1:16
       // villa_kicker.live:1  start -> Init
@@ -391,7 +391,7 @@ bool CompiledMachine::Pass_Villa_kicker() {
 }
 
 // Rule 6 in villa_kicker/(Play|Wait)+ (villa_kicker.live:1:21): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play_or_Wait_plus() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play_or_Wait_plus() {
   switch (active_child_[kPlay_or_Wait_plus]) {
     case kPlay_or_Wait_plus_start:  // villa_kicker.live:1:21
       // villa_kicker.live:1  start -> (Play|Wait)
@@ -425,7 +425,7 @@ bool CompiledMachine::Pass_Play_or_Wait_plus() {
 }
 
 // Rule 6 in villa_kicker/(Play|Wait)+/(Play|Wait) (villa_kicker.live:1:21): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play_or_Wait() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play_or_Wait() {
   switch (active_child_[kPlay_or_Wait]) {
     case kPlay_or_Wait_start:  // villa_kicker.live:1:22
       // villa_kicker.live:1  start -> choice
@@ -457,7 +457,7 @@ bool CompiledMachine::Pass_Play_or_Wait() {
 }
 
 // Rule 6 in villa_kicker/(Play|Wait)+/(Play|Wait)/Play (villa_kicker.live:1:22): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Play() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Play() {
   switch (active_child_[kPlay]) {
     case kPlay_start:  // villa_kicker.live:2:8
       // villa_kicker.live:2  start -> choice
@@ -500,7 +500,7 @@ bool CompiledMachine::Pass_Play() {
 }
 
 // The branches of villa_kicker/(Play|Wait)+/(Play|Wait)/choice (villa_kicker.live:1:22), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Play_or_Wait_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Play_or_Wait_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // villa_kicker.kse.yaml:15  choice -> Play  [gameState.playing && getPlayMode() != PM_GAME_OVER]/mateTwoX = getX(getTeammate(2)); mateTwoHeard = getTime() - getTeammateLastHeardTime(2) < 1.0; ballAhead = getX(g2l(ball)) > 0.0
   if (Guard_Play_or_Wait_choice_to_Play(*bb_, *this)) return Branch(depth, 7, twice || entered_[kPlay] == stamp_);
@@ -509,7 +509,7 @@ CompiledMachine::Try CompiledMachine::Branches_Play_or_Wait_choice(int depth, bo
 }
 
 // The branches of villa_kicker/(Play|Wait)+/(Play|Wait)/Play/choice (villa_kicker.live:2:8), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Play_choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Play_choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // villa_kicker.kse.yaml:19  choice -> Go  [theBallPercept.ballFound && getDistanceTo(me, ball) >= 1.5]
   if (Guard_Play_choice_to_Go(*bb_, *this)) return Branch(depth, 13, twice || entered_[kGo] == stamp_ || ran_activity_[kPlay] == stamp_);
@@ -520,7 +520,7 @@ CompiledMachine::Try CompiledMachine::Branches_Play_choice(int depth, bool twice
 }
 
 // A compound transition (rule 9): its segments in order. True: the pass progressed.
-bool CompiledMachine::FireChain() {
+inline bool CompiledMachine::FireChain() {
   if (!MayFire(chain_[0])) return true;
   for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
     Fired(chain_[k]);
@@ -559,22 +559,22 @@ bool CompiledMachine::FireChain() {
   return true;
 }
 
-void CompiledMachine::Exit_Villa_kicker() {  // villa_kicker.live:1:1  villa_kicker
+inline void CompiledMachine::Exit_Villa_kicker() {  // villa_kicker.live:1:1  villa_kicker
   if (active_child_[kVilla_kicker] == kPlay_or_Wait_plus) Exit_Play_or_Wait_plus(); else DeactivateChild(kVilla_kicker);
   Deactivate(kVilla_kicker, kNone);
 }
 
-void CompiledMachine::Exit_Play_or_Wait_plus() {  // villa_kicker.live:1:21  villa_kicker/(Play|Wait)+
+inline void CompiledMachine::Exit_Play_or_Wait_plus() {  // villa_kicker.live:1:21  villa_kicker/(Play|Wait)+
   if (active_child_[kPlay_or_Wait_plus] == kPlay_or_Wait) Exit_Play_or_Wait(); else DeactivateChild(kPlay_or_Wait_plus);
   Deactivate(kPlay_or_Wait_plus, kVilla_kicker);
 }
 
-void CompiledMachine::Exit_Play_or_Wait() {  // villa_kicker.live:1:21  villa_kicker/(Play|Wait)+/(Play|Wait)
+inline void CompiledMachine::Exit_Play_or_Wait() {  // villa_kicker.live:1:21  villa_kicker/(Play|Wait)+/(Play|Wait)
   if (active_child_[kPlay_or_Wait] == kPlay) Exit_Play(); else DeactivateChild(kPlay_or_Wait);
   Deactivate(kPlay_or_Wait, kPlay_or_Wait_plus);
 }
 
-void CompiledMachine::Exit_Play() {  // villa_kicker.live:1:22  villa_kicker/(Play|Wait)+/(Play|Wait)/Play
+inline void CompiledMachine::Exit_Play() {  // villa_kicker.live:1:22  villa_kicker/(Play|Wait)+/(Play|Wait)/Play
   DeactivateChild(kPlay);
   Deactivate(kPlay, kPlay_or_Wait);
 }

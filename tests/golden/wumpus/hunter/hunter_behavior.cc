@@ -288,7 +288,7 @@ kse::rt::StepResult CompiledMachine::Step() {
 }
 
 // Rule 6 in hunter (hunter.live:1:1): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Hunter() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Hunter() {
   switch (active_child_[kHunter]) {
     case kHunter_start:  // hunter.live:1:10
       // hunter.kse.yaml:37  start -> init
@@ -316,7 +316,7 @@ bool CompiledMachine::Pass_Hunter() {
 }
 
 // Rule 6 in hunter/Hunt~ (hunter.live:1:15): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Hunt_forever() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Hunt_forever() {
   switch (active_child_[kHunt_forever]) {
     case kHunt_forever_start:  // hunter.live:1:15
       // hunter.kse.yaml:61  start -> Hunt
@@ -345,7 +345,7 @@ bool CompiledMachine::Pass_Hunt_forever() {
 }
 
 // Rule 6 in hunter/Hunt~/Hunt (hunter.live:1:15): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Hunt() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Hunt() {
   switch (active_child_[kHunt]) {
     case kHunt_start:  // hunter.live:2:8
       // hunter.kse.yaml:40  start -> sense
@@ -378,7 +378,7 @@ bool CompiledMachine::Pass_Hunt() {
 }
 
 // Rule 6 in hunter/Hunt~/Hunt/Act (hunter.live:2:14): per active child, its event, inner, eventless steps.
-bool CompiledMachine::Pass_Act() {
+KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Act() {
   switch (active_child_[kAct]) {
     case kAct_start:  // hunter.live:3:7
       // hunter.kse.yaml:43  start -> choice
@@ -440,7 +440,7 @@ bool CompiledMachine::Pass_Act() {
 }
 
 // The branches of hunter/Hunt~/Hunt/Act/choice (hunter.live:3:7), after the segments in chain_[0..depth) (rule 9).
-CompiledMachine::Try CompiledMachine::Branches_Choice(int depth, bool twice) {
+inline CompiledMachine::Try CompiledMachine::Branches_Choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
   // hunter.kse.yaml:45  choice -> grab  [knowledge.GlitterHere() && !knowledge.HasGold()]
   if (Guard_Choice_to_Grab(*bb_, *this)) return Branch(depth, 9, twice || entered_[kGrab] == stamp_ || ran_activity_[kAct] == stamp_);
@@ -459,7 +459,7 @@ CompiledMachine::Try CompiledMachine::Branches_Choice(int depth, bool twice) {
 }
 
 // A compound transition (rule 9): its segments in order. True: the pass progressed.
-bool CompiledMachine::FireChain() {
+inline bool CompiledMachine::FireChain() {
   if (!MayFire(chain_[0])) return true;
   for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
     Fired(chain_[k]);
@@ -501,22 +501,22 @@ bool CompiledMachine::FireChain() {
   return true;
 }
 
-void CompiledMachine::Exit_Hunter() {  // hunter.live:1:1  hunter
+inline void CompiledMachine::Exit_Hunter() {  // hunter.live:1:1  hunter
   if (active_child_[kHunter] == kHunt_forever) Exit_Hunt_forever(); else DeactivateChild(kHunter);
   Deactivate(kHunter, kNone);
 }
 
-void CompiledMachine::Exit_Hunt_forever() {  // hunter.live:1:15  hunter/Hunt~
+inline void CompiledMachine::Exit_Hunt_forever() {  // hunter.live:1:15  hunter/Hunt~
   if (active_child_[kHunt_forever] == kHunt) Exit_Hunt(); else DeactivateChild(kHunt_forever);
   Deactivate(kHunt_forever, kHunter);
 }
 
-void CompiledMachine::Exit_Hunt() {  // hunter.live:1:15  hunter/Hunt~/Hunt
+inline void CompiledMachine::Exit_Hunt() {  // hunter.live:1:15  hunter/Hunt~/Hunt
   if (active_child_[kHunt] == kAct) Exit_Act(); else DeactivateChild(kHunt);
   Deactivate(kHunt, kHunt_forever);
 }
 
-void CompiledMachine::Exit_Act() {  // hunter.live:2:14  hunter/Hunt~/Hunt/Act
+inline void CompiledMachine::Exit_Act() {  // hunter.live:2:14  hunter/Hunt~/Hunt/Act
   DeactivateChild(kAct);
   Deactivate(kAct, kHunt);
 }

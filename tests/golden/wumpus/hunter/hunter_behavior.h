@@ -52,17 +52,17 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
 
  private:
   // The step's pieces (hunter_behavior.cc): per region its pass, per CONDITION its branches,
-  // per composite state its exit.
-  bool Pass_Hunter();
-  bool Pass_Hunt_forever();
-  bool Pass_Hunt();
-  bool Pass_Act();
-  Try Branches_Choice(int depth, bool twice);
-  void Exit_Hunter();
-  void Exit_Hunt_forever();
-  void Exit_Hunt();
-  void Exit_Act();
-  bool FireChain();
+  // per composite state its exit; `inline`, so that g++ folds a region's pass into its parent's.
+  inline bool Pass_Hunter();
+  inline bool Pass_Hunt_forever();
+  inline bool Pass_Hunt();
+  inline bool Pass_Act();
+  inline Try Branches_Choice(int depth, bool twice);
+  inline void Exit_Hunter();
+  inline void Exit_Hunt_forever();
+  inline void Exit_Hunt();
+  inline void Exit_Act();
+  inline bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

@@ -69,20 +69,20 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
 
  private:
   // The step's pieces (wumpie_behavior.cc): per region its pass, per CONDITION its branches,
-  // per composite state its exit.
-  bool Pass_Wumpie();
-  bool Pass_Play_or_NoPlay_plus();
-  bool Pass_Play_or_NoPlay();
-  bool Pass_Play();
-  bool Pass_Move();
-  Try Branches_Play_or_NoPlay_choice(int depth, bool twice);
-  Try Branches_Move_choice(int depth, bool twice);
-  void Exit_Wumpie();
-  void Exit_Play_or_NoPlay_plus();
-  void Exit_Play_or_NoPlay();
-  void Exit_Play();
-  void Exit_Move();
-  bool FireChain();
+  // per composite state its exit; `inline`, so that g++ folds a region's pass into its parent's.
+  inline bool Pass_Wumpie();
+  inline bool Pass_Play_or_NoPlay_plus();
+  inline bool Pass_Play_or_NoPlay();
+  inline bool Pass_Play();
+  inline bool Pass_Move();
+  inline Try Branches_Play_or_NoPlay_choice(int depth, bool twice);
+  inline Try Branches_Move_choice(int depth, bool twice);
+  inline void Exit_Wumpie();
+  inline void Exit_Play_or_NoPlay_plus();
+  inline void Exit_Play_or_NoPlay();
+  inline void Exit_Play();
+  inline void Exit_Move();
+  inline bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

@@ -25,7 +25,7 @@ struct ActivityPlan {
 
 /// One generated guard or action function.
 struct FunctionPlan {
-  std::string name;  // Guard_0_1_to_0_2, Action_0_1_to_0_2
+  std::string name;  // Guard_Init_to_Play, Action_Init_to_Play
   std::string body;  // C++ statements (guard: a `return` statement)
   bool uses_bb = false;
   bool uses_k = false;
@@ -41,6 +41,8 @@ struct Plan {
   std::vector<ActivityPlan> activities;
   std::map<std::string, size_t> activity_index;  // basic-state name -> activities[i]
   std::vector<int> transition_order;             // transition indices grouped by source, model order inside
+  std::vector<std::string> state_names;          // per state: its identifier (Namer::StateNames), kName is its enumerator
+  std::vector<std::string> transition_names;     // per transition: Source_to_Target, unique (Guard_, Action_, Fire_ + it)
   std::vector<FunctionPlan> guards;              // per transition (empty name = unguarded)
   std::vector<FunctionPlan> actions;             // per transition (empty name = no action)
   std::vector<std::vector<FunctionPlan>> parts;  // per transition: subexpressions nested too deeply, callees first
@@ -73,9 +75,12 @@ std::string PrintSkeleton(const Plan& plan, const ActivityPlan& activity);
 std::string PrintCompiledStep(const Statechart& chart, const Plan& plan);
 /// The behavior source's chart tables (cpp_tables.cc): kStates, kTransitions and kChart.
 void PrintChartTables(Printer& p, const Statechart& chart, const Plan& plan);
-/// Charts up to this many states get a compiled step; larger ones run the table engine. g++ -O2
-/// spends about 20 ms per state on the compiled step (a ring of 1000 states: 22 s, W4's bound is 3 s),
-/// against a row of constant data for the table engine (docs/performance.md).
+/// CompiledMachine's private declarations (cpp_step.cc): one line per function PrintCompiledStep defines.
+std::string PrintCompiledStepDeclarations(const Statechart& chart, const Plan& plan);
+/// Charts up to this many states get a compiled step; larger ones run the table engine. The step is
+/// plain functions, one `switch` per region, a function per child in a large region, yet g++ -O2
+/// still spends about 12 ms per state on it (W4, a ring of 1000 states: 12.4 CPU s, 374 MiB, against
+/// 3 s), where the table engine's chart is a row of constant data (docs/performance.md).
 inline constexpr size_t kMaxCompiledStates = 256;
 inline bool CompilesStep(const Statechart& chart) { return chart.states.size() <= kMaxCompiledStates; }
 std::string PrintCMakeLists(const Profile& profile, const Plan& plan, const std::vector<std::string>& sources);

@@ -65,20 +65,49 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
   }
 
  private:
-  // One explicit specialization per region, state, CONDITION or transition row (Goalie_behavior.cc).
-  template <int kRegion>
-  bool Pass();
-  template <int kCondition>
-  Try Branches(int depth, bool twice);
-  template <int kState>
-  void Enter();
-  template <int kState>
-  void EnterDefault();
-  template <int kState>
-  void Exit();
-  template <int kRow>
-  void Fire();
-  void FireChain();
+  // The step's pieces (Goalie_behavior.cc): per region its pass, per CONDITION its branches,
+  // per composite state its exit; `inline`, so that g++ folds a region's pass into its parent's.
+  inline bool Pass_Goalie();
+  inline bool Pass_NonPlaying_or_Playing();
+  inline bool Pass_NonPlaying();
+  inline bool Pass_Playing();
+  inline bool Pass_NonPlaying_GoToPosition_plus();
+  inline bool Pass_NonPlaying_GoToPosition_plus_GoToPosition_plus();
+  inline bool Pass_Playing_Localize_plus();
+  inline bool Pass_Playing_GoToPosition_plus();
+  inline bool Pass_MakeAction();
+  inline bool Pass_Localize_plus_Localize_plus();
+  inline bool Pass_Playing_GoToPosition_plus_GoToPosition_plus();
+  inline bool Pass_Scan_plus();
+  inline bool Pass_ApproachBall_plus();
+  inline bool Pass_Kick_plus();
+  inline bool Pass_FollowBall();
+  inline bool Pass_Stare_plus();
+  inline bool Pass_FollowBall_SpecialAction();
+  inline Try Branches_NonPlaying_or_Playing_choice(int depth, bool twice);
+  inline Try Branches_NonPlaying_GoToPosition_plus_choice(int depth, bool twice);
+  inline Try Branches_Localize_plus_choice(int depth, bool twice);
+  inline Try Branches_Playing_GoToPosition_plus_choice(int depth, bool twice);
+  inline Try Branches_MakeAction_choice(int depth, bool twice);
+  inline Try Branches_SpecialAction_choice(int depth, bool twice);
+  inline void Exit_Goalie();
+  inline void Exit_NonPlaying_or_Playing();
+  inline void Exit_NonPlaying();
+  inline void Exit_Playing();
+  inline void Exit_NonPlaying_GoToPosition_plus();
+  inline void Exit_NonPlaying_GoToPosition_plus_GoToPosition_plus();
+  inline void Exit_Playing_Localize_plus();
+  inline void Exit_Playing_GoToPosition_plus();
+  inline void Exit_MakeAction();
+  inline void Exit_Localize_plus_Localize_plus();
+  inline void Exit_Playing_GoToPosition_plus_GoToPosition_plus();
+  inline void Exit_Scan_plus();
+  inline void Exit_ApproachBall_plus();
+  inline void Exit_Kick_plus();
+  inline void Exit_FollowBall();
+  inline void Exit_Stare_plus();
+  inline void Exit_FollowBall_SpecialAction();
+  inline bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

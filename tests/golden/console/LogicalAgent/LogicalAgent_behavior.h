@@ -62,20 +62,27 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
   }
 
  private:
-  // One explicit specialization per region, state, CONDITION or transition row (LogicalAgent_behavior.cc).
-  template <int kRegion>
-  bool Pass();
-  template <int kCondition>
-  Try Branches(int depth, bool twice);
-  template <int kState>
-  void Enter();
-  template <int kState>
-  void EnterDefault();
-  template <int kState>
-  void Exit();
-  template <int kRow>
-  void Fire();
-  void FireChain();
+  // The step's pieces (LogicalAgent_behavior.cc): per region its pass, per CONDITION its branches,
+  // per composite state its exit; `inline`, so that g++ folds a region's pass into its parent's.
+  inline bool Pass_LogicalAgent();
+  inline bool Pass_Play_or_NoPlay_plus();
+  inline bool Pass_Play_or_NoPlay();
+  inline bool Pass_Play();
+  inline bool Pass_Play_StandUp();
+  inline bool Pass_PlayBall_or_ScanBall();
+  inline bool Pass_PlayBall();
+  inline Try Branches_Play_or_NoPlay_choice(int depth, bool twice);
+  inline Try Branches_StandUp_choice(int depth, bool twice);
+  inline Try Branches_PlayBall_or_ScanBall_choice(int depth, bool twice);
+  inline Try Branches_PlayBall_choice(int depth, bool twice);
+  inline void Exit_LogicalAgent();
+  inline void Exit_Play_or_NoPlay_plus();
+  inline void Exit_Play_or_NoPlay();
+  inline void Exit_Play();
+  inline void Exit_Play_StandUp();
+  inline void Exit_PlayBall_or_ScanBall();
+  inline void Exit_PlayBall();
+  inline bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

@@ -53,20 +53,18 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
   }
 
  private:
-  // One explicit specialization per region, state, CONDITION or transition row (hunter_behavior.cc).
-  template <int kRegion>
-  bool Pass();
-  template <int kCondition>
-  Try Branches(int depth, bool twice);
-  template <int kState>
-  void Enter();
-  template <int kState>
-  void EnterDefault();
-  template <int kState>
-  void Exit();
-  template <int kRow>
-  void Fire();
-  void FireChain();
+  // The step's pieces (hunter_behavior.cc): per region its pass, per CONDITION its branches,
+  // per composite state its exit; `inline`, so that g++ folds a region's pass into its parent's.
+  inline bool Pass_Hunter();
+  inline bool Pass_Hunt_forever();
+  inline bool Pass_Hunt();
+  inline bool Pass_Act();
+  inline Try Branches_Choice(int depth, bool twice);
+  inline void Exit_Hunter();
+  inline void Exit_Hunt_forever();
+  inline void Exit_Hunt();
+  inline void Exit_Act();
+  inline bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

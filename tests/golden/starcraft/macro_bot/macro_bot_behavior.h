@@ -69,20 +69,30 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
   }
 
  private:
-  // One explicit specialization per region, state, CONDITION or transition row (macro_bot_behavior.cc).
-  template <int kRegion>
-  bool Pass();
-  template <int kCondition>
-  Try Branches(int depth, bool twice);
-  template <int kState>
-  void Enter();
-  template <int kState>
-  void EnterDefault();
-  template <int kState>
-  void Exit();
-  template <int kRow>
-  void Fire();
-  void FireChain();
+  // The step's pieces (macro_bot_behavior.cc): per region its pass, per CONDITION its branches,
+  // per composite state its exit; `inline`, so that g++ folds a region's pass into its parent's.
+  inline bool Pass_Macro_bot();
+  inline bool Pass_Region1();
+  inline bool Pass_GatherIdleWorkers_forever();
+  inline bool Pass_Region2();
+  inline bool Pass_Produce_forever();
+  inline bool Pass_Region3();
+  inline bool Pass_Supply_forever();
+  inline bool Pass_Produce();
+  inline bool Pass_Supply();
+  inline Try Branches_Produce_choice(int depth, bool twice);
+  inline Try Branches_Supply_choice(int depth, bool twice);
+  inline void Exit_Macro_bot();
+  inline void Exit_GatherIdleWorkers_forever_and_Produce_forever_and_Supply_forever();
+  inline void Exit_Region1();
+  inline void Exit_GatherIdleWorkers_forever();
+  inline void Exit_Region2();
+  inline void Exit_Produce_forever();
+  inline void Exit_Region3();
+  inline void Exit_Supply_forever();
+  inline void Exit_Produce();
+  inline void Exit_Supply();
+  inline bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

@@ -66,20 +66,17 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
   }
 
  private:
-  // One explicit specialization per region, state, CONDITION or transition row (starcraft_bot_behavior.cc).
-  template <int kRegion>
-  bool Pass();
-  template <int kCondition>
-  Try Branches(int depth, bool twice);
-  template <int kState>
-  void Enter();
-  template <int kState>
-  void EnterDefault();
-  template <int kState>
-  void Exit();
-  template <int kRow>
-  void Fire();
-  void FireChain();
+  // The step's pieces (starcraft_bot_behavior.cc): per region its pass, per CONDITION its branches,
+  // per composite state its exit; `inline`, so that g++ folds a region's pass into its parent's.
+  inline bool Pass_Starcraft_bot();
+  inline bool Pass_Play_or_NoPlay();
+  inline bool Pass_Play();
+  inline Try Branches_Play_or_NoPlay_choice(int depth, bool twice);
+  inline Try Branches_Play_choice(int depth, bool twice);
+  inline void Exit_Starcraft_bot();
+  inline void Exit_Play_or_NoPlay();
+  inline void Exit_Play();
+  inline bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

@@ -68,20 +68,21 @@ class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {
   }
 
  private:
-  // One explicit specialization per region, state, CONDITION or transition row (wumpie_behavior.cc).
-  template <int kRegion>
-  bool Pass();
-  template <int kCondition>
-  Try Branches(int depth, bool twice);
-  template <int kState>
-  void Enter();
-  template <int kState>
-  void EnterDefault();
-  template <int kState>
-  void Exit();
-  template <int kRow>
-  void Fire();
-  void FireChain();
+  // The step's pieces (wumpie_behavior.cc): per region its pass, per CONDITION its branches,
+  // per composite state its exit; `inline`, so that g++ folds a region's pass into its parent's.
+  inline bool Pass_Wumpie();
+  inline bool Pass_Play_or_NoPlay_plus();
+  inline bool Pass_Play_or_NoPlay();
+  inline bool Pass_Play();
+  inline bool Pass_Move();
+  inline Try Branches_Play_or_NoPlay_choice(int depth, bool twice);
+  inline Try Branches_Move_choice(int depth, bool twice);
+  inline void Exit_Wumpie();
+  inline void Exit_Play_or_NoPlay_plus();
+  inline void Exit_Play_or_NoPlay();
+  inline void Exit_Play();
+  inline void Exit_Move();
+  inline bool FireChain();
 };
 
 /// The chart's tables: names, paths and origins for both engines.

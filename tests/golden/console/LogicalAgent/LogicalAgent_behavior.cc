@@ -94,77 +94,90 @@ bool Guard_Play_or_NoPlay_to_Play_or_NoPlay(Blackboard& bb, const Engine& /*k*/)
 }
 
 // clang-format off
+// The chart and its step plan (kse/runtime/chart.h): states, then transitions grouped by source.
 constexpr kse::rt::State<Blackboard> kStates[] = {
-  // kind            parent first child next sibling first tr count activity       path                                                                                   // id label
-  {Kind::kOr,        kNone, 1,          kNone,       0,       0,    nullptr,       "LogicalAgent"},                                                                       // 0 0
-  {Kind::kStart,     0,     kNone,      2,           0,       1,    nullptr,       "LogicalAgent/start"},                                                                 // 1 0.1
-  {Kind::kBasic,     0,     kNone,      3,           1,       1,    &Act_Init,     "LogicalAgent/Init"},                                                                  // 2 0.2
-  {Kind::kOr,        0,     5,          4,           2,       1,    nullptr,       "LogicalAgent/(Play|NoPlay)+"},                                                        // 3 0.3
-  {Kind::kEnd,       0,     kNone,      kNone,       0,       0,    nullptr,       "LogicalAgent/end"},                                                                   // 4 0.4
-  {Kind::kStart,     3,     kNone,      6,           3,       1,    nullptr,       "LogicalAgent/(Play|NoPlay)+/start"},                                                  // 5 0.3.1
-  {Kind::kOr,        3,     7,          30,          4,       2,    nullptr,       "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)"},                                          // 6 0.3.2
-  {Kind::kStart,     6,     kNone,      8,           6,       1,    nullptr,       "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/start"},                                    // 7 0.3.2.1
-  {Kind::kCondition, 6,     kNone,      9,           7,       2,    nullptr,       "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/choice"},                                   // 8 0.3.2.2
-  {Kind::kOr,        6,     12,         10,          9,       1,    nullptr,       "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play"},                                     // 9 0.3.2.3
-  {Kind::kBasic,     6,     kNone,      11,          10,      1,    &Act_NoPlay,   "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/NoPlay"},                                   // 10 0.3.2.4
-  {Kind::kEnd,       6,     kNone,      kNone,       0,       0,    nullptr,       "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/end"},                                      // 11 0.3.2.5
-  {Kind::kStart,     9,     kNone,      13,          11,      1,    nullptr,       "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/start"},                               // 12 0.3.2.3.1
-  {Kind::kOr,        9,     16,         14,          12,      1,    nullptr,       "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]"},                           // 13 0.3.2.3.2
-  {Kind::kOr,        9,     20,         15,          13,      1,    nullptr,       "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)"},                 // 14 0.3.2.3.3
-  {Kind::kEnd,       9,     kNone,      kNone,       0,       0,    nullptr,       "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/end"},                                 // 15 0.3.2.3.4
-  {Kind::kStart,     13,    kNone,      17,          14,      1,    nullptr,       "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/start"},                     // 16 0.3.2.3.2.1
-  {Kind::kCondition, 13,    kNone,      18,          15,      2,    nullptr,       "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/choice"},                    // 17 0.3.2.3.2.2
-  {Kind::kBasic,     13,    kNone,      19,          17,      1,    &Act_StandUp,  "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/StandUp"},                   // 18 0.3.2.3.2.3
-  {Kind::kEnd,       13,    kNone,      kNone,       0,       0,    nullptr,       "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/end"},                       // 19 0.3.2.3.2.4
-  {Kind::kStart,     14,    kNone,      21,          18,      1,    nullptr,       "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/start"},           // 20 0.3.2.3.3.1
-  {Kind::kCondition, 14,    kNone,      22,          19,      2,    nullptr,       "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/choice"},          // 21 0.3.2.3.3.2
-  {Kind::kOr,        14,    25,         23,          21,      1,    nullptr,       "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall"},        // 22 0.3.2.3.3.3
-  {Kind::kBasic,     14,    kNone,      24,          22,      1,    &Act_ScanBall, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/ScanBall"},        // 23 0.3.2.3.3.4
-  {Kind::kEnd,       14,    kNone,      kNone,       0,       0,    nullptr,       "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/end"},             // 24 0.3.2.3.3.5
-  {Kind::kStart,     22,    kNone,      26,          23,      1,    nullptr,       "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/start"},  // 25 0.3.2.3.3.3.1
-  {Kind::kCondition, 22,    kNone,      27,          24,      2,    nullptr,       "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/choice"}, // 26 0.3.2.3.3.3.2
-  {Kind::kBasic,     22,    kNone,      28,          26,      1,    &Act_Turn,     "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/Turn"},   // 27 0.3.2.3.3.3.3
-  {Kind::kBasic,     22,    kNone,      29,          27,      1,    &Act_Walk,     "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/Walk"},   // 28 0.3.2.3.3.3.4
-  {Kind::kEnd,       22,    kNone,      kNone,       0,       0,    nullptr,       "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/end"},    // 29 0.3.2.3.3.3.5
-  {Kind::kEnd,       3,     kNone,      kNone,       0,       0,    nullptr,       "LogicalAgent/(Play|NoPlay)+/end"},                                                    // 30 0.3.3
+  // kind            parent child  next   rows count start  events activity       completion count ready and    path                                                                                   // id label
+  {Kind::kOr,        kNone, 1,     kNone, 0,   0,    1,     0,     nullptr,       55,        1,    0,    false, "LogicalAgent"},                                                                       // 0 0
+  {Kind::kStart,     0,     kNone, 2,     0,   1,    kNone, 0,     nullptr,       0,         0,    1,    false, "LogicalAgent/start"},                                                                 // 1 0.1
+  {Kind::kBasic,     0,     kNone, 3,     1,   1,    kNone, 0,     &Act_Init,     0,         0,    1,    false, "LogicalAgent/Init"},                                                                  // 2 0.2
+  {Kind::kOr,        0,     5,     4,     2,   1,    5,     0,     nullptr,       56,        1,    0,    false, "LogicalAgent/(Play|NoPlay)+"},                                                        // 3 0.3
+  {Kind::kEnd,       0,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,       0,         -1,   0,    false, "LogicalAgent/end"},                                                                   // 4 0.4
+  {Kind::kStart,     3,     kNone, 6,     3,   1,    kNone, 0,     nullptr,       0,         0,    1,    false, "LogicalAgent/(Play|NoPlay)+/start"},                                                  // 5 0.3.1
+  {Kind::kOr,        3,     7,     30,    4,   2,    7,     0,     nullptr,       57,        1,    0,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)"},                                          // 6 0.3.2
+  {Kind::kStart,     6,     kNone, 8,     6,   1,    kNone, 0,     nullptr,       0,         0,    1,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/start"},                                    // 7 0.3.2.1
+  {Kind::kCondition, 6,     kNone, 9,     7,   2,    kNone, 0,     nullptr,       0,         -1,   0,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/choice"},                                   // 8 0.3.2.2
+  {Kind::kOr,        6,     12,    10,    9,   1,    12,    0,     nullptr,       58,        1,    0,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play"},                                     // 9 0.3.2.3
+  {Kind::kBasic,     6,     kNone, 11,    10,  1,    kNone, 0,     &Act_NoPlay,   0,         0,    1,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/NoPlay"},                                   // 10 0.3.2.4
+  {Kind::kEnd,       6,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,       0,         -1,   1,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/end"},                                      // 11 0.3.2.5
+  {Kind::kStart,     9,     kNone, 13,    11,  1,    kNone, 0,     nullptr,       0,         0,    1,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/start"},                               // 12 0.3.2.3.1
+  {Kind::kOr,        9,     16,    14,    12,  1,    16,    0,     nullptr,       59,        1,    0,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]"},                           // 13 0.3.2.3.2
+  {Kind::kOr,        9,     20,    15,    13,  1,    20,    0,     nullptr,       60,        1,    0,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)"},                 // 14 0.3.2.3.3
+  {Kind::kEnd,       9,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,       0,         -1,   1,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/end"},                                 // 15 0.3.2.3.4
+  {Kind::kStart,     13,    kNone, 17,    14,  1,    kNone, 0,     nullptr,       0,         0,    1,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/start"},                     // 16 0.3.2.3.2.1
+  {Kind::kCondition, 13,    kNone, 18,    15,  2,    kNone, 0,     nullptr,       0,         -1,   0,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/choice"},                    // 17 0.3.2.3.2.2
+  {Kind::kBasic,     13,    kNone, 19,    17,  1,    kNone, 0,     &Act_StandUp,  0,         0,    1,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/StandUp"},                   // 18 0.3.2.3.2.3
+  {Kind::kEnd,       13,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,       0,         -1,   1,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/[StandUp]/end"},                       // 19 0.3.2.3.2.4
+  {Kind::kStart,     14,    kNone, 21,    18,  1,    kNone, 0,     nullptr,       0,         0,    1,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/start"},           // 20 0.3.2.3.3.1
+  {Kind::kCondition, 14,    kNone, 22,    19,  2,    kNone, 0,     nullptr,       0,         -1,   0,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/choice"},          // 21 0.3.2.3.3.2
+  {Kind::kOr,        14,    25,    23,    21,  1,    25,    0,     nullptr,       61,        1,    0,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall"},        // 22 0.3.2.3.3.3
+  {Kind::kBasic,     14,    kNone, 24,    22,  1,    kNone, 0,     &Act_ScanBall, 0,         0,    1,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/ScanBall"},        // 23 0.3.2.3.3.4
+  {Kind::kEnd,       14,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,       0,         -1,   1,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/end"},             // 24 0.3.2.3.3.5
+  {Kind::kStart,     22,    kNone, 26,    23,  1,    kNone, 0,     nullptr,       0,         0,    1,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/start"},  // 25 0.3.2.3.3.3.1
+  {Kind::kCondition, 22,    kNone, 27,    24,  2,    kNone, 0,     nullptr,       0,         -1,   0,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/choice"}, // 26 0.3.2.3.3.3.2
+  {Kind::kBasic,     22,    kNone, 28,    26,  1,    kNone, 0,     &Act_Turn,     0,         0,    1,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/Turn"},   // 27 0.3.2.3.3.3.3
+  {Kind::kBasic,     22,    kNone, 29,    27,  1,    kNone, 0,     &Act_Walk,     0,         0,    1,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/Walk"},   // 28 0.3.2.3.3.3.4
+  {Kind::kEnd,       22,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,       0,         -1,   1,    false, "LogicalAgent/(Play|NoPlay)+/(Play|NoPlay)/Play/(PlayBall|ScanBall)/PlayBall/end"},    // 29 0.3.2.3.3.3.5
+  {Kind::kEnd,       3,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,       0,         -1,   1,    false, "LogicalAgent/(Play|NoPlay)+/end"},                                                    // 30 0.3.3
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
-  // source target event     guard                                           action                                           origin
-  {1,       2,     kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:22 0.1TO0.2"},
-  {2,       3,     kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:23 0.2TO0.3"},
-  {3,       4,     kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:24 0.3TO0.4"},
-  {5,       6,     kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:49 0.3.1TO0.3.2"},
-  {6,       6,     kNoEvent, &Guard_Play_or_NoPlay_to_Play_or_NoPlay,        nullptr,                                         "LogicalAgent.kse.yaml:50 0.3.2TO0.3.2"},
-  {6,       30,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:51 0.3.2TO0.3.3"},
-  {7,       8,     kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:25 0.3.2.1TO0.3.2.2"},
-  {8,       9,     kNoEvent, &Guard_Play_or_NoPlay_choice_to_Play,           nullptr,                                         "LogicalAgent.kse.yaml:26 0.3.2.2TO0.3.2.3"},
-  {8,       10,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:27 0.3.2.2TO0.3.2.4"},
-  {9,       11,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:29 0.3.2.3TO0.3.2.5"},
-  {10,      11,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:28 0.3.2.4TO0.3.2.5"},
-  {12,      13,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:30 0.3.2.3.1TO0.3.2.3.2"},
-  {13,      14,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:31 0.3.2.3.2TO0.3.2.3.3"},
-  {14,      15,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:32 0.3.2.3.3TO0.3.2.3.4"},
-  {16,      17,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:33 0.3.2.3.2.1TO0.3.2.3.2.2"},
-  {17,      18,    kNoEvent, &Guard_StandUp_choice_to_StandUp_StandUp,       nullptr,                                         "LogicalAgent.kse.yaml:35 0.3.2.3.2.2TO0.3.2.3.2.3"},
-  {17,      19,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:36 0.3.2.3.2.2TO0.3.2.3.2.4"},
-  {18,      19,    kNoEvent, nullptr,                                        &Action_StandUp_StandUp_to_StandUp_end,          "LogicalAgent.kse.yaml:37 0.3.2.3.2.3TO0.3.2.3.2.4"},
-  {20,      21,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:38 0.3.2.3.3.1TO0.3.2.3.3.2"},
-  {21,      22,    kNoEvent, &Guard_PlayBall_or_ScanBall_choice_to_PlayBall, &Action_PlayBall_or_ScanBall_choice_to_PlayBall, "LogicalAgent.kse.yaml:39 0.3.2.3.3.2TO0.3.2.3.3.3"},
-  {21,      23,    kNoEvent, nullptr,                                        &Action_PlayBall_or_ScanBall_choice_to_ScanBall, "LogicalAgent.kse.yaml:40 0.3.2.3.3.2TO0.3.2.3.3.4"},
-  {22,      24,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:42 0.3.2.3.3.3TO0.3.2.3.3.5"},
-  {23,      24,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:41 0.3.2.3.3.4TO0.3.2.3.3.5"},
-  {25,      26,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:43 0.3.2.3.3.3.1TO0.3.2.3.3.3.2"},
-  {26,      27,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:45 0.3.2.3.3.3.2TO0.3.2.3.3.3.3"},
-  {26,      28,    kNoEvent, &Guard_PlayBall_choice_to_Walk,                 nullptr,                                         "LogicalAgent.kse.yaml:46 0.3.2.3.3.3.2TO0.3.2.3.3.3.4"},
-  {27,      29,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:48 0.3.2.3.3.3.3TO0.3.2.3.3.3.5"},
-  {28,      29,    kNoEvent, nullptr,                                        nullptr,                                         "LogicalAgent.kse.yaml:47 0.3.2.3.3.3.4TO0.3.2.3.3.3.5"},
+  // source target event     guard                                           action                                           exit   lists path entry region branches origin
+  {1,       2,     kNoEvent, nullptr,                                        nullptr,                                         1,     0,    1,   1,    0,     false,   "LogicalAgent.kse.yaml:22 0.1TO0.2"},
+  {2,       3,     kNoEvent, nullptr,                                        nullptr,                                         2,     2,    1,   2,    kNone, false,   "LogicalAgent.kse.yaml:23 0.2TO0.3"},
+  {3,       4,     kNoEvent, nullptr,                                        nullptr,                                         3,     5,    1,   1,    kNone, false,   "LogicalAgent.kse.yaml:24 0.3TO0.4"},
+  {5,       6,     kNoEvent, nullptr,                                        nullptr,                                         5,     7,    1,   2,    kNone, false,   "LogicalAgent.kse.yaml:49 0.3.1TO0.3.2"},
+  {6,       6,     kNoEvent, &Guard_Play_or_NoPlay_to_Play_or_NoPlay,        nullptr,                                         6,     10,   1,   2,    kNone, false,   "LogicalAgent.kse.yaml:50 0.3.2TO0.3.2"},
+  {6,       30,    kNoEvent, nullptr,                                        nullptr,                                         6,     13,   1,   1,    kNone, false,   "LogicalAgent.kse.yaml:51 0.3.2TO0.3.3"},
+  {7,       8,     kNoEvent, nullptr,                                        nullptr,                                         7,     15,   0,   0,    kNone, true,    "LogicalAgent.kse.yaml:25 0.3.2.1TO0.3.2.2"},
+  {8,       9,     kNoEvent, &Guard_Play_or_NoPlay_choice_to_Play,           nullptr,                                         kNone, 15,   1,   2,    kNone, false,   "LogicalAgent.kse.yaml:26 0.3.2.2TO0.3.2.3"},
+  {8,       10,    kNoEvent, nullptr,                                        nullptr,                                         kNone, 18,   1,   1,    6,     false,   "LogicalAgent.kse.yaml:27 0.3.2.2TO0.3.2.4"},
+  {9,       11,    kNoEvent, nullptr,                                        nullptr,                                         9,     20,   1,   1,    kNone, false,   "LogicalAgent.kse.yaml:29 0.3.2.3TO0.3.2.5"},
+  {10,      11,    kNoEvent, nullptr,                                        nullptr,                                         10,    22,   1,   1,    kNone, false,   "LogicalAgent.kse.yaml:28 0.3.2.4TO0.3.2.5"},
+  {12,      13,    kNoEvent, nullptr,                                        nullptr,                                         12,    24,   1,   2,    kNone, false,   "LogicalAgent.kse.yaml:30 0.3.2.3.1TO0.3.2.3.2"},
+  {13,      14,    kNoEvent, nullptr,                                        nullptr,                                         13,    27,   1,   2,    kNone, false,   "LogicalAgent.kse.yaml:31 0.3.2.3.2TO0.3.2.3.3"},
+  {14,      15,    kNoEvent, nullptr,                                        nullptr,                                         14,    30,   1,   1,    kNone, false,   "LogicalAgent.kse.yaml:32 0.3.2.3.3TO0.3.2.3.4"},
+  {16,      17,    kNoEvent, nullptr,                                        nullptr,                                         16,    32,   0,   0,    kNone, true,    "LogicalAgent.kse.yaml:33 0.3.2.3.2.1TO0.3.2.3.2.2"},
+  {17,      18,    kNoEvent, &Guard_StandUp_choice_to_StandUp_StandUp,       nullptr,                                         kNone, 32,   1,   1,    13,    false,   "LogicalAgent.kse.yaml:35 0.3.2.3.2.2TO0.3.2.3.2.3"},
+  {17,      19,    kNoEvent, nullptr,                                        nullptr,                                         kNone, 34,   1,   1,    kNone, false,   "LogicalAgent.kse.yaml:36 0.3.2.3.2.2TO0.3.2.3.2.4"},
+  {18,      19,    kNoEvent, nullptr,                                        &Action_StandUp_StandUp_to_StandUp_end,          18,    36,   1,   1,    kNone, false,   "LogicalAgent.kse.yaml:37 0.3.2.3.2.3TO0.3.2.3.2.4"},
+  {20,      21,    kNoEvent, nullptr,                                        nullptr,                                         20,    38,   0,   0,    kNone, true,    "LogicalAgent.kse.yaml:38 0.3.2.3.3.1TO0.3.2.3.3.2"},
+  {21,      22,    kNoEvent, &Guard_PlayBall_or_ScanBall_choice_to_PlayBall, &Action_PlayBall_or_ScanBall_choice_to_PlayBall, kNone, 38,   1,   2,    kNone, false,   "LogicalAgent.kse.yaml:39 0.3.2.3.3.2TO0.3.2.3.3.3"},
+  {21,      23,    kNoEvent, nullptr,                                        &Action_PlayBall_or_ScanBall_choice_to_ScanBall, kNone, 41,   1,   1,    14,    false,   "LogicalAgent.kse.yaml:40 0.3.2.3.3.2TO0.3.2.3.3.4"},
+  {22,      24,    kNoEvent, nullptr,                                        nullptr,                                         22,    43,   1,   1,    kNone, false,   "LogicalAgent.kse.yaml:42 0.3.2.3.3.3TO0.3.2.3.3.5"},
+  {23,      24,    kNoEvent, nullptr,                                        nullptr,                                         23,    45,   1,   1,    kNone, false,   "LogicalAgent.kse.yaml:41 0.3.2.3.3.4TO0.3.2.3.3.5"},
+  {25,      26,    kNoEvent, nullptr,                                        nullptr,                                         25,    47,   0,   0,    kNone, true,    "LogicalAgent.kse.yaml:43 0.3.2.3.3.3.1TO0.3.2.3.3.3.2"},
+  {26,      27,    kNoEvent, nullptr,                                        nullptr,                                         kNone, 47,   1,   1,    22,    false,   "LogicalAgent.kse.yaml:45 0.3.2.3.3.3.2TO0.3.2.3.3.3.3"},
+  {26,      28,    kNoEvent, &Guard_PlayBall_choice_to_Walk,                 nullptr,                                         kNone, 49,   1,   1,    22,    false,   "LogicalAgent.kse.yaml:46 0.3.2.3.3.3.2TO0.3.2.3.3.3.4"},
+  {27,      29,    kNoEvent, nullptr,                                        nullptr,                                         27,    51,   1,   1,    kNone, false,   "LogicalAgent.kse.yaml:48 0.3.2.3.3.3.3TO0.3.2.3.3.3.5"},
+  {28,      29,    kNoEvent, nullptr,                                        nullptr,                                         28,    53,   1,   1,    kNone, false,   "LogicalAgent.kse.yaml:47 0.3.2.3.3.3.4TO0.3.2.3.3.3.5"},
+};
+// Each state's candidates in rule-8 order: rows, at the state's own rows' places.
+constexpr kse::rt::TransitionId kCandidates[] = {
+  /* 0 */ 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19,
+  /* 20 */ 20, 21, 22, 23, 25, 24, 26, 27,
+};
+// Per transition row its entry path, then every state it enters; per state its completion test.
+constexpr kse::rt::StateId kLists[] = {
+  /* 0 */ 2, 2, 3, 3, 5, 4, 4, 6, 6, 7, 6, 6, 7, 30, 30, 9, 9, 12, 10, 10,
+  /* 20 */ 11, 11, 11, 11, 13, 13, 16, 14, 14, 20, 15, 15, 18, 18, 19, 19, 19, 19, 22, 22,
+  /* 40 */ 25, 23, 23, 24, 24, 24, 24, 27, 27, 28, 28, 29, 29, 29, 29, 0, 3, 6, 9, 13,
+  /* 60 */ 14, 22,
 };
 // clang-format on
 
 constexpr kse::rt::Chart<Blackboard> kChart = {
     "LogicalAgent", kStates, static_cast<int>(std::size(kStates)), kTransitions, static_cast<int>(std::size(kTransitions)),
-    kEventNames, static_cast<int>(std::size(kEventNames)), nullptr, 0};
+    kEventNames, static_cast<int>(std::size(kEventNames)), nullptr, 0, kCandidates, kLists, static_cast<int>(std::size(kLists))};
 
 bool Parse(std::string_view text, bool* out) {
   if (text != "true" && text != "false") return false;

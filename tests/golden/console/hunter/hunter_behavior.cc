@@ -59,6 +59,11 @@ void Act_shoot([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
   hunter::play::Shoot(bb);
 }
 
+// takeRisk: your code, bound in hunter.kse.yaml.
+void Act_takeRisk([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
+  hunter::play::TakeRisk(bb);
+}
+
 // giveUp: your code, bound in hunter.kse.yaml.
 void Act_giveUp([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
   hunter::play::MoveHome(bb);
@@ -66,103 +71,123 @@ void Act_giveUp([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {
 
 // ---- Guards and actions: one function per annotated transition part. ----
 
-// hunter.kse.yaml:38  0.2TO0.3  init -> Hunt~  /climbed = false
+// hunter.kse.yaml:41  0.2TO0.3  init -> Hunt~  /climbed = false
 void Action_Init_to_Hunt_forever(Blackboard& bb, Engine& /*k*/) {
   bb.climbed = false;
 }
 
-// hunter.kse.yaml:45  0.3.2.3.2TO0.3.2.3.3  choice -> grab  [knowledge.GlitterHere() && !knowledge.HasGold()]
+// hunter.kse.yaml:48  0.3.2.3.2TO0.3.2.3.3  choice -> grab  [knowledge.GlitterHere() && !knowledge.HasGold()]
 bool Guard_Choice_to_Grab(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.GlitterHere() && !bb.knowledge.HasGold();
 }
 
-// hunter.kse.yaml:46  0.3.2.3.2TO0.3.2.3.4  choice -> climb  [knowledge.HasGold() && knowledge.AtHome()]
+// hunter.kse.yaml:49  0.3.2.3.2TO0.3.2.3.4  choice -> climb  [knowledge.HasGold() && knowledge.AtHome()]
 bool Guard_Choice_to_Climb(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.HasGold() && bb.knowledge.AtHome();
 }
 
-// hunter.kse.yaml:47  0.3.2.3.2TO0.3.2.3.5  choice -> goHome  [knowledge.HasGold()]
+// hunter.kse.yaml:50  0.3.2.3.2TO0.3.2.3.5  choice -> goHome  [knowledge.HasGold()]
 bool Guard_Choice_to_GoHome(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.HasGold();
 }
 
-// hunter.kse.yaml:48  0.3.2.3.2TO0.3.2.3.6  choice -> fetchGold  [knowledge.GoldWithinReach()]
+// hunter.kse.yaml:51  0.3.2.3.2TO0.3.2.3.6  choice -> fetchGold  [knowledge.GoldWithinReach()]
 bool Guard_Choice_to_FetchGold(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.GoldWithinReach();
 }
 
-// hunter.kse.yaml:49  0.3.2.3.2TO0.3.2.3.7  choice -> explore  [knowledge.SafeUnvisitedReachable()]
+// hunter.kse.yaml:52  0.3.2.3.2TO0.3.2.3.7  choice -> explore  [knowledge.SafeUnvisitedReachable()]
 bool Guard_Choice_to_Explore(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.SafeUnvisitedReachable();
 }
 
-// hunter.kse.yaml:50  0.3.2.3.2TO0.3.2.3.8  choice -> shoot  [knowledge.ShotWorthIt()]
+// hunter.kse.yaml:53  0.3.2.3.2TO0.3.2.3.8  choice -> shoot  [knowledge.ShotWorthIt()]
 bool Guard_Choice_to_Shoot(Blackboard& bb, const Engine& /*k*/) {
   return bb.knowledge.ShotWorthIt();
 }
 
-// hunter.kse.yaml:62  0.3.2TO0.3.2  Hunt -> Hunt  [!climbed]
+// hunter.kse.yaml:57  0.3.2.3.2TO0.3.2.3.9  choice -> takeRisk  [knowledge.RiskWorthIt()]
+bool Guard_Choice_to_TakeRisk(Blackboard& bb, const Engine& /*k*/) {
+  return bb.knowledge.RiskWorthIt();
+}
+
+// hunter.kse.yaml:70  0.3.2TO0.3.2  Hunt -> Hunt  [!climbed]
 bool Guard_Hunt_to_Hunt(Blackboard& bb, const Engine& /*k*/) {
   return !bb.climbed;
 }
 
 // clang-format off
+// The chart and its step plan (kse/runtime/chart.h): states, then transitions grouped by source.
 constexpr kse::rt::State<Blackboard> kStates[] = {
-  // kind            parent first child next sibling first tr count activity        path                                // id label
-  {Kind::kOr,        kNone, 1,          kNone,       0,       0,    nullptr,        "hunter"},                          // 0 0
-  {Kind::kStart,     0,     kNone,      2,           0,       1,    nullptr,        "hunter/start"},                    // 1 0.1
-  {Kind::kBasic,     0,     kNone,      3,           1,       1,    &Act_init,      "hunter/init"},                     // 2 0.2
-  {Kind::kOr,        0,     5,          4,           2,       1,    nullptr,        "hunter/Hunt~"},                    // 3 0.3
-  {Kind::kEnd,       0,     kNone,      kNone,       0,       0,    nullptr,        "hunter/end"},                      // 4 0.4
-  {Kind::kStart,     3,     kNone,      6,           3,       1,    nullptr,        "hunter/Hunt~/start"},              // 5 0.3.1
-  {Kind::kOr,        3,     7,          kNone,       4,       1,    nullptr,        "hunter/Hunt~/Hunt"},               // 6 0.3.2
-  {Kind::kStart,     6,     kNone,      8,           5,       1,    nullptr,        "hunter/Hunt~/Hunt/start"},         // 7 0.3.2.1
-  {Kind::kBasic,     6,     kNone,      9,           6,       1,    &Act_sense,     "hunter/Hunt~/Hunt/sense"},         // 8 0.3.2.2
-  {Kind::kOr,        6,     11,         10,          7,       1,    nullptr,        "hunter/Hunt~/Hunt/Act"},           // 9 0.3.2.3
-  {Kind::kEnd,       6,     kNone,      kNone,       0,       0,    nullptr,        "hunter/Hunt~/Hunt/end"},           // 10 0.3.2.4
-  {Kind::kStart,     9,     kNone,      12,          8,       1,    nullptr,        "hunter/Hunt~/Hunt/Act/start"},     // 11 0.3.2.3.1
-  {Kind::kCondition, 9,     kNone,      13,          9,       7,    nullptr,        "hunter/Hunt~/Hunt/Act/choice"},    // 12 0.3.2.3.2
-  {Kind::kBasic,     9,     kNone,      14,          16,      1,    &Act_grab,      "hunter/Hunt~/Hunt/Act/grab"},      // 13 0.3.2.3.3
-  {Kind::kBasic,     9,     kNone,      15,          17,      1,    &Act_climb,     "hunter/Hunt~/Hunt/Act/climb"},     // 14 0.3.2.3.4
-  {Kind::kBasic,     9,     kNone,      16,          18,      1,    &Act_goHome,    "hunter/Hunt~/Hunt/Act/goHome"},    // 15 0.3.2.3.5
-  {Kind::kBasic,     9,     kNone,      17,          19,      1,    &Act_fetchGold, "hunter/Hunt~/Hunt/Act/fetchGold"}, // 16 0.3.2.3.6
-  {Kind::kBasic,     9,     kNone,      18,          20,      1,    &Act_explore,   "hunter/Hunt~/Hunt/Act/explore"},   // 17 0.3.2.3.7
-  {Kind::kBasic,     9,     kNone,      19,          21,      1,    &Act_shoot,     "hunter/Hunt~/Hunt/Act/shoot"},     // 18 0.3.2.3.8
-  {Kind::kBasic,     9,     kNone,      20,          22,      1,    &Act_giveUp,    "hunter/Hunt~/Hunt/Act/giveUp"},    // 19 0.3.2.3.9
-  {Kind::kEnd,       9,     kNone,      kNone,       0,       0,    nullptr,        "hunter/Hunt~/Hunt/Act/end"},       // 20 0.3.2.3.10
+  // kind            parent child  next   rows count start  events activity        completion count ready and    path                                // id label
+  {Kind::kOr,        kNone, 1,     kNone, 0,   0,    1,     0,     nullptr,        52,        1,    0,    false, "hunter"},                          // 0 0
+  {Kind::kStart,     0,     kNone, 2,     0,   1,    kNone, 0,     nullptr,        0,         0,    1,    false, "hunter/start"},                    // 1 0.1
+  {Kind::kBasic,     0,     kNone, 3,     1,   1,    kNone, 0,     &Act_init,      0,         0,    1,    false, "hunter/init"},                     // 2 0.2
+  {Kind::kOr,        0,     5,     4,     2,   1,    5,     0,     nullptr,        0,         -1,   0,    false, "hunter/Hunt~"},                    // 3 0.3
+  {Kind::kEnd,       0,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,        0,         -1,   0,    false, "hunter/end"},                      // 4 0.4
+  {Kind::kStart,     3,     kNone, 6,     3,   1,    kNone, 0,     nullptr,        0,         0,    1,    false, "hunter/Hunt~/start"},              // 5 0.3.1
+  {Kind::kOr,        3,     7,     kNone, 4,   1,    7,     0,     nullptr,        53,        1,    0,    false, "hunter/Hunt~/Hunt"},               // 6 0.3.2
+  {Kind::kStart,     6,     kNone, 8,     5,   1,    kNone, 0,     nullptr,        0,         0,    1,    false, "hunter/Hunt~/Hunt/start"},         // 7 0.3.2.1
+  {Kind::kBasic,     6,     kNone, 9,     6,   1,    kNone, 0,     &Act_sense,     0,         0,    1,    false, "hunter/Hunt~/Hunt/sense"},         // 8 0.3.2.2
+  {Kind::kOr,        6,     11,    10,    7,   1,    11,    0,     nullptr,        54,        1,    0,    false, "hunter/Hunt~/Hunt/Act"},           // 9 0.3.2.3
+  {Kind::kEnd,       6,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,        0,         -1,   1,    false, "hunter/Hunt~/Hunt/end"},           // 10 0.3.2.4
+  {Kind::kStart,     9,     kNone, 12,    8,   1,    kNone, 0,     nullptr,        0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/start"},     // 11 0.3.2.3.1
+  {Kind::kCondition, 9,     kNone, 13,    9,   8,    kNone, 0,     nullptr,        0,         -1,   0,    false, "hunter/Hunt~/Hunt/Act/choice"},    // 12 0.3.2.3.2
+  {Kind::kBasic,     9,     kNone, 14,    17,  1,    kNone, 0,     &Act_grab,      0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/grab"},      // 13 0.3.2.3.3
+  {Kind::kBasic,     9,     kNone, 15,    18,  1,    kNone, 0,     &Act_climb,     0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/climb"},     // 14 0.3.2.3.4
+  {Kind::kBasic,     9,     kNone, 16,    19,  1,    kNone, 0,     &Act_goHome,    0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/goHome"},    // 15 0.3.2.3.5
+  {Kind::kBasic,     9,     kNone, 17,    20,  1,    kNone, 0,     &Act_fetchGold, 0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/fetchGold"}, // 16 0.3.2.3.6
+  {Kind::kBasic,     9,     kNone, 18,    21,  1,    kNone, 0,     &Act_explore,   0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/explore"},   // 17 0.3.2.3.7
+  {Kind::kBasic,     9,     kNone, 19,    22,  1,    kNone, 0,     &Act_shoot,     0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/shoot"},     // 18 0.3.2.3.8
+  {Kind::kBasic,     9,     kNone, 20,    23,  1,    kNone, 0,     &Act_takeRisk,  0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/takeRisk"},  // 19 0.3.2.3.9
+  {Kind::kBasic,     9,     kNone, 21,    24,  1,    kNone, 0,     &Act_giveUp,    0,         0,    1,    false, "hunter/Hunt~/Hunt/Act/giveUp"},    // 20 0.3.2.3.10
+  {Kind::kEnd,       9,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,        0,         -1,   1,    false, "hunter/Hunt~/Hunt/Act/end"},       // 21 0.3.2.3.11
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
-  // source target event     guard                       action                        origin
-  {1,       2,     kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:37 0.1TO0.2"},
-  {2,       3,     kNoEvent, nullptr,                    &Action_Init_to_Hunt_forever, "hunter.kse.yaml:38 0.2TO0.3"},
-  {3,       4,     kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:39 0.3TO0.4"},
-  {5,       6,     kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:61 0.3.1TO0.3.2"},
-  {6,       6,     kNoEvent, &Guard_Hunt_to_Hunt,        nullptr,                      "hunter.kse.yaml:62 0.3.2TO0.3.2"},
-  {7,       8,     kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:40 0.3.2.1TO0.3.2.2"},
-  {8,       9,     kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:41 0.3.2.2TO0.3.2.3"},
-  {9,       10,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:42 0.3.2.3TO0.3.2.4"},
-  {11,      12,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:43 0.3.2.3.1TO0.3.2.3.2"},
-  {12,      13,    kNoEvent, &Guard_Choice_to_Grab,      nullptr,                      "hunter.kse.yaml:45 0.3.2.3.2TO0.3.2.3.3"},
-  {12,      14,    kNoEvent, &Guard_Choice_to_Climb,     nullptr,                      "hunter.kse.yaml:46 0.3.2.3.2TO0.3.2.3.4"},
-  {12,      15,    kNoEvent, &Guard_Choice_to_GoHome,    nullptr,                      "hunter.kse.yaml:47 0.3.2.3.2TO0.3.2.3.5"},
-  {12,      16,    kNoEvent, &Guard_Choice_to_FetchGold, nullptr,                      "hunter.kse.yaml:48 0.3.2.3.2TO0.3.2.3.6"},
-  {12,      17,    kNoEvent, &Guard_Choice_to_Explore,   nullptr,                      "hunter.kse.yaml:49 0.3.2.3.2TO0.3.2.3.7"},
-  {12,      18,    kNoEvent, &Guard_Choice_to_Shoot,     nullptr,                      "hunter.kse.yaml:50 0.3.2.3.2TO0.3.2.3.8"},
-  {12,      19,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:52 0.3.2.3.2TO0.3.2.3.9"},
-  {13,      20,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:59 0.3.2.3.3TO0.3.2.3.10"},
-  {14,      20,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:58 0.3.2.3.4TO0.3.2.3.10"},
-  {15,      20,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:57 0.3.2.3.5TO0.3.2.3.10"},
-  {16,      20,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:56 0.3.2.3.6TO0.3.2.3.10"},
-  {17,      20,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:55 0.3.2.3.7TO0.3.2.3.10"},
-  {18,      20,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:54 0.3.2.3.8TO0.3.2.3.10"},
-  {19,      20,    kNoEvent, nullptr,                    nullptr,                      "hunter.kse.yaml:53 0.3.2.3.9TO0.3.2.3.10"},
+  // source target event     guard                       action                        exit   lists path entry region branches origin
+  {1,       2,     kNoEvent, nullptr,                    nullptr,                      1,     0,    1,   1,    0,     false,   "hunter.kse.yaml:40 0.1TO0.2"},
+  {2,       3,     kNoEvent, nullptr,                    &Action_Init_to_Hunt_forever, 2,     2,    1,   2,    kNone, false,   "hunter.kse.yaml:41 0.2TO0.3"},
+  {3,       4,     kNoEvent, nullptr,                    nullptr,                      3,     5,    1,   1,    kNone, false,   "hunter.kse.yaml:42 0.3TO0.4"},
+  {5,       6,     kNoEvent, nullptr,                    nullptr,                      5,     7,    1,   2,    kNone, false,   "hunter.kse.yaml:69 0.3.1TO0.3.2"},
+  {6,       6,     kNoEvent, &Guard_Hunt_to_Hunt,        nullptr,                      6,     10,   1,   2,    kNone, false,   "hunter.kse.yaml:70 0.3.2TO0.3.2"},
+  {7,       8,     kNoEvent, nullptr,                    nullptr,                      7,     13,   1,   1,    6,     false,   "hunter.kse.yaml:43 0.3.2.1TO0.3.2.2"},
+  {8,       9,     kNoEvent, nullptr,                    nullptr,                      8,     15,   1,   2,    kNone, false,   "hunter.kse.yaml:44 0.3.2.2TO0.3.2.3"},
+  {9,       10,    kNoEvent, nullptr,                    nullptr,                      9,     18,   1,   1,    kNone, false,   "hunter.kse.yaml:45 0.3.2.3TO0.3.2.4"},
+  {11,      12,    kNoEvent, nullptr,                    nullptr,                      11,    20,   0,   0,    kNone, true,    "hunter.kse.yaml:46 0.3.2.3.1TO0.3.2.3.2"},
+  {12,      13,    kNoEvent, &Guard_Choice_to_Grab,      nullptr,                      kNone, 20,   1,   1,    9,     false,   "hunter.kse.yaml:48 0.3.2.3.2TO0.3.2.3.3"},
+  {12,      14,    kNoEvent, &Guard_Choice_to_Climb,     nullptr,                      kNone, 22,   1,   1,    9,     false,   "hunter.kse.yaml:49 0.3.2.3.2TO0.3.2.3.4"},
+  {12,      15,    kNoEvent, &Guard_Choice_to_GoHome,    nullptr,                      kNone, 24,   1,   1,    9,     false,   "hunter.kse.yaml:50 0.3.2.3.2TO0.3.2.3.5"},
+  {12,      16,    kNoEvent, &Guard_Choice_to_FetchGold, nullptr,                      kNone, 26,   1,   1,    9,     false,   "hunter.kse.yaml:51 0.3.2.3.2TO0.3.2.3.6"},
+  {12,      17,    kNoEvent, &Guard_Choice_to_Explore,   nullptr,                      kNone, 28,   1,   1,    9,     false,   "hunter.kse.yaml:52 0.3.2.3.2TO0.3.2.3.7"},
+  {12,      18,    kNoEvent, &Guard_Choice_to_Shoot,     nullptr,                      kNone, 30,   1,   1,    9,     false,   "hunter.kse.yaml:53 0.3.2.3.2TO0.3.2.3.8"},
+  {12,      19,    kNoEvent, &Guard_Choice_to_TakeRisk,  nullptr,                      kNone, 32,   1,   1,    9,     false,   "hunter.kse.yaml:57 0.3.2.3.2TO0.3.2.3.9"},
+  {12,      20,    kNoEvent, nullptr,                    nullptr,                      kNone, 34,   1,   1,    9,     false,   "hunter.kse.yaml:59 0.3.2.3.2TO0.3.2.3.10"},
+  {13,      21,    kNoEvent, nullptr,                    nullptr,                      13,    36,   1,   1,    kNone, false,   "hunter.kse.yaml:67 0.3.2.3.3TO0.3.2.3.11"},
+  {14,      21,    kNoEvent, nullptr,                    nullptr,                      14,    38,   1,   1,    kNone, false,   "hunter.kse.yaml:66 0.3.2.3.4TO0.3.2.3.11"},
+  {15,      21,    kNoEvent, nullptr,                    nullptr,                      15,    40,   1,   1,    kNone, false,   "hunter.kse.yaml:65 0.3.2.3.5TO0.3.2.3.11"},
+  {16,      21,    kNoEvent, nullptr,                    nullptr,                      16,    42,   1,   1,    kNone, false,   "hunter.kse.yaml:64 0.3.2.3.6TO0.3.2.3.11"},
+  {17,      21,    kNoEvent, nullptr,                    nullptr,                      17,    44,   1,   1,    kNone, false,   "hunter.kse.yaml:63 0.3.2.3.7TO0.3.2.3.11"},
+  {18,      21,    kNoEvent, nullptr,                    nullptr,                      18,    46,   1,   1,    kNone, false,   "hunter.kse.yaml:62 0.3.2.3.8TO0.3.2.3.11"},
+  {19,      21,    kNoEvent, nullptr,                    nullptr,                      19,    48,   1,   1,    kNone, false,   "hunter.kse.yaml:61 0.3.2.3.9TO0.3.2.3.11"},
+  {20,      21,    kNoEvent, nullptr,                    nullptr,                      20,    50,   1,   1,    kNone, false,   "hunter.kse.yaml:60 0.3.2.3.10TO0.3.2.3.11"},
+};
+// Each state's candidates in rule-8 order: rows, at the state's own rows' places.
+constexpr kse::rt::TransitionId kCandidates[] = {
+  /* 0 */ 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19,
+  /* 20 */ 20, 21, 22, 23, 24,
+};
+// Per transition row its entry path, then every state it enters; per state its completion test.
+constexpr kse::rt::StateId kLists[] = {
+  /* 0 */ 2, 2, 3, 3, 5, 4, 4, 6, 6, 7, 6, 6, 7, 8, 8, 9, 9, 11, 10, 10,
+  /* 20 */ 13, 13, 14, 14, 15, 15, 16, 16, 17, 17, 18, 18, 19, 19, 20, 20, 21, 21, 21, 21,
+  /* 40 */ 21, 21, 21, 21, 21, 21, 21, 21, 21, 21, 21, 21, 0, 6, 9,
 };
 // clang-format on
 
 constexpr kse::rt::Chart<Blackboard> kChart = {
     "hunter", kStates, static_cast<int>(std::size(kStates)), kTransitions, static_cast<int>(std::size(kTransitions)),
-    nullptr, 0, nullptr, 0};
+    nullptr, 0, nullptr, 0, kCandidates, kLists, static_cast<int>(std::size(kLists))};
 
 bool Parse(std::string_view text, bool* out) {
   if (text != "true" && text != "false") return false;
@@ -258,8 +283,9 @@ enum : kse::rt::StateId {
   kFetchGold = 16,  // hunter.live:3:31  hunter/Hunt~/Hunt/Act/fetchGold
   kExplore = 17,  // hunter.live:3:43  hunter/Hunt~/Hunt/Act/explore
   kShoot = 18,  // hunter.live:3:53  hunter/Hunt~/Hunt/Act/shoot
-  kGiveUp = 19,  // hunter.live:3:61  hunter/Hunt~/Hunt/Act/giveUp
-  kAct_end = 20,  // hunter.live:3:7  hunter/Hunt~/Hunt/Act/end
+  kTakeRisk = 19,  // hunter.live:3:61  hunter/Hunt~/Hunt/Act/takeRisk
+  kGiveUp = 20,  // hunter.live:3:72  hunter/Hunt~/Hunt/Act/giveUp
+  kAct_end = 21,  // hunter.live:3:7  hunter/Hunt~/Hunt/Act/end
 };
 
 CompiledMachine::CompiledMachine(Blackboard& bb, kse::rt::Clock& clock, const kse::rt::Options& options)
@@ -291,7 +317,7 @@ kse::rt::StepResult CompiledMachine::Step() {
 KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Hunter() {
   switch (active_child_[kHunter]) {
     case kHunter_start:  // hunter.live:1:10
-      // hunter.kse.yaml:37  start -> init
+      // hunter.kse.yaml:40  start -> init
       if (entered_[kInit] == stamp_ || ran_activity_[kHunter] == stamp_) return false;
       if (!Fires(0)) return true;  // rule 15 ended the step
       Deactivate(kHunter_start, kHunter);
@@ -299,7 +325,7 @@ KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Hunter() {
       RunActivity(&Act_init, kHunter);
       return true;
     case kInit:  // hunter.live:1:10
-      // hunter.kse.yaml:38  init -> Hunt~  /climbed = false
+      // hunter.kse.yaml:41  init -> Hunt~  /climbed = false
       if (entered_[kHunt_forever] == stamp_) return false;
       if (!Fires(1)) return true;  // rule 15 ended the step
       Deactivate(kInit, kHunter);
@@ -319,7 +345,7 @@ KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Hunter() {
 KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Hunt_forever() {
   switch (active_child_[kHunt_forever]) {
     case kHunt_forever_start:  // hunter.live:1:15
-      // hunter.kse.yaml:61  start -> Hunt
+      // hunter.kse.yaml:69  start -> Hunt
       if (entered_[kHunt] == stamp_) return false;
       if (!Fires(3)) return true;  // rule 15 ended the step
       Deactivate(kHunt_forever_start, kHunt_forever);
@@ -329,7 +355,7 @@ KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Hunt_forever() {
     case kHunt:  // hunter.live:1:15
       if (Pass_Hunt()) return true;
       if (!(active_child_[kHunt] == kHunt_end)) return false;  // not completed (rule 7)
-      // hunter.kse.yaml:62  Hunt -> Hunt  [!climbed]
+      // hunter.kse.yaml:70  Hunt -> Hunt  [!climbed]
       if (Guard_Hunt_to_Hunt(*bb_, *this)) {
         if (entered_[kHunt] == stamp_) return false;
         if (!Fires(4)) return true;  // rule 15 ended the step
@@ -348,7 +374,7 @@ KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Hunt_forever() {
 KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Hunt() {
   switch (active_child_[kHunt]) {
     case kHunt_start:  // hunter.live:2:8
-      // hunter.kse.yaml:40  start -> sense
+      // hunter.kse.yaml:43  start -> sense
       if (entered_[kSense] == stamp_ || ran_activity_[kHunt] == stamp_) return false;
       if (!Fires(5)) return true;  // rule 15 ended the step
       Deactivate(kHunt_start, kHunt);
@@ -356,7 +382,7 @@ KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Hunt() {
       RunActivity(&Act_sense, kHunt);
       return true;
     case kSense:  // hunter.live:2:8
-      // hunter.kse.yaml:41  sense -> Act
+      // hunter.kse.yaml:44  sense -> Act
       if (entered_[kAct] == stamp_) return false;
       if (!Fires(6)) return true;  // rule 15 ended the step
       Deactivate(kSense, kHunt);
@@ -366,7 +392,7 @@ KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Hunt() {
     case kAct:  // hunter.live:2:14
       if (Pass_Act()) return true;
       if (!(active_child_[kAct] == kAct_end)) return false;  // not completed (rule 7)
-      // hunter.kse.yaml:42  Act -> end
+      // hunter.kse.yaml:45  Act -> end
       if (entered_[kHunt_end] == stamp_) return false;
       if (!Fires(7)) return true;  // rule 15 ended the step
       Exit_Act();
@@ -381,56 +407,63 @@ KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Hunt() {
 KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Act() {
   switch (active_child_[kAct]) {
     case kAct_start:  // hunter.live:3:7
-      // hunter.kse.yaml:43  start -> choice
+      // hunter.kse.yaml:46  start -> choice
       chain_[0] = 8;
       if (const Try t = Branches_Choice(1, false); t != Try::kNo) return Chosen(t, false) && FireChain();
       return false;
     case kGrab:  // hunter.live:3:7
-      // hunter.kse.yaml:59  grab -> end
+      // hunter.kse.yaml:67  grab -> end
       if (entered_[kAct_end] == stamp_) return false;
-      if (!Fires(16)) return true;  // rule 15 ended the step
+      if (!Fires(17)) return true;  // rule 15 ended the step
       Deactivate(kGrab, kAct);
       ActivateMarked(kAct_end, kAct);
       return true;
     case kClimb:  // hunter.live:3:14
-      // hunter.kse.yaml:58  climb -> end
+      // hunter.kse.yaml:66  climb -> end
       if (entered_[kAct_end] == stamp_) return false;
-      if (!Fires(17)) return true;  // rule 15 ended the step
+      if (!Fires(18)) return true;  // rule 15 ended the step
       Deactivate(kClimb, kAct);
       ActivateMarked(kAct_end, kAct);
       return true;
     case kGoHome:  // hunter.live:3:22
-      // hunter.kse.yaml:57  goHome -> end
+      // hunter.kse.yaml:65  goHome -> end
       if (entered_[kAct_end] == stamp_) return false;
-      if (!Fires(18)) return true;  // rule 15 ended the step
+      if (!Fires(19)) return true;  // rule 15 ended the step
       Deactivate(kGoHome, kAct);
       ActivateMarked(kAct_end, kAct);
       return true;
     case kFetchGold:  // hunter.live:3:31
-      // hunter.kse.yaml:56  fetchGold -> end
+      // hunter.kse.yaml:64  fetchGold -> end
       if (entered_[kAct_end] == stamp_) return false;
-      if (!Fires(19)) return true;  // rule 15 ended the step
+      if (!Fires(20)) return true;  // rule 15 ended the step
       Deactivate(kFetchGold, kAct);
       ActivateMarked(kAct_end, kAct);
       return true;
     case kExplore:  // hunter.live:3:43
-      // hunter.kse.yaml:55  explore -> end
+      // hunter.kse.yaml:63  explore -> end
       if (entered_[kAct_end] == stamp_) return false;
-      if (!Fires(20)) return true;  // rule 15 ended the step
+      if (!Fires(21)) return true;  // rule 15 ended the step
       Deactivate(kExplore, kAct);
       ActivateMarked(kAct_end, kAct);
       return true;
     case kShoot:  // hunter.live:3:53
-      // hunter.kse.yaml:54  shoot -> end
+      // hunter.kse.yaml:62  shoot -> end
       if (entered_[kAct_end] == stamp_) return false;
-      if (!Fires(21)) return true;  // rule 15 ended the step
+      if (!Fires(22)) return true;  // rule 15 ended the step
       Deactivate(kShoot, kAct);
       ActivateMarked(kAct_end, kAct);
       return true;
-    case kGiveUp:  // hunter.live:3:61
-      // hunter.kse.yaml:53  giveUp -> end
+    case kTakeRisk:  // hunter.live:3:61
+      // hunter.kse.yaml:61  takeRisk -> end
       if (entered_[kAct_end] == stamp_) return false;
-      if (!Fires(22)) return true;  // rule 15 ended the step
+      if (!Fires(23)) return true;  // rule 15 ended the step
+      Deactivate(kTakeRisk, kAct);
+      ActivateMarked(kAct_end, kAct);
+      return true;
+    case kGiveUp:  // hunter.live:3:72
+      // hunter.kse.yaml:60  giveUp -> end
+      if (entered_[kAct_end] == stamp_) return false;
+      if (!Fires(24)) return true;  // rule 15 ended the step
       Deactivate(kGiveUp, kAct);
       ActivateMarked(kAct_end, kAct);
       return true;
@@ -442,20 +475,22 @@ KSE_RT_STEP_INLINE bool CompiledMachine::Pass_Act() {
 // The branches of hunter/Hunt~/Hunt/Act/choice (hunter.live:3:7), after the segments in chain_[0..depth) (rule 9).
 inline CompiledMachine::Try CompiledMachine::Branches_Choice(int depth, bool twice) {
   if (depth >= kse::rt::kMaxDepth) return Try::kNo;  // a chain longer than the runtime's bound
-  // hunter.kse.yaml:45  choice -> grab  [knowledge.GlitterHere() && !knowledge.HasGold()]
+  // hunter.kse.yaml:48  choice -> grab  [knowledge.GlitterHere() && !knowledge.HasGold()]
   if (Guard_Choice_to_Grab(*bb_, *this)) return Branch(depth, 9, twice || entered_[kGrab] == stamp_ || ran_activity_[kAct] == stamp_);
-  // hunter.kse.yaml:46  choice -> climb  [knowledge.HasGold() && knowledge.AtHome()]
+  // hunter.kse.yaml:49  choice -> climb  [knowledge.HasGold() && knowledge.AtHome()]
   if (Guard_Choice_to_Climb(*bb_, *this)) return Branch(depth, 10, twice || entered_[kClimb] == stamp_ || ran_activity_[kAct] == stamp_);
-  // hunter.kse.yaml:47  choice -> goHome  [knowledge.HasGold()]
+  // hunter.kse.yaml:50  choice -> goHome  [knowledge.HasGold()]
   if (Guard_Choice_to_GoHome(*bb_, *this)) return Branch(depth, 11, twice || entered_[kGoHome] == stamp_ || ran_activity_[kAct] == stamp_);
-  // hunter.kse.yaml:48  choice -> fetchGold  [knowledge.GoldWithinReach()]
+  // hunter.kse.yaml:51  choice -> fetchGold  [knowledge.GoldWithinReach()]
   if (Guard_Choice_to_FetchGold(*bb_, *this)) return Branch(depth, 12, twice || entered_[kFetchGold] == stamp_ || ran_activity_[kAct] == stamp_);
-  // hunter.kse.yaml:49  choice -> explore  [knowledge.SafeUnvisitedReachable()]
+  // hunter.kse.yaml:52  choice -> explore  [knowledge.SafeUnvisitedReachable()]
   if (Guard_Choice_to_Explore(*bb_, *this)) return Branch(depth, 13, twice || entered_[kExplore] == stamp_ || ran_activity_[kAct] == stamp_);
-  // hunter.kse.yaml:50  choice -> shoot  [knowledge.ShotWorthIt()]
+  // hunter.kse.yaml:53  choice -> shoot  [knowledge.ShotWorthIt()]
   if (Guard_Choice_to_Shoot(*bb_, *this)) return Branch(depth, 14, twice || entered_[kShoot] == stamp_ || ran_activity_[kAct] == stamp_);
-  // hunter.kse.yaml:52  choice -> giveUp
-  return Branch(depth, 15, twice || entered_[kGiveUp] == stamp_ || ran_activity_[kAct] == stamp_);
+  // hunter.kse.yaml:57  choice -> takeRisk  [knowledge.RiskWorthIt()]
+  if (Guard_Choice_to_TakeRisk(*bb_, *this)) return Branch(depth, 15, twice || entered_[kTakeRisk] == stamp_ || ran_activity_[kAct] == stamp_);
+  // hunter.kse.yaml:59  choice -> giveUp
+  return Branch(depth, 16, twice || entered_[kGiveUp] == stamp_ || ran_activity_[kAct] == stamp_);
 }
 
 // A compound transition (rule 9): its segments in order. True: the pass progressed.
@@ -464,34 +499,38 @@ inline bool CompiledMachine::FireChain() {
   for (int k = 0; k < chain_len_ && running_; ++k) {  // stops when the root reached its END
     Fired(chain_[k]);
     switch (chain_[k]) {
-      case 8:  // hunter.kse.yaml:43  start -> choice
+      case 8:  // hunter.kse.yaml:46  start -> choice
         Deactivate(kAct_start, kAct);
         break;
-      case 9:  // hunter.kse.yaml:45  choice -> grab  [knowledge.GlitterHere() && !knowledge.HasGold()]
+      case 9:  // hunter.kse.yaml:48  choice -> grab  [knowledge.GlitterHere() && !knowledge.HasGold()]
         ActivateMarked(kGrab, kAct);
         RunActivity(&Act_grab, kAct);
         break;
-      case 10:  // hunter.kse.yaml:46  choice -> climb  [knowledge.HasGold() && knowledge.AtHome()]
+      case 10:  // hunter.kse.yaml:49  choice -> climb  [knowledge.HasGold() && knowledge.AtHome()]
         ActivateMarked(kClimb, kAct);
         RunActivity(&Act_climb, kAct);
         break;
-      case 11:  // hunter.kse.yaml:47  choice -> goHome  [knowledge.HasGold()]
+      case 11:  // hunter.kse.yaml:50  choice -> goHome  [knowledge.HasGold()]
         ActivateMarked(kGoHome, kAct);
         RunActivity(&Act_goHome, kAct);
         break;
-      case 12:  // hunter.kse.yaml:48  choice -> fetchGold  [knowledge.GoldWithinReach()]
+      case 12:  // hunter.kse.yaml:51  choice -> fetchGold  [knowledge.GoldWithinReach()]
         ActivateMarked(kFetchGold, kAct);
         RunActivity(&Act_fetchGold, kAct);
         break;
-      case 13:  // hunter.kse.yaml:49  choice -> explore  [knowledge.SafeUnvisitedReachable()]
+      case 13:  // hunter.kse.yaml:52  choice -> explore  [knowledge.SafeUnvisitedReachable()]
         ActivateMarked(kExplore, kAct);
         RunActivity(&Act_explore, kAct);
         break;
-      case 14:  // hunter.kse.yaml:50  choice -> shoot  [knowledge.ShotWorthIt()]
+      case 14:  // hunter.kse.yaml:53  choice -> shoot  [knowledge.ShotWorthIt()]
         ActivateMarked(kShoot, kAct);
         RunActivity(&Act_shoot, kAct);
         break;
-      case 15:  // hunter.kse.yaml:52  choice -> giveUp
+      case 15:  // hunter.kse.yaml:57  choice -> takeRisk  [knowledge.RiskWorthIt()]
+        ActivateMarked(kTakeRisk, kAct);
+        RunActivity(&Act_takeRisk, kAct);
+        break;
+      case 16:  // hunter.kse.yaml:59  choice -> giveUp
         ActivateMarked(kGiveUp, kAct);
         RunActivity(&Act_giveUp, kAct);
         break;

@@ -70,45 +70,55 @@ void Action_Play_choice_to_DoStuff(Blackboard& bb, Engine& /*k*/) {
 }
 
 // clang-format off
+// The chart and its step plan (kse/runtime/chart.h): states, then transitions grouped by source.
 constexpr kse::rt::State<Blackboard> kStates[] = {
-  // kind            parent first child next sibling first tr count activity      path                                         // id label
-  {Kind::kOr,        kNone, 1,          kNone,       0,       0,    nullptr,      "starcraft_bot"},                            // 0 0
-  {Kind::kStart,     0,     kNone,      2,           0,       1,    nullptr,      "starcraft_bot/start"},                      // 1 0.1
-  {Kind::kOr,        0,     3,          13,          1,       2,    nullptr,      "starcraft_bot/(Play|NoPlay)"},              // 2 0.2
-  {Kind::kStart,     2,     kNone,      4,           3,       1,    nullptr,      "starcraft_bot/(Play|NoPlay)/start"},        // 3 0.2.1
-  {Kind::kCondition, 2,     kNone,      5,           4,       2,    nullptr,      "starcraft_bot/(Play|NoPlay)/choice"},       // 4 0.2.2
-  {Kind::kOr,        2,     8,          6,           6,       1,    nullptr,      "starcraft_bot/(Play|NoPlay)/Play"},         // 5 0.2.3
-  {Kind::kBasic,     2,     kNone,      7,           7,       1,    &Act_NoPlay,  "starcraft_bot/(Play|NoPlay)/NoPlay"},       // 6 0.2.4
-  {Kind::kEnd,       2,     kNone,      kNone,       0,       0,    nullptr,      "starcraft_bot/(Play|NoPlay)/end"},          // 7 0.2.5
-  {Kind::kStart,     5,     kNone,      9,           8,       1,    nullptr,      "starcraft_bot/(Play|NoPlay)/Play/start"},   // 8 0.2.3.1
-  {Kind::kCondition, 5,     kNone,      10,          9,       2,    nullptr,      "starcraft_bot/(Play|NoPlay)/Play/choice"},  // 9 0.2.3.2
-  {Kind::kBasic,     5,     kNone,      11,          11,      1,    &Act_doStuff, "starcraft_bot/(Play|NoPlay)/Play/doStuff"}, // 10 0.2.3.3
-  {Kind::kBasic,     5,     kNone,      12,          12,      1,    &Act_idle,    "starcraft_bot/(Play|NoPlay)/Play/idle"},    // 11 0.2.3.4
-  {Kind::kEnd,       5,     kNone,      kNone,       0,       0,    nullptr,      "starcraft_bot/(Play|NoPlay)/Play/end"},     // 12 0.2.3.5
-  {Kind::kEnd,       0,     kNone,      kNone,       0,       0,    nullptr,      "starcraft_bot/end"},                        // 13 0.3
+  // kind            parent child  next   rows count start  events activity      completion count ready and    path                                         // id label
+  {Kind::kOr,        kNone, 1,     kNone, 0,   0,    1,     0,     nullptr,      25,        1,    0,    false, "starcraft_bot"},                            // 0 0
+  {Kind::kStart,     0,     kNone, 2,     0,   1,    kNone, 0,     nullptr,      0,         0,    1,    false, "starcraft_bot/start"},                      // 1 0.1
+  {Kind::kOr,        0,     3,     13,    1,   2,    3,     2,     nullptr,      26,        1,    0,    false, "starcraft_bot/(Play|NoPlay)"},              // 2 0.2
+  {Kind::kStart,     2,     kNone, 4,     3,   1,    kNone, 0,     nullptr,      0,         0,    1,    false, "starcraft_bot/(Play|NoPlay)/start"},        // 3 0.2.1
+  {Kind::kCondition, 2,     kNone, 5,     4,   2,    kNone, 0,     nullptr,      0,         -1,   0,    false, "starcraft_bot/(Play|NoPlay)/choice"},       // 4 0.2.2
+  {Kind::kOr,        2,     8,     6,     6,   1,    8,     0,     nullptr,      27,        1,    0,    false, "starcraft_bot/(Play|NoPlay)/Play"},         // 5 0.2.3
+  {Kind::kBasic,     2,     kNone, 7,     7,   1,    kNone, 0,     &Act_NoPlay,  0,         0,    1,    false, "starcraft_bot/(Play|NoPlay)/NoPlay"},       // 6 0.2.4
+  {Kind::kEnd,       2,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,      0,         -1,   0,    false, "starcraft_bot/(Play|NoPlay)/end"},          // 7 0.2.5
+  {Kind::kStart,     5,     kNone, 9,     8,   1,    kNone, 0,     nullptr,      0,         0,    1,    false, "starcraft_bot/(Play|NoPlay)/Play/start"},   // 8 0.2.3.1
+  {Kind::kCondition, 5,     kNone, 10,    9,   2,    kNone, 0,     nullptr,      0,         -1,   0,    false, "starcraft_bot/(Play|NoPlay)/Play/choice"},  // 9 0.2.3.2
+  {Kind::kBasic,     5,     kNone, 11,    11,  1,    kNone, 0,     &Act_doStuff, 0,         0,    1,    false, "starcraft_bot/(Play|NoPlay)/Play/doStuff"}, // 10 0.2.3.3
+  {Kind::kBasic,     5,     kNone, 12,    12,  1,    kNone, 0,     &Act_idle,    0,         0,    1,    false, "starcraft_bot/(Play|NoPlay)/Play/idle"},    // 11 0.2.3.4
+  {Kind::kEnd,       5,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,      0,         -1,   1,    false, "starcraft_bot/(Play|NoPlay)/Play/end"},     // 12 0.2.3.5
+  {Kind::kEnd,       0,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,      0,         -1,   0,    false, "starcraft_bot/end"},                        // 13 0.3
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
-  // source target event             guard                                 action                          origin
-  {1,       2,     kNoEvent,         nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:27 0.1TO0.2"},
-  {2,       2,     kEvent_frame,     nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:29 0.2TO0.2"},
-  {2,       13,    kEvent_gameEnded, nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:30 0.2TO0.3"},
-  {3,       4,     kNoEvent,         nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:16 0.2.1TO0.2.2"},
-  {4,       5,     kNoEvent,         &Guard_Play_or_NoPlay_choice_to_Play, nullptr,                        "starcraft_bot.kse.yaml:17 0.2.2TO0.2.3"},
-  {4,       6,     kNoEvent,         nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:18 0.2.2TO0.2.4"},
-  {5,       7,     kNoEvent,         nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:20 0.2.3TO0.2.5"},
-  {6,       7,     kNoEvent,         nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:19 0.2.4TO0.2.5"},
-  {8,       9,     kNoEvent,         nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:21 0.2.3.1TO0.2.3.2"},
-  {9,       10,    kNoEvent,         &Guard_Play_choice_to_DoStuff,        &Action_Play_choice_to_DoStuff, "starcraft_bot.kse.yaml:23 0.2.3.2TO0.2.3.3"},
-  {9,       11,    kNoEvent,         nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:24 0.2.3.2TO0.2.3.4"},
-  {10,      12,    kNoEvent,         nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:26 0.2.3.3TO0.2.3.5"},
-  {11,      12,    kNoEvent,         nullptr,                              nullptr,                        "starcraft_bot.kse.yaml:25 0.2.3.4TO0.2.3.5"},
+  // source target event             guard                                 action                          exit   lists path entry region branches origin
+  {1,       2,     kNoEvent,         nullptr,                              nullptr,                        1,     0,    1,   2,    kNone, false,   "starcraft_bot.kse.yaml:27 0.1TO0.2"},
+  {2,       2,     kEvent_frame,     nullptr,                              nullptr,                        2,     3,    1,   2,    kNone, false,   "starcraft_bot.kse.yaml:29 0.2TO0.2"},
+  {2,       13,    kEvent_gameEnded, nullptr,                              nullptr,                        2,     6,    1,   1,    kNone, false,   "starcraft_bot.kse.yaml:30 0.2TO0.3"},
+  {3,       4,     kNoEvent,         nullptr,                              nullptr,                        3,     8,    0,   0,    kNone, true,    "starcraft_bot.kse.yaml:16 0.2.1TO0.2.2"},
+  {4,       5,     kNoEvent,         &Guard_Play_or_NoPlay_choice_to_Play, nullptr,                        kNone, 8,    1,   2,    kNone, false,   "starcraft_bot.kse.yaml:17 0.2.2TO0.2.3"},
+  {4,       6,     kNoEvent,         nullptr,                              nullptr,                        kNone, 11,   1,   1,    2,     false,   "starcraft_bot.kse.yaml:18 0.2.2TO0.2.4"},
+  {5,       7,     kNoEvent,         nullptr,                              nullptr,                        5,     13,   1,   1,    kNone, false,   "starcraft_bot.kse.yaml:20 0.2.3TO0.2.5"},
+  {6,       7,     kNoEvent,         nullptr,                              nullptr,                        6,     15,   1,   1,    kNone, false,   "starcraft_bot.kse.yaml:19 0.2.4TO0.2.5"},
+  {8,       9,     kNoEvent,         nullptr,                              nullptr,                        8,     17,   0,   0,    kNone, true,    "starcraft_bot.kse.yaml:21 0.2.3.1TO0.2.3.2"},
+  {9,       10,    kNoEvent,         &Guard_Play_choice_to_DoStuff,        &Action_Play_choice_to_DoStuff, kNone, 17,   1,   1,    5,     false,   "starcraft_bot.kse.yaml:23 0.2.3.2TO0.2.3.3"},
+  {9,       11,    kNoEvent,         nullptr,                              nullptr,                        kNone, 19,   1,   1,    5,     false,   "starcraft_bot.kse.yaml:24 0.2.3.2TO0.2.3.4"},
+  {10,      12,    kNoEvent,         nullptr,                              nullptr,                        10,    21,   1,   1,    kNone, false,   "starcraft_bot.kse.yaml:26 0.2.3.3TO0.2.3.5"},
+  {11,      12,    kNoEvent,         nullptr,                              nullptr,                        11,    23,   1,   1,    kNone, false,   "starcraft_bot.kse.yaml:25 0.2.3.4TO0.2.3.5"},
+};
+// Each state's candidates in rule-8 order: rows, at the state's own rows' places.
+constexpr kse::rt::TransitionId kCandidates[] = {
+  /* 0 */ 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12,
+};
+// Per transition row its entry path, then every state it enters; per state its completion test.
+constexpr kse::rt::StateId kLists[] = {
+  /* 0 */ 2, 2, 3, 2, 2, 3, 13, 13, 5, 5, 8, 6, 6, 7, 7, 7, 7, 10, 10, 11,
+  /* 20 */ 11, 12, 12, 12, 12, 0, 2, 5,
 };
 // clang-format on
 
 constexpr kse::rt::Chart<Blackboard> kChart = {
     "starcraft_bot", kStates, static_cast<int>(std::size(kStates)), kTransitions, static_cast<int>(std::size(kTransitions)),
-    kEventNames, static_cast<int>(std::size(kEventNames)), nullptr, 0};
+    kEventNames, static_cast<int>(std::size(kEventNames)), nullptr, 0, kCandidates, kLists, static_cast<int>(std::size(kLists))};
 
 bool Parse(std::string_view text, bool* out) {
   if (text != "true" && text != "false") return false;

@@ -188,109 +188,125 @@ bool Guard_Hear_to_Hear(Blackboard& bb, const Engine& /*k*/) {
 }
 
 // clang-format off
+// The chart and its step plan (kse/runtime/chart.h): states, then transitions grouped by source.
 constexpr kse::rt::State<Blackboard> kStates[] = {
-  // kind            parent first child next sibling first tr count activity              path                                                                                          // id label
-  {Kind::kOr,        kNone, 1,          kNone,       0,       0,    nullptr,              "player_2"},                                                                                  // 0 0
-  {Kind::kStart,     0,     kNone,      2,           0,       1,    nullptr,              "player_2/start"},                                                                            // 1 0.1
-  {Kind::kBasic,     0,     kNone,      3,           1,       1,    &Act_Init,            "player_2/Init"},                                                                             // 2 0.2
-  {Kind::kOr,        0,     5,          4,           2,       1,    nullptr,              "player_2/(Game||Listen)"},                                                                   // 3 0.3
-  {Kind::kEnd,       0,     kNone,      kNone,       0,       0,    nullptr,              "player_2/end"},                                                                              // 4 0.4
-  {Kind::kStart,     3,     kNone,      6,           3,       1,    nullptr,              "player_2/(Game||Listen)/start"},                                                             // 5 0.3.1
-  {Kind::kAnd,       3,     8,          7,           4,       1,    nullptr,              "player_2/(Game||Listen)/Game||Listen"},                                                      // 6 0.3.2
-  {Kind::kEnd,       3,     kNone,      kNone,       0,       0,    nullptr,              "player_2/(Game||Listen)/end"},                                                               // 7 0.3.3
-  {Kind::kOr,        6,     9,          12,          0,       0,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1"},                                              // 8 0.3.2.1
-  {Kind::kStart,     8,     kNone,      10,          5,       1,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/start"},                                        // 9 0.3.2.1.1
-  {Kind::kOr,        8,     16,         11,          6,       1,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/Game"},                                         // 10 0.3.2.1.2
-  {Kind::kEnd,       8,     kNone,      kNone,       0,       0,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/end"},                                          // 11 0.3.2.1.3
-  {Kind::kOr,        6,     13,         kNone,       0,       0,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region2"},                                              // 12 0.3.2.2
-  {Kind::kStart,     12,    kNone,      14,          7,       1,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region2/start"},                                        // 13 0.3.2.2.1
-  {Kind::kOr,        12,    37,         15,          8,       1,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region2/Listen"},                                       // 14 0.3.2.2.2
-  {Kind::kEnd,       12,    kNone,      kNone,       0,       0,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region2/end"},                                          // 15 0.3.2.2.3
-  {Kind::kStart,     10,    kNone,      17,          9,       1,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/Game/start"},                                   // 16 0.3.2.1.2.1
-  {Kind::kOr,        10,    18,         36,          10,      2,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)"},                           // 17 0.3.2.1.2.2
-  {Kind::kStart,     17,    kNone,      19,          12,      1,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/start"},                     // 18 0.3.2.1.2.2.1
-  {Kind::kCondition, 17,    kNone,      20,          13,      2,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/choice"},                    // 19 0.3.2.1.2.2.2
-  {Kind::kOr,        17,    23,         21,          15,      1,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play"},                      // 20 0.3.2.1.2.2.3
-  {Kind::kBasic,     17,    kNone,      22,          16,      1,    &Act_NoPlay,          "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/NoPlay"},                    // 21 0.3.2.1.2.2.4
-  {Kind::kEnd,       17,    kNone,      kNone,       0,       0,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/end"},                       // 22 0.3.2.1.2.2.5
-  {Kind::kStart,     20,    kNone,      24,          17,      1,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/start"},                // 23 0.3.2.1.2.2.3.1
-  {Kind::kOr,        20,    27,         25,          18,      1,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]"},            // 24 0.3.2.1.2.2.3.2
-  {Kind::kOr,        20,    31,         26,          19,      1,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)"},        // 25 0.3.2.1.2.2.3.3
-  {Kind::kEnd,       20,    kNone,      kNone,       0,       0,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/end"},                  // 26 0.3.2.1.2.2.3.4
-  {Kind::kStart,     24,    kNone,      28,          20,      1,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/start"},      // 27 0.3.2.1.2.2.3.2.1
-  {Kind::kCondition, 24,    kNone,      29,          21,      2,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/choice"},     // 28 0.3.2.1.2.2.3.2.2
-  {Kind::kBasic,     24,    kNone,      30,          23,      1,    &Act_StandUp,         "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/StandUp"},    // 29 0.3.2.1.2.2.3.2.3
-  {Kind::kEnd,       24,    kNone,      kNone,       0,       0,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/end"},        // 30 0.3.2.1.2.2.3.2.4
-  {Kind::kStart,     25,    kNone,      32,          24,      1,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/start"},  // 31 0.3.2.1.2.2.3.3.1
-  {Kind::kCondition, 25,    kNone,      33,          25,      2,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/choice"}, // 32 0.3.2.1.2.2.3.3.2
-  {Kind::kBasic,     25,    kNone,      34,          27,      1,    &Act_Clear,           "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/Clear"},  // 33 0.3.2.1.2.2.3.3.3
-  {Kind::kBasic,     25,    kNone,      35,          28,      1,    &Act_Guard,           "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/Guard"},  // 34 0.3.2.1.2.2.3.3.4
-  {Kind::kEnd,       25,    kNone,      kNone,       0,       0,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/end"},    // 35 0.3.2.1.2.2.3.3.5
-  {Kind::kEnd,       10,    kNone,      kNone,       0,       0,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region1/Game/end"},                                     // 36 0.3.2.1.2.3
-  {Kind::kStart,     14,    kNone,      38,          29,      1,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region2/Listen/start"},                                 // 37 0.3.2.2.2.1
-  {Kind::kOr,        14,    39,         47,          30,      2,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear"},                                  // 38 0.3.2.2.2.2
-  {Kind::kStart,     38,    kNone,      40,          32,      1,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/start"},                            // 39 0.3.2.2.2.2.1
-  {Kind::kCondition, 38,    kNone,      41,          33,      5,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/choice"},                           // 40 0.3.2.2.2.2.2
-  {Kind::kBasic,     38,    kNone,      42,          38,      1,    &Act_StrikerClaims,   "player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/StrikerClaims"},                    // 41 0.3.2.2.2.2.3
-  {Kind::kBasic,     38,    kNone,      43,          39,      1,    &Act_StrikerFrees,    "player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/StrikerFrees"},                     // 42 0.3.2.2.2.2.4
-  {Kind::kBasic,     38,    kNone,      44,          40,      1,    &Act_SupporterClaims, "player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/SupporterClaims"},                  // 43 0.3.2.2.2.2.5
-  {Kind::kBasic,     38,    kNone,      45,          41,      1,    &Act_SupporterFrees,  "player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/SupporterFrees"},                   // 44 0.3.2.2.2.2.6
-  {Kind::kBasic,     38,    kNone,      46,          42,      1,    &Act_Over,            "player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/Over"},                             // 45 0.3.2.2.2.2.7
-  {Kind::kEnd,       38,    kNone,      kNone,       0,       0,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/end"},                              // 46 0.3.2.2.2.2.8
-  {Kind::kEnd,       14,    kNone,      kNone,       0,       0,    nullptr,              "player_2/(Game||Listen)/Game||Listen/region2/Listen/end"},                                   // 47 0.3.2.2.2.3
+  // kind            parent child  next   rows count start  events activity              completion count ready and    path                                                                                          // id label
+  {Kind::kOr,        kNone, 1,     kNone, 0,   0,    1,     0,     nullptr,              92,        1,    0,    false, "player_2"},                                                                                  // 0 0
+  {Kind::kStart,     0,     kNone, 2,     0,   1,    kNone, 0,     nullptr,              0,         0,    1,    false, "player_2/start"},                                                                            // 1 0.1
+  {Kind::kBasic,     0,     kNone, 3,     1,   1,    kNone, 0,     &Act_Init,            0,         0,    1,    false, "player_2/Init"},                                                                             // 2 0.2
+  {Kind::kOr,        0,     5,     4,     2,   1,    5,     0,     nullptr,              93,        1,    0,    false, "player_2/(Game||Listen)"},                                                                   // 3 0.3
+  {Kind::kEnd,       0,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,              0,         -1,   0,    false, "player_2/end"},                                                                              // 4 0.4
+  {Kind::kStart,     3,     kNone, 6,     3,   1,    kNone, 0,     nullptr,              0,         0,    1,    false, "player_2/(Game||Listen)/start"},                                                             // 5 0.3.1
+  {Kind::kAnd,       3,     8,     7,     4,   1,    kNone, 0,     nullptr,              94,        2,    0,    false, "player_2/(Game||Listen)/Game||Listen"},                                                      // 6 0.3.2
+  {Kind::kEnd,       3,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,              0,         -1,   1,    false, "player_2/(Game||Listen)/end"},                                                               // 7 0.3.3
+  {Kind::kOr,        6,     9,     12,    0,   0,    9,     0,     nullptr,              96,        1,    0,    false, "player_2/(Game||Listen)/Game||Listen/region1"},                                              // 8 0.3.2.1
+  {Kind::kStart,     8,     kNone, 10,    5,   1,    kNone, 0,     nullptr,              0,         0,    1,    false, "player_2/(Game||Listen)/Game||Listen/region1/start"},                                        // 9 0.3.2.1.1
+  {Kind::kOr,        8,     16,    11,    6,   1,    16,    0,     nullptr,              97,        1,    0,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game"},                                         // 10 0.3.2.1.2
+  {Kind::kEnd,       8,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,              0,         -1,   0,    true,  "player_2/(Game||Listen)/Game||Listen/region1/end"},                                          // 11 0.3.2.1.3
+  {Kind::kOr,        6,     13,    kNone, 0,   0,    13,    0,     nullptr,              98,        1,    0,    false, "player_2/(Game||Listen)/Game||Listen/region2"},                                              // 12 0.3.2.2
+  {Kind::kStart,     12,    kNone, 14,    7,   1,    kNone, 0,     nullptr,              0,         0,    1,    false, "player_2/(Game||Listen)/Game||Listen/region2/start"},                                        // 13 0.3.2.2.1
+  {Kind::kOr,        12,    37,    15,    8,   1,    37,    0,     nullptr,              99,        1,    0,    false, "player_2/(Game||Listen)/Game||Listen/region2/Listen"},                                       // 14 0.3.2.2.2
+  {Kind::kEnd,       12,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,              0,         -1,   0,    true,  "player_2/(Game||Listen)/Game||Listen/region2/end"},                                          // 15 0.3.2.2.3
+  {Kind::kStart,     10,    kNone, 17,    9,   1,    kNone, 0,     nullptr,              0,         0,    1,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/start"},                                   // 16 0.3.2.1.2.1
+  {Kind::kOr,        10,    18,    36,    10,  2,    18,    0,     nullptr,              100,       1,    0,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)"},                           // 17 0.3.2.1.2.2
+  {Kind::kStart,     17,    kNone, 19,    12,  1,    kNone, 0,     nullptr,              0,         0,    1,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/start"},                     // 18 0.3.2.1.2.2.1
+  {Kind::kCondition, 17,    kNone, 20,    13,  2,    kNone, 0,     nullptr,              0,         -1,   0,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/choice"},                    // 19 0.3.2.1.2.2.2
+  {Kind::kOr,        17,    23,    21,    15,  1,    23,    0,     nullptr,              101,       1,    0,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play"},                      // 20 0.3.2.1.2.2.3
+  {Kind::kBasic,     17,    kNone, 22,    16,  1,    kNone, 0,     &Act_NoPlay,          0,         0,    1,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/NoPlay"},                    // 21 0.3.2.1.2.2.4
+  {Kind::kEnd,       17,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,              0,         -1,   1,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/end"},                       // 22 0.3.2.1.2.2.5
+  {Kind::kStart,     20,    kNone, 24,    17,  1,    kNone, 0,     nullptr,              0,         0,    1,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/start"},                // 23 0.3.2.1.2.2.3.1
+  {Kind::kOr,        20,    27,    25,    18,  1,    27,    0,     nullptr,              102,       1,    0,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]"},            // 24 0.3.2.1.2.2.3.2
+  {Kind::kOr,        20,    31,    26,    19,  1,    31,    0,     nullptr,              103,       1,    0,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)"},        // 25 0.3.2.1.2.2.3.3
+  {Kind::kEnd,       20,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,              0,         -1,   1,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/end"},                  // 26 0.3.2.1.2.2.3.4
+  {Kind::kStart,     24,    kNone, 28,    20,  1,    kNone, 0,     nullptr,              0,         0,    1,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/start"},      // 27 0.3.2.1.2.2.3.2.1
+  {Kind::kCondition, 24,    kNone, 29,    21,  2,    kNone, 0,     nullptr,              0,         -1,   0,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/choice"},     // 28 0.3.2.1.2.2.3.2.2
+  {Kind::kBasic,     24,    kNone, 30,    23,  1,    kNone, 0,     &Act_StandUp,         0,         0,    1,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/StandUp"},    // 29 0.3.2.1.2.2.3.2.3
+  {Kind::kEnd,       24,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,              0,         -1,   1,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/[StandUp]/end"},        // 30 0.3.2.1.2.2.3.2.4
+  {Kind::kStart,     25,    kNone, 32,    24,  1,    kNone, 0,     nullptr,              0,         0,    1,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/start"},  // 31 0.3.2.1.2.2.3.3.1
+  {Kind::kCondition, 25,    kNone, 33,    25,  2,    kNone, 0,     nullptr,              0,         -1,   0,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/choice"}, // 32 0.3.2.1.2.2.3.3.2
+  {Kind::kBasic,     25,    kNone, 34,    27,  1,    kNone, 0,     &Act_Clear,           0,         0,    1,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/Clear"},  // 33 0.3.2.1.2.2.3.3.3
+  {Kind::kBasic,     25,    kNone, 35,    28,  1,    kNone, 0,     &Act_Guard,           0,         0,    1,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/Guard"},  // 34 0.3.2.1.2.2.3.3.4
+  {Kind::kEnd,       25,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,              0,         -1,   1,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/(Play|NoPlay)/Play/(Clear|Guard)/end"},    // 35 0.3.2.1.2.2.3.3.5
+  {Kind::kEnd,       10,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,              0,         -1,   1,    false, "player_2/(Game||Listen)/Game||Listen/region1/Game/end"},                                     // 36 0.3.2.1.2.3
+  {Kind::kStart,     14,    kNone, 38,    29,  1,    kNone, 0,     nullptr,              0,         0,    1,    false, "player_2/(Game||Listen)/Game||Listen/region2/Listen/start"},                                 // 37 0.3.2.2.2.1
+  {Kind::kOr,        14,    39,    47,    30,  2,    39,    0,     nullptr,              104,       1,    0,    false, "player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear"},                                  // 38 0.3.2.2.2.2
+  {Kind::kStart,     38,    kNone, 40,    32,  1,    kNone, 0,     nullptr,              0,         0,    1,    false, "player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/start"},                            // 39 0.3.2.2.2.2.1
+  {Kind::kCondition, 38,    kNone, 41,    33,  5,    kNone, 0,     nullptr,              0,         -1,   0,    false, "player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/choice"},                           // 40 0.3.2.2.2.2.2
+  {Kind::kBasic,     38,    kNone, 42,    38,  1,    kNone, 0,     &Act_StrikerClaims,   0,         0,    1,    false, "player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/StrikerClaims"},                    // 41 0.3.2.2.2.2.3
+  {Kind::kBasic,     38,    kNone, 43,    39,  1,    kNone, 0,     &Act_StrikerFrees,    0,         0,    1,    false, "player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/StrikerFrees"},                     // 42 0.3.2.2.2.2.4
+  {Kind::kBasic,     38,    kNone, 44,    40,  1,    kNone, 0,     &Act_SupporterClaims, 0,         0,    1,    false, "player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/SupporterClaims"},                  // 43 0.3.2.2.2.2.5
+  {Kind::kBasic,     38,    kNone, 45,    41,  1,    kNone, 0,     &Act_SupporterFrees,  0,         0,    1,    false, "player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/SupporterFrees"},                   // 44 0.3.2.2.2.2.6
+  {Kind::kBasic,     38,    kNone, 46,    42,  1,    kNone, 0,     &Act_Over,            0,         0,    1,    false, "player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/Over"},                             // 45 0.3.2.2.2.2.7
+  {Kind::kEnd,       38,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,              0,         -1,   1,    false, "player_2/(Game||Listen)/Game||Listen/region2/Listen/Hear/end"},                              // 46 0.3.2.2.2.2.8
+  {Kind::kEnd,       14,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,              0,         -1,   1,    false, "player_2/(Game||Listen)/Game||Listen/region2/Listen/end"},                                   // 47 0.3.2.2.2.3
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
-  // source target event          guard                                     action                                  origin
-  {1,       2,     kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:1 0.1TO0.2"},
-  {2,       3,     kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:1 0.2TO0.3"},
-  {3,       4,     kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:1 0.3TO0.4"},
-  {5,       6,     kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:1 0.3.1TO0.3.2"},
-  {6,       7,     kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:1 0.3.2TO0.3.3"},
-  {9,       10,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:1 0.3.2.1.1TO0.3.2.1.2"},
-  {10,      11,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:1 0.3.2.1.2TO0.3.2.1.3"},
-  {13,      14,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:1 0.3.2.2.1TO0.3.2.2.2"},
-  {14,      15,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:1 0.3.2.2.2TO0.3.2.2.3"},
-  {16,      17,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:2 0.3.2.1.2.1TO0.3.2.1.2.2"},
-  {17,      17,    kNoEvent,      &Guard_Play_or_NoPlay_to_Play_or_NoPlay,  nullptr,                                "player_2.kse.yaml:33 0.3.2.1.2.2TO0.3.2.1.2.2"},
-  {17,      36,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:2 0.3.2.1.2.2TO0.3.2.1.2.3"},
-  {18,      19,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:2 0.3.2.1.2.2.1TO0.3.2.1.2.2.2"},
-  {19,      20,    kNoEvent,      &Guard_Play_or_NoPlay_choice_to_Play,     nullptr,                                "player_2.kse.yaml:21 0.3.2.1.2.2.2TO0.3.2.1.2.2.3"},
-  {19,      21,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.kse.yaml:22 0.3.2.1.2.2.2TO0.3.2.1.2.2.4"},
-  {20,      22,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:2 0.3.2.1.2.2.3TO0.3.2.1.2.2.5"},
-  {21,      22,    kNoEvent,      &Guard_NoPlay_to_Play_or_NoPlay_end,      nullptr,                                "player_2.kse.yaml:23 0.3.2.1.2.2.4TO0.3.2.1.2.2.5"},
-  {23,      24,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:3 0.3.2.1.2.2.3.1TO0.3.2.1.2.2.3.2"},
-  {24,      25,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:3 0.3.2.1.2.2.3.2TO0.3.2.1.2.2.3.3"},
-  {25,      26,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:3 0.3.2.1.2.2.3.3TO0.3.2.1.2.2.3.4"},
-  {27,      28,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:3 0.3.2.1.2.2.3.2.1TO0.3.2.1.2.2.3.2.2"},
-  {28,      29,    kNoEvent,      &Guard_StandUp_choice_to_StandUp_StandUp, nullptr,                                "player_2.kse.yaml:24 0.3.2.1.2.2.3.2.2TO0.3.2.1.2.2.3.2.3"},
-  {28,      30,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.kse.yaml:25 0.3.2.1.2.2.3.2.2TO0.3.2.1.2.2.3.2.4"},
-  {29,      30,    kNoEvent,      &Guard_StandUp_StandUp_to_StandUp_end,    nullptr,                                "player_2.kse.yaml:26 0.3.2.1.2.2.3.2.3TO0.3.2.1.2.2.3.2.4"},
-  {31,      32,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:3 0.3.2.1.2.2.3.3.1TO0.3.2.1.2.2.3.3.2"},
-  {32,      33,    kNoEvent,      &Guard_Clear_or_Guard_choice_to_Clear,    &Action_Clear_or_Guard_choice_to_Clear, "player_2.kse.yaml:28 0.3.2.1.2.2.3.3.2TO0.3.2.1.2.2.3.3.3"},
-  {32,      34,    kNoEvent,      nullptr,                                  &Action_Clear_or_Guard_choice_to_Guard, "player_2.kse.yaml:29 0.3.2.1.2.2.3.3.2TO0.3.2.1.2.2.3.3.4"},
-  {33,      35,    kNoEvent,      &Guard_Clear_to_Clear_or_Guard_end,       nullptr,                                "player_2.kse.yaml:32 0.3.2.1.2.2.3.3.3TO0.3.2.1.2.2.3.3.5"},
-  {34,      35,    kNoEvent,      &Guard_Guard_to_Clear_or_Guard_end,       nullptr,                                "player_2.kse.yaml:30 0.3.2.1.2.2.3.3.4TO0.3.2.1.2.2.3.3.5"},
-  {37,      38,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:4 0.3.2.2.2.1TO0.3.2.2.2.2"},
-  {38,      38,    kNoEvent,      &Guard_Hear_to_Hear,                      nullptr,                                "player_2.kse.yaml:40 0.3.2.2.2.2TO0.3.2.2.2.2"},
-  {38,      47,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:4 0.3.2.2.2.2TO0.3.2.2.2.3"},
-  {39,      40,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:5 0.3.2.2.2.2.1TO0.3.2.2.2.2.2"},
-  {40,      41,    kEvent_inform, &Guard_Hear_choice_to_StrikerClaims,      &Action_Hear_choice_to_StrikerClaims,   "player_2.kse.yaml:35 0.3.2.2.2.2.2TO0.3.2.2.2.2.3"},
-  {40,      42,    kEvent_inform, &Guard_Hear_choice_to_StrikerFrees,       &Action_Hear_choice_to_StrikerFrees,    "player_2.kse.yaml:36 0.3.2.2.2.2.2TO0.3.2.2.2.2.4"},
-  {40,      43,    kEvent_inform, &Guard_Hear_choice_to_SupporterClaims,    &Action_Hear_choice_to_SupporterClaims, "player_2.kse.yaml:37 0.3.2.2.2.2.2TO0.3.2.2.2.2.5"},
-  {40,      44,    kEvent_inform, &Guard_Hear_choice_to_SupporterFrees,     &Action_Hear_choice_to_SupporterFrees,  "player_2.kse.yaml:38 0.3.2.2.2.2.2TO0.3.2.2.2.2.6"},
-  {40,      45,    kNoEvent,      &Guard_Hear_choice_to_Over,               nullptr,                                "player_2.kse.yaml:39 0.3.2.2.2.2.2TO0.3.2.2.2.2.7"},
-  {41,      46,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:5 0.3.2.2.2.2.3TO0.3.2.2.2.2.8"},
-  {42,      46,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:5 0.3.2.2.2.2.4TO0.3.2.2.2.2.8"},
-  {43,      46,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:5 0.3.2.2.2.2.5TO0.3.2.2.2.2.8"},
-  {44,      46,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:5 0.3.2.2.2.2.6TO0.3.2.2.2.2.8"},
-  {45,      46,    kNoEvent,      nullptr,                                  nullptr,                                "player_2.live:5 0.3.2.2.2.2.7TO0.3.2.2.2.2.8"},
+  // source target event          guard                                     action                                  exit   lists path entry region branches origin
+  {1,       2,     kNoEvent,      nullptr,                                  nullptr,                                1,     0,    1,   1,    0,     false,   "player_2.live:1 0.1TO0.2"},
+  {2,       3,     kNoEvent,      nullptr,                                  nullptr,                                2,     2,    1,   2,    kNone, false,   "player_2.live:1 0.2TO0.3"},
+  {3,       4,     kNoEvent,      nullptr,                                  nullptr,                                3,     5,    1,   1,    kNone, false,   "player_2.live:1 0.3TO0.4"},
+  {5,       6,     kNoEvent,      nullptr,                                  nullptr,                                5,     7,    1,   5,    kNone, false,   "player_2.live:1 0.3.1TO0.3.2"},
+  {6,       7,     kNoEvent,      nullptr,                                  nullptr,                                6,     13,   1,   1,    kNone, false,   "player_2.live:1 0.3.2TO0.3.3"},
+  {9,       10,    kNoEvent,      nullptr,                                  nullptr,                                9,     15,   1,   2,    kNone, false,   "player_2.live:1 0.3.2.1.1TO0.3.2.1.2"},
+  {10,      11,    kNoEvent,      nullptr,                                  nullptr,                                10,    18,   1,   1,    kNone, false,   "player_2.live:1 0.3.2.1.2TO0.3.2.1.3"},
+  {13,      14,    kNoEvent,      nullptr,                                  nullptr,                                13,    20,   1,   2,    kNone, false,   "player_2.live:1 0.3.2.2.1TO0.3.2.2.2"},
+  {14,      15,    kNoEvent,      nullptr,                                  nullptr,                                14,    23,   1,   1,    kNone, false,   "player_2.live:1 0.3.2.2.2TO0.3.2.2.3"},
+  {16,      17,    kNoEvent,      nullptr,                                  nullptr,                                16,    25,   1,   2,    kNone, false,   "player_2.live:2 0.3.2.1.2.1TO0.3.2.1.2.2"},
+  {17,      17,    kNoEvent,      &Guard_Play_or_NoPlay_to_Play_or_NoPlay,  nullptr,                                17,    28,   1,   2,    kNone, false,   "player_2.kse.yaml:33 0.3.2.1.2.2TO0.3.2.1.2.2"},
+  {17,      36,    kNoEvent,      nullptr,                                  nullptr,                                17,    31,   1,   1,    kNone, false,   "player_2.live:2 0.3.2.1.2.2TO0.3.2.1.2.3"},
+  {18,      19,    kNoEvent,      nullptr,                                  nullptr,                                18,    33,   0,   0,    kNone, true,    "player_2.live:2 0.3.2.1.2.2.1TO0.3.2.1.2.2.2"},
+  {19,      20,    kNoEvent,      &Guard_Play_or_NoPlay_choice_to_Play,     nullptr,                                kNone, 33,   1,   2,    kNone, false,   "player_2.kse.yaml:21 0.3.2.1.2.2.2TO0.3.2.1.2.2.3"},
+  {19,      21,    kNoEvent,      nullptr,                                  nullptr,                                kNone, 36,   1,   1,    17,    false,   "player_2.kse.yaml:22 0.3.2.1.2.2.2TO0.3.2.1.2.2.4"},
+  {20,      22,    kNoEvent,      nullptr,                                  nullptr,                                20,    38,   1,   1,    kNone, false,   "player_2.live:2 0.3.2.1.2.2.3TO0.3.2.1.2.2.5"},
+  {21,      22,    kNoEvent,      &Guard_NoPlay_to_Play_or_NoPlay_end,      nullptr,                                21,    40,   1,   1,    kNone, false,   "player_2.kse.yaml:23 0.3.2.1.2.2.4TO0.3.2.1.2.2.5"},
+  {23,      24,    kNoEvent,      nullptr,                                  nullptr,                                23,    42,   1,   2,    kNone, false,   "player_2.live:3 0.3.2.1.2.2.3.1TO0.3.2.1.2.2.3.2"},
+  {24,      25,    kNoEvent,      nullptr,                                  nullptr,                                24,    45,   1,   2,    kNone, false,   "player_2.live:3 0.3.2.1.2.2.3.2TO0.3.2.1.2.2.3.3"},
+  {25,      26,    kNoEvent,      nullptr,                                  nullptr,                                25,    48,   1,   1,    kNone, false,   "player_2.live:3 0.3.2.1.2.2.3.3TO0.3.2.1.2.2.3.4"},
+  {27,      28,    kNoEvent,      nullptr,                                  nullptr,                                27,    50,   0,   0,    kNone, true,    "player_2.live:3 0.3.2.1.2.2.3.2.1TO0.3.2.1.2.2.3.2.2"},
+  {28,      29,    kNoEvent,      &Guard_StandUp_choice_to_StandUp_StandUp, nullptr,                                kNone, 50,   1,   1,    24,    false,   "player_2.kse.yaml:24 0.3.2.1.2.2.3.2.2TO0.3.2.1.2.2.3.2.3"},
+  {28,      30,    kNoEvent,      nullptr,                                  nullptr,                                kNone, 52,   1,   1,    kNone, false,   "player_2.kse.yaml:25 0.3.2.1.2.2.3.2.2TO0.3.2.1.2.2.3.2.4"},
+  {29,      30,    kNoEvent,      &Guard_StandUp_StandUp_to_StandUp_end,    nullptr,                                29,    54,   1,   1,    kNone, false,   "player_2.kse.yaml:26 0.3.2.1.2.2.3.2.3TO0.3.2.1.2.2.3.2.4"},
+  {31,      32,    kNoEvent,      nullptr,                                  nullptr,                                31,    56,   0,   0,    kNone, true,    "player_2.live:3 0.3.2.1.2.2.3.3.1TO0.3.2.1.2.2.3.3.2"},
+  {32,      33,    kNoEvent,      &Guard_Clear_or_Guard_choice_to_Clear,    &Action_Clear_or_Guard_choice_to_Clear, kNone, 56,   1,   1,    25,    false,   "player_2.kse.yaml:28 0.3.2.1.2.2.3.3.2TO0.3.2.1.2.2.3.3.3"},
+  {32,      34,    kNoEvent,      nullptr,                                  &Action_Clear_or_Guard_choice_to_Guard, kNone, 58,   1,   1,    25,    false,   "player_2.kse.yaml:29 0.3.2.1.2.2.3.3.2TO0.3.2.1.2.2.3.3.4"},
+  {33,      35,    kNoEvent,      &Guard_Clear_to_Clear_or_Guard_end,       nullptr,                                33,    60,   1,   1,    kNone, false,   "player_2.kse.yaml:32 0.3.2.1.2.2.3.3.3TO0.3.2.1.2.2.3.3.5"},
+  {34,      35,    kNoEvent,      &Guard_Guard_to_Clear_or_Guard_end,       nullptr,                                34,    62,   1,   1,    kNone, false,   "player_2.kse.yaml:30 0.3.2.1.2.2.3.3.4TO0.3.2.1.2.2.3.3.5"},
+  {37,      38,    kNoEvent,      nullptr,                                  nullptr,                                37,    64,   1,   2,    kNone, false,   "player_2.live:4 0.3.2.2.2.1TO0.3.2.2.2.2"},
+  {38,      38,    kNoEvent,      &Guard_Hear_to_Hear,                      nullptr,                                38,    67,   1,   2,    kNone, false,   "player_2.kse.yaml:40 0.3.2.2.2.2TO0.3.2.2.2.2"},
+  {38,      47,    kNoEvent,      nullptr,                                  nullptr,                                38,    70,   1,   1,    kNone, false,   "player_2.live:4 0.3.2.2.2.2TO0.3.2.2.2.3"},
+  {39,      40,    kNoEvent,      nullptr,                                  nullptr,                                39,    72,   0,   0,    kNone, true,    "player_2.live:5 0.3.2.2.2.2.1TO0.3.2.2.2.2.2"},
+  {40,      41,    kEvent_inform, &Guard_Hear_choice_to_StrikerClaims,      &Action_Hear_choice_to_StrikerClaims,   kNone, 72,   1,   1,    38,    false,   "player_2.kse.yaml:35 0.3.2.2.2.2.2TO0.3.2.2.2.2.3"},
+  {40,      42,    kEvent_inform, &Guard_Hear_choice_to_StrikerFrees,       &Action_Hear_choice_to_StrikerFrees,    kNone, 74,   1,   1,    38,    false,   "player_2.kse.yaml:36 0.3.2.2.2.2.2TO0.3.2.2.2.2.4"},
+  {40,      43,    kEvent_inform, &Guard_Hear_choice_to_SupporterClaims,    &Action_Hear_choice_to_SupporterClaims, kNone, 76,   1,   1,    38,    false,   "player_2.kse.yaml:37 0.3.2.2.2.2.2TO0.3.2.2.2.2.5"},
+  {40,      44,    kEvent_inform, &Guard_Hear_choice_to_SupporterFrees,     &Action_Hear_choice_to_SupporterFrees,  kNone, 78,   1,   1,    38,    false,   "player_2.kse.yaml:38 0.3.2.2.2.2.2TO0.3.2.2.2.2.6"},
+  {40,      45,    kNoEvent,      &Guard_Hear_choice_to_Over,               nullptr,                                kNone, 80,   1,   1,    38,    false,   "player_2.kse.yaml:39 0.3.2.2.2.2.2TO0.3.2.2.2.2.7"},
+  {41,      46,    kNoEvent,      nullptr,                                  nullptr,                                41,    82,   1,   1,    kNone, false,   "player_2.live:5 0.3.2.2.2.2.3TO0.3.2.2.2.2.8"},
+  {42,      46,    kNoEvent,      nullptr,                                  nullptr,                                42,    84,   1,   1,    kNone, false,   "player_2.live:5 0.3.2.2.2.2.4TO0.3.2.2.2.2.8"},
+  {43,      46,    kNoEvent,      nullptr,                                  nullptr,                                43,    86,   1,   1,    kNone, false,   "player_2.live:5 0.3.2.2.2.2.5TO0.3.2.2.2.2.8"},
+  {44,      46,    kNoEvent,      nullptr,                                  nullptr,                                44,    88,   1,   1,    kNone, false,   "player_2.live:5 0.3.2.2.2.2.6TO0.3.2.2.2.2.8"},
+  {45,      46,    kNoEvent,      nullptr,                                  nullptr,                                45,    90,   1,   1,    kNone, false,   "player_2.live:5 0.3.2.2.2.2.7TO0.3.2.2.2.2.8"},
+};
+// Each state's candidates in rule-8 order: rows, at the state's own rows' places.
+constexpr kse::rt::TransitionId kCandidates[] = {
+  /* 0 */ 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19,
+  /* 20 */ 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39,
+  /* 40 */ 40, 41, 42,
+};
+// Per transition row its entry path, then every state it enters; per state its completion test.
+constexpr kse::rt::StateId kLists[] = {
+  /* 0 */ 2, 2, 3, 3, 5, 4, 4, 6, 6, 8, 9, 12, 13, 7, 7, 10, 10, 16, 11, 11,
+  /* 20 */ 14, 14, 37, 15, 15, 17, 17, 18, 17, 17, 18, 36, 36, 20, 20, 23, 21, 21, 22, 22,
+  /* 40 */ 22, 22, 24, 24, 27, 25, 25, 31, 26, 26, 29, 29, 30, 30, 30, 30, 33, 33, 34, 34,
+  /* 60 */ 35, 35, 35, 35, 38, 38, 39, 38, 38, 39, 47, 47, 41, 41, 42, 42, 43, 43, 44, 44,
+  /* 80 */ 45, 45, 46, 46, 46, 46, 46, 46, 46, 46, 46, 46, 0, 3, 8, 12, 8, 10, 12, 14,
+  /* 100 */ 17, 20, 24, 25, 38,
 };
 // clang-format on
 
 constexpr kse::rt::Chart<Blackboard> kChart = {
     "player_2", kStates, static_cast<int>(std::size(kStates)), kTransitions, static_cast<int>(std::size(kTransitions)),
-    kEventNames, static_cast<int>(std::size(kEventNames)), kTimerNames, static_cast<int>(std::size(kTimerNames))};
+    kEventNames, static_cast<int>(std::size(kEventNames)), kTimerNames, static_cast<int>(std::size(kTimerNames)), kCandidates, kLists, static_cast<int>(std::size(kLists))};
 
 bool Parse(std::string_view text, bool* out) {
   if (text != "true" && text != "false") return false;

@@ -117,74 +117,87 @@ void Action_Supply_to_Supply(Blackboard& /*bb*/, Engine& k) {
 }
 
 // clang-format off
+// The chart and its step plan (kse/runtime/chart.h): states, then transitions grouped by source.
 constexpr kse::rt::State<Blackboard> kStates[] = {
-  // kind            parent first child next sibling first tr count activity                path                                                                                             // id label
-  {Kind::kOr,        kNone, 1,          kNone,       0,       0,    nullptr,                "macro_bot"},                                                                                    // 0 0
-  {Kind::kStart,     0,     kNone,      2,           0,       1,    nullptr,                "macro_bot/start"},                                                                              // 1 0.1
-  {Kind::kAnd,       0,     4,          3,           1,       1,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~"},                                              // 2 0.2
-  {Kind::kEnd,       0,     kNone,      kNone,       0,       0,    nullptr,                "macro_bot/end"},                                                                                // 3 0.3
-  {Kind::kOr,        2,     5,          8,           0,       0,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1"},                                      // 4 0.2.1
-  {Kind::kStart,     4,     kNone,      6,           2,       1,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/start"},                                // 5 0.2.1.1
-  {Kind::kOr,        4,     16,         7,           3,       1,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~"},                   // 6 0.2.1.2
-  {Kind::kEnd,       4,     kNone,      kNone,       0,       0,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/end"},                                  // 7 0.2.1.3
-  {Kind::kOr,        2,     9,          12,          0,       0,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2"},                                      // 8 0.2.2
-  {Kind::kStart,     8,     kNone,      10,          4,       1,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/start"},                                // 9 0.2.2.1
-  {Kind::kOr,        8,     18,         11,          5,       1,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~"},                             // 10 0.2.2.2
-  {Kind::kEnd,       8,     kNone,      kNone,       0,       0,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/end"},                                  // 11 0.2.2.3
-  {Kind::kOr,        2,     13,         kNone,       0,       0,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3"},                                      // 12 0.2.3
-  {Kind::kStart,     12,    kNone,      14,          6,       1,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/start"},                                // 13 0.2.3.1
-  {Kind::kOr,        12,    25,         15,          7,       1,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~"},                              // 14 0.2.3.2
-  {Kind::kEnd,       12,    kNone,      kNone,       0,       0,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/end"},                                  // 15 0.2.3.3
-  {Kind::kStart,     6,     kNone,      17,          8,       1,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~/start"},             // 16 0.2.1.2.1
-  {Kind::kBasic,     6,     kNone,      kNone,       9,       1,    &Act_gatherIdleWorkers, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~/gatherIdleWorkers"}, // 17 0.2.1.2.2
-  {Kind::kStart,     10,    kNone,      19,          10,      1,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/start"},                       // 18 0.2.2.2.1
-  {Kind::kOr,        10,    20,         kNone,       11,      1,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce"},                     // 19 0.2.2.2.2
-  {Kind::kStart,     19,    kNone,      21,          12,      1,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/start"},               // 20 0.2.2.2.2.1
-  {Kind::kCondition, 19,    kNone,      22,          13,      2,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/choice"},              // 21 0.2.2.2.2.2
-  {Kind::kBasic,     19,    kNone,      23,          15,      1,    &Act_trainWorker,       "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/trainWorker"},         // 22 0.2.2.2.2.3
-  {Kind::kBasic,     19,    kNone,      24,          16,      1,    &Act_skipTrain,         "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/skipTrain"},           // 23 0.2.2.2.2.4
-  {Kind::kEnd,       19,    kNone,      kNone,       0,       0,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/end"},                 // 24 0.2.2.2.2.5
-  {Kind::kStart,     14,    kNone,      26,          17,      1,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/start"},                        // 25 0.2.3.2.1
-  {Kind::kOr,        14,    27,         kNone,       18,      1,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply"},                       // 26 0.2.3.2.2
-  {Kind::kStart,     26,    kNone,      28,          19,      1,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/start"},                 // 27 0.2.3.2.2.1
-  {Kind::kCondition, 26,    kNone,      29,          20,      2,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/choice"},                // 28 0.2.3.2.2.2
-  {Kind::kBasic,     26,    kNone,      30,          22,      1,    &Act_buildSupply,       "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/buildSupply"},           // 29 0.2.3.2.2.3
-  {Kind::kBasic,     26,    kNone,      31,          23,      1,    &Act_skipSupply,        "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/skipSupply"},            // 30 0.2.3.2.2.4
-  {Kind::kEnd,       26,    kNone,      kNone,       0,       0,    nullptr,                "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/end"},                   // 31 0.2.3.2.2.5
+  // kind            parent child  next   rows count start  events activity                completion count ready and    path                                                                                             // id label
+  {Kind::kOr,        kNone, 1,     kNone, 0,   0,    1,     0,     nullptr,                57,        1,    0,    false, "macro_bot"},                                                                                    // 0 0
+  {Kind::kStart,     0,     kNone, 2,     0,   1,    kNone, 0,     nullptr,                0,         0,    1,    false, "macro_bot/start"},                                                                              // 1 0.1
+  {Kind::kAnd,       0,     4,     3,     1,   1,    kNone, 0,     nullptr,                58,        3,    0,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~"},                                              // 2 0.2
+  {Kind::kEnd,       0,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,                0,         -1,   0,    false, "macro_bot/end"},                                                                                // 3 0.3
+  {Kind::kOr,        2,     5,     8,     0,   0,    5,     0,     nullptr,                61,        1,    0,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1"},                                      // 4 0.2.1
+  {Kind::kStart,     4,     kNone, 6,     2,   1,    kNone, 0,     nullptr,                0,         0,    1,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/start"},                                // 5 0.2.1.1
+  {Kind::kOr,        4,     16,    7,     3,   1,    16,    0,     nullptr,                0,         -1,   0,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~"},                   // 6 0.2.1.2
+  {Kind::kEnd,       4,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,                0,         -1,   0,    true,  "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/end"},                                  // 7 0.2.1.3
+  {Kind::kOr,        2,     9,     12,    0,   0,    9,     0,     nullptr,                62,        1,    0,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2"},                                      // 8 0.2.2
+  {Kind::kStart,     8,     kNone, 10,    4,   1,    kNone, 0,     nullptr,                0,         0,    1,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/start"},                                // 9 0.2.2.1
+  {Kind::kOr,        8,     18,    11,    5,   1,    18,    0,     nullptr,                0,         -1,   0,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~"},                             // 10 0.2.2.2
+  {Kind::kEnd,       8,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,                0,         -1,   0,    true,  "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/end"},                                  // 11 0.2.2.3
+  {Kind::kOr,        2,     13,    kNone, 0,   0,    13,    0,     nullptr,                63,        1,    0,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3"},                                      // 12 0.2.3
+  {Kind::kStart,     12,    kNone, 14,    6,   1,    kNone, 0,     nullptr,                0,         0,    1,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/start"},                                // 13 0.2.3.1
+  {Kind::kOr,        12,    25,    15,    7,   1,    25,    0,     nullptr,                0,         -1,   0,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~"},                              // 14 0.2.3.2
+  {Kind::kEnd,       12,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,                0,         -1,   0,    true,  "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/end"},                                  // 15 0.2.3.3
+  {Kind::kStart,     6,     kNone, 17,    8,   1,    kNone, 0,     nullptr,                0,         0,    1,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~/start"},             // 16 0.2.1.2.1
+  {Kind::kBasic,     6,     kNone, kNone, 9,   1,    kNone, 0,     &Act_gatherIdleWorkers, 0,         0,    1,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region1/gatherIdleWorkers~/gatherIdleWorkers"}, // 17 0.2.1.2.2
+  {Kind::kStart,     10,    kNone, 19,    10,  1,    kNone, 0,     nullptr,                0,         0,    1,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/start"},                       // 18 0.2.2.2.1
+  {Kind::kOr,        10,    20,    kNone, 11,  1,    20,    0,     nullptr,                64,        1,    0,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce"},                     // 19 0.2.2.2.2
+  {Kind::kStart,     19,    kNone, 21,    12,  1,    kNone, 0,     nullptr,                0,         0,    1,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/start"},               // 20 0.2.2.2.2.1
+  {Kind::kCondition, 19,    kNone, 22,    13,  2,    kNone, 0,     nullptr,                0,         -1,   0,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/choice"},              // 21 0.2.2.2.2.2
+  {Kind::kBasic,     19,    kNone, 23,    15,  1,    kNone, 0,     &Act_trainWorker,       0,         0,    1,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/trainWorker"},         // 22 0.2.2.2.2.3
+  {Kind::kBasic,     19,    kNone, 24,    16,  1,    kNone, 0,     &Act_skipTrain,         0,         0,    1,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/skipTrain"},           // 23 0.2.2.2.2.4
+  {Kind::kEnd,       19,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,                0,         -1,   1,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region2/Produce~/Produce/end"},                 // 24 0.2.2.2.2.5
+  {Kind::kStart,     14,    kNone, 26,    17,  1,    kNone, 0,     nullptr,                0,         0,    1,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/start"},                        // 25 0.2.3.2.1
+  {Kind::kOr,        14,    27,    kNone, 18,  1,    27,    0,     nullptr,                65,        1,    0,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply"},                       // 26 0.2.3.2.2
+  {Kind::kStart,     26,    kNone, 28,    19,  1,    kNone, 0,     nullptr,                0,         0,    1,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/start"},                 // 27 0.2.3.2.2.1
+  {Kind::kCondition, 26,    kNone, 29,    20,  2,    kNone, 0,     nullptr,                0,         -1,   0,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/choice"},                // 28 0.2.3.2.2.2
+  {Kind::kBasic,     26,    kNone, 30,    22,  1,    kNone, 0,     &Act_buildSupply,       0,         0,    1,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/buildSupply"},           // 29 0.2.3.2.2.3
+  {Kind::kBasic,     26,    kNone, 31,    23,  1,    kNone, 0,     &Act_skipSupply,        0,         0,    1,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/skipSupply"},            // 30 0.2.3.2.2.4
+  {Kind::kEnd,       26,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,                0,         -1,   1,    false, "macro_bot/gatherIdleWorkers~||Produce~||Supply~/region3/Supply~/Supply/end"},                   // 31 0.2.3.2.2.5
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
-  // source target event     guard                                          action                                    origin
-  {1,       2,     kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:15 0.1TO0.2"},
-  {2,       3,     kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:16 0.2TO0.3"},
-  {5,       6,     kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:17 0.2.1.1TO0.2.1.2"},
-  {6,       7,     kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:18 0.2.1.2TO0.2.1.3"},
-  {9,       10,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:19 0.2.2.1TO0.2.2.2"},
-  {10,      11,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:20 0.2.2.2TO0.2.2.3"},
-  {13,      14,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:21 0.2.3.1TO0.2.3.2"},
-  {14,      15,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:22 0.2.3.2TO0.2.3.3"},
-  {16,      17,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:23 0.2.1.2.1TO0.2.1.2.2"},
-  {17,      17,    kNoEvent, &Guard_GatherIdleWorkers_to_GatherIdleWorkers, nullptr,                                  "macro_bot.kse.yaml:24 0.2.1.2.2TO0.2.1.2.2"},
-  {18,      19,    kNoEvent, nullptr,                                       &Action_Produce_forever_start_to_Produce, "macro_bot.kse.yaml:30 0.2.2.2.1TO0.2.2.2.2"},
-  {19,      19,    kNoEvent, &Guard_Produce_to_Produce,                     &Action_Produce_to_Produce,               "macro_bot.kse.yaml:31 0.2.2.2.2TO0.2.2.2.2"},
-  {20,      21,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:25 0.2.2.2.2.1TO0.2.2.2.2.2"},
-  {21,      22,    kNoEvent, &Guard_Produce_choice_to_TrainWorker,          nullptr,                                  "macro_bot.kse.yaml:26 0.2.2.2.2.2TO0.2.2.2.2.3"},
-  {21,      23,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:27 0.2.2.2.2.2TO0.2.2.2.2.4"},
-  {22,      24,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:29 0.2.2.2.2.3TO0.2.2.2.2.5"},
-  {23,      24,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:28 0.2.2.2.2.4TO0.2.2.2.2.5"},
-  {25,      26,    kNoEvent, nullptr,                                       &Action_Supply_forever_start_to_Supply,   "macro_bot.kse.yaml:37 0.2.3.2.1TO0.2.3.2.2"},
-  {26,      26,    kNoEvent, &Guard_Supply_to_Supply,                       &Action_Supply_to_Supply,                 "macro_bot.kse.yaml:38 0.2.3.2.2TO0.2.3.2.2"},
-  {27,      28,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:32 0.2.3.2.2.1TO0.2.3.2.2.2"},
-  {28,      29,    kNoEvent, &Guard_Supply_choice_to_BuildSupply,           nullptr,                                  "macro_bot.kse.yaml:33 0.2.3.2.2.2TO0.2.3.2.2.3"},
-  {28,      30,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:34 0.2.3.2.2.2TO0.2.3.2.2.4"},
-  {29,      31,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:36 0.2.3.2.2.3TO0.2.3.2.2.5"},
-  {30,      31,    kNoEvent, nullptr,                                       nullptr,                                  "macro_bot.kse.yaml:35 0.2.3.2.2.4TO0.2.3.2.2.5"},
+  // source target event     guard                                          action                                    exit   lists path entry region branches origin
+  {1,       2,     kNoEvent, nullptr,                                       nullptr,                                  1,     0,    1,   7,    kNone, false,   "macro_bot.kse.yaml:15 0.1TO0.2"},
+  {2,       3,     kNoEvent, nullptr,                                       nullptr,                                  2,     8,    1,   1,    kNone, false,   "macro_bot.kse.yaml:16 0.2TO0.3"},
+  {5,       6,     kNoEvent, nullptr,                                       nullptr,                                  5,     10,   1,   2,    kNone, false,   "macro_bot.kse.yaml:17 0.2.1.1TO0.2.1.2"},
+  {6,       7,     kNoEvent, nullptr,                                       nullptr,                                  6,     13,   1,   1,    kNone, false,   "macro_bot.kse.yaml:18 0.2.1.2TO0.2.1.3"},
+  {9,       10,    kNoEvent, nullptr,                                       nullptr,                                  9,     15,   1,   2,    kNone, false,   "macro_bot.kse.yaml:19 0.2.2.1TO0.2.2.2"},
+  {10,      11,    kNoEvent, nullptr,                                       nullptr,                                  10,    18,   1,   1,    kNone, false,   "macro_bot.kse.yaml:20 0.2.2.2TO0.2.2.3"},
+  {13,      14,    kNoEvent, nullptr,                                       nullptr,                                  13,    20,   1,   2,    kNone, false,   "macro_bot.kse.yaml:21 0.2.3.1TO0.2.3.2"},
+  {14,      15,    kNoEvent, nullptr,                                       nullptr,                                  14,    23,   1,   1,    kNone, false,   "macro_bot.kse.yaml:22 0.2.3.2TO0.2.3.3"},
+  {16,      17,    kNoEvent, nullptr,                                       nullptr,                                  16,    25,   1,   1,    6,     false,   "macro_bot.kse.yaml:23 0.2.1.2.1TO0.2.1.2.2"},
+  {17,      17,    kNoEvent, &Guard_GatherIdleWorkers_to_GatherIdleWorkers, nullptr,                                  17,    27,   1,   1,    6,     false,   "macro_bot.kse.yaml:24 0.2.1.2.2TO0.2.1.2.2"},
+  {18,      19,    kNoEvent, nullptr,                                       &Action_Produce_forever_start_to_Produce, 18,    29,   1,   2,    kNone, false,   "macro_bot.kse.yaml:30 0.2.2.2.1TO0.2.2.2.2"},
+  {19,      19,    kNoEvent, &Guard_Produce_to_Produce,                     &Action_Produce_to_Produce,               19,    32,   1,   2,    kNone, false,   "macro_bot.kse.yaml:31 0.2.2.2.2TO0.2.2.2.2"},
+  {20,      21,    kNoEvent, nullptr,                                       nullptr,                                  20,    35,   0,   0,    kNone, true,    "macro_bot.kse.yaml:25 0.2.2.2.2.1TO0.2.2.2.2.2"},
+  {21,      22,    kNoEvent, &Guard_Produce_choice_to_TrainWorker,          nullptr,                                  kNone, 35,   1,   1,    19,    false,   "macro_bot.kse.yaml:26 0.2.2.2.2.2TO0.2.2.2.2.3"},
+  {21,      23,    kNoEvent, nullptr,                                       nullptr,                                  kNone, 37,   1,   1,    19,    false,   "macro_bot.kse.yaml:27 0.2.2.2.2.2TO0.2.2.2.2.4"},
+  {22,      24,    kNoEvent, nullptr,                                       nullptr,                                  22,    39,   1,   1,    kNone, false,   "macro_bot.kse.yaml:29 0.2.2.2.2.3TO0.2.2.2.2.5"},
+  {23,      24,    kNoEvent, nullptr,                                       nullptr,                                  23,    41,   1,   1,    kNone, false,   "macro_bot.kse.yaml:28 0.2.2.2.2.4TO0.2.2.2.2.5"},
+  {25,      26,    kNoEvent, nullptr,                                       &Action_Supply_forever_start_to_Supply,   25,    43,   1,   2,    kNone, false,   "macro_bot.kse.yaml:37 0.2.3.2.1TO0.2.3.2.2"},
+  {26,      26,    kNoEvent, &Guard_Supply_to_Supply,                       &Action_Supply_to_Supply,                 26,    46,   1,   2,    kNone, false,   "macro_bot.kse.yaml:38 0.2.3.2.2TO0.2.3.2.2"},
+  {27,      28,    kNoEvent, nullptr,                                       nullptr,                                  27,    49,   0,   0,    kNone, true,    "macro_bot.kse.yaml:32 0.2.3.2.2.1TO0.2.3.2.2.2"},
+  {28,      29,    kNoEvent, &Guard_Supply_choice_to_BuildSupply,           nullptr,                                  kNone, 49,   1,   1,    26,    false,   "macro_bot.kse.yaml:33 0.2.3.2.2.2TO0.2.3.2.2.3"},
+  {28,      30,    kNoEvent, nullptr,                                       nullptr,                                  kNone, 51,   1,   1,    26,    false,   "macro_bot.kse.yaml:34 0.2.3.2.2.2TO0.2.3.2.2.4"},
+  {29,      31,    kNoEvent, nullptr,                                       nullptr,                                  29,    53,   1,   1,    kNone, false,   "macro_bot.kse.yaml:36 0.2.3.2.2.3TO0.2.3.2.2.5"},
+  {30,      31,    kNoEvent, nullptr,                                       nullptr,                                  30,    55,   1,   1,    kNone, false,   "macro_bot.kse.yaml:35 0.2.3.2.2.4TO0.2.3.2.2.5"},
+};
+// Each state's candidates in rule-8 order: rows, at the state's own rows' places.
+constexpr kse::rt::TransitionId kCandidates[] = {
+  /* 0 */ 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19,
+  /* 20 */ 20, 21, 22, 23,
+};
+// Per transition row its entry path, then every state it enters; per state its completion test.
+constexpr kse::rt::StateId kLists[] = {
+  /* 0 */ 2, 2, 4, 5, 8, 9, 12, 13, 3, 3, 6, 6, 16, 7, 7, 10, 10, 18, 11, 11,
+  /* 20 */ 14, 14, 25, 15, 15, 17, 17, 17, 17, 19, 19, 20, 19, 19, 20, 22, 22, 23, 23, 24,
+  /* 40 */ 24, 24, 24, 26, 26, 27, 26, 26, 27, 29, 29, 30, 30, 31, 31, 31, 31, 0, 4, 8,
+  /* 60 */ 12, 4, 8, 12, 19, 26,
 };
 // clang-format on
 
 constexpr kse::rt::Chart<Blackboard> kChart = {
     "macro_bot", kStates, static_cast<int>(std::size(kStates)), kTransitions, static_cast<int>(std::size(kTransitions)),
-    kEventNames, static_cast<int>(std::size(kEventNames)), kTimerNames, static_cast<int>(std::size(kTimerNames))};
+    kEventNames, static_cast<int>(std::size(kEventNames)), kTimerNames, static_cast<int>(std::size(kTimerNames)), kCandidates, kLists, static_cast<int>(std::size(kLists))};
 
 bool Parse(std::string_view text, bool* out) {
   if (text != "true" && text != "false") return false;

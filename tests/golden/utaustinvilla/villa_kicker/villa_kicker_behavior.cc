@@ -96,55 +96,65 @@ bool Guard_Play_or_Wait_to_Play_or_Wait(Blackboard& bb, const Engine& /*k*/) {
 }
 
 // clang-format off
+// The chart and its step plan (kse/runtime/chart.h): states, then transitions grouped by source.
 constexpr kse::rt::State<Blackboard> kStates[] = {
-  // kind            parent first child next sibling first tr count activity    path                                                  // id label
-  {Kind::kOr,        kNone, 1,          kNone,       0,       0,    nullptr,    "villa_kicker"},                                      // 0 0
-  {Kind::kStart,     0,     kNone,      2,           0,       1,    nullptr,    "villa_kicker/start"},                                // 1 0.1
-  {Kind::kBasic,     0,     kNone,      3,           1,       1,    &Act_Init,  "villa_kicker/Init"},                                 // 2 0.2
-  {Kind::kOr,        0,     5,          4,           2,       1,    nullptr,    "villa_kicker/(Play|Wait)+"},                         // 3 0.3
-  {Kind::kEnd,       0,     kNone,      kNone,       0,       0,    nullptr,    "villa_kicker/end"},                                  // 4 0.4
-  {Kind::kStart,     3,     kNone,      6,           3,       1,    nullptr,    "villa_kicker/(Play|Wait)+/start"},                   // 5 0.3.1
-  {Kind::kOr,        3,     7,          18,          4,       2,    nullptr,    "villa_kicker/(Play|Wait)+/(Play|Wait)"},             // 6 0.3.2
-  {Kind::kStart,     6,     kNone,      8,           6,       1,    nullptr,    "villa_kicker/(Play|Wait)+/(Play|Wait)/start"},       // 7 0.3.2.1
-  {Kind::kCondition, 6,     kNone,      9,           7,       2,    nullptr,    "villa_kicker/(Play|Wait)+/(Play|Wait)/choice"},      // 8 0.3.2.2
-  {Kind::kOr,        6,     12,         10,          9,       1,    nullptr,    "villa_kicker/(Play|Wait)+/(Play|Wait)/Play"},        // 9 0.3.2.3
-  {Kind::kBasic,     6,     kNone,      11,          10,      1,    &Act_Wait,  "villa_kicker/(Play|Wait)+/(Play|Wait)/Wait"},        // 10 0.3.2.4
-  {Kind::kEnd,       6,     kNone,      kNone,       0,       0,    nullptr,    "villa_kicker/(Play|Wait)+/(Play|Wait)/end"},         // 11 0.3.2.5
-  {Kind::kStart,     9,     kNone,      13,          11,      1,    nullptr,    "villa_kicker/(Play|Wait)+/(Play|Wait)/Play/start"},  // 12 0.3.2.3.1
-  {Kind::kCondition, 9,     kNone,      14,          12,      3,    nullptr,    "villa_kicker/(Play|Wait)+/(Play|Wait)/Play/choice"}, // 13 0.3.2.3.2
-  {Kind::kBasic,     9,     kNone,      15,          15,      1,    &Act_Look,  "villa_kicker/(Play|Wait)+/(Play|Wait)/Play/Look"},   // 14 0.3.2.3.3
-  {Kind::kBasic,     9,     kNone,      16,          16,      1,    &Act_Go,    "villa_kicker/(Play|Wait)+/(Play|Wait)/Play/Go"},     // 15 0.3.2.3.4
-  {Kind::kBasic,     9,     kNone,      17,          17,      1,    &Act_Shoot, "villa_kicker/(Play|Wait)+/(Play|Wait)/Play/Shoot"},  // 16 0.3.2.3.5
-  {Kind::kEnd,       9,     kNone,      kNone,       0,       0,    nullptr,    "villa_kicker/(Play|Wait)+/(Play|Wait)/Play/end"},    // 17 0.3.2.3.6
-  {Kind::kEnd,       3,     kNone,      kNone,       0,       0,    nullptr,    "villa_kicker/(Play|Wait)+/end"},                     // 18 0.3.3
+  // kind            parent child  next   rows count start  events activity    completion count ready and    path                                                  // id label
+  {Kind::kOr,        kNone, 1,     kNone, 0,   0,    1,     0,     nullptr,    36,        1,    0,    false, "villa_kicker"},                                      // 0 0
+  {Kind::kStart,     0,     kNone, 2,     0,   1,    kNone, 0,     nullptr,    0,         0,    1,    false, "villa_kicker/start"},                                // 1 0.1
+  {Kind::kBasic,     0,     kNone, 3,     1,   1,    kNone, 0,     &Act_Init,  0,         0,    1,    false, "villa_kicker/Init"},                                 // 2 0.2
+  {Kind::kOr,        0,     5,     4,     2,   1,    5,     0,     nullptr,    37,        1,    0,    false, "villa_kicker/(Play|Wait)+"},                         // 3 0.3
+  {Kind::kEnd,       0,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,    0,         -1,   0,    false, "villa_kicker/end"},                                  // 4 0.4
+  {Kind::kStart,     3,     kNone, 6,     3,   1,    kNone, 0,     nullptr,    0,         0,    1,    false, "villa_kicker/(Play|Wait)+/start"},                   // 5 0.3.1
+  {Kind::kOr,        3,     7,     18,    4,   2,    7,     0,     nullptr,    38,        1,    0,    false, "villa_kicker/(Play|Wait)+/(Play|Wait)"},             // 6 0.3.2
+  {Kind::kStart,     6,     kNone, 8,     6,   1,    kNone, 0,     nullptr,    0,         0,    1,    false, "villa_kicker/(Play|Wait)+/(Play|Wait)/start"},       // 7 0.3.2.1
+  {Kind::kCondition, 6,     kNone, 9,     7,   2,    kNone, 0,     nullptr,    0,         -1,   0,    false, "villa_kicker/(Play|Wait)+/(Play|Wait)/choice"},      // 8 0.3.2.2
+  {Kind::kOr,        6,     12,    10,    9,   1,    12,    0,     nullptr,    39,        1,    0,    false, "villa_kicker/(Play|Wait)+/(Play|Wait)/Play"},        // 9 0.3.2.3
+  {Kind::kBasic,     6,     kNone, 11,    10,  1,    kNone, 0,     &Act_Wait,  0,         0,    1,    false, "villa_kicker/(Play|Wait)+/(Play|Wait)/Wait"},        // 10 0.3.2.4
+  {Kind::kEnd,       6,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,    0,         -1,   1,    false, "villa_kicker/(Play|Wait)+/(Play|Wait)/end"},         // 11 0.3.2.5
+  {Kind::kStart,     9,     kNone, 13,    11,  1,    kNone, 0,     nullptr,    0,         0,    1,    false, "villa_kicker/(Play|Wait)+/(Play|Wait)/Play/start"},  // 12 0.3.2.3.1
+  {Kind::kCondition, 9,     kNone, 14,    12,  3,    kNone, 0,     nullptr,    0,         -1,   0,    false, "villa_kicker/(Play|Wait)+/(Play|Wait)/Play/choice"}, // 13 0.3.2.3.2
+  {Kind::kBasic,     9,     kNone, 15,    15,  1,    kNone, 0,     &Act_Look,  0,         0,    1,    false, "villa_kicker/(Play|Wait)+/(Play|Wait)/Play/Look"},   // 14 0.3.2.3.3
+  {Kind::kBasic,     9,     kNone, 16,    16,  1,    kNone, 0,     &Act_Go,    0,         0,    1,    false, "villa_kicker/(Play|Wait)+/(Play|Wait)/Play/Go"},     // 15 0.3.2.3.4
+  {Kind::kBasic,     9,     kNone, 17,    17,  1,    kNone, 0,     &Act_Shoot, 0,         0,    1,    false, "villa_kicker/(Play|Wait)+/(Play|Wait)/Play/Shoot"},  // 16 0.3.2.3.5
+  {Kind::kEnd,       9,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,    0,         -1,   1,    false, "villa_kicker/(Play|Wait)+/(Play|Wait)/Play/end"},    // 17 0.3.2.3.6
+  {Kind::kEnd,       3,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,    0,         -1,   1,    false, "villa_kicker/(Play|Wait)+/end"},                     // 18 0.3.3
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
-  // source target event     guard                                action                               origin
-  {1,       2,     kNoEvent, nullptr,                             nullptr,                             "villa_kicker.live:1 0.1TO0.2"},
-  {2,       3,     kNoEvent, nullptr,                             nullptr,                             "villa_kicker.live:1 0.2TO0.3"},
-  {3,       4,     kNoEvent, nullptr,                             nullptr,                             "villa_kicker.live:1 0.3TO0.4"},
-  {5,       6,     kNoEvent, nullptr,                             nullptr,                             "villa_kicker.live:1 0.3.1TO0.3.2"},
-  {6,       6,     kNoEvent, &Guard_Play_or_Wait_to_Play_or_Wait, nullptr,                             "villa_kicker.kse.yaml:24 0.3.2TO0.3.2"},
-  {6,       18,    kNoEvent, nullptr,                             nullptr,                             "villa_kicker.live:1 0.3.2TO0.3.3"},
-  {7,       8,     kNoEvent, nullptr,                             nullptr,                             "villa_kicker.live:1 0.3.2.1TO0.3.2.2"},
-  {8,       9,     kNoEvent, &Guard_Play_or_Wait_choice_to_Play,  &Action_Play_or_Wait_choice_to_Play, "villa_kicker.kse.yaml:15 0.3.2.2TO0.3.2.3"},
-  {8,       10,    kNoEvent, nullptr,                             nullptr,                             "villa_kicker.kse.yaml:16 0.3.2.2TO0.3.2.4"},
-  {9,       11,    kNoEvent, nullptr,                             nullptr,                             "villa_kicker.live:1 0.3.2.3TO0.3.2.5"},
-  {10,      11,    kNoEvent, &Guard_Wait_to_Play_or_Wait_end,     nullptr,                             "villa_kicker.kse.yaml:17 0.3.2.4TO0.3.2.5"},
-  {12,      13,    kNoEvent, nullptr,                             nullptr,                             "villa_kicker.live:2 0.3.2.3.1TO0.3.2.3.2"},
-  {13,      14,    kNoEvent, nullptr,                             nullptr,                             "villa_kicker.kse.yaml:18 0.3.2.3.2TO0.3.2.3.3"},
-  {13,      15,    kNoEvent, &Guard_Play_choice_to_Go,            nullptr,                             "villa_kicker.kse.yaml:19 0.3.2.3.2TO0.3.2.3.4"},
-  {13,      16,    kNoEvent, &Guard_Play_choice_to_Shoot,         &Action_Play_choice_to_Shoot,        "villa_kicker.kse.yaml:20 0.3.2.3.2TO0.3.2.3.5"},
-  {14,      17,    kNoEvent, &Guard_Look_to_Play_end,             nullptr,                             "villa_kicker.kse.yaml:23 0.3.2.3.3TO0.3.2.3.6"},
-  {15,      17,    kNoEvent, &Guard_Go_to_Play_end,               nullptr,                             "villa_kicker.kse.yaml:22 0.3.2.3.4TO0.3.2.3.6"},
-  {16,      17,    kNoEvent, &Guard_Shoot_to_Play_end,            nullptr,                             "villa_kicker.kse.yaml:21 0.3.2.3.5TO0.3.2.3.6"},
+  // source target event     guard                                action                               exit   lists path entry region branches origin
+  {1,       2,     kNoEvent, nullptr,                             nullptr,                             1,     0,    1,   1,    0,     false,   "villa_kicker.live:1 0.1TO0.2"},
+  {2,       3,     kNoEvent, nullptr,                             nullptr,                             2,     2,    1,   2,    kNone, false,   "villa_kicker.live:1 0.2TO0.3"},
+  {3,       4,     kNoEvent, nullptr,                             nullptr,                             3,     5,    1,   1,    kNone, false,   "villa_kicker.live:1 0.3TO0.4"},
+  {5,       6,     kNoEvent, nullptr,                             nullptr,                             5,     7,    1,   2,    kNone, false,   "villa_kicker.live:1 0.3.1TO0.3.2"},
+  {6,       6,     kNoEvent, &Guard_Play_or_Wait_to_Play_or_Wait, nullptr,                             6,     10,   1,   2,    kNone, false,   "villa_kicker.kse.yaml:24 0.3.2TO0.3.2"},
+  {6,       18,    kNoEvent, nullptr,                             nullptr,                             6,     13,   1,   1,    kNone, false,   "villa_kicker.live:1 0.3.2TO0.3.3"},
+  {7,       8,     kNoEvent, nullptr,                             nullptr,                             7,     15,   0,   0,    kNone, true,    "villa_kicker.live:1 0.3.2.1TO0.3.2.2"},
+  {8,       9,     kNoEvent, &Guard_Play_or_Wait_choice_to_Play,  &Action_Play_or_Wait_choice_to_Play, kNone, 15,   1,   2,    kNone, false,   "villa_kicker.kse.yaml:15 0.3.2.2TO0.3.2.3"},
+  {8,       10,    kNoEvent, nullptr,                             nullptr,                             kNone, 18,   1,   1,    6,     false,   "villa_kicker.kse.yaml:16 0.3.2.2TO0.3.2.4"},
+  {9,       11,    kNoEvent, nullptr,                             nullptr,                             9,     20,   1,   1,    kNone, false,   "villa_kicker.live:1 0.3.2.3TO0.3.2.5"},
+  {10,      11,    kNoEvent, &Guard_Wait_to_Play_or_Wait_end,     nullptr,                             10,    22,   1,   1,    kNone, false,   "villa_kicker.kse.yaml:17 0.3.2.4TO0.3.2.5"},
+  {12,      13,    kNoEvent, nullptr,                             nullptr,                             12,    24,   0,   0,    kNone, true,    "villa_kicker.live:2 0.3.2.3.1TO0.3.2.3.2"},
+  {13,      14,    kNoEvent, nullptr,                             nullptr,                             kNone, 24,   1,   1,    9,     false,   "villa_kicker.kse.yaml:18 0.3.2.3.2TO0.3.2.3.3"},
+  {13,      15,    kNoEvent, &Guard_Play_choice_to_Go,            nullptr,                             kNone, 26,   1,   1,    9,     false,   "villa_kicker.kse.yaml:19 0.3.2.3.2TO0.3.2.3.4"},
+  {13,      16,    kNoEvent, &Guard_Play_choice_to_Shoot,         &Action_Play_choice_to_Shoot,        kNone, 28,   1,   1,    9,     false,   "villa_kicker.kse.yaml:20 0.3.2.3.2TO0.3.2.3.5"},
+  {14,      17,    kNoEvent, &Guard_Look_to_Play_end,             nullptr,                             14,    30,   1,   1,    kNone, false,   "villa_kicker.kse.yaml:23 0.3.2.3.3TO0.3.2.3.6"},
+  {15,      17,    kNoEvent, &Guard_Go_to_Play_end,               nullptr,                             15,    32,   1,   1,    kNone, false,   "villa_kicker.kse.yaml:22 0.3.2.3.4TO0.3.2.3.6"},
+  {16,      17,    kNoEvent, &Guard_Shoot_to_Play_end,            nullptr,                             16,    34,   1,   1,    kNone, false,   "villa_kicker.kse.yaml:21 0.3.2.3.5TO0.3.2.3.6"},
+};
+// Each state's candidates in rule-8 order: rows, at the state's own rows' places.
+constexpr kse::rt::TransitionId kCandidates[] = {
+  /* 0 */ 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 13, 14, 12, 15, 16, 17,
+};
+// Per transition row its entry path, then every state it enters; per state its completion test.
+constexpr kse::rt::StateId kLists[] = {
+  /* 0 */ 2, 2, 3, 3, 5, 4, 4, 6, 6, 7, 6, 6, 7, 18, 18, 9, 9, 12, 10, 10,
+  /* 20 */ 11, 11, 11, 11, 14, 14, 15, 15, 16, 16, 17, 17, 17, 17, 17, 17, 0, 3, 6, 9,
 };
 // clang-format on
 
 constexpr kse::rt::Chart<Blackboard> kChart = {
     "villa_kicker", kStates, static_cast<int>(std::size(kStates)), kTransitions, static_cast<int>(std::size(kTransitions)),
-    nullptr, 0, nullptr, 0};
+    nullptr, 0, nullptr, 0, kCandidates, kLists, static_cast<int>(std::size(kLists))};
 
 bool Parse(std::string_view text, bool* out) {
   if (text != "true" && text != "false") return false;

@@ -140,71 +140,83 @@ bool Guard_Play_or_NoPlay_to_Play_or_NoPlay(Blackboard& bb, const Engine& /*k*/)
 }
 
 // clang-format off
+// The chart and its step plan (kse/runtime/chart.h): states, then transitions grouped by source.
 constexpr kse::rt::State<Blackboard> kStates[] = {
-  // kind            parent first child next sibling first tr count activity        path                                                        // id label
-  {Kind::kOr,        kNone, 1,          kNone,       0,       0,    nullptr,        "wumpie"},                                                  // 0 0
-  {Kind::kStart,     0,     kNone,      2,           0,       1,    nullptr,        "wumpie/start"},                                            // 1 0.1
-  {Kind::kBasic,     0,     kNone,      3,           1,       1,    &Act_init,      "wumpie/init"},                                             // 2 0.2
-  {Kind::kOr,        0,     5,          4,           2,       1,    nullptr,        "wumpie/(Play|NoPlay)+"},                                   // 3 0.3
-  {Kind::kEnd,       0,     kNone,      kNone,       0,       0,    nullptr,        "wumpie/end"},                                              // 4 0.4
-  {Kind::kStart,     3,     kNone,      6,           3,       1,    nullptr,        "wumpie/(Play|NoPlay)+/start"},                             // 5 0.3.1
-  {Kind::kOr,        3,     7,          25,          4,       2,    nullptr,        "wumpie/(Play|NoPlay)+/(Play|NoPlay)"},                     // 6 0.3.2
-  {Kind::kStart,     6,     kNone,      8,           6,       1,    nullptr,        "wumpie/(Play|NoPlay)+/(Play|NoPlay)/start"},               // 7 0.3.2.1
-  {Kind::kCondition, 6,     kNone,      9,           7,       2,    nullptr,        "wumpie/(Play|NoPlay)+/(Play|NoPlay)/choice"},              // 8 0.3.2.2
-  {Kind::kOr,        6,     12,         10,          9,       1,    nullptr,        "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play"},                // 9 0.3.2.3
-  {Kind::kBasic,     6,     kNone,      11,          10,      1,    &Act_NoPlay,    "wumpie/(Play|NoPlay)+/(Play|NoPlay)/NoPlay"},              // 10 0.3.2.4
-  {Kind::kEnd,       6,     kNone,      kNone,       0,       0,    nullptr,        "wumpie/(Play|NoPlay)+/(Play|NoPlay)/end"},                 // 11 0.3.2.5
-  {Kind::kStart,     9,     kNone,      13,          11,      1,    nullptr,        "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/start"},          // 12 0.3.2.3.1
-  {Kind::kBasic,     9,     kNone,      14,          12,      1,    &Act_percept,   "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/percept"},        // 13 0.3.2.3.2
-  {Kind::kOr,        9,     16,         15,          13,      1,    nullptr,        "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move"},           // 14 0.3.2.3.3
-  {Kind::kEnd,       9,     kNone,      kNone,       0,       0,    nullptr,        "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/end"},            // 15 0.3.2.3.4
-  {Kind::kStart,     14,    kNone,      17,          14,      1,    nullptr,        "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/start"},     // 16 0.3.2.3.3.1
-  {Kind::kCondition, 14,    kNone,      18,          15,      6,    nullptr,        "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/choice"},    // 17 0.3.2.3.3.2
-  {Kind::kBasic,     14,    kNone,      19,          21,      1,    &Act_forward,   "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/forward"},   // 18 0.3.2.3.3.3
-  {Kind::kBasic,     14,    kNone,      20,          22,      1,    &Act_turnLeft,  "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/turnLeft"},  // 19 0.3.2.3.3.4
-  {Kind::kBasic,     14,    kNone,      21,          23,      1,    &Act_turnRight, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/turnRight"}, // 20 0.3.2.3.3.5
-  {Kind::kBasic,     14,    kNone,      22,          24,      1,    &Act_grab,      "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/grab"},      // 21 0.3.2.3.3.6
-  {Kind::kBasic,     14,    kNone,      23,          25,      1,    &Act_shoot,     "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/shoot"},     // 22 0.3.2.3.3.7
-  {Kind::kBasic,     14,    kNone,      24,          26,      1,    &Act_climb,     "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/climb"},     // 23 0.3.2.3.3.8
-  {Kind::kEnd,       14,    kNone,      kNone,       0,       0,    nullptr,        "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/end"},       // 24 0.3.2.3.3.9
-  {Kind::kEnd,       3,     kNone,      kNone,       0,       0,    nullptr,        "wumpie/(Play|NoPlay)+/end"},                               // 25 0.3.3
+  // kind            parent child  next   rows count start  events activity        completion count ready and    path                                                        // id label
+  {Kind::kOr,        kNone, 1,     kNone, 0,   0,    1,     0,     nullptr,        55,        1,    0,    false, "wumpie"},                                                  // 0 0
+  {Kind::kStart,     0,     kNone, 2,     0,   1,    kNone, 0,     nullptr,        0,         0,    1,    false, "wumpie/start"},                                            // 1 0.1
+  {Kind::kBasic,     0,     kNone, 3,     1,   1,    kNone, 0,     &Act_init,      0,         0,    1,    false, "wumpie/init"},                                             // 2 0.2
+  {Kind::kOr,        0,     5,     4,     2,   1,    5,     0,     nullptr,        56,        1,    0,    false, "wumpie/(Play|NoPlay)+"},                                   // 3 0.3
+  {Kind::kEnd,       0,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,        0,         -1,   0,    false, "wumpie/end"},                                              // 4 0.4
+  {Kind::kStart,     3,     kNone, 6,     3,   1,    kNone, 0,     nullptr,        0,         0,    1,    false, "wumpie/(Play|NoPlay)+/start"},                             // 5 0.3.1
+  {Kind::kOr,        3,     7,     25,    4,   2,    7,     0,     nullptr,        57,        1,    0,    false, "wumpie/(Play|NoPlay)+/(Play|NoPlay)"},                     // 6 0.3.2
+  {Kind::kStart,     6,     kNone, 8,     6,   1,    kNone, 0,     nullptr,        0,         0,    1,    false, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/start"},               // 7 0.3.2.1
+  {Kind::kCondition, 6,     kNone, 9,     7,   2,    kNone, 0,     nullptr,        0,         -1,   0,    false, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/choice"},              // 8 0.3.2.2
+  {Kind::kOr,        6,     12,    10,    9,   1,    12,    0,     nullptr,        58,        1,    0,    false, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play"},                // 9 0.3.2.3
+  {Kind::kBasic,     6,     kNone, 11,    10,  1,    kNone, 0,     &Act_NoPlay,    0,         0,    1,    false, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/NoPlay"},              // 10 0.3.2.4
+  {Kind::kEnd,       6,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,        0,         -1,   1,    false, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/end"},                 // 11 0.3.2.5
+  {Kind::kStart,     9,     kNone, 13,    11,  1,    kNone, 0,     nullptr,        0,         0,    1,    false, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/start"},          // 12 0.3.2.3.1
+  {Kind::kBasic,     9,     kNone, 14,    12,  1,    kNone, 0,     &Act_percept,   0,         0,    1,    false, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/percept"},        // 13 0.3.2.3.2
+  {Kind::kOr,        9,     16,    15,    13,  1,    16,    0,     nullptr,        59,        1,    0,    false, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move"},           // 14 0.3.2.3.3
+  {Kind::kEnd,       9,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,        0,         -1,   1,    false, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/end"},            // 15 0.3.2.3.4
+  {Kind::kStart,     14,    kNone, 17,    14,  1,    kNone, 0,     nullptr,        0,         0,    1,    false, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/start"},     // 16 0.3.2.3.3.1
+  {Kind::kCondition, 14,    kNone, 18,    15,  6,    kNone, 0,     nullptr,        0,         -1,   0,    false, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/choice"},    // 17 0.3.2.3.3.2
+  {Kind::kBasic,     14,    kNone, 19,    21,  1,    kNone, 0,     &Act_forward,   0,         0,    1,    false, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/forward"},   // 18 0.3.2.3.3.3
+  {Kind::kBasic,     14,    kNone, 20,    22,  1,    kNone, 0,     &Act_turnLeft,  0,         0,    1,    false, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/turnLeft"},  // 19 0.3.2.3.3.4
+  {Kind::kBasic,     14,    kNone, 21,    23,  1,    kNone, 0,     &Act_turnRight, 0,         0,    1,    false, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/turnRight"}, // 20 0.3.2.3.3.5
+  {Kind::kBasic,     14,    kNone, 22,    24,  1,    kNone, 0,     &Act_grab,      0,         0,    1,    false, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/grab"},      // 21 0.3.2.3.3.6
+  {Kind::kBasic,     14,    kNone, 23,    25,  1,    kNone, 0,     &Act_shoot,     0,         0,    1,    false, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/shoot"},     // 22 0.3.2.3.3.7
+  {Kind::kBasic,     14,    kNone, 24,    26,  1,    kNone, 0,     &Act_climb,     0,         0,    1,    false, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/climb"},     // 23 0.3.2.3.3.8
+  {Kind::kEnd,       14,    kNone, kNone, 0,   0,    kNone, 0,     nullptr,        0,         -1,   1,    false, "wumpie/(Play|NoPlay)+/(Play|NoPlay)/Play/Move/end"},       // 24 0.3.2.3.3.9
+  {Kind::kEnd,       3,     kNone, kNone, 0,   0,    kNone, 0,     nullptr,        0,         -1,   1,    false, "wumpie/(Play|NoPlay)+/end"},                               // 25 0.3.3
 };
 
 constexpr kse::rt::Transition<Blackboard> kTransitions[] = {
-  // source target event     guard                                    action                               origin
-  {1,       2,     kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:22 0.1TO0.2"},
-  {2,       3,     kNoEvent, nullptr,                                 &Action_Init_to_Play_or_NoPlay_plus, "wumpie.kse.yaml:24 0.2TO0.3"},
-  {3,       4,     kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:25 0.3TO0.4"},
-  {5,       6,     kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:55 0.3.1TO0.3.2"},
-  {6,       6,     kNoEvent, &Guard_Play_or_NoPlay_to_Play_or_NoPlay, nullptr,                             "wumpie.kse.yaml:57 0.3.2TO0.3.2"},
-  {6,       25,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:58 0.3.2TO0.3.3"},
-  {7,       8,     kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:26 0.3.2.1TO0.3.2.2"},
-  {8,       9,     kNoEvent, &Guard_Play_or_NoPlay_choice_to_Play,    nullptr,                             "wumpie.kse.yaml:28 0.3.2.2TO0.3.2.3"},
-  {8,       10,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:29 0.3.2.2TO0.3.2.4"},
-  {9,       11,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:31 0.3.2.3TO0.3.2.5"},
-  {10,      11,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:30 0.3.2.4TO0.3.2.5"},
-  {12,      13,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:32 0.3.2.3.1TO0.3.2.3.2"},
-  {13,      14,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:33 0.3.2.3.2TO0.3.2.3.3"},
-  {14,      15,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:34 0.3.2.3.3TO0.3.2.3.4"},
-  {16,      17,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:35 0.3.2.3.3.1TO0.3.2.3.3.2"},
-  {17,      18,    kNoEvent, nullptr,                                 &Action_Move_choice_to_Forward,      "wumpie.kse.yaml:38 0.3.2.3.3.2TO0.3.2.3.3.3"},
-  {17,      19,    kNoEvent, &Guard_Move_choice_to_TurnLeft,          &Action_Move_choice_to_TurnLeft,     "wumpie.kse.yaml:41 0.3.2.3.3.2TO0.3.2.3.3.4"},
-  {17,      20,    kNoEvent, &Guard_Move_choice_to_TurnRight,         &Action_Move_choice_to_TurnRight,    "wumpie.kse.yaml:43 0.3.2.3.3.2TO0.3.2.3.3.5"},
-  {17,      21,    kNoEvent, &Guard_Move_choice_to_Grab,              &Action_Move_choice_to_Grab,         "wumpie.kse.yaml:44 0.3.2.3.3.2TO0.3.2.3.3.6"},
-  {17,      22,    kNoEvent, &Guard_Move_choice_to_Shoot,             &Action_Move_choice_to_Shoot,        "wumpie.kse.yaml:46 0.3.2.3.3.2TO0.3.2.3.3.7"},
-  {17,      23,    kNoEvent, &Guard_Move_choice_to_Climb,             &Action_Move_choice_to_Climb,        "wumpie.kse.yaml:48 0.3.2.3.3.2TO0.3.2.3.3.8"},
-  {18,      24,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:54 0.3.2.3.3.3TO0.3.2.3.3.9"},
-  {19,      24,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:53 0.3.2.3.3.4TO0.3.2.3.3.9"},
-  {20,      24,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:52 0.3.2.3.3.5TO0.3.2.3.3.9"},
-  {21,      24,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:51 0.3.2.3.3.6TO0.3.2.3.3.9"},
-  {22,      24,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:50 0.3.2.3.3.7TO0.3.2.3.3.9"},
-  {23,      24,    kNoEvent, nullptr,                                 nullptr,                             "wumpie.kse.yaml:49 0.3.2.3.3.8TO0.3.2.3.3.9"},
+  // source target event     guard                                    action                               exit   lists path entry region branches origin
+  {1,       2,     kNoEvent, nullptr,                                 nullptr,                             1,     0,    1,   1,    0,     false,   "wumpie.kse.yaml:22 0.1TO0.2"},
+  {2,       3,     kNoEvent, nullptr,                                 &Action_Init_to_Play_or_NoPlay_plus, 2,     2,    1,   2,    kNone, false,   "wumpie.kse.yaml:24 0.2TO0.3"},
+  {3,       4,     kNoEvent, nullptr,                                 nullptr,                             3,     5,    1,   1,    kNone, false,   "wumpie.kse.yaml:25 0.3TO0.4"},
+  {5,       6,     kNoEvent, nullptr,                                 nullptr,                             5,     7,    1,   2,    kNone, false,   "wumpie.kse.yaml:55 0.3.1TO0.3.2"},
+  {6,       6,     kNoEvent, &Guard_Play_or_NoPlay_to_Play_or_NoPlay, nullptr,                             6,     10,   1,   2,    kNone, false,   "wumpie.kse.yaml:57 0.3.2TO0.3.2"},
+  {6,       25,    kNoEvent, nullptr,                                 nullptr,                             6,     13,   1,   1,    kNone, false,   "wumpie.kse.yaml:58 0.3.2TO0.3.3"},
+  {7,       8,     kNoEvent, nullptr,                                 nullptr,                             7,     15,   0,   0,    kNone, true,    "wumpie.kse.yaml:26 0.3.2.1TO0.3.2.2"},
+  {8,       9,     kNoEvent, &Guard_Play_or_NoPlay_choice_to_Play,    nullptr,                             kNone, 15,   1,   2,    kNone, false,   "wumpie.kse.yaml:28 0.3.2.2TO0.3.2.3"},
+  {8,       10,    kNoEvent, nullptr,                                 nullptr,                             kNone, 18,   1,   1,    6,     false,   "wumpie.kse.yaml:29 0.3.2.2TO0.3.2.4"},
+  {9,       11,    kNoEvent, nullptr,                                 nullptr,                             9,     20,   1,   1,    kNone, false,   "wumpie.kse.yaml:31 0.3.2.3TO0.3.2.5"},
+  {10,      11,    kNoEvent, nullptr,                                 nullptr,                             10,    22,   1,   1,    kNone, false,   "wumpie.kse.yaml:30 0.3.2.4TO0.3.2.5"},
+  {12,      13,    kNoEvent, nullptr,                                 nullptr,                             12,    24,   1,   1,    9,     false,   "wumpie.kse.yaml:32 0.3.2.3.1TO0.3.2.3.2"},
+  {13,      14,    kNoEvent, nullptr,                                 nullptr,                             13,    26,   1,   2,    kNone, false,   "wumpie.kse.yaml:33 0.3.2.3.2TO0.3.2.3.3"},
+  {14,      15,    kNoEvent, nullptr,                                 nullptr,                             14,    29,   1,   1,    kNone, false,   "wumpie.kse.yaml:34 0.3.2.3.3TO0.3.2.3.4"},
+  {16,      17,    kNoEvent, nullptr,                                 nullptr,                             16,    31,   0,   0,    kNone, true,    "wumpie.kse.yaml:35 0.3.2.3.3.1TO0.3.2.3.3.2"},
+  {17,      18,    kNoEvent, nullptr,                                 &Action_Move_choice_to_Forward,      kNone, 31,   1,   1,    14,    false,   "wumpie.kse.yaml:38 0.3.2.3.3.2TO0.3.2.3.3.3"},
+  {17,      19,    kNoEvent, &Guard_Move_choice_to_TurnLeft,          &Action_Move_choice_to_TurnLeft,     kNone, 33,   1,   1,    14,    false,   "wumpie.kse.yaml:41 0.3.2.3.3.2TO0.3.2.3.3.4"},
+  {17,      20,    kNoEvent, &Guard_Move_choice_to_TurnRight,         &Action_Move_choice_to_TurnRight,    kNone, 35,   1,   1,    14,    false,   "wumpie.kse.yaml:43 0.3.2.3.3.2TO0.3.2.3.3.5"},
+  {17,      21,    kNoEvent, &Guard_Move_choice_to_Grab,              &Action_Move_choice_to_Grab,         kNone, 37,   1,   1,    14,    false,   "wumpie.kse.yaml:44 0.3.2.3.3.2TO0.3.2.3.3.6"},
+  {17,      22,    kNoEvent, &Guard_Move_choice_to_Shoot,             &Action_Move_choice_to_Shoot,        kNone, 39,   1,   1,    14,    false,   "wumpie.kse.yaml:46 0.3.2.3.3.2TO0.3.2.3.3.7"},
+  {17,      23,    kNoEvent, &Guard_Move_choice_to_Climb,             &Action_Move_choice_to_Climb,        kNone, 41,   1,   1,    14,    false,   "wumpie.kse.yaml:48 0.3.2.3.3.2TO0.3.2.3.3.8"},
+  {18,      24,    kNoEvent, nullptr,                                 nullptr,                             18,    43,   1,   1,    kNone, false,   "wumpie.kse.yaml:54 0.3.2.3.3.3TO0.3.2.3.3.9"},
+  {19,      24,    kNoEvent, nullptr,                                 nullptr,                             19,    45,   1,   1,    kNone, false,   "wumpie.kse.yaml:53 0.3.2.3.3.4TO0.3.2.3.3.9"},
+  {20,      24,    kNoEvent, nullptr,                                 nullptr,                             20,    47,   1,   1,    kNone, false,   "wumpie.kse.yaml:52 0.3.2.3.3.5TO0.3.2.3.3.9"},
+  {21,      24,    kNoEvent, nullptr,                                 nullptr,                             21,    49,   1,   1,    kNone, false,   "wumpie.kse.yaml:51 0.3.2.3.3.6TO0.3.2.3.3.9"},
+  {22,      24,    kNoEvent, nullptr,                                 nullptr,                             22,    51,   1,   1,    kNone, false,   "wumpie.kse.yaml:50 0.3.2.3.3.7TO0.3.2.3.3.9"},
+  {23,      24,    kNoEvent, nullptr,                                 nullptr,                             23,    53,   1,   1,    kNone, false,   "wumpie.kse.yaml:49 0.3.2.3.3.8TO0.3.2.3.3.9"},
+};
+// Each state's candidates in rule-8 order: rows, at the state's own rows' places.
+constexpr kse::rt::TransitionId kCandidates[] = {
+  /* 0 */ 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 16, 17, 18, 19, 20,
+  /* 20 */ 15, 21, 22, 23, 24, 25, 26,
+};
+// Per transition row its entry path, then every state it enters; per state its completion test.
+constexpr kse::rt::StateId kLists[] = {
+  /* 0 */ 2, 2, 3, 3, 5, 4, 4, 6, 6, 7, 6, 6, 7, 25, 25, 9, 9, 12, 10, 10,
+  /* 20 */ 11, 11, 11, 11, 13, 13, 14, 14, 16, 15, 15, 18, 18, 19, 19, 20, 20, 21, 21, 22,
+  /* 40 */ 22, 23, 23, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 24, 0, 3, 6, 9, 14,
 };
 // clang-format on
 
 constexpr kse::rt::Chart<Blackboard> kChart = {
     "wumpie", kStates, static_cast<int>(std::size(kStates)), kTransitions, static_cast<int>(std::size(kTransitions)),
-    nullptr, 0, nullptr, 0};
+    nullptr, 0, nullptr, 0, kCandidates, kLists, static_cast<int>(std::size(kLists))};
 
 bool Parse(std::string_view text, bool* out) {
   if (text != "true" && text != "false") return false;

@@ -2,6 +2,7 @@
 # LLVMFuzzerTestOneInput. With KSE_BUILD_FUZZERS (clang) they link libFuzzer as kse_fuzz_NAME;
 # otherwise, in the test suite, replay_main.cc drives them as kse_fuzz_replay_NAME over
 # fuzz/corpus/NAME (seeds and every crash ever found) and the bundled files of that kind.
+set_property(DIRECTORY APPEND PROPERTY LABELS fuzz)  # every test here (docs/testing.md)
 set(_kse_fuzz_libs_liveness kse_parse kse_transform)
 set(_kse_fuzz_libs_trans_expr kse_parse)
 set(_kse_fuzz_libs_annotations kse_parse)

@@ -10,7 +10,7 @@ add_executable(annotations_tests
   trans_expr_parser_test.cc)
 target_link_libraries(annotations_tests PRIVATE kse_cli kse_parse kse_transform kse_model GTest::gtest_main
                       $<BUILD_INTERFACE:kse_warnings>)
-gtest_discover_tests(annotations_tests DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(annotations_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
 
 # Command-line tests of `kse check` and `kse scaffold` (exit status and exact output).
 set(_kse_cli_test ${CMAKE_COMMAND} -DKSE=$<TARGET_FILE:kse>)
@@ -43,3 +43,7 @@ add_test(NAME annotations.cli.scaffold_prints_the_wumpie_skeleton
          COMMAND ${_kse_cli_test} ${_kse_in_source} "-DARGS=scaffold^models/wumpie" -DSTATUS=0
                  -DEXPECT_FILE=${CMAKE_CURRENT_SOURCE_DIR}/update/wumpie_scaffold.expected
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
+set_tests_properties(annotations.cli.bundled_models_check_clean_with_werror
+  annotations.cli.check_werror_turns_warnings_into_errors_and_fails
+  annotations.cli.scaffold_update_inserts_missing_keys_and_keeps_the_rest
+  annotations.cli.scaffold_prints_the_wumpie_skeleton PROPERTIES LABELS golden)

@@ -1,4 +1,5 @@
 # tests/bad: broken annotation files, each NAME.kse.yaml with its exact diagnostics in NAME.expected.
+set_property(DIRECTORY APPEND PROPERTY LABELS golden)  # every test here (docs/testing.md)
 add_executable(kse_bad_annotations_tests bad_annotations_test.cc)
 target_link_libraries(kse_bad_annotations_tests PRIVATE kse_cli kse_parse kse_transform kse_test_casefile
                       GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)

@@ -1,5 +1,6 @@
 # End to end on the Wumpus World: each behavior goes through `kse build --framework wumpus` and the
 # generated CMake project (one configure and build each, a fixture), then its wumpsim plays.
+# Labelled `sanitize` too: they also run in the sanitizer build (docs/testing.md).
 set(e2e_src ${CMAKE_CURRENT_SOURCE_DIR})
 set(e2e_out ${CMAKE_CURRENT_BINARY_DIR})
 set(sample_dir ${PROJECT_SOURCE_DIR}/frameworks/wumpus/tests/recorded)  # testworld.txt: SPEC §8's sample
@@ -14,14 +15,16 @@ if(KSE_SANITIZE)
   string(APPEND e2e_flags " -fsanitize=${KSE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all")
 endif()
 
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _kse_config)  # built with kse's flags of that type too
 foreach(model hunter wumpie)
   add_test(NAME e2e_wumpus.${model}_builds_through_kse_build_and_generated_cmake
     COMMAND ${CMAKE_COMMAND} -DKSE=$<TARGET_FILE:kse> -DMODEL=${PROJECT_SOURCE_DIR}/models/${model}
       -DOUT=${e2e_out}/${model}_wumpus -DKSE_DIR=${PROJECT_BINARY_DIR} "-DGENERATOR=${CMAKE_GENERATOR}"
       -DCXX=${CMAKE_CXX_COMPILER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE} "-DCXX_FLAGS=${e2e_flags}"
+      "-DCONFIG_FLAGS=${CMAKE_CXX_FLAGS_${_kse_config}}"
       -P ${e2e_src}/build_behavior.cmake)
   set_tests_properties(e2e_wumpus.${model}_builds_through_kse_build_and_generated_cmake PROPERTIES
-    FIXTURES_SETUP e2e_wumpus_${model} TIMEOUT 600 LABELS e2e)
+    FIXTURES_SETUP e2e_wumpus_${model} TIMEOUT 600 LABELS "e2e;sanitize")
 endforeach()
 
 # The reactive wumpie (percept guards, position kept by the actions) takes the gold in 5 moves and
@@ -30,7 +33,7 @@ add_test(NAME e2e_wumpus.wumpie_wins_the_sample_world_with_986
   COMMAND ${CMAKE_COMMAND} -DPROGRAM=${e2e_out}/wumpie_wumpus/build/wumpsim "-DARGS=-world|testworld.txt"
     -DWORKDIR=${sample_dir} -DMIN_AVERAGE=986 -DMIN_WINS=1 -DMAX_DEATHS=0 -P ${e2e_src}/play.cmake)
 set_tests_properties(e2e_wumpus.wumpie_wins_the_sample_world_with_986 PROPERTIES
-  FIXTURES_REQUIRED e2e_wumpus_wumpie TIMEOUT 120 LABELS e2e)
+  FIXTURES_REQUIRED e2e_wumpus_wumpie TIMEOUT 120 LABELS "e2e;sanitize")
 
 # The sample world's gold is reachable over provably safe squares: the hunter must win it.
 add_test(NAME e2e_wumpus.hunter_wins_the_sample_world
@@ -42,7 +45,7 @@ add_test(NAME e2e_wumpus.hunter_1000_seed1_worlds_average_above_floor_without_de
     -DWORKDIR=${e2e_out} -DMIN_AVERAGE=318 -DMIN_WINS=330 -DMAX_DEATHS=0 -P ${e2e_src}/play.cmake)
 set_tests_properties(e2e_wumpus.hunter_wins_the_sample_world
   e2e_wumpus.hunter_1000_seed1_worlds_average_above_floor_without_death PROPERTIES
-  FIXTURES_REQUIRED e2e_wumpus_hunter TIMEOUT 120 LABELS e2e)
+  FIXTURES_REQUIRED e2e_wumpus_hunter TIMEOUT 120 LABELS "e2e;sanitize")
 
 # The statechart takes exactly the decisions of HunterKnowledge::Decide() (wumpsim_hunter, built by
 # frameworks/wumpus/tests): the same text, boards and moves included, over 300 worlds of 3 tries
@@ -53,5 +56,5 @@ if(TARGET wumpsim_hunter)
       -DACTUAL=${e2e_out}/hunter_wumpus/build/wumpsim "-DARGS=-trials|300|-seed|5|-tries|3"
       -P ${e2e_src}/same_games.cmake)
   set_tests_properties(e2e_wumpus.hunter_statechart_plays_the_games_of_decide_over_300_worlds_3_tries
-    PROPERTIES FIXTURES_REQUIRED e2e_wumpus_hunter TIMEOUT 120 LABELS e2e)
+    PROPERTIES FIXTURES_REQUIRED e2e_wumpus_hunter TIMEOUT 120 LABELS "e2e;sanitize")
 endif()

@@ -1,19 +1,19 @@
 # Emitter tests: printer, namer, the C++ emitter on hand-built charts, goldens, determinism, kse build.
 add_executable(emit_unit_test printer_test.cc namer_test.cc cpp_emitter_test.cc cpp_model_types_test.cc)
 target_link_libraries(emit_unit_test PRIVATE kse_emit kse_model GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
-gtest_discover_tests(emit_unit_test)
+gtest_discover_tests(emit_unit_test PROPERTIES LABELS unit)
 
 # The console's stand-ins for another framework (emit/framework_mock.h).
 add_executable(framework_mock_test framework_mock_test.cc)
 target_link_libraries(framework_mock_test PRIVATE kse_emit kse_parse GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
-gtest_discover_tests(framework_mock_test)
+gtest_discover_tests(framework_mock_test PROPERTIES LABELS unit)
 
 # Goldens (tests/golden/<framework>/<model>/, KSE_UPDATE_GOLDENS=1 rewrites), determinism, output writer.
 add_executable(emit_golden_test golden_test.cc output_writer_test.cc)
 target_link_libraries(emit_golden_test PRIVATE kse_cli GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
 target_compile_definitions(emit_golden_test PRIVATE KSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    KSE_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
-gtest_discover_tests(emit_golden_test)
+gtest_discover_tests(emit_golden_test PROPERTIES LABELS golden)
 
 # Compile-and-run: kse build -> the generated CMake project (-Wall -Wextra -Werror; clang syntax check)
 # -> the console host on a scenario, compared with the expected trace. Kept few: each builds a project.
@@ -37,7 +37,7 @@ foreach(model_dir ${model_dirs})
       -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER} -DCLANGXX=${KSE_CLANGXX}
       -DRUNTIME_INCLUDE=${PROJECT_SOURCE_DIR}/runtime/include
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_generated.cmake)
-  set_tests_properties(CppBuild.${model}_RunsItsScenarioOnTheConsoleHost PROPERTIES TIMEOUT 300)
+  set_tests_properties(CppBuild.${model}_RunsItsScenarioOnTheConsoleHost PROPERTIES TIMEOUT 300 LABELS e2e)
 endforeach()
 
 # Every golden's generated sources compile with clang -Werror against the bundled framework headers
@@ -51,7 +51,7 @@ if(KSE_CLANGXX)
     add_test(NAME CppGolden.${framework}_CompilesWithClangWerror
       COMMAND ${CMAKE_COMMAND} -DFRAMEWORK=${framework} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCLANGXX=${KSE_CLANGXX}
         "-DEXTRA_INCLUDES=${KSE_GOLDEN_EXTRA_INCLUDES_${framework}}" -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_clang.cmake)
-    set_tests_properties(CppGolden.${framework}_CompilesWithClangWerror PROPERTIES TIMEOUT 300)
+    set_tests_properties(CppGolden.${framework}_CompilesWithClangWerror PROPERTIES TIMEOUT 300 LABELS e2e)
   endforeach()
 endif()
 
@@ -63,7 +63,7 @@ add_test(NAME CppBuild.ConsumerProjectBuildsAgainstTheInstalledPackage
     -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DMODEL=${PROJECT_SOURCE_DIR}/models/wumpie
     -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
-set_tests_properties(CppBuild.ConsumerProjectBuildsAgainstTheInstalledPackage PROPERTIES TIMEOUT 300)
+set_tests_properties(CppBuild.ConsumerProjectBuildsAgainstTheInstalledPackage PROPERTIES TIMEOUT 300 LABELS e2e)
 
 # kse_add_behavior() keeps user-owned skeletons out of the build tree (refused there, with where the
 # code goes), and an OUTPUT_DIR in the source tree keeps them across `rm -rf build`.
@@ -72,7 +72,7 @@ add_test(NAME CppBuild.AddBehaviorKeepsTheUsersCodeOutOfTheBuildTree
     -DKSE_DIR=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/add_behavior
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/add_behavior -DMODELS=${PROJECT_SOURCE_DIR}/models -DGENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/add_behavior_test.cmake)
-set_tests_properties(CppBuild.AddBehaviorKeepsTheUsersCodeOutOfTheBuildTree PROPERTIES TIMEOUT 300)
+set_tests_properties(CppBuild.AddBehaviorKeepsTheUsersCodeOutOfTheBuildTree PROPERTIES TIMEOUT 300 LABELS e2e)
 
 # Messages P(sender, receiver, content) end to end: two generated behaviors in one process talk
 # through a MessageHub (tests/emit/messages: ping and pong, and the driver that hosts both).
@@ -81,4 +81,4 @@ add_test(NAME CppBuild.TwoBehaviorsExchangeMessagesThroughAMessageHub
     -DKSE=$<TARGET_FILE:kse> -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/messages -DWORK=${CMAKE_CURRENT_BINARY_DIR}/messages
     -DKSE_DIR=${PROJECT_BINARY_DIR} -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/messages_test.cmake)
-set_tests_properties(CppBuild.TwoBehaviorsExchangeMessagesThroughAMessageHub PROPERTIES TIMEOUT 300)
+set_tests_properties(CppBuild.TwoBehaviorsExchangeMessagesThroughAMessageHub PROPERTIES TIMEOUT 300 LABELS e2e)

@@ -11,7 +11,7 @@ add_executable(fmt_tests
 target_link_libraries(fmt_tests PRIVATE kse_cli kse_format kse_parse kse_transform kse_model yaml-cpp GTest::gtest_main
                       $<BUILD_INTERFACE:kse_warnings>)
 target_compile_definitions(fmt_tests PRIVATE KSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(fmt_tests DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(fmt_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
 
 set(_fmt_cli ${CMAKE_COMMAND} -DKSE=$<TARGET_FILE:kse>)
 set(_fmt_script -P ${CMAKE_CURRENT_SOURCE_DIR}/fmt_cli_test.cmake)
@@ -57,3 +57,7 @@ list(SORT _fmt_bundled)
 add_test(NAME fmt.bundled_model_files_pass_fmt_check COMMAND kse fmt --check ${_fmt_bundled}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models)
+# The command-line tests compare kse fmt's output and files with committed ones.
+get_property(_fmt_tests DIRECTORY PROPERTY TESTS)
+list(FILTER _fmt_tests INCLUDE REGEX "^fmt\\.")
+set_tests_properties(${_fmt_tests} PROPERTIES LABELS golden)

@@ -1,6 +1,7 @@
 # Runtime engine tests: one file per rule group of docs/semantics.md, over hand-written tables.
 # Every test is named runtime.<Group>.<Rule> and labelled `runtime`: ctest -L runtime (or -R '^runtime\.').
 # The threaded runner under TSan: tools/run-tests builds this target with -DKSE_SANITIZE=thread.
+set_property(DIRECTORY APPEND PROPERTY LABELS unit)  # every test here (docs/testing.md)
 add_executable(kse_runtime_tests
   test_chart.cc
   thesis_charts.cc

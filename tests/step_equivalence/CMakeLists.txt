@@ -2,6 +2,8 @@
 # any other) and the bench models, each run by the table engine kse::rt::Machine and by its
 # generated CompiledMachine side by side over long random operation sequences (equivalence.h).
 # One fixture builds them all (a project of its own, like a user's); one test per model runs it.
+# Every test here is e2e, and also runs in the sanitizer build (`sanitize`, docs/testing.md).
+set_property(DIRECTORY APPEND PROPERTY LABELS e2e sanitize)
 file(GLOB model_dirs LIST_DIRECTORIES true "${PROJECT_SOURCE_DIR}/models/*")
 set(equivalence_dirs)
 set(equivalence_models)
@@ -23,6 +25,7 @@ endforeach()
 list(APPEND equivalence_dirs "${CMAKE_CURRENT_SOURCE_DIR}/models/mix")
 list(APPEND equivalence_models mix)
 set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _kse_config)  # the project is built with kse's flags of this type
 set(extra "${PROJECT_SOURCE_DIR}/bench/models" "${PROJECT_SOURCE_DIR}/frameworks/wumpus/src")
 set(sanitize_flags "")
 if(KSE_SANITIZE)
@@ -33,9 +36,10 @@ add_test(NAME StepEquivalence.BuildEveryModelWithBothEngines
     -DKSE=$<TARGET_FILE:kse> -DKSE_DIR=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR} -DWORK=${work}
     "-DMODEL_DIRS=${equivalence_dirs}" "-DEXTRA_INCLUDES=${extra}" -DGENERATOR=${CMAKE_GENERATOR}
     -DCXX=${CMAKE_CXX_COMPILER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE} "-DCXX_FLAGS=${sanitize_flags}"
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/build.cmake)
+    "-DCONFIG_FLAGS=${CMAKE_CXX_FLAGS_${_kse_config}}" -P ${CMAKE_CURRENT_SOURCE_DIR}/build.cmake)
+# COST: the longest test; ctest -j starts it first on a clean clone (no timings recorded yet).
 set_tests_properties(StepEquivalence.BuildEveryModelWithBothEngines PROPERTIES
-  FIXTURES_SETUP step_equivalence TIMEOUT 900)
+  FIXTURES_SETUP step_equivalence TIMEOUT 900 COST 1000)
 # W1's moves index a table by `dir` and `next`: the run leaves them to the model.
 set(equivalence_args_w1 --keep dir --keep next)
 foreach(model ${equivalence_models})

@@ -21,7 +21,13 @@ foreach(dir ${MODEL_DIRS})
 endforeach()
 string(REPLACE ";" "\\;" models_arg "${models}")
 string(REPLACE ";" "\\;" includes_arg "${EXTRA_INCLUDES}")
+# CONFIG_FLAGS: kse's own flags of BUILD_TYPE (CI builds with -g1 instead of -g: a third less compiling).
+set(config_flags)
+if(CONFIG_FLAGS)
+  string(TOUPPER "${BUILD_TYPE}" config)
+  set(config_flags "-DCMAKE_CXX_FLAGS_${config}=${CONFIG_FLAGS}")
+endif()
 run("${CMAKE_COMMAND}" -S "${SOURCE}/project" -B "${WORK}/build" -G "${GENERATOR}" "-DCMAKE_CXX_COMPILER=${CXX}"
-    "-DCMAKE_BUILD_TYPE=${BUILD_TYPE}" "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Werror ${CXX_FLAGS}" "-Dkse_DIR=${KSE_DIR}"
+    "-DCMAKE_BUILD_TYPE=${BUILD_TYPE}" "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Werror ${CXX_FLAGS}" ${config_flags} "-Dkse_DIR=${KSE_DIR}"
     "-DGEN_DIR=${WORK}/gen" "-DMODELS=${models_arg}" "-DEXTRA_INCLUDES=${includes_arg}")
 run("${CMAKE_COMMAND}" --build "${WORK}/build")

@@ -19,7 +19,7 @@ target_link_libraries(kse_simspark_tests PRIVATE kse_simspark_standin_lib kse::r
   $<BUILD_INTERFACE:kse_warnings>)
 target_compile_definitions(kse_simspark_tests PRIVATE
   KSE_SIMSPARK_RECORDED="${CMAKE_CURRENT_SOURCE_DIR}/recorded")
-gtest_discover_tests(kse_simspark_tests TEST_PREFIX simspark. PROPERTIES TIMEOUT 60)
+gtest_discover_tests(kse_simspark_tests TEST_PREFIX simspark. PROPERTIES TIMEOUT 60 LABELS unit)
 
 # The two programs as a user runs them: separate processes, the agent's command-line options.
 add_test(NAME simspark.AgentProgramReachesTheBallAgainstTheStandinProgram
@@ -27,20 +27,20 @@ add_test(NAME simspark.AgentProgramReachesTheBallAgainstTheStandinProgram
     $<TARGET_FILE:kse_simspark_standin> $<TARGET_FILE:kse_simspark_agent>
     --team KSE --unum 1 --beam -4,2,-90)
 set_tests_properties(simspark.AgentProgramReachesTheBallAgainstTheStandinProgram
-  PROPERTIES TIMEOUT 60)
+  PROPERTIES TIMEOUT 60 LABELS e2e)
 
 # tools/team.sh starts three agents together and they all end cleanly when the server stops.
 add_test(NAME simspark.TeamLauncherRunsThreeAgentsAgainstTheStandinProgram
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/team_vs_standin.sh
     $<TARGET_FILE:kse_simspark_standin> $<TARGET_FILE:kse_simspark_agent>)
 set_tests_properties(simspark.TeamLauncherRunsThreeAgentsAgainstTheStandinProgram
-  PROPERTIES TIMEOUT 60)
+  PROPERTIES TIMEOUT 60 LABELS e2e)
 
 # tools/team.sh's start protocol with stub agents: the hold while an agent connects, the messages.
 add_test(NAME simspark.TeamLauncherHoldsTheTeamWhileAnAgentConnectsAndNamesTheMissedStep
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/team_launcher.sh)
 set_tests_properties(simspark.TeamLauncherHoldsTheTeamWhileAnAgentConnectsAndNamesTheMissedStep
-  PROPERTIES TIMEOUT 120)
+  PROPERTIES TIMEOUT 120 LABELS e2e)
 
 # The generated behaviors (models/LogicalAgent, player_1, player_2 with the simspark profile), built
 # by CMake from `kse build`'s output, play against the stand-in program: alone, and as a team.
@@ -49,4 +49,4 @@ add_test(NAME simspark.GeneratedAgentsBuildAndPlayAloneAndAsATeamAgainstTheStand
     $<TARGET_FILE:kse> $<TARGET_FILE:kse_simspark_standin> ${PROJECT_SOURCE_DIR}
     ${CMAKE_CURRENT_BINARY_DIR}/generated_agents "${KSE_SANITIZE}")
 set_tests_properties(simspark.GeneratedAgentsBuildAndPlayAloneAndAsATeamAgainstTheStandin
-  PROPERTIES TIMEOUT 400)
+  PROPERTIES TIMEOUT 400 COST 500 LABELS "e2e;sanitize")  # sanitize: also in the sanitizer build (docs/testing.md)

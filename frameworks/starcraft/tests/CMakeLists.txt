@@ -2,12 +2,12 @@
 add_executable(starcraft_standin_test mini_rts_test.cc filters_test.cc)
 target_link_libraries(starcraft_standin_test PRIVATE kse_bwapi_host kse_starcraft_economy GTest::gtest_main
   $<BUILD_INTERFACE:kse_warnings>)
-gtest_discover_tests(starcraft_standin_test)
+gtest_discover_tests(starcraft_standin_test PROPERTIES LABELS unit)
 
 add_executable(starcraft_bots_test bots_test.cc)
 target_link_libraries(starcraft_bots_test PRIVATE kse_bwapi_host kse_starcraft_economy GTest::gtest_main
   $<BUILD_INTERFACE:kse_warnings>)
-gtest_discover_tests(starcraft_bots_test)
+gtest_discover_tests(starcraft_bots_test PROPERTIES LABELS unit)
 
 # The reference bots as a loadable module (run by bwapi_standin_run --module) and as a linked-in host.
 add_library(starcraft_thesis_bot MODULE bot_modules.cc)
@@ -39,7 +39,7 @@ set_tests_properties(starcraft_runner_reports_missing_module PROPERTIES WILL_FAI
 add_executable(starcraft_profile_test profile_test.cc)
 target_compile_definitions(starcraft_profile_test PRIVATE KSE_STARCRAFT_DIR="${PROJECT_SOURCE_DIR}/frameworks/starcraft")
 target_link_libraries(starcraft_profile_test PRIVATE kse_parse GTest::gtest_main $<BUILD_INTERFACE:kse_warnings>)
-gtest_discover_tests(starcraft_profile_test)
+gtest_discover_tests(starcraft_profile_test PROPERTIES LABELS unit)
 
 # The generated bots (kse build --framework starcraft) built by CMake and held to the same limits,
 # both as the generated project's host and as a module loaded through newAIModule/gameInit.
@@ -53,3 +53,11 @@ add_test(NAME starcraft_generated_macro_bot_reaches_forty_workers_without_supply
     "-DMIN_WORKERS=40 -DMAX_IDLE=24 -DMAX_BLOCK=240" "${KSE_SANITIZE}")
 set_tests_properties(starcraft_generated_starcraft_bot_keeps_workers_mining
   starcraft_generated_macro_bot_reaches_forty_workers_without_supply_blocks PROPERTIES TIMEOUT 300)
+# The runner and the bots as programs, and the generated bots' builds.
+set_tests_properties(starcraft_runner_loads_thesis_module_and_workers_mine
+  starcraft_host_with_linked_macro_bot_reaches_forty_workers starcraft_outcome_check_fails_a_bot_below_the_limits
+  starcraft_runner_rejects_unknown_option starcraft_runner_reports_missing_module PROPERTIES LABELS e2e)
+# The generated hosts also run in the sanitizer build (`sanitize`, docs/testing.md).
+set_tests_properties(starcraft_generated_starcraft_bot_keeps_workers_mining
+  starcraft_generated_macro_bot_reaches_forty_workers_without_supply_blocks PROPERTIES LABELS "e2e;sanitize"
+  COST 300)  # long: ctest -j starts them early on a clean clone

@@ -1,5 +1,6 @@
 # utaustinvilla tests: each bundled model the profile builds is generated (deterministically), compared
 # with tests/golden/utaustinvilla/<model> and compiled against the base-code header stand-in.
+set_property(DIRECTORY APPEND PROPERTY LABELS e2e)  # every test here (docs/testing.md)
 foreach(model LogicalAgent player_1 player_2 villa_kicker)
   set(test utaustinvilla.${model}_MatchesItsGoldenFilesAndCompilesAgainstTheBaseCodeHeaders)
   add_test(NAME ${test}

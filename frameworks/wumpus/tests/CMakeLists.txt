@@ -25,6 +25,7 @@ foreach(entry ${transcripts})
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:wumpsim> "-DARGS=${args}"
       -DWORKDIR=${recorded} -DINPUT=${plans}/${name}.keys -DEXPECTED=${recorded}/${name}.txt
       -DACTUAL=${scratch}/${name}.out -P ${CMAKE_CURRENT_SOURCE_DIR}/run_transcript.cmake)
+  set_tests_properties(wumpus.transcript.${name} PROPERTIES LABELS golden)
 endforeach()
 
 # The 1000-move limit: 1000 x TURNLEFT; the recorded README gives the transcript's sha256.
@@ -33,11 +34,13 @@ add_test(NAME wumpus.transcript.move-limit-1000-turnlefts
     -DWORKDIR=${recorded} -DREPEAT_KEY=l -DREPEAT_COUNT=1000
     -DEXPECTED_SHA256=2f439c8cc36a8eedb7dd9ac8a04f45ad245e789d7dbd09b660c28c8227ad2dbb
     -DACTUAL=${scratch}/move-limit.out -P ${CMAKE_CURRENT_SOURCE_DIR}/run_transcript.cmake)
+set_tests_properties(wumpus.transcript.move-limit-1000-turnlefts PROPERTIES LABELS golden)
 
 # Every recorded error path (unknown option, world-file errors, zero trials).
 add_test(NAME wumpus.recorded_errors_match
   COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:wumpsim> -DERRORS=${recorded}/errors.txt
     -DWORKDIR=${scratch}/errors -P ${CMAKE_CURRENT_SOURCE_DIR}/run_errors.cmake)
+set_tests_properties(wumpus.recorded_errors_match PROPERTIES LABELS golden)
 
 # Where the original crashes (atoi(NULL)) wumpsim prints a message and exits 1.
 foreach(option size trials tries seed world)
@@ -46,6 +49,7 @@ foreach(option size trials tries seed world)
       -DWORKDIR=${recorded} -DINPUT=${plans}/sample-climb.keys
       -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/expected/missing-value-${option}.txt -DEXPECTED_EXIT=1
       -DACTUAL=${scratch}/missing-${option}.out -P ${CMAKE_CURRENT_SOURCE_DIR}/run_transcript.cmake)
+  set_tests_properties(wumpus.missing_value_of_${option}_is_an_error PROPERTIES LABELS golden)
 endforeach()
 
 # End of input ends the run cleanly (the original loops forever).
@@ -54,6 +58,7 @@ add_test(NAME wumpus.keyboard_end_of_input_ends_the_run
     -DWORKDIR=${recorded} -DINPUT=${plans}/end-of-input.keys
     -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/expected/end-of-input.txt
     -DACTUAL=${scratch}/end-of-input.out -P ${CMAKE_CURRENT_SOURCE_DIR}/run_transcript.cmake)
+set_tests_properties(wumpus.keyboard_end_of_input_ends_the_run PROPERTIES LABELS golden)
 
 add_executable(wumpus_tests
   world_rules_test.cc
@@ -63,7 +68,7 @@ add_executable(wumpus_tests
 target_link_libraries(wumpus_tests PRIVATE wumpus_world GTest::gtest_main
   $<BUILD_INTERFACE:kse_warnings>)
 target_compile_definitions(wumpus_tests PRIVATE WUMPUS_RECORDED="${recorded}")
-gtest_discover_tests(wumpus_tests TEST_PREFIX wumpus. PROPERTIES TIMEOUT 60)
+gtest_discover_tests(wumpus_tests TEST_PREFIX wumpus. PROPERTIES TIMEOUT 60 LABELS unit)
 
 # The hunter's knowledge (models/hunter user code) and a test agent that plays by it alone.
 set(hunter_dir ${PROJECT_SOURCE_DIR}/models/hunter)
@@ -74,7 +79,7 @@ target_link_libraries(hunter_knowledge PUBLIC wumpus_world PRIVATE $<BUILD_INTER
 add_executable(hunter_knowledge_tests hunter_knowledge_test.cc)
 target_link_libraries(hunter_knowledge_tests PRIVATE hunter_knowledge GTest::gtest_main
   $<BUILD_INTERFACE:kse_warnings>)
-gtest_discover_tests(hunter_knowledge_tests TEST_PREFIX wumpus. PROPERTIES TIMEOUT 120)
+gtest_discover_tests(hunter_knowledge_tests TEST_PREFIX wumpus. PROPERTIES TIMEOUT 120 LABELS unit)
 
 wumpus_add_simulator(wumpsim_hunter ${CMAKE_CURRENT_SOURCE_DIR}/hunter_agent/Agent.cc
   LIBRARIES hunter_knowledge)
@@ -92,10 +97,12 @@ add_test(NAME wumpus.hunter_1000_seed1_worlds_no_death_average_above_floor
     "-DARGS=-trials|1000|-seed|1|-quiet"
     -DWORKDIR=${recorded} -DMIN_AVERAGE=310 -DMAX_DEATHS=0
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_scores.cmake)
+set_tests_properties(wumpus.hunter_wins_the_sample_world
+  wumpus.hunter_1000_seed1_worlds_no_death_average_above_floor PROPERTIES LABELS e2e)
 
 # The framework used from a copied location by a separate project (as a generated one will be).
 add_test(NAME wumpus.framework_builds_standalone_from_a_copy
   COMMAND ${CMAKE_COMMAND} -DFRAMEWORK=${CMAKE_CURRENT_SOURCE_DIR}/.. -DWORK=${scratch}/standalone
     "-DGENERATOR=${CMAKE_GENERATOR}" -DRECORDED=${recorded} -DPLAN=${plans}/sample-win.keys
     -P ${CMAKE_CURRENT_SOURCE_DIR}/standalone_build.cmake)
-set_tests_properties(wumpus.framework_builds_standalone_from_a_copy PROPERTIES TIMEOUT 300)
+set_tests_properties(wumpus.framework_builds_standalone_from_a_copy PROPERTIES TIMEOUT 300 LABELS e2e)

@@ -8,4 +8,4 @@ target_compile_definitions(kse_pass_tests PRIVATE
   KSE_BINARY="$<TARGET_FILE:kse>"
   KSE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   KSE_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-gtest_discover_tests(kse_pass_tests)
+gtest_discover_tests(kse_pass_tests PROPERTIES LABELS golden)  # the dump goldens and the CLI (docs/testing.md)

@@ -1,4 +1,4 @@
-# Benchmarks of BENCH.md (../../shared/spec): W1-W3 as kse models generated at build time by the
+# Benchmarks of docs/benchmarks.md: W1-W3 as kse models generated at build time by the
 # kse target, each beside a hand-written switch reference in the same binary (kse_bench).
 # Only with -DKSE_BUILD_BENCH=ON; `bench/run` configures build/bench and runs everything.
 find_package(benchmark REQUIRED)

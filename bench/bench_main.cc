@@ -1,4 +1,4 @@
-// bench_main.cc: W1-W3 of BENCH.md, each generated kse machine (its Behavior: the compiled step)
+// bench_main.cc: W1-W3 of docs/benchmarks.md, each generated kse machine (its Behavior: the compiled step)
 // beside its switch reference, and the table engine kse::rt::Machine over the same chart as an extra,
 // labelled row. Before timing, all run the same inputs and must give the same trace hash; the timed
 // loop counts the allocations it makes. After the runs it prints one `ROW|...` line per workload (bench/run

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# gen_ring.sh N DIR: writes W2's ring of N states (BENCH.md) as DIR/w2_N.live and DIR/w2_N.kse.yaml.
+# gen_ring.sh N DIR: writes W2's ring of N states (docs/benchmarks.md) as DIR/w2_N.live and DIR/w2_N.kse.yaml.
 # Liveness has no flat cycle: the ring is `Loop~` over the sequence S0 . ... . S(N-1), so the
 # last `next` goes S(N-1) -> end and the eventless loop re-enters Loop at S0 in the same step.
 set -euo pipefail
@@ -8,7 +8,7 @@ dir=$2
 name=w2_$n
 mkdir -p "$dir"
 {
-  echo "# W2 of BENCH.md: a ring of $n states (written by bench/gen_ring.sh)."
+  echo "# W2 of docs/benchmarks.md: a ring of $n states (written by bench/gen_ring.sh)."
   echo "$name = Loop~"
   printf 'Loop = S0'
   for ((i = 1; i < n; i++)); do printf '.S%d' "$i"; done

@@ -1,4 +1,4 @@
-// reference.h: the hand-written enum/switch machines of W1 and W3 (BENCH.md); W2's are generated
+// reference.h: the hand-written enum/switch machines of W1 and W3 (docs/benchmarks.md); W2's are generated
 // by gen_ring_reference.sh (one case per state).
 #pragma once
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# w4_compile.sh BUILD_DIR: W4 of BENCH.md. Compiles the generated W2 code (w2_N_behavior.cc, written
+# w4_compile.sh BUILD_DIR: W4 of docs/benchmarks.md. Compiles the generated W2 code (w2_N_behavior.cc, written
 # by the kse_bench build into BUILD_DIR/bench/gen) for N = 100 and 1000 with g++ -O2, and prints
 #   ROW|W4 compile N=...|<cpu s>|<peak MiB>
 # from /usr/bin/time -v (user + system CPU seconds, maximum resident set size).

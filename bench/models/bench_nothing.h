@@ -1,4 +1,4 @@
-// bench_nothing.h: the activity of W2's and W3's states, which do nothing (BENCH.md: no actions).
+// bench_nothing.h: the activity of W2's and W3's states, which do nothing (docs/benchmarks.md: no actions).
 #pragma once
 
 namespace bench {

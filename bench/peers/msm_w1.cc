@@ -1,4 +1,4 @@
-// msm_w1.cc: W1 (BENCH.md) in Boost.MSM, hierarchical (Play and Move submachines) and flattened.
+// msm_w1.cc: W1 (docs/benchmarks.md) in Boost.MSM, hierarchical (Play and Move submachines) and flattened.
 //
 // One `Tick` event is one percept -> action cycle: it leaves the last move (or Init), enters Percept
 // (which reads the next percept byte on entry), and the completion transitions (`none` rows) of
@@ -68,7 +68,7 @@ struct MoveDef : msmf::state_machine_def<MoveDef> {
   }
   struct Choose : msmf::state<> {};  // left at once by the completion row of the first true guard
   using initial_state = Choose;
-  // MSM tries the rows of one source and event from the last one up: BENCH.md's first guard is last.
+  // MSM tries the rows of one source and event from the last one up: docs/benchmarks.md's first guard is last.
   struct transition_table
       : mpl::vector<
             //        source  event       target     action       guard

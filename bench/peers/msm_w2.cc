@@ -1,4 +1,4 @@
-// msm_w2.cc: W2 (BENCH.md), the flat ring S0 ... S(N-1) of one event `Next`, in Boost.MSM for N = 10 and 100.
+// msm_w2.cc: W2 (docs/benchmarks.md), the flat ring S0 ... S(N-1) of one event `Next`, in Boost.MSM for N = 10 and 100.
 //
 // The transition table has one row per state, written out by the preprocessor (BOOST_PP_ENUM). MPL
 // ships sequences of at most 50 elements; the 100-row table needs mpl::vector51 ... vector100, which

@@ -1,4 +1,4 @@
-// msm_w3.cc: W3 (BENCH.md), four orthogonal regions of A -> B -> C -> A on `tick`, in Boost.MSM.
+// msm_w3.cc: W3 (docs/benchmarks.md), four orthogonal regions of A -> B -> C -> A on `tick`, in Boost.MSM.
 //
 // MSM's regions are the initial states listed in `initial_state`; process_event offers the event to
 // every region, so one `Tick` moves all four.

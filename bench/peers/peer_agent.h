@@ -7,7 +7,7 @@
 
 namespace bench {
 
-/// The blackboard of BENCH.md's W1 (as ref::W1's, without its state), plus the trace hash.
+/// The blackboard of docs/benchmarks.md's W1 (as ref::W1's, without its state), plus the trace hash.
 struct Agent {
   bool stench = false, breeze = false, glitter = false, bump = false, scream = false;
   int x = 0, y = 0, dir = 0;
@@ -17,7 +17,7 @@ struct Agent {
   uint64_t hash = 0;
 };
 
-// The guards of Move's choice, in BENCH.md's order (the first true one is taken; Forward is the else).
+// The guards of Move's choice, in docs/benchmarks.md's order (the first true one is taken; Forward is the else).
 inline bool CanGrab(const Agent& a) { return a.glitter && !a.hasGold; }
 inline bool CanClimb(const Agent& a) { return a.hasGold && a.x == 0 && a.y == 0; }
 inline bool CanShoot(const Agent& a) { return a.stench && a.hasArrow && !a.scream; }

@@ -1,4 +1,4 @@
-// statechart_w1.cc: W1 (BENCH.md) in Boost.Statechart: Init, then Play = Percept . Move, Move's six leaves.
+// statechart_w1.cc: W1 (docs/benchmarks.md) in Boost.Statechart: Init, then Play = Percept . Move, Move's six leaves.
 //
 // One `Tick` is one percept -> action cycle. Statechart has neither completion transitions nor choice
 // pseudo-states: Percept reads the percept on entry and posts `Perceived` to itself, and its custom

@@ -1,4 +1,4 @@
-// statechart_w2.cc: W2 (BENCH.md), the ring S0 ... S(N-1) of one event, in Boost.Statechart, N = 10 and 100.
+// statechart_w2.cc: W2 (docs/benchmarks.md), the ring S0 ... S(N-1) of one event, in Boost.Statechart, N = 10 and 100.
 //
 // State I of a ring is the class template S<N, I>, whose one reaction is the transition to S<N, I+1 mod N>.
 // (N = 1000 is left out: g++ 12 needs -ftemplate-depth above its 900 for it, and with 5000 it had not

@@ -1,4 +1,5 @@
-// statechart_w3.cc: W3 (BENCH.md), four orthogonal regions of A -> B -> C -> A on `tick`, in Boost.Statechart.
+// statechart_w3.cc: W3 (docs/benchmarks.md), four orthogonal regions of A -> B -> C -> A on `tick`, in
+// Boost.Statechart.
 //
 // Statechart delivers an event to the active leaves one after the other and stops at the first that
 // consumes it, so a `Tick` alone would move region 0 only. Each region's reaction therefore hands the

@@ -14,7 +14,7 @@
 
 namespace wumpie {
 
-/// The blackboard: model variables (SPEC §5) and what the framework reads back.
+/// The blackboard: model variables (docs/original-kse.md) and what the framework reads back.
 struct Blackboard {
   bool glitter = false, stench = false, breeze = false, bump = false, scream = false;
   bool arrow = true, gold = false, done = false;

@@ -1,4 +1,4 @@
-// Test support: build small charts by hand (or with the Gaia templates of SPEC §3) and record traces.
+// Test support: build small charts by hand (or with the Gaia templates of docs/gaia-templates.md) and record traces.
 #pragma once
 
 #include <array>
@@ -61,7 +61,7 @@ class ChartBuilder {
   void Events(std::vector<std::string> names) { event_names_ = std::move(names); }
   void Timers(std::vector<std::string> names) { timer_names_ = std::move(names); }
 
-  // ---- Gaia templates (SPEC §3), applied in place to F; they return the term node ids. ----
+  // ---- Gaia templates (docs/gaia-templates.md), applied in place to F; they return the term node ids. ----
   /// t1 . ... . tn
   std::vector<StateId> Sequence(StateId f, const std::vector<std::string>& terms,
                                 const std::vector<Kind>& kinds = {});

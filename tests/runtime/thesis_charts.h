@@ -1,4 +1,4 @@
-// The thesis's wumpie and LogicalAgent charts, built by hand from the Gaia templates of SPEC §3.
+// The thesis's wumpie and LogicalAgent charts, built by hand from the Gaia templates of docs/gaia-templates.md.
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-# Annotations of W1 (BENCH.md): the guards choose the move; the activities (w1_agent.h) do the
+# Annotations of W1 (docs/benchmarks.md): the guards choose the move; the activities (w1_agent.h) do the
 # percept copy and the moves, shared with the switch reference in bench/reference.h.
 framework: console
 

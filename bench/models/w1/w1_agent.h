@@ -1,4 +1,4 @@
-// w1_agent.h: W1's data and moves (BENCH.md), templates over the blackboard so that the generated
+// w1_agent.h: W1's data and moves (docs/benchmarks.md), templates over the blackboard so that the generated
 // machine and the switch reference run the very same statements.
 #pragma once
 

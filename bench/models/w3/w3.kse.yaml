@@ -1,4 +1,4 @@
-# W3 of BENCH.md: one tick moves each of the four regions A -> B -> C -> A.
+# W3 of docs/benchmarks.md: one tick moves each of the four regions A -> B -> C -> A.
 framework: console
 events:
   - tick

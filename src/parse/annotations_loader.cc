@@ -136,7 +136,7 @@ class Loader {
         sink_.Error(At(key.Mark()), "expected a string key");
         continue;
       }
-      const std::string name = key.Scalar();
+      const std::string& name = key.Scalar();
       if (const std::string duplicate = seen.Add(name, key.Mark().line + 1); !duplicate.empty()) {
         sink_.Error(KeyRange(key), duplicate);
         continue;

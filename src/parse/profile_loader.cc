@@ -198,7 +198,7 @@ void ReadInstances(Reader& r, const YAML::Node& node, Profile& p, std::vector<Ty
     bool has_type = false;
     r.Map(v, "instance '" + name + "'", {"type", "storage", "access", "init", "doc"},
           [&](const YAML::Node& k, const YAML::Node& x) {
-            const std::string field = k.Scalar();
+            const std::string& field = k.Scalar();
             if (field == "type") {
               inst.type = r.Line(x, "'type'");
               has_type = true;
@@ -291,7 +291,7 @@ void ReadTypes(Reader& r, const YAML::Node& node, std::vector<ProfileType>& type
     if (model) fields.insert(fields.begin() + 1, "header");
     if (!v.IsNull()) {
       r.Map(v, "type '" + name + "'", fields, [&](const YAML::Node& k, const YAML::Node& x) {
-        const std::string field = k.Scalar();
+        const std::string& field = k.Scalar();
         if (field == "cpp") {
           type.cpp = r.Line(x, "'cpp'");
           if (model && !IsQualifiedCppName(type.cpp)) {
@@ -378,7 +378,7 @@ void ReadFunctions(Reader& r, const YAML::Node& node, Profile& p, std::vector<Ty
     if (!v.IsNull()) {
       r.Map(v, "function '" + name + "'", {"returns", "params", "cpp", "doc"},
             [&](const YAML::Node& k, const YAML::Node& x) {
-              const std::string field = k.Scalar();
+              const std::string& field = k.Scalar();
               if (field == "returns") {
                 f.return_type = r.Line(x, "'returns'");
                 uses.push_back({x, f.return_type, "the result of function '" + name + "'", true});
@@ -500,7 +500,7 @@ void ReadBuild(Reader& r, const YAML::Node& node, Profile& p) {
   };
   r.Map(node, "'build'", {"include_dirs", "sources", "packages", "libraries", "definitions", "host", "module"},
         [&](const YAML::Node& k, const YAML::Node& x) {
-          const std::string field = k.Scalar();
+          const std::string& field = k.Scalar();
           if (field == "include_dirs") {
             p.build.include_dirs = paths(x, "'include_dirs'");
           } else if (field == "sources") {
@@ -539,17 +539,18 @@ void ReadBuild(Reader& r, const YAML::Node& node, Profile& p) {
 }
 
 void ReadNaming(Reader& r, const YAML::Node& node, Profile& p) {
-  r.Map(node, "'naming'", {"header_suffix", "source_suffix", "reserved"}, [&](const YAML::Node& k, const YAML::Node& x) {
-    const std::string field = k.Scalar();
-    if (field == "reserved") {
-      p.naming.reserved = r.Strings(x, "'reserved'");
-      return;
-    }
-    const std::string suffix = r.Line(x, "'" + field + "'");
-    const bool ok = suffix.size() >= 2 && suffix[0] == '.' && IsCppIdentifierSyntax(suffix.substr(1));
-    if (!ok) r.Error(x, "'" + field + "' must look like '.h' or '.cc', found '" + suffix + "'");
-    (field == "header_suffix" ? p.naming.header_suffix : p.naming.source_suffix) = suffix;
-  });
+  r.Map(node, "'naming'", {"header_suffix", "source_suffix", "reserved"},
+        [&](const YAML::Node& k, const YAML::Node& x) {
+          const std::string& field = k.Scalar();
+          if (field == "reserved") {
+            p.naming.reserved = r.Strings(x, "'reserved'");
+            return;
+          }
+          const std::string suffix = r.Line(x, "'" + field + "'");
+          const bool ok = suffix.size() >= 2 && suffix[0] == '.' && IsCppIdentifierSyntax(suffix.substr(1));
+          if (!ok) r.Error(x, "'" + field + "' must look like '.h' or '.cc', found '" + suffix + "'");
+          (field == "header_suffix" ? p.naming.header_suffix : p.naming.source_suffix) = suffix;
+        });
 }
 
 void ReadOptions(Reader& r, const YAML::Node& node, Profile& p) {
@@ -613,7 +614,7 @@ std::optional<Profile> ParseProfile(const std::string& text, const std::string& 
                                          "options"};
   try {
     r.Map(root, "the profile", keys, [&](const YAML::Node& k, const YAML::Node& x) {
-      const std::string key = k.Scalar();
+      const std::string& key = k.Scalar();
       if (key == "name") {
         p.name = r.Line(x, "'name'");
         has_name = true;

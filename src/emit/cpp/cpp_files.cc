@@ -139,11 +139,8 @@ void PrintFunction(Printer& p, const FunctionPlan& f, const char* result, const 
   if (blank_after) p.Print("\n");
 }
 
-}  // namespace
-
-std::string PrintBehaviorHeader(const Statechart& chart, const Profile& profile, const Plan& plan) {
-  Printer p;
-  p.Print(Generated(profile, plan));
+/// The behavior header's includes: the runtime's, the profile's, the model's own types'.
+void PrintHeaderIncludes(Printer& p, const Statechart& chart, const Profile& profile, const Plan& plan) {
   p.Print("#pragma once\n\n#include <string>\n#include <string_view>\n#include <vector>\n\n");
   p.Print(CompilesStep(chart) ? "#include \"kse/runtime/clock.h\"\n#include \"kse/runtime/compiled_machine.h\"\n#include \"kse/runtime/engine.h\"\n#include \"kse/runtime/machine.h\"\n"
                               : "#include \"kse/runtime/clock.h\"\n#include \"kse/runtime/engine.h\"\n#include \"kse/runtime/machine.h\"\n");
@@ -161,7 +158,10 @@ std::string PrintBehaviorHeader(const Statechart& chart, const Profile& profile,
     p.Print({{"file", plan.annotations_file}}, "// The model's own types ($file$ `types:`).\n");
     for (const std::string& h : type_headers) p.Print({{"h", h}}, "#include \"$h$\"\n");
   }
-  p.Print({{"ns", plan.model}}, "\nnamespace $ns$ {\n\n");
+}
+
+/// The Blackboard: the framework's instances, the model's variables and their KSE accessors.
+void PrintBlackboard(Printer& p, const Statechart& chart, const Profile& profile, const Plan& plan) {
   p.Print({{"model", plan.model}, {"file", plan.annotations_file.empty() ? "none" : plan.annotations_file}},
           "/// $model$'s data: the framework's instances, then the model's variables ($file$).\n");
   p.Block({}, "struct Blackboard {\n", [&] {
@@ -201,6 +201,10 @@ std::string PrintBehaviorHeader(const Statechart& chart, const Profile& profile,
                             : "$cref$ $get$$name$() const { return $name$; }\nvoid $set$$name$($cref$ value) { $member$ = value; }\n");
     }
   }, "};\n\n");
+}
+
+/// The message roles' and the events' ids.
+void PrintIdEnums(Printer& p, const Statechart& chart, const Plan& plan) {
   if (!chart.roles.empty()) {
     p.Print({{"file", plan.annotations_file}}, "/// Message roles ($file$ `roles:`): JoinHub(hub, kRole_x) takes one.\n");
     p.Block({}, "enum RoleId : kse::rt::RoleId {\n", [&] {
@@ -211,25 +215,33 @@ std::string PrintBehaviorHeader(const Statechart& chart, const Profile& profile,
   p.Block({}, "enum EventId : kse::rt::EventId {\n", [&] {
     for (const std::string& e : plan.events) p.Print({{"e", e}}, "kEvent_$e$,\n");
   }, "};\n\n");
-  const bool compiled = CompilesStep(chart);
-  if (compiled) p.Print({{"model", plan.model}, {"source", plan.behavior_source}, {"decls", PrintCompiledStepDeclarations(chart, plan)}},
-          "/// $model$'s step generated as straight-line code ($source$): the rules of docs/semantics.md, as the\n"
-          "/// table engine kse::rt::Machine<Blackboard> runs them over ChartTable(), at a fraction of the cost.\n"
-          "class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {\n"
-          " public:\n"
-          "  /// `bb` and `clock` must outlive the machine.\n"
-          "  CompiledMachine(Blackboard& bb, kse::rt::Clock& clock, const kse::rt::Options& options = {});\n"
-          "  void Start() override;\n"
-          "  void Stop() override;\n"
-          "  kse::rt::StepResult Step() override;\n"
-          "  /// Post(event, payload) then Step(), the event bypassing the queue when it is empty (same step).\n"
-          "  kse::rt::StepResult Dispatch(kse::rt::EventId event, const kse::rt::Payload& payload = {}) {\n"
-          "    if (!PreloadEvent(event, payload)) Post(event, payload);\n"
-          "    return Step();\n"
-          "  }\n\n"
-          " private:\n"
-          "$decls$"
-          "};\n\n");
+}
+
+/// NAME::CompiledMachine, the class of the compiled step (its definitions: cpp_step.cc).
+void PrintCompiledMachineClass(Printer& p, const Statechart& chart, const Plan& plan) {
+  p.Print(
+      {{"model", plan.model}, {"source", plan.behavior_source}, {"decls", PrintCompiledStepDeclarations(chart, plan)}},
+      "/// $model$'s step generated as straight-line code ($source$): the rules of docs/semantics.md, as the\n"
+      "/// table engine kse::rt::Machine<Blackboard> runs them over ChartTable(), at a fraction of the cost.\n"
+      "class CompiledMachine final : public kse::rt::CompiledMachine<Blackboard> {\n"
+      " public:\n"
+      "  /// `bb` and `clock` must outlive the machine.\n"
+      "  CompiledMachine(Blackboard& bb, kse::rt::Clock& clock, const kse::rt::Options& options = {});\n"
+      "  void Start() override;\n"
+      "  void Stop() override;\n"
+      "  kse::rt::StepResult Step() override;\n"
+      "  /// Post(event, payload) then Step(), the event bypassing the queue when it is empty (same step).\n"
+      "  kse::rt::StepResult Dispatch(kse::rt::EventId event, const kse::rt::Payload& payload = {}) {\n"
+      "    if (!PreloadEvent(event, payload)) Post(event, payload);\n"
+      "    return Step();\n"
+      "  }\n\n"
+      " private:\n"
+      "$decls$"
+      "};\n\n");
+}
+
+/// ChartTable, Values, SetValue and GetValue: the tables and the blackboard by name.
+void PrintTableAccessDeclarations(Printer& p) {
   p.Print("/// The chart's tables: names, paths and origins for both engines.\n"
           "const kse::rt::Chart<Blackboard>& ChartTable();\n\n"
           "/// A blackboard value SetValue and GetValue know: a model variable or an instance member of a built-in type.\n"
@@ -239,6 +251,10 @@ std::string PrintBehaviorHeader(const Statechart& chart, const Profile& profile,
           "bool SetValue(Blackboard& bb, std::string_view name, std::string_view value);\n"
           "/// A value as text (bool: true/false, double: %.17g); \"\" if unknown.\n"
           "std::string GetValue(const Blackboard& bb, std::string_view name);\n\n");
+}
+
+/// NAME::Behavior, the class a framework host steps: the compiled step, or the table engine.
+void PrintBehaviorClass(Printer& p, const Statechart& chart, const Profile& profile, const Plan& plan, bool compiled) {
   if (compiled) {
     p.Print({{"model", plan.model}},
             "/// $model$'s statechart on the kse runtime: Step() it once per framework cycle. It runs the compiled\n"
@@ -294,15 +310,29 @@ std::string PrintBehaviorHeader(const Statechart& chart, const Profile& profile,
   p.Print("kse::rt::SteadyClock own_clock_;\nBlackboard bb_;\nMachine machine_;\n");
   p.Outdent();
   p.Print("};\n\n");
+}
+
+}  // namespace
+
+std::string PrintBehaviorHeader(const Statechart& chart, const Profile& profile, const Plan& plan) {
+  Printer p;
+  p.Print(Generated(profile, plan));
+  PrintHeaderIncludes(p, chart, profile, plan);
+  p.Print({{"ns", plan.model}}, "\nnamespace $ns$ {\n\n");
+  PrintBlackboard(p, chart, profile, plan);
+  PrintIdEnums(p, chart, plan);
+  const bool compiled = CompilesStep(chart);
+  if (compiled) PrintCompiledMachineClass(p, chart, plan);
+  PrintTableAccessDeclarations(p);
+  PrintBehaviorClass(p, chart, profile, plan, compiled);
   p.Print({{"ns", plan.model}}, "}  // namespace $ns$\n");
   return p.Release();
 }
 
-std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile, const Plan& plan) {
-  Printer p;
-  p.Print(Generated(profile, plan));
-  p.Print({{"h", plan.behavior_header}}, "#include \"$h$\"\n\n");
-  const std::vector<Settable> settable = SettableValues(chart, profile);
+namespace {
+
+/// The behavior source's includes: the standard headers its code needs, the activities' headers.
+void PrintSourceIncludes(Printer& p, const std::vector<Settable>& settable, const Plan& plan) {
   bool any_parse = false;
   for (const Settable& v : settable) any_parse |= v.type == "int" || v.type == "double";
   bool any_double = false;
@@ -316,7 +346,10 @@ std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile,
     if (a.kind != ActivityPlan::Kind::kUser || a.header.empty() || !included.insert(a.header).second) continue;
     p.Print({{"h", a.header}}, "#include \"$h$\"\n");
   }
-  p.Print({{"ns", plan.model}}, "\nnamespace $ns$ {\nnamespace {\n\n");
+}
+
+/// The aliases the tables use, and the timers' and events' ids and names.
+void PrintNameTables(Printer& p, const Plan& plan) {
   p.Print("using kse::rt::Engine;\nusing kse::rt::Kind;\nconstexpr kse::rt::StateId kNone = kse::rt::kNoState;\n");
   bool eventless = false;
   for (int ev : plan.transition_event) eventless |= ev < 0;
@@ -335,7 +368,10 @@ std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile,
       for (const std::string& e : plan.events) p.Print({{"e", Namer::StringLiteral(e)}}, "$e$,\n");
     }, "};\n\n");
   }
+}
 
+/// The payload tests of P(sender, receiver, content) triggers, when the model has some.
+void PrintMessageHelpers(Printer& p, const Plan& plan) {
   if (plan.uses_messages) {
     p.Print("// The step's message: a P(sender, receiver, content) trigger tests its roles and content.\n"
             "const kse::rt::Payload& Message(const Engine& k) { return k.CurrentEvent().payload; }\n"
@@ -343,6 +379,10 @@ std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile,
             "  return p.size == text.size() + 1 && std::char_traits<char>::compare(p.AsText(), text.data(), text.size()) == 0;\n"
             "}\n\n");
   }
+}
+
+/// One function per activity: the profile's code, the user's call, or the skeleton's.
+void PrintActivities(Printer& p, const Profile& profile, const Plan& plan) {
   p.Print("// ---- Activities: each runs once per entry of its basic state. ----\n\n");
   for (const ActivityPlan& a : plan.activities) {
     Printer::Vars v = {{"name", a.name}};
@@ -365,7 +405,10 @@ std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile,
     p.Block(v, "void Act_$name$([[maybe_unused]] Blackboard& bb, [[maybe_unused]] Engine& k) {\n",
             [&] { p.Print(v, "$body$\n"); }, "}\n\n");
   }
+}
 
+/// One function per guard and action of each annotated transition (and the parts nested too deeply).
+void PrintGuardsAndActions(Printer& p, const Statechart& chart, const Profile& profile, const Plan& plan) {
   p.Print("// ---- Guards and actions: one function per annotated transition part. ----\n\n");
   for (size_t i = 0; i < chart.transitions.size(); ++i) {
     const std::string comment = TransitionComment(chart, plan, i);
@@ -385,10 +428,10 @@ std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile,
                     plan.behavior_source);
     }
   }
+}
 
-  PrintChartTables(p, chart, plan);
-
-  // Text -> value for SetVariable, only for the types the model uses.
+/// Text -> value for SetVariable and value -> text for GetValue, only for the types the model uses.
+void PrintValueConversions(Printer& p, const std::vector<Settable>& settable) {
   bool uses[4] = {false, false, false, false};
   for (const Settable& v : settable) {
     uses[0] |= v.type == "bool";
@@ -427,8 +470,11 @@ std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile,
   }
   if (uses[3]) p.Print("std::string Text(const std::string& value) { return value; }\n");
   if (uses[0] || uses[1] || uses[2] || uses[3]) p.Print("\n");
-  p.Print({{"ns", plan.model}}, "}  // namespace\n\n");
+}
 
+/// Behavior's constructor (the compiled step, or the table engine with KSE_TABLE_ENGINE), PostEvent,
+/// SetVariable and ChartTable.
+void PrintBehaviorMembers(Printer& p, const Statechart& chart, const Profile& profile, const Plan& plan) {
   std::string inits = "bb_(";
   for (const ProfileInstance& i : profile.instances) {
     if (i.by_reference) inits += (inits.size() > 4 ? ", " : "") + i.name + "_ref";
@@ -454,6 +500,10 @@ std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile,
   }
   p.Print("bool Behavior::SetVariable(std::string_view name, std::string_view value) { return SetValue(bb_, name, value); }\n\n");
   p.Print("const kse::rt::Chart<Blackboard>& ChartTable() { return kChart; }\n\n");
+}
+
+/// Values, SetValue and GetValue: the blackboard's settable variables by name.
+void PrintValueAccess(Printer& p, const std::vector<Settable>& settable) {
   p.Block({}, "std::vector<ValueInfo> Values() {\n", [&] {
     if (settable.empty()) {
       p.Print("return {};\n");
@@ -478,6 +528,26 @@ std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile,
     }
     p.Print("return {};\n");
   }, "}\n\n");
+}
+
+}  // namespace
+
+std::string PrintBehaviorSource(const Statechart& chart, const Profile& profile, const Plan& plan) {
+  Printer p;
+  p.Print(Generated(profile, plan));
+  p.Print({{"h", plan.behavior_header}}, "#include \"$h$\"\n\n");
+  const std::vector<Settable> settable = SettableValues(chart, profile);
+  PrintSourceIncludes(p, settable, plan);
+  p.Print({{"ns", plan.model}}, "\nnamespace $ns$ {\nnamespace {\n\n");
+  PrintNameTables(p, plan);
+  PrintMessageHelpers(p, plan);
+  PrintActivities(p, profile, plan);
+  PrintGuardsAndActions(p, chart, profile, plan);
+  PrintChartTables(p, chart, plan);
+  PrintValueConversions(p, settable);
+  p.Print({{"ns", plan.model}}, "}  // namespace\n\n");
+  PrintBehaviorMembers(p, chart, profile, plan);
+  PrintValueAccess(p, settable);
   if (CompilesStep(chart)) p.Print({{"step", PrintCompiledStep(chart, plan)}}, "$step$\n");
   p.Print({{"ns", plan.model}}, "}  // namespace $ns$\n");
   return p.Release();

@@ -151,68 +151,68 @@ void BM_W1_switch(benchmark::State& state) {
 
 // ---- W2: one macro per ring size, as each model has its own namespace ----
 
-#define KSE_BENCH_W2(N)                                                              \
-  void CheckW2_##N() {                                                             \
-    kse::rt::ManualClock clock;                                                    \
-    w2_##N::Behavior b(&clock);                                                    \
-    b.Start();                                                                     \
-    b.Step(); /* START -> Loop -> S0, eventless */                                 \
-    ref_w2_##N::Ring r;                                                            \
-    uint64_t kh = Fold(14695981039346656037ULL, Leaves(b.ConfigurationText()));    \
-    uint64_t rh = Fold(14695981039346656037ULL, "S" + std::to_string(r.state));    \
-    for (int i = 0; i < 3 * (N) + 7; ++i) {                                        \
-      b.Dispatch(w2_##N::kEvent_next);                                             \
-      r.Dispatch(ref_w2_##N::kNext);                                               \
-      kh = Fold(kh, Leaves(b.ConfigurationText()));                                \
-      rh = Fold(rh, "S" + std::to_string(r.state));                                \
-    }                                                                              \
-    CheckSame("W2 N=" #N, kh, rh);                                                 \
-  }                                                                                \
-  void BM_W2_kse_##N(benchmark::State& state) {                                    \
-    kse::rt::ManualClock clock;                                                    \
-    w2_##N::Behavior b(&clock);                                                    \
-    b.Start();                                                                     \
-    b.Step();                                                                      \
-    AllocScope allocs{state};                                                      \
-    for (auto _ : state) {                                                         \
-      b.Dispatch(w2_##N::kEvent_next);                                             \
-    }                                                                              \
-  }                                                                                \
-  void CheckW2Table_##N() {                                                        \
-    kse::rt::ManualClock clock;                                                    \
-    w2_##N::Blackboard bb;                                                         \
-    kse::rt::Machine<w2_##N::Blackboard> m(w2_##N::ChartTable(), bb, clock);       \
-    m.Start();                                                                     \
-    m.Step();                                                                      \
-    ref_w2_##N::Ring r;                                                            \
-    uint64_t kh = Fold(14695981039346656037ULL, Leaves(m.ConfigurationText()));    \
-    uint64_t rh = Fold(14695981039346656037ULL, "S" + std::to_string(r.state));    \
-    for (int i = 0; i < 3 * (N) + 7; ++i) {                                        \
-      m.Dispatch(w2_##N::kEvent_next);                                             \
-      r.Dispatch(ref_w2_##N::kNext);                                               \
-      kh = Fold(kh, Leaves(m.ConfigurationText()));                                \
-      rh = Fold(rh, "S" + std::to_string(r.state));                                \
-    }                                                                              \
-    CheckSame("W2 N=" #N " (table engine)", kh, rh);                               \
-  }                                                                                \
-  void BM_W2_table_##N(benchmark::State& state) {                                  \
-    kse::rt::ManualClock clock;                                                    \
-    w2_##N::Blackboard bb;                                                         \
-    kse::rt::Machine<w2_##N::Blackboard> m(w2_##N::ChartTable(), bb, clock);       \
-    m.Start();                                                                     \
-    m.Step();                                                                      \
-    AllocScope allocs{state};                                                      \
-    for (auto _ : state) {                                                         \
-      m.Dispatch(w2_##N::kEvent_next);                                             \
-    }                                                                              \
-  }                                                                                \
-  void BM_W2_switch_##N(benchmark::State& state) {                                 \
-    ref_w2_##N::Ring r;                                                            \
-    AllocScope allocs{state};                                                      \
-    for (auto _ : state) {                                                         \
-      r.Dispatch(ref_w2_##N::kNext);                                               \
-      benchmark::DoNotOptimize(r.state);                                           \
-    }                                                                              \
+#define KSE_BENCH_W2(N)                                                         \
+  void CheckW2_##N() {                                                          \
+    kse::rt::ManualClock clock;                                                 \
+    w2_##N::Behavior b(&clock);                                                 \
+    b.Start();                                                                  \
+    b.Step(); /* START -> Loop -> S0, eventless */                              \
+    ref_w2_##N::Ring r;                                                         \
+    uint64_t kh = Fold(14695981039346656037ULL, Leaves(b.ConfigurationText())); \
+    uint64_t rh = Fold(14695981039346656037ULL, "S" + std::to_string(r.state)); \
+    for (int i = 0; i < 3 * (N) + 7; ++i) {                                     \
+      b.Dispatch(w2_##N::kEvent_next);                                          \
+      r.Dispatch(ref_w2_##N::kNext);                                            \
+      kh = Fold(kh, Leaves(b.ConfigurationText()));                             \
+      rh = Fold(rh, "S" + std::to_string(r.state));                             \
+    }                                                                           \
+    CheckSame("W2 N=" #N, kh, rh);                                              \
+  }                                                                             \
+  void BM_W2_kse_##N(benchmark::State& state) {                                 \
+    kse::rt::ManualClock clock;                                                 \
+    w2_##N::Behavior b(&clock);                                                 \
+    b.Start();                                                                  \
+    b.Step();                                                                   \
+    AllocScope allocs{state};                                                   \
+    for (auto _ : state) {                                                      \
+      b.Dispatch(w2_##N::kEvent_next);                                          \
+    }                                                                           \
+  }                                                                             \
+  void CheckW2Table_##N() {                                                     \
+    kse::rt::ManualClock clock;                                                 \
+    w2_##N::Blackboard bb;                                                      \
+    kse::rt::Machine<w2_##N::Blackboard> m(w2_##N::ChartTable(), bb, clock);    \
+    m.Start();                                                                  \
+    m.Step();                                                                   \
+    ref_w2_##N::Ring r;                                                         \
+    uint64_t kh = Fold(14695981039346656037ULL, Leaves(m.ConfigurationText())); \
+    uint64_t rh = Fold(14695981039346656037ULL, "S" + std::to_string(r.state)); \
+    for (int i = 0; i < 3 * (N) + 7; ++i) {                                     \
+      m.Dispatch(w2_##N::kEvent_next);                                          \
+      r.Dispatch(ref_w2_##N::kNext);                                            \
+      kh = Fold(kh, Leaves(m.ConfigurationText()));                             \
+      rh = Fold(rh, "S" + std::to_string(r.state));                             \
+    }                                                                           \
+    CheckSame("W2 N=" #N " (table engine)", kh, rh);                            \
+  }                                                                             \
+  void BM_W2_table_##N(benchmark::State& state) {                               \
+    kse::rt::ManualClock clock;                                                 \
+    w2_##N::Blackboard bb;                                                      \
+    kse::rt::Machine<w2_##N::Blackboard> m(w2_##N::ChartTable(), bb, clock);    \
+    m.Start();                                                                  \
+    m.Step();                                                                   \
+    AllocScope allocs{state};                                                   \
+    for (auto _ : state) {                                                      \
+      m.Dispatch(w2_##N::kEvent_next);                                          \
+    }                                                                           \
+  }                                                                             \
+  void BM_W2_switch_##N(benchmark::State& state) {                              \
+    ref_w2_##N::Ring r;                                                         \
+    AllocScope allocs{state};                                                   \
+    for (auto _ : state) {                                                      \
+      r.Dispatch(ref_w2_##N::kNext);                                            \
+      benchmark::DoNotOptimize(r.state);                                        \
+    }                                                                           \
   }
 
 KSE_BENCH_W2(10)
@@ -255,7 +255,6 @@ void BM_W3_kse(benchmark::State& state) {
   AllocScope allocs{state};
   for (auto _ : state) {
     b.Dispatch(w3::kEvent_tick);
-
   }
 }
 

@@ -21,9 +21,7 @@ struct W1 {
 
   void Step() {
     switch (state) {
-      case kInit:
-        state = kPercept;
-        [[fallthrough]];
+      case kInit: state = kPercept; [[fallthrough]];
       case kPercept:
         w1::Percept(*this);
         state = kMove;

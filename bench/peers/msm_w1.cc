@@ -3,10 +3,10 @@
 // One `Tick` event is one percept -> action cycle: it leaves the last move (or Init), enters Percept
 // (which reads the next percept byte on entry), and the completion transitions (`none` rows) of
 // Move's choice take the first leaf whose guard holds, running the leaf's move as the transition action.
+#include <boost/mpl/vector.hpp>
 #include <boost/msm/back/state_machine.hpp>
 #include <boost/msm/front/functor_row.hpp>
 #include <boost/msm/front/state_machine_def.hpp>
-#include <boost/mpl/vector.hpp>
 
 #include "peer_agent.h"
 #include "peer_bench.h"
@@ -69,15 +69,14 @@ struct MoveDef : msmf::state_machine_def<MoveDef> {
   struct Choose : msmf::state<> {};  // left at once by the completion row of the first true guard
   using initial_state = Choose;
   // MSM tries the rows of one source and event from the last one up: docs/benchmarks.md's first guard is last.
-  struct transition_table
-      : mpl::vector<
-            //        source  event       target     action       guard
-            msmf::Row<Choose, msmf::none, Forward, DoForward>,
-            msmf::Row<Choose, msmf::none, TurnRight, DoTurnRight, IfBreezy>,
-            msmf::Row<Choose, msmf::none, TurnLeft, DoTurnLeft, IfBumped>,
-            msmf::Row<Choose, msmf::none, Shoot, DoShoot, IfCanShoot>,
-            msmf::Row<Choose, msmf::none, Climb, DoClimb, IfCanClimb>,
-            msmf::Row<Choose, msmf::none, Grab, DoGrab, IfCanGrab>> {};
+  struct transition_table : mpl::vector<
+                                //        source  event       target     action       guard
+                                msmf::Row<Choose, msmf::none, Forward, DoForward>,
+                                msmf::Row<Choose, msmf::none, TurnRight, DoTurnRight, IfBreezy>,
+                                msmf::Row<Choose, msmf::none, TurnLeft, DoTurnLeft, IfBumped>,
+                                msmf::Row<Choose, msmf::none, Shoot, DoShoot, IfCanShoot>,
+                                msmf::Row<Choose, msmf::none, Climb, DoClimb, IfCanClimb>,
+                                msmf::Row<Choose, msmf::none, Grab, DoGrab, IfCanGrab>> {};
 };
 using Move = msm::back::state_machine<MoveDef>;
 
@@ -96,8 +95,7 @@ struct PlayDef : msmf::state_machine_def<PlayDef> {
   using initial_state = Percept;
   struct transition_table : mpl::vector<
                                 //        source   event       target
-                                msmf::Row<Percept, msmf::none, Move>,
-                                msmf::Row<Move, Tick, Percept>> {};
+                                msmf::Row<Percept, msmf::none, Move>, msmf::Row<Move, Tick, Percept>> {};
 };
 using Play = msm::back::state_machine<PlayDef>;
 
@@ -123,12 +121,8 @@ struct FlatDef : msmf::state_machine_def<FlatDef> {
   struct transition_table
       : mpl::vector<
             //        source     event       target     action       guard
-            msmf::Row<Init, Tick, Percept>,
-            msmf::Row<Grab, Tick, Percept>,
-            msmf::Row<Climb, Tick, Percept>,
-            msmf::Row<Shoot, Tick, Percept>,
-            msmf::Row<TurnLeft, Tick, Percept>,
-            msmf::Row<TurnRight, Tick, Percept>,
+            msmf::Row<Init, Tick, Percept>, msmf::Row<Grab, Tick, Percept>, msmf::Row<Climb, Tick, Percept>,
+            msmf::Row<Shoot, Tick, Percept>, msmf::Row<TurnLeft, Tick, Percept>, msmf::Row<TurnRight, Tick, Percept>,
             msmf::Row<Forward, Tick, Percept>,
             // Move's choice, the first guard last (as in MoveDef).
             msmf::Row<Percept, msmf::none, Forward, DoForward>,
@@ -164,10 +158,9 @@ void BM_W1_msm_flat(benchmark::State& state) { BM_W1<Flat>(state); }
 BENCHMARK(BM_W1_msm_hierarchical);
 BENCHMARK(BM_W1_msm_flat);
 
-const bool registered =
-    bench::RegisterPeer({"W1 step", "Boost.MSM (hierarchical)", "BM_W1_msm_hierarchical", "BM_W1_switch",
-                         &Trace<Hierarchical>, &bench::W1SwitchTrace}) &&
-    bench::RegisterPeer({"W1 step", "Boost.MSM (flattened)", "BM_W1_msm_flat", "BM_W1_switch", &Trace<Flat>,
-                         &bench::W1SwitchTrace});
+const bool registered = bench::RegisterPeer({"W1 step", "Boost.MSM (hierarchical)", "BM_W1_msm_hierarchical",
+                                             "BM_W1_switch", &Trace<Hierarchical>, &bench::W1SwitchTrace}) &&
+                        bench::RegisterPeer({"W1 step", "Boost.MSM (flattened)", "BM_W1_msm_flat", "BM_W1_switch",
+                                             &Trace<Flat>, &bench::W1SwitchTrace});
 
 }  // namespace

@@ -5,6 +5,8 @@
 // this file generates from MPL's own numbered.hpp (possible only with the preprocessed headers off).
 // N = 1000 is not built: BOOST_PP_ENUM and BOOST_PP_ITERATE stop at 256, so its table would need
 // another construction, and this file alone already takes ~35 CPU s and ~2.6 GB at N = 100.
+// The include order and the iteration's header path belong to the preprocessor, not to style:
+// clang-format off
 #define BOOST_MPL_CFG_NO_PREPROCESSED_HEADERS
 #define BOOST_MPL_LIMIT_VECTOR_SIZE 50
 #include <boost/mpl/vector/vector50.hpp>
@@ -19,6 +21,7 @@ namespace boost::mpl {
 #include <boost/msm/front/state_machine_def.hpp>
 #include <boost/mpl/vector.hpp>
 #include <boost/preprocessor/repetition/enum.hpp>
+// clang-format on
 
 #include <array>
 #include <string>
@@ -61,8 +64,8 @@ using Ring = msm::back::state_machine<RingDef<N>>;
 // The index I of the active S<N, I>, from the state ids MSM gives the table's states.
 template <int N, size_t... I>
 int ActiveIndex(const Ring<N>& ring, std::index_sequence<I...>) {
-  static const std::array<int, N> ids = {msm::back::get_state_id<typename Ring<N>::stt,
-                                                                 S<N, static_cast<int>(I)>>::value...};
+  static const std::array<int, N> ids = {
+      msm::back::get_state_id<typename Ring<N>::stt, S<N, static_cast<int>(I)>>::value...};
   for (int i = 0; i < N; ++i) {
     if (ids[static_cast<size_t>(i)] == ring.current_state()[0]) return i;
   }
@@ -98,10 +101,9 @@ void BM_W2_msm_100(benchmark::State& state) { BM_W2<100>(state); }
 BENCHMARK(BM_W2_msm_10);
 BENCHMARK(BM_W2_msm_100);
 
-const bool registered =
-    bench::RegisterPeer({"W2 ring N=10", "Boost.MSM", "BM_W2_msm_10", "BM_W2_switch_10", &Trace<10>,
-                         &bench::W2SwitchTrace10}) &&
-    bench::RegisterPeer({"W2 ring N=100", "Boost.MSM", "BM_W2_msm_100", "BM_W2_switch_100", &Trace<100>,
-                         &bench::W2SwitchTrace100});
+const bool registered = bench::RegisterPeer({"W2 ring N=10", "Boost.MSM", "BM_W2_msm_10", "BM_W2_switch_10", &Trace<10>,
+                                             &bench::W2SwitchTrace10}) &&
+                        bench::RegisterPeer({"W2 ring N=100", "Boost.MSM", "BM_W2_msm_100", "BM_W2_switch_100",
+                                             &Trace<100>, &bench::W2SwitchTrace100});
 
 }  // namespace

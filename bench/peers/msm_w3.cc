@@ -2,10 +2,10 @@
 //
 // MSM's regions are the initial states listed in `initial_state`; process_event offers the event to
 // every region, so one `Tick` moves all four.
+#include <boost/mpl/vector.hpp>
 #include <boost/msm/back/state_machine.hpp>
 #include <boost/msm/front/functor_row.hpp>
 #include <boost/msm/front/state_machine_def.hpp>
-#include <boost/mpl/vector.hpp>
 
 #include <string>
 
@@ -82,7 +82,7 @@ void BM_W3_msm(benchmark::State& state) {
 }
 BENCHMARK(BM_W3_msm);
 
-const bool registered = bench::RegisterPeer(
-    {"W3 4 regions x 3", "Boost.MSM", "BM_W3_msm", "BM_W3_switch", &Trace, &bench::W3SwitchTrace});
+const bool registered =
+    bench::RegisterPeer({"W3 4 regions x 3", "Boost.MSM", "BM_W3_msm", "BM_W3_switch", &Trace, &bench::W3SwitchTrace});
 
 }  // namespace

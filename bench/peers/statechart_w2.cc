@@ -46,9 +46,7 @@ template <int N>
 uint64_t RingTrace() {
   Ring<N> ring;
   ring.initiate();
-  const auto text = [&ring] {
-    return "S" + std::to_string(ActiveIndex<N>(ring, std::make_index_sequence<N>()));
-  };
+  const auto text = [&ring] { return "S" + std::to_string(ActiveIndex<N>(ring, std::make_index_sequence<N>())); };
   uint64_t h = bench::FoldText(bench::kFnvBasis, text());
   for (int i = 0; i < bench::RingCheckEvents(N); ++i) {
     ring.process_event(Next());
@@ -71,10 +69,9 @@ void BM_W2_statechart_100(benchmark::State& state) { BenchRing<100>(state); }
 BENCHMARK(BM_W2_statechart_10);
 BENCHMARK(BM_W2_statechart_100);
 
-const bool registered =
-    bench::RegisterPeer({"W2 ring N=10", "Boost.Statechart", "BM_W2_statechart_10", "BM_W2_switch_10",
-                         &RingTrace<10>, &bench::W2SwitchTrace10}) &&
-    bench::RegisterPeer({"W2 ring N=100", "Boost.Statechart", "BM_W2_statechart_100", "BM_W2_switch_100",
-                         &RingTrace<100>, &bench::W2SwitchTrace100});
+const bool registered = bench::RegisterPeer({"W2 ring N=10", "Boost.Statechart", "BM_W2_statechart_10",
+                                             "BM_W2_switch_10", &RingTrace<10>, &bench::W2SwitchTrace10}) &&
+                        bench::RegisterPeer({"W2 ring N=100", "Boost.Statechart", "BM_W2_statechart_100",
+                                             "BM_W2_switch_100", &RingTrace<100>, &bench::W2SwitchTrace100});
 
 }  // namespace

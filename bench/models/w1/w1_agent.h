@@ -95,16 +95,28 @@ void DoClimb(Bb& bb, uint64_t& h) {
 
 // The activities the kse model binds (one argument: the blackboard).
 template <class Bb>
-void Forward(Bb& bb) { DoForward(bb, hash); }
+void Forward(Bb& bb) {
+  DoForward(bb, hash);
+}
 template <class Bb>
-void TurnLeft(Bb& bb) { DoTurnLeft(bb, hash); }
+void TurnLeft(Bb& bb) {
+  DoTurnLeft(bb, hash);
+}
 template <class Bb>
-void TurnRight(Bb& bb) { DoTurnRight(bb, hash); }
+void TurnRight(Bb& bb) {
+  DoTurnRight(bb, hash);
+}
 template <class Bb>
-void Grab(Bb& bb) { DoGrab(bb, hash); }
+void Grab(Bb& bb) {
+  DoGrab(bb, hash);
+}
 template <class Bb>
-void Shoot(Bb& bb) { DoShoot(bb, hash); }
+void Shoot(Bb& bb) {
+  DoShoot(bb, hash);
+}
 template <class Bb>
-void Climb(Bb& bb) { DoClimb(bb, hash); }
+void Climb(Bb& bb) {
+  DoClimb(bb, hash);
+}
 
 }  // namespace w1

@@ -20,6 +20,8 @@ struct Polar {
   double distance = 0, azimuth = 0, elevation = 0;
 };
 
+// Grouped by limb, as the server names them (one line each):
+// clang-format off
 /// The 22 hinge joints of the Nao, in the order the server lists them.
 enum class Joint : std::uint8_t {
   kHeadYaw, kHeadPitch,                                                          // hj1 hj2
@@ -28,6 +30,7 @@ enum class Joint : std::uint8_t {
   kRLeg1, kRLeg2, kRLeg3, kRLeg4, kRLeg5, kRLeg6,                                // rlj1-6
   kLLeg1, kLLeg2, kLLeg3, kLLeg4, kLLeg5, kLLeg6,                                // llj1-6
 };
+// clang-format on
 constexpr int kJointCount = 22;
 /// The perceptor name ("hj1", "raj1", ...) of a joint.
 std::string_view JointName(int joint);
@@ -37,10 +40,28 @@ std::string_view EffectorName(int joint);
 int JointFromName(std::string_view name);
 
 enum class PlayMode : std::uint8_t {
-  kUnknown, kBeforeKickOff, kKickOffLeft, kKickOffRight, kPlayOn, kThrowInLeft, kThrowInRight,
-  kCornerKickLeft, kCornerKickRight, kGoalKickLeft, kGoalKickRight, kOffsideLeft, kOffsideRight,
-  kGameOver, kGoalLeft, kGoalRight, kFreeKickLeft, kFreeKickRight, kDirectFreeKickLeft,
-  kDirectFreeKickRight, kPassLeft, kPassRight,
+  kUnknown,
+  kBeforeKickOff,
+  kKickOffLeft,
+  kKickOffRight,
+  kPlayOn,
+  kThrowInLeft,
+  kThrowInRight,
+  kCornerKickLeft,
+  kCornerKickRight,
+  kGoalKickLeft,
+  kGoalKickRight,
+  kOffsideLeft,
+  kOffsideRight,
+  kGameOver,
+  kGoalLeft,
+  kGoalRight,
+  kFreeKickLeft,
+  kFreeKickRight,
+  kDirectFreeKickLeft,
+  kDirectFreeKickRight,
+  kPassLeft,
+  kPassRight,
 };
 /// The server's spelling ("BeforeKickOff", "KickOff_Left", ...); "unknown" for kUnknown.
 std::string_view PlayModeName(PlayMode mode);
@@ -54,7 +75,7 @@ struct GameStatePercept {
   double game_time = 0;
   PlayMode play_mode = PlayMode::kUnknown;
   int score_left = 0, score_right = 0;
-  int unum = 0;               // 0 when this message has none
+  int unum = 0;                // 0 when this message has none
   Side side = Side::kUnknown;  // kUnknown when this message has none
 };
 
